@@ -1,0 +1,32 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.20)
+project(b720 VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra -Werror)
+
+# The generator runs under Debian's Python with Debian's jinja2 and PyYAML only
+# (other interpreters on PATH may lack them or carry different versions).
+find_program(B720_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+execute_process(COMMAND ${B720_PYTHON} -c "import jinja2, yaml"
+                RESULT_VARIABLE _b720_py_ok OUTPUT_QUIET ERROR_QUIET)
+if(NOT _b720_py_ok EQUAL 0)
+  message(FATAL_ERROR "${B720_PYTHON} cannot import jinja2 and yaml: apt-get install python3-jinja2 python3-yaml")
+endif()
+
+find_package(CLI11 CONFIG REQUIRED)
+find_package(GTest REQUIRED)
+
+include(cmake/codegen.cmake)
+
+add_subdirectory(runtime)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,26 @@
+# tables/ -> codegen/ -> generated/: regenerate whenever a table, the generator or a
+# template changes. The generator rewrites only files whose bytes change, so an edit
+# to one YAML file recompiles only what includes the affected header.
+file(GLOB_RECURSE B720_TABLE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tables/*.yaml)
+file(GLOB_RECURSE B720_CODEGEN_FILES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/codegen/b720gen/*.py
+     ${PROJECT_SOURCE_DIR}/codegen/b720gen/templates/*.jinja)
+file(GLOB_RECURSE B720_GENERATED_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generated/*)
+
+set(B720_CODEGEN_STAMP ${PROJECT_BINARY_DIR}/codegen.stamp)
+add_custom_command(
+  OUTPUT ${B720_CODEGEN_STAMP}
+  BYPRODUCTS ${B720_GENERATED_FILES} ${PROJECT_SOURCE_DIR}/docs/data-sheet.md
+  COMMAND ${B720_PYTHON} -B -m b720gen --write --root ${PROJECT_SOURCE_DIR}
+  COMMAND ${CMAKE_COMMAND} -E touch ${B720_CODEGEN_STAMP}
+  DEPENDS ${B720_TABLE_FILES} ${B720_CODEGEN_FILES}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/codegen
+  COMMENT "b720gen: tables/ -> generated/"
+  VERBATIM)
+add_custom_target(b720_codegen DEPENDS ${B720_CODEGEN_STAMP})
+
+# The generated data layer: header-only typed functions plus the id registry for tools.
+add_library(b720_tables STATIC ${PROJECT_SOURCE_DIR}/generated/src/registry.cc)
+add_dependencies(b720_tables b720_codegen)
+target_include_directories(b720_tables PUBLIC ${PROJECT_SOURCE_DIR}/generated/include)
+target_compile_features(b720_tables PUBLIC cxx_std_20)

@@ -1,0 +1,250 @@
+"""Render the data set into files (in memory), then write them atomically.
+
+The generator owns generated/ and docs/data-sheet.md: it writes only files whose
+bytes changed, deletes files nobody produced, and never touches anything when
+validation failed.
+"""
+import hashlib
+import math
+import os
+import tempfile
+
+import jinja2
+
+from . import GENERATOR_VERSION, SCHEMA_VERSION, interp
+from .model import camel, cpp_float
+from .units import suffix_for
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+class TemplateError(Exception):
+    pass
+
+
+def _raise(msg):
+    raise TemplateError(msg)
+
+
+def _env():
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(os.path.join(HERE, "templates")),
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        autoescape=False,
+    )
+    env.globals["raise"] = _raise
+    env.filters["f"] = cpp_float
+    env.filters["cstr"] = cstr
+    env.filters["camel"] = camel
+    env.globals["unit_sfx"] = suffix_for
+    return env
+
+
+def cstr(s):
+    """A C++ string literal; everything outside printable ASCII is escaped."""
+    out = []
+    for ch in str(s):
+        o = ord(ch)
+        if ch == "\\":
+            out.append("\\\\")
+        elif ch == '"':
+            out.append('\\"')
+        elif 32 <= o < 127 and ch != "?":
+            out.append(ch)
+        else:
+            for b in ch.encode("utf-8"):
+                out.append(f"\\{b:03o}")
+    return '"' + "".join(out) + '"'
+
+
+def comment(s):
+    """Text safe inside a // comment: one line, no trigraph or line-splice tricks."""
+    s = " ".join(str(s).split())
+    return s.replace("\\", "/").replace("??", "? ?")
+
+
+def lerp_expr(entry, fnames):
+    """Nested linear interpolation over all axes; offsets are compile-time constants."""
+    strides = entry.strides
+    n = len(entry.axes)
+
+    def rec(k, off):
+        if k == n:
+            return f"d[{off}]"
+        return f"Lerp({fnames[k]}, {rec(k + 1, off)}, {rec(k + 1, off + strides[k])})"
+
+    return rec(0, 0)
+
+
+def _axis_info(entry):
+    out = []
+    for k, a in enumerate(entry.axes):
+        ns = f"detail_{entry.concern}"
+        bp_name = f"{ns}::k{entry.cpp}Axis{k}"
+        if a.shared_id:
+            locate = f"{a.shared_cpp}({a.arg})"
+        elif a.search == "uniform":
+            d = a.breakpoints[1] - a.breakpoints[0]
+            locate = f"LocateUniform<{a.n}>({a.arg}, {bp_name}, {cpp_float(a.breakpoints[0])}, {cpp_float(1.0 / d)})"
+        elif a.search == "unrolled":
+            locate = f"LocateUnrolled<{a.n}>({a.arg}, {bp_name})"
+        else:
+            locate = f"LocateBinary<{a.n}>({a.arg}, {bp_name})"
+        out.append(dict(axis=a, bp_name=bp_name, locate=locate, frac=f"f{k}",
+                        policy={"clamp": "ClampFrac", "linear": "LinearFrac", "error": "ErrorFrac"}[a.extrapolation]))
+    return out
+
+
+def _range_doc(a):
+    lo, hi = cpp_float(a.breakpoints[0]), cpp_float(a.breakpoints[-1])
+    how = {"clamp": "clamped outside", "linear": "extrapolated linearly outside", "error": "NaN outside"}[a.extrapolation]
+    return f"[{lo}, {hi}] {a.unit}, {how}"
+
+
+def _stats(entry):
+    dims = " x ".join(str(a.n) for a in entry.axes)
+    kind = {1: "linear", 2: "bilinear", 3: "trilinear"}.get(len(entry.axes), f"{len(entry.axes)}-linear")
+    pol = " / ".join(a.extrapolation for a in entry.axes)
+    srch = ", ".join(f"{a.name}: {'shared prelookup ' + a.shared_id if a.shared_id else a.search + ' search'}" for a in entry.axes)
+    return f"{dims} breakpoints, {kind}, {pol}; {srch}"
+
+
+def _provline(e):
+    p = e.prov
+    s = f"{p.source_text} ({p.kind})"
+    if p.kind == "erratum" and p.erratum_chosen:
+        s += f"; erratum, chose {p.erratum_chosen}"
+    return comment(s)
+
+
+def header_for(tf, ds):
+    includes = set()
+    for e in tf.entries:
+        for a in e.axes:
+            if a.shared_header and a.shared_header != tf.header:
+                includes.add(a.shared_header)
+        for c in e.const_refs:
+            h = ds.by_id[c].header
+            if h != tf.header:
+                includes.add(h)
+    return sorted(includes)
+
+
+def render_all(ds, root):
+    """Return {repo-relative path: text} for every file the generator owns."""
+    env = _env()
+    files = {}
+    common = dict(gen_version=GENERATOR_VERSION, schema=SCHEMA_VERSION, comment=comment, provline=_provline)
+    files["generated/include/b720/tables/support.h"] = env.get_template("cpp/support.h.jinja").render(**common)
+    for tf in ds.files:
+        entries = []
+        for e in tf.entries:
+            d = dict(e=e)
+            if e.kind == "table":
+                d["axes"] = _axis_info(e)
+                d["lerp"] = lerp_expr(e, [f"f{k}" for k in range(len(e.axes))])
+                d["stats"] = _stats(e)
+                d["ranges"] = [_range_doc(a) for a in e.axes]
+                d["rows"] = [e.data[i: i + e.axes[-1].n] for i in range(0, len(e.data), e.axes[-1].n)]
+            if e.kind == "axis":
+                a = e.axis
+                d["uniform"] = a.search
+                d["inv_dx"] = cpp_float(1.0 / (a.breakpoints[1] - a.breakpoints[0]))
+            entries.append(d)
+        files[f"generated/include/{tf.header}"] = env.get_template("cpp/concern.h.jinja").render(
+            tf=tf, entries=entries, includes=header_for(tf, ds), **common)
+    files["generated/include/b720/tables/all.h"] = env.get_template("cpp/all.h.jinja").render(ds=ds, **common)
+    files["generated/include/b720/tables/registry.h"] = env.get_template("cpp/registry.h.jinja").render(**common)
+    counts = provenance_counts(ds)
+    files["generated/src/registry.cc"] = env.get_template("cpp/registry.cc.jinja").render(
+        ds=ds, entries=list(ds.entries()), counts=counts, **common)
+    files["generated/tests/check_points_test.cc"] = env.get_template("cpp/check_points_test.cc.jinja").render(
+        ds=ds, cases=_check_cases(ds), **common)
+    files["docs/data-sheet.md"] = env.get_template("md/data-sheet.md.jinja").render(
+        ds=ds, counts=counts, md=_md, **common)
+    manifest = [f"# b720gen {GENERATOR_VERSION} / schema {SCHEMA_VERSION}: sha256 of every generated file, sorted by path"]
+    for p in sorted(files):
+        manifest.append(f"{hashlib.sha256(files[p].encode('utf-8')).hexdigest()}  {p}")
+    files["generated/MANIFEST.txt"] = "\n".join(manifest) + "\n"
+    return files
+
+
+def provenance_counts(ds):
+    c = {"report": 0, "erratum": 0, "estimated": 0}
+    for e in ds.entries():
+        if e.kind == "axis":
+            continue
+        c[e.prov.kind] += 1
+    return c
+
+
+def _md(s):
+    return " ".join(str(s).split()).replace("|", "\\|")
+
+
+def _check_cases(ds):
+    cases = []
+    for e in ds.entries():
+        if e.kind in ("axis",):
+            continue
+        pts = []
+        for xs in interp.check_points(e):
+            v = interp.evaluate(e, ds, xs)
+            pts.append(dict(args=", ".join(cpp_float(x) for x in xs), nan=math.isnan(v), value=None if math.isnan(v) else cpp_float(v)))
+        cases.append(dict(e=e, pts=pts))
+    return cases
+
+
+def owned(path):
+    return path.startswith("generated/") or path == "docs/data-sheet.md"
+
+
+def existing_owned(root):
+    out = []
+    gdir = os.path.join(root, "generated")
+    for dirpath, dirnames, filenames in os.walk(gdir):
+        dirnames.sort()
+        for fn in sorted(filenames):
+            out.append(os.path.relpath(os.path.join(dirpath, fn), root).replace(os.sep, "/"))
+    if os.path.exists(os.path.join(root, "docs/data-sheet.md")):
+        out.append("docs/data-sheet.md")
+    return sorted(out)
+
+
+def diff(root, files):
+    """Paths that differ: (changed_or_new, stale)."""
+    changed = []
+    for p in sorted(files):
+        full = os.path.join(root, p)
+        try:
+            with open(full, "rb") as f:
+                if f.read() == files[p].encode("utf-8"):
+                    continue
+        except FileNotFoundError:
+            pass
+        changed.append(p)
+    stale = [p for p in existing_owned(root) if p not in files]
+    return changed, stale
+
+
+def write(root, files):
+    """Atomic per file: write a temp file beside the target, then rename over it."""
+    changed, stale = diff(root, files)
+    for p in changed:
+        full = os.path.join(root, p)
+        os.makedirs(os.path.dirname(full), exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=".b720gen-", dir=os.path.dirname(full))
+        try:
+            with os.fdopen(fd, "wb") as f:
+                f.write(files[p].encode("utf-8"))
+            os.replace(tmp, full)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
+    for p in stale:
+        os.unlink(os.path.join(root, p))
+    return changed, stale

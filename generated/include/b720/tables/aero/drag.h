@@ -1,0 +1,219 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/aero/drag.yaml   Template: concern.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Drag build-up in stability axes (report Table 5): CD = CD0 + dCDM + K dCDGE-bar + dCD_AB + dCDG + dCD_beta.
+
+#include <cmath>
+
+#include "b720/tables/support.h"
+#include "b720/tables/common/axes.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::aero {
+
+namespace detail_drag {
+inline constexpr double kCdBasicAxis0[10] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8};
+inline constexpr double kCdBasicAxis1[5] = {0.0, 20.0, 30.0, 40.0, 50.0};
+inline constexpr double kCdBasicAxis2[2] = {0.0, 1.0};
+inline constexpr double kCdBasicData[100] = {
+    0.017774, 0.022773,
+    0.04515, 0.04815,
+    0.070755, 0.073755,
+    0.09604, 0.09904,
+    0.124125, 0.127125,
+    0.016642, 0.021642,
+    0.03675, 0.03975,
+    0.059595, 0.062595,
+    0.08196, 0.08496,
+    0.106965, 0.109965,
+    0.020037, 0.025038,
+    0.03315, 0.03615,
+    0.053395, 0.056395,
+    0.073, 0.076,
+    0.095085, 0.098085,
+    0.027962, 0.032961,
+    0.03435, 0.03735,
+    0.052155, 0.055155,
+    0.06916, 0.07216,
+    0.088485, 0.091485,
+    0.040413, 0.045414,
+    0.04035, 0.04335,
+    0.055875, 0.058875,
+    0.07044, 0.07344,
+    0.087165, 0.090165,
+    0.057394, 0.062393,
+    0.05115, 0.05415,
+    0.064555, 0.067555,
+    0.07684, 0.07984,
+    0.091125, 0.094125,
+    0.086902, 0.083902,
+    0.06875, 0.06975,
+    0.078195, 0.081195,
+    0.08836, 0.09136,
+    0.100365, 0.103365,
+    0.136937, 0.117938,
+    0.10515, 0.09065,
+    0.104795, 0.099795,
+    0.1095, 0.108,
+    0.116885, 0.117885,
+    0.207502, 0.172502,
+    0.16235, 0.12785,
+    0.152355, 0.127855,
+    0.15126, 0.13176,
+    0.152685, 0.138185,
+    0.298594, 0.247594,
+    0.24035, 0.18585,
+    0.220875, 0.176375,
+    0.21414, 0.17464,
+    0.209765, 0.175265,
+};
+inline constexpr double kDcdGroundEffectBarAxis0[10] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8};
+inline constexpr double kDcdGroundEffectBarData[30] = {
+    -0.0, -0.0, -0.0,
+    -0.000718, -0.000786, -0.000837,
+    -0.002872, -0.003145, -0.003348,
+    -0.006461, -0.007077, -0.007534,
+    -0.011486, -0.012582, -0.013394,
+    -0.017947, -0.019659, -0.020928,
+    -0.025844, -0.02831, -0.030136,
+    -0.035176, -0.038532, -0.041018,
+    -0.045945, -0.050328, -0.053575,
+    -0.058149, -0.063696, -0.067806,
+};
+inline constexpr double kDcdAirbrakeFlapsUpAxis0[4] = {0.0, 20.0, 40.0, 60.0};
+inline constexpr double kDcdAirbrakeFlapsUpAxis1[5] = {0.0, 0.2, 0.4, 0.6, 0.8};
+inline constexpr double kDcdAirbrakeFlapsUpData[20] = {
+    0.0, 0.0, 0.0, 0.0, 0.0,
+    0.005, 0.0055, 0.006, 0.007, 0.0082,
+    0.0116, 0.0131, 0.0144, 0.0165, 0.03,
+    0.02, 0.022, 0.0245, 0.031, 0.0415,
+};
+inline constexpr double kDcdAirbrakeFlapsDownAxis0[4] = {0.0, 20.0, 40.0, 60.0};
+inline constexpr double kDcdAirbrakeFlapsDownAxis1[3] = {30.0, 40.0, 50.0};
+inline constexpr double kDcdAirbrakeFlapsDownData[12] = {
+    0.0, 0.0, 0.0,
+    0.01, 0.0105, 0.011,
+    0.024, 0.0252, 0.0264,
+    0.04, 0.042, 0.044,
+};
+inline constexpr double kDcdSideslipAxis0[9] = {-20.0, -15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0};
+inline constexpr double kDcdSideslipAxis1[3] = {0.0, 15.0, 25.0};
+inline constexpr double kDcdSideslipData[27] = {
+    0.076, 0.09, 0.099,
+    0.041, 0.054, 0.0625,
+    0.017, 0.027, 0.036,
+    0.004, 0.011, 0.02,
+    0.0, 0.004, 0.0125,
+    0.004, 0.008, 0.014,
+    0.018, 0.02, 0.023,
+    0.042, 0.04, 0.039,
+    0.076, 0.068, 0.062,
+};
+}  // namespace detail_drag
+
+/// Basic drag coefficient C_D0 versus lift coefficient, trailing-edge flap angle and leading-edge flap (0 retracted, 1 extended).
+/// Figure 10 (estimated)
+/// @param c_l [0.0, 1.8] 1, extrapolated linearly outside
+/// @param flap_deg [0.0, 50.0] deg, clamped outside
+/// @param le_flap [0.0, 1.0] 1, clamped outside
+/// @return c_d0 [1]
+/// 10 x 5 x 2 breakpoints, trilinear, linear / clamp / clamp; c_l: uniform search, flap: unrolled search, le_flap: uniform search
+[[nodiscard]] inline double CdBasicAt(Index c_l, Index flap, Index le_flap) noexcept {
+  const double f0 = LinearFrac(c_l.f);
+  const double f1 = ClampFrac(flap.f);
+  const double f2 = ClampFrac(le_flap.f);
+  const double* d = detail_drag::kCdBasicData + c_l.i * 10 + flap.i * 2 + le_flap.i;
+  return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[2], d[3])), Lerp(f1, Lerp(f2, d[10], d[11]), Lerp(f2, d[12], d[13])));
+}
+
+/// CdBasic at raw inputs (locates each axis itself).
+[[nodiscard]] inline double CdBasic(double c_l, double flap_deg, double le_flap) noexcept {
+  return CdBasicAt(LocateUniform<10>(c_l, detail_drag::kCdBasicAxis0, 0.0, 5.0), LocateUnrolled<5>(flap_deg, detail_drag::kCdBasicAxis1), LocateUniform<2>(le_flap, detail_drag::kCdBasicAxis2, 0.0, 1.0));
+}
+
+/// Drag increment due to Mach number, dC_DM: negligible over the flight regime. [1]
+/// Table 5; Text This effect is negligible over the flight regime of interest (report)
+inline constexpr double kDcdMach = 0.0;
+
+/// Drag increment in ground effect at K = 1, dC_DGE-bar (the model multiplies it by K).
+/// Figure 11 (estimated)
+/// @param c_l [0.0, 1.8] 1, extrapolated linearly outside
+/// @param flap_deg [0.0, 50.0] deg, clamped outside
+/// @return dc_d_ge_bar [1]
+/// 10 x 3 breakpoints, bilinear, linear / clamp; c_l: uniform search, flap: shared prelookup flap_three
+[[nodiscard]] inline double DcdGroundEffectBarAt(Index c_l, Index flap) noexcept {
+  const double f0 = LinearFrac(c_l.f);
+  const double f1 = ClampFrac(flap.f);
+  const double* d = detail_drag::kDcdGroundEffectBarData + c_l.i * 3 + flap.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// DcdGroundEffectBar at raw inputs (locates each axis itself).
+[[nodiscard]] inline double DcdGroundEffectBar(double c_l, double flap_deg) noexcept {
+  return DcdGroundEffectBarAt(LocateUniform<10>(c_l, detail_drag::kDcdGroundEffectBarAxis0, 0.0, 5.0), b720::tables::common::LocateFlapThree(flap_deg));
+}
+
+/// Drag increment of either airbrake, flaps up (double for inboard and outboard at the same angle).
+/// Table 13 (report)
+/// @param airbrake_deg [0.0, 60.0] deg, clamped outside
+/// @param c_l [0.0, 0.8] 1, clamped outside
+/// @return dc_d_ab [1]
+/// 4 x 5 breakpoints, bilinear, clamp / clamp; airbrake: uniform search, c_l: uniform search
+[[nodiscard]] inline double DcdAirbrakeFlapsUpAt(Index airbrake, Index c_l) noexcept {
+  const double f0 = ClampFrac(airbrake.f);
+  const double f1 = ClampFrac(c_l.f);
+  const double* d = detail_drag::kDcdAirbrakeFlapsUpData + airbrake.i * 5 + c_l.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[5], d[6]));
+}
+
+/// DcdAirbrakeFlapsUp at raw inputs (locates each axis itself).
+[[nodiscard]] inline double DcdAirbrakeFlapsUp(double airbrake_deg, double c_l) noexcept {
+  return DcdAirbrakeFlapsUpAt(LocateUniform<4>(airbrake_deg, detail_drag::kDcdAirbrakeFlapsUpAxis0, 0.0, 0.05), LocateUniform<5>(c_l, detail_drag::kDcdAirbrakeFlapsUpAxis1, 0.0, 5.0));
+}
+
+/// Drag increment of either airbrake with flaps down (double for both at the same angle).
+/// Figure 12 (estimated)
+/// @param airbrake_deg [0.0, 60.0] deg, clamped outside
+/// @param flap_deg [30.0, 50.0] deg, clamped outside
+/// @return dc_d_ab [1]
+/// 4 x 3 breakpoints, bilinear, clamp / clamp; airbrake: uniform search, flap: uniform search
+[[nodiscard]] inline double DcdAirbrakeFlapsDownAt(Index airbrake, Index flap) noexcept {
+  const double f0 = ClampFrac(airbrake.f);
+  const double f1 = ClampFrac(flap.f);
+  const double* d = detail_drag::kDcdAirbrakeFlapsDownData + airbrake.i * 3 + flap.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// DcdAirbrakeFlapsDown at raw inputs (locates each axis itself).
+[[nodiscard]] inline double DcdAirbrakeFlapsDown(double airbrake_deg, double flap_deg) noexcept {
+  return DcdAirbrakeFlapsDownAt(LocateUniform<4>(airbrake_deg, detail_drag::kDcdAirbrakeFlapsDownAxis0, 0.0, 0.05), LocateUniform<3>(flap_deg, detail_drag::kDcdAirbrakeFlapsDownAxis1, 30.0, 0.1));
+}
+
+/// Drag increment of the extended landing gear, dC_DG. [1]
+/// Table 5; Text dC_DG = .0221 for the flight regime of interest (report)
+inline constexpr double kDcdGear = 0.0221;
+
+/// Drag increment due to sideslip and rudder, dC_D_beta.
+/// Table 14 (report)
+/// @param beta_deg [-20.0, 20.0] deg, clamped outside
+/// @param rudder_deg [0.0, 25.0] deg, clamped outside
+/// @return dc_d_beta [1]
+/// 9 x 3 breakpoints, bilinear, clamp / clamp; beta: uniform search, rudder: unrolled search
+[[nodiscard]] inline double DcdSideslipAt(Index beta, Index rudder) noexcept {
+  const double f0 = ClampFrac(beta.f);
+  const double f1 = ClampFrac(rudder.f);
+  const double* d = detail_drag::kDcdSideslipData + beta.i * 3 + rudder.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// DcdSideslip at raw inputs (locates each axis itself).
+[[nodiscard]] inline double DcdSideslip(double beta_deg, double rudder_deg) noexcept {
+  return DcdSideslipAt(LocateUniform<9>(beta_deg, detail_drag::kDcdSideslipAxis0, -20.0, 0.2), LocateUnrolled<3>(rudder_deg, detail_drag::kDcdSideslipAxis1));
+}
+
+}  // namespace b720::tables::aero

@@ -1,0 +1,240 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/aero/lift.yaml   Template: concern.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Lift build-up in stability axes (report Table 4): CL = CL0 + dCL0 + dCLa*alpha + CLs*(S_FRL + 4) + CLde*de + dCL_GE + dCL_AB. The ground-effect factor K is in ground_effect.yaml.
+
+#include <cmath>
+
+#include "b720/tables/support.h"
+#include "b720/tables/common/axes.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::aero {
+
+namespace detail_lift {
+inline constexpr double kClBasicAxis0[7] = {0.0, 4.0, 8.0, 10.0, 12.0, 14.0, 16.0};
+inline constexpr double kClBasicData[21] = {
+    0.12, 0.575, 0.755,
+    0.475, 0.93, 1.115,
+    0.825, 1.29, 1.465,
+    1.0, 1.45, 1.6,
+    1.155, 1.57, 1.7,
+    1.245, 1.635, 1.75,
+    1.27, 1.645, 1.75,
+};
+inline constexpr double kDcl0MachAltitudeData[9] = {
+    0.0, 0.0, 0.0,
+    -0.005, 0.0, 0.0,
+    -0.02, -0.015, -0.005,
+};
+inline constexpr double kDclaMachAltitudeData[9] = {
+    0.0, 0.0, 0.0,
+    -0.004, -0.00225, -0.001,
+    -0.0135, -0.009, -0.005,
+};
+inline constexpr double kDclAirbrakeInboardFlapsUpAxis0[7] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
+inline constexpr double kDclAirbrakeInboardFlapsUpAxis1[3] = {0.2, 0.3, 0.4};
+inline constexpr double kDclAirbrakeInboardFlapsUpAxis2[3] = {0.0, 10000.0, 20000.0};
+inline constexpr double kDclAirbrakeInboardFlapsUpData[63] = {
+    -0.0, -0.0, -0.0,
+    -0.0, -0.0, -0.0,
+    -0.0, -0.0, -0.0,
+    -0.006131, -0.006277, -0.006384,
+    -0.005544, -0.005874, -0.006115,
+    -0.004723, -0.005309, -0.005737,
+    -0.017881, -0.018309, -0.018621,
+    -0.01617, -0.017132, -0.017835,
+    -0.013775, -0.015485, -0.016734,
+    -0.029632, -0.03034, -0.030858,
+    -0.026796, -0.02839, -0.029555,
+    -0.022827, -0.02566, -0.027731,
+    -0.039339, -0.040279, -0.040966,
+    -0.035575, -0.037691, -0.039236,
+    -0.030305, -0.034066, -0.036815,
+    -0.046491, -0.047603, -0.048415,
+    -0.042043, -0.044543, -0.04637,
+    -0.035815, -0.04026, -0.043508,
+    -0.051089, -0.052311, -0.053203,
+    -0.046201, -0.048949, -0.050956,
+    -0.039357, -0.044242, -0.047811,
+};
+inline constexpr double kDclAirbrakeOutboardFlapsUpAxis0[7] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
+inline constexpr double kDclAirbrakeOutboardFlapsUpAxis1[3] = {0.2, 0.3, 0.4};
+inline constexpr double kDclAirbrakeOutboardFlapsUpAxis2[3] = {0.0, 10000.0, 20000.0};
+inline constexpr double kDclAirbrakeOutboardFlapsUpData[63] = {
+    -0.0, -0.0, -0.0,
+    -0.0, -0.0, -0.0,
+    -0.0, -0.0, -0.0,
+    -0.004459, -0.004565, -0.004643,
+    -0.004032, -0.004272, -0.004447,
+    -0.003435, -0.003861, -0.004173,
+    -0.013005, -0.013315, -0.013543,
+    -0.01176, -0.01246, -0.012971,
+    -0.010018, -0.011262, -0.01217,
+    -0.02155, -0.022065, -0.022442,
+    -0.019488, -0.020647, -0.021494,
+    -0.016602, -0.018662, -0.020168,
+    -0.02861, -0.029294, -0.029794,
+    -0.025872, -0.027411, -0.028536,
+    -0.02204, -0.024776, -0.026774,
+    -0.033812, -0.03462, -0.035211,
+    -0.030576, -0.032395, -0.033724,
+    -0.026047, -0.02928, -0.031642,
+    -0.037156, -0.038044, -0.038693,
+    -0.033601, -0.035599, -0.037059,
+    -0.028623, -0.032176, -0.034772,
+};
+inline constexpr double kDclAirbrakeFlapsDownAxis0[7] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
+inline constexpr double kDclAirbrakeFlapsDownAxis1[3] = {30.0, 40.0, 50.0};
+inline constexpr double kDclAirbrakeFlapsDownData[21] = {
+    -0.0, -0.0, -0.0,
+    -0.009, -0.00936, -0.00972,
+    -0.02625, -0.0273, -0.02835,
+    -0.0435, -0.04524, -0.04698,
+    -0.05775, -0.06006, -0.06237,
+    -0.06825, -0.07098, -0.07371,
+    -0.075, -0.078, -0.081,
+};
+}  // namespace detail_lift
+
+/// Basic lift coefficient C_L0 versus angle of attack and trailing-edge flap angle.
+/// Table 10 (report)
+/// @param alpha_deg [0.0, 16.0] deg, extrapolated linearly outside
+/// @param flap_deg [0.0, 50.0] deg, clamped outside
+/// @return c_l0 [1]
+/// 7 x 3 breakpoints, bilinear, linear / clamp; alpha: unrolled search, flap: shared prelookup flap_three
+[[nodiscard]] inline double ClBasicAt(Index alpha, Index flap) noexcept {
+  const double f0 = LinearFrac(alpha.f);
+  const double f1 = ClampFrac(flap.f);
+  const double* d = detail_lift::kClBasicData + alpha.i * 3 + flap.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// ClBasic at raw inputs (locates each axis itself).
+[[nodiscard]] inline double ClBasic(double alpha_deg, double flap_deg) noexcept {
+  return ClBasicAt(LocateUnrolled<7>(alpha_deg, detail_lift::kClBasicAxis0), b720::tables::common::LocateFlapThree(flap_deg));
+}
+
+/// Deviation of the basic lift coefficient due to Mach number and altitude, dC_L0.
+/// Table 11 (report)
+/// @param mach [0.0, 0.4] 1, clamped outside
+/// @param h_ft [0.0, 20000.0] ft, clamped outside
+/// @return dc_l0 [1]
+/// 3 x 3 breakpoints, bilinear, clamp / clamp; mach: shared prelookup mach_table11, h: shared prelookup altitude_table11
+[[nodiscard]] inline double Dcl0MachAltitudeAt(Index mach, Index h) noexcept {
+  const double f0 = ClampFrac(mach.f);
+  const double f1 = ClampFrac(h.f);
+  const double* d = detail_lift::kDcl0MachAltitudeData + mach.i * 3 + h.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// Dcl0MachAltitude at raw inputs (locates each axis itself).
+[[nodiscard]] inline double Dcl0MachAltitude(double mach, double h_ft) noexcept {
+  return Dcl0MachAltitudeAt(b720::tables::common::LocateMachTable11(mach), b720::tables::common::LocateAltitudeTable11(h_ft));
+}
+
+/// Deviation of the lift-curve slope due to Mach number and altitude, dC_La (multiplies alpha in deg).
+/// Table 12 (report)
+/// @param mach [0.0, 0.4] 1, clamped outside
+/// @param h_ft [0.0, 20000.0] ft, clamped outside
+/// @return dc_la_per_deg [1/deg]
+/// 3 x 3 breakpoints, bilinear, clamp / clamp; mach: shared prelookup mach_table11, h: shared prelookup altitude_table11
+[[nodiscard]] inline double DclaMachAltitudeAt(Index mach, Index h) noexcept {
+  const double f0 = ClampFrac(mach.f);
+  const double f1 = ClampFrac(h.f);
+  const double* d = detail_lift::kDclaMachAltitudeData + mach.i * 3 + h.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// DclaMachAltitude at raw inputs (locates each axis itself).
+[[nodiscard]] inline double DclaMachAltitude(double mach, double h_ft) noexcept {
+  return DclaMachAltitudeAt(b720::tables::common::LocateMachTable11(mach), b720::tables::common::LocateAltitudeTable11(h_ft));
+}
+
+/// Lift due to stabilizer angle from its -4 deg reference, C_L_SFRL (multiplies S_FRL + 4). [1/deg]
+/// Table 4; Text C_LSFRL is constant over the flight range of interest and is equal to .01/degree (report)
+inline constexpr double kClStabilizerPerDeg = 0.01;
+
+/// Stabilizer angle at which the basic lift and moment data hold (the 4 in S_FRL + 4). [deg]
+/// Table 4; Text change of stabilizer angle from S_FRL = -4 (report)
+inline constexpr double kStabilizerReferenceDeg = -4.0;
+
+/// Lift due to elevator angle, C_L_de. [1/deg]
+/// Table 4; Text C_Lde = .0042/degree over the flight range of interest (report)
+inline constexpr double kClElevatorPerDeg = 0.0042;
+
+/// Lift increment in ground effect, dC_L_GE = K (.0125 + .009 dF + .004 alpha).
+/// Table 4; Section LIFT CHARACTERISTICS (report)
+/// @param k_ge [1], valid on [0.0, 1.0]
+/// @param flap_deg [deg], valid on [0.0, 50.0]
+/// @param alpha_deg [deg], valid on [-5.0, 16.0]
+/// @return dc_l_ge [1]
+/// dc_l_ge = k_ge * (0.0125 + 0.009 * flap + 0.004 * alpha)
+[[nodiscard]] inline double DclGroundEffect(double k_ge, double flap_deg, double alpha_deg) noexcept {
+  return (k_ge * ((0.0125 + (0.009 * flap_deg)) + (0.004 * alpha_deg)));
+}
+
+/// Lift increment of the inboard airbrake, flaps up, alpha 2.5 deg, for either airbrake (double for both at the same angle).
+/// Figure 7 (estimated)
+/// @param airbrake_deg [0.0, 60.0] deg, clamped outside
+/// @param mach [0.2, 0.4] 1, clamped outside
+/// @param h_ft [0.0, 20000.0] ft, clamped outside
+/// @return dc_l_ab [1]
+/// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: uniform search, mach: uniform search, h: uniform search
+[[nodiscard]] inline double DclAirbrakeInboardFlapsUpAt(Index airbrake, Index mach, Index h) noexcept {
+  const double f0 = ClampFrac(airbrake.f);
+  const double f1 = ClampFrac(mach.f);
+  const double f2 = ClampFrac(h.f);
+  const double* d = detail_lift::kDclAirbrakeInboardFlapsUpData + airbrake.i * 9 + mach.i * 3 + h.i;
+  return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[3], d[4])), Lerp(f1, Lerp(f2, d[9], d[10]), Lerp(f2, d[12], d[13])));
+}
+
+/// DclAirbrakeInboardFlapsUp at raw inputs (locates each axis itself).
+[[nodiscard]] inline double DclAirbrakeInboardFlapsUp(double airbrake_deg, double mach, double h_ft) noexcept {
+  return DclAirbrakeInboardFlapsUpAt(LocateUniform<7>(airbrake_deg, detail_lift::kDclAirbrakeInboardFlapsUpAxis0, 0.0, 0.1), LocateUniform<3>(mach, detail_lift::kDclAirbrakeInboardFlapsUpAxis1, 0.2, 10.000000000000002), LocateUniform<3>(h_ft, detail_lift::kDclAirbrakeInboardFlapsUpAxis2, 0.0, 0.0001));
+}
+
+/// Lift increment of the outboard airbrake, flaps up, alpha 2.5 deg, for either airbrake (double for both at the same angle).
+/// Figure 8 (estimated)
+/// @param airbrake_deg [0.0, 60.0] deg, clamped outside
+/// @param mach [0.2, 0.4] 1, clamped outside
+/// @param h_ft [0.0, 20000.0] ft, clamped outside
+/// @return dc_l_ab [1]
+/// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: uniform search, mach: uniform search, h: uniform search
+[[nodiscard]] inline double DclAirbrakeOutboardFlapsUpAt(Index airbrake, Index mach, Index h) noexcept {
+  const double f0 = ClampFrac(airbrake.f);
+  const double f1 = ClampFrac(mach.f);
+  const double f2 = ClampFrac(h.f);
+  const double* d = detail_lift::kDclAirbrakeOutboardFlapsUpData + airbrake.i * 9 + mach.i * 3 + h.i;
+  return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[3], d[4])), Lerp(f1, Lerp(f2, d[9], d[10]), Lerp(f2, d[12], d[13])));
+}
+
+/// DclAirbrakeOutboardFlapsUp at raw inputs (locates each axis itself).
+[[nodiscard]] inline double DclAirbrakeOutboardFlapsUp(double airbrake_deg, double mach, double h_ft) noexcept {
+  return DclAirbrakeOutboardFlapsUpAt(LocateUniform<7>(airbrake_deg, detail_lift::kDclAirbrakeOutboardFlapsUpAxis0, 0.0, 0.1), LocateUniform<3>(mach, detail_lift::kDclAirbrakeOutboardFlapsUpAxis1, 0.2, 10.000000000000002), LocateUniform<3>(h_ft, detail_lift::kDclAirbrakeOutboardFlapsUpAxis2, 0.0, 0.0001));
+}
+
+/// Lift increment of either airbrake with flaps down (double for both at the same angle).
+/// Figure 9 (estimated)
+/// @param airbrake_deg [0.0, 60.0] deg, clamped outside
+/// @param flap_deg [30.0, 50.0] deg, clamped outside
+/// @return dc_l_ab [1]
+/// 7 x 3 breakpoints, bilinear, clamp / clamp; airbrake: uniform search, flap: uniform search
+[[nodiscard]] inline double DclAirbrakeFlapsDownAt(Index airbrake, Index flap) noexcept {
+  const double f0 = ClampFrac(airbrake.f);
+  const double f1 = ClampFrac(flap.f);
+  const double* d = detail_lift::kDclAirbrakeFlapsDownData + airbrake.i * 3 + flap.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// DclAirbrakeFlapsDown at raw inputs (locates each axis itself).
+[[nodiscard]] inline double DclAirbrakeFlapsDown(double airbrake_deg, double flap_deg) noexcept {
+  return DclAirbrakeFlapsDownAt(LocateUniform<7>(airbrake_deg, detail_lift::kDclAirbrakeFlapsDownAxis0, 0.0, 0.1), LocateUniform<3>(flap_deg, detail_lift::kDclAirbrakeFlapsDownAxis1, 30.0, 0.1));
+}
+
+}  // namespace b720::tables::aero

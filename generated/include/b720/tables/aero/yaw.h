@@ -1,0 +1,143 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/aero/yaw.yaml   Template: concern.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Yawing-moment build-up in stability axes (report Table 9): Cn = Cn_beta beta + (b/2V) Cn_beta-dot beta-dot + (b/2V) Cn_phi-dot phi-dot + (b/2V) Cn_psi-dot psi-dot + Cn_dr dr + Cn_dw dw.
+
+#include <cmath>
+
+#include "b720/tables/support.h"
+#include "b720/tables/common/axes.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::aero {
+
+namespace detail_yaw {
+inline constexpr double kCnSideslipAxis2[2] = {0.0, 1.0};
+inline constexpr double kCnSideslipData[30] = {
+    0.002, 0.0019,
+    0.00188, 0.00178,
+    0.0018, 0.0017,
+    0.00188, 0.00178,
+    0.001767, 0.001667,
+    0.001692, 0.001592,
+    0.00176, 0.00166,
+    0.001654, 0.001554,
+    0.001584, 0.001484,
+    0.00164, 0.00154,
+    0.001542, 0.001442,
+    0.001476, 0.001376,
+    0.00152, 0.00142,
+    0.001429, 0.001329,
+    0.001368, 0.001268,
+};
+inline constexpr double kCnRollRateData[15] = {
+    -0.000349, -0.000391, -0.000419,
+    -0.001047, -0.001173, -0.001257,
+    -0.001745, -0.001955, -0.002094,
+    -0.002443, -0.002736, -0.002932,
+    -0.003141, -0.003518, -0.00377,
+};
+inline constexpr double kCnYawRateData[15] = {
+    -0.002792, -0.00296, -0.003072,
+    -0.002904, -0.003078, -0.003194,
+    -0.003239, -0.003433, -0.003563,
+    -0.003798, -0.004025, -0.004177,
+    -0.004579, -0.004854, -0.005037,
+};
+inline constexpr double kCnWheelData[15] = {
+    1e-06, 1e-06, 1e-06,
+    -1e-06, -1e-06, -1e-06,
+    -2e-06, -3e-06, -3e-06,
+    -4e-06, -4e-06, -5e-06,
+    -5e-06, -6e-06, -7e-06,
+};
+}  // namespace detail_yaw
+
+/// Directional stability derivative C_n_beta (multiplies beta in deg) versus CL, flap angle and gear (0 up, 1 down).
+/// Figure 26 (estimated)
+/// @param c_l [0.0, 1.6] 1, clamped outside
+/// @param flap_deg [0.0, 50.0] deg, clamped outside
+/// @param gear [0.0, 1.0] 1, clamped outside
+/// @return c_n_beta_per_deg [1/deg]
+/// 5 x 3 x 2 breakpoints, trilinear, clamp / clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three, gear: uniform search
+[[nodiscard]] inline double CnSideslipAt(Index c_l, Index flap, Index gear) noexcept {
+  const double f0 = ClampFrac(c_l.f);
+  const double f1 = ClampFrac(flap.f);
+  const double f2 = ClampFrac(gear.f);
+  const double* d = detail_yaw::kCnSideslipData + c_l.i * 6 + flap.i * 2 + gear.i;
+  return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[2], d[3])), Lerp(f1, Lerp(f2, d[6], d[7]), Lerp(f2, d[8], d[9])));
+}
+
+/// CnSideslip at raw inputs (locates each axis itself).
+[[nodiscard]] inline double CnSideslip(double c_l, double flap_deg, double gear) noexcept {
+  return CnSideslipAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg), LocateUniform<2>(gear, detail_yaw::kCnSideslipAxis2, 0.0, 1.0));
+}
+
+/// Yaw due to sideslip rate C_n_beta-dot, per deg (used as (b/2V) C_n_beta-dot beta-dot). [1/deg]
+/// Table 9; Section YAWING MOMENT CHARACTERISTICS (report)
+inline constexpr double kCnSideslipRatePerDeg = 0.0003;
+
+/// Yaw due to roll rate C_n_phi-dot, per deg (used as (b/2V) C_n_phi-dot phi-dot), versus CL and flap angle.
+/// Figure 27 (estimated)
+/// @param c_l [0.0, 1.6] 1, clamped outside
+/// @param flap_deg [0.0, 50.0] deg, clamped outside
+/// @return c_n_p_per_deg [1/deg]
+/// 5 x 3 breakpoints, bilinear, clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
+[[nodiscard]] inline double CnRollRateAt(Index c_l, Index flap) noexcept {
+  const double f0 = ClampFrac(c_l.f);
+  const double f1 = ClampFrac(flap.f);
+  const double* d = detail_yaw::kCnRollRateData + c_l.i * 3 + flap.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// CnRollRate at raw inputs (locates each axis itself).
+[[nodiscard]] inline double CnRollRate(double c_l, double flap_deg) noexcept {
+  return CnRollRateAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg));
+}
+
+/// Yaw damping C_n_psi-dot, per deg (used as (b/2V) C_n_psi-dot psi-dot), versus CL and flap angle.
+/// Figure 28 (estimated)
+/// @param c_l [0.0, 1.6] 1, clamped outside
+/// @param flap_deg [0.0, 50.0] deg, clamped outside
+/// @return c_n_r_per_deg [1/deg]
+/// 5 x 3 breakpoints, bilinear, clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
+[[nodiscard]] inline double CnYawRateAt(Index c_l, Index flap) noexcept {
+  const double f0 = ClampFrac(c_l.f);
+  const double f1 = ClampFrac(flap.f);
+  const double* d = detail_yaw::kCnYawRateData + c_l.i * 3 + flap.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// CnYawRate at raw inputs (locates each axis itself).
+[[nodiscard]] inline double CnYawRate(double c_l, double flap_deg) noexcept {
+  return CnYawRateAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg));
+}
+
+/// Yaw due to rudder C_n_dr, per deg (positive rudder yaws nose left). [1/deg]
+/// Table 9; Section YAWING MOMENT CHARACTERISTICS (report)
+inline constexpr double kCnRudderPerDeg = -0.001625;
+
+/// Yaw due to lateral control C_n_dw, per deg of wheel, versus CL and flap angle.
+/// Figure 29 (estimated)
+/// @param c_l [0.0, 1.6] 1, clamped outside
+/// @param flap_deg [0.0, 50.0] deg, clamped outside
+/// @return c_n_dw_per_deg [1/deg]
+/// 5 x 3 breakpoints, bilinear, clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
+[[nodiscard]] inline double CnWheelAt(Index c_l, Index flap) noexcept {
+  const double f0 = ClampFrac(c_l.f);
+  const double f1 = ClampFrac(flap.f);
+  const double* d = detail_yaw::kCnWheelData + c_l.i * 3 + flap.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// CnWheel at raw inputs (locates each axis itself).
+[[nodiscard]] inline double CnWheel(double c_l, double flap_deg) noexcept {
+  return CnWheelAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg));
+}
+
+}  // namespace b720::tables::aero

@@ -1,0 +1,137 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/aircraft/aircraft.yaml   Template: concern.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Mass, inertia and geometry (report Tables 1 and 2). Table 3 lists the initial conditions a run must give: landing gear position, flap position, speed-brake position, altitude, velocity, p, q, r, alpha, beta, phi, theta, psi, thrust and mass; the scenario schema takes exactly these.
+
+#include <cmath>
+
+#include "b720/tables/support.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::aircraft {
+
+namespace detail_aircraft {
+}  // namespace detail_aircraft
+
+/// Gross weight (constant through a run). [lbf]
+/// Table 1 (report)
+inline constexpr double kGrossWeightLbf = 185000.0;
+
+/// Aircraft mass m. [slug]
+/// Table 1 (report)
+inline constexpr double kMassSlug = 5751.0;
+
+/// Centre-of-gravity position as a fraction of the mean aerodynamic chord (0.25 is the quarter chord, where the data are referred: a = 0). [1]
+/// Table 1 (erratum); erratum, chose fraction .25 of MAC
+inline constexpr double kCgPosition = 0.25;
+
+/// Roll moment of inertia I_x, body axes. [slugft2]
+/// Table 1; Text Data not available (estimated)
+inline constexpr double kIxxSlugft2 = 2540000.0;
+
+/// Pitch moment of inertia I_y, body axes. [slugft2]
+/// Table 1; Text Data not available (estimated)
+inline constexpr double kIyySlugft2 = 2420000.0;
+
+/// Yaw moment of inertia I_z, body axes. [slugft2]
+/// Table 1; Text Data not available (estimated)
+inline constexpr double kIzzSlugft2 = 4590000.0;
+
+/// Product of inertia I_xz, body axes. [slugft2]
+/// Table 1; Text Data not available (estimated)
+inline constexpr double kIxzSlugft2 = 23000.0;
+
+/// Wing reference area S. [ft2]
+/// Table 2 (report)
+inline constexpr double kWingAreaFt2 = 2433.0;
+
+/// Wing span b. [ft]
+/// Table 2 (report)
+inline constexpr double kWingSpanFt = 130.83;
+
+/// Wing mean aerodynamic chord c. [ft]
+/// Table 2 (report)
+inline constexpr double kMeanChordFt = 20.16;
+
+/// Elevator area S_e (both sides). [ft2]
+/// Table 2 (report)
+inline constexpr double kElevatorAreaFt2 = 118.0;
+
+/// Elevator chord c_e. [ft]
+/// Table 2 (report)
+inline constexpr double kElevatorChordFt = 2.72;
+
+/// Rudder area S_r. [ft2]
+/// Table 2 (report)
+inline constexpr double kRudderAreaFt2 = 102.0;
+
+/// Rudder chord c_r. [ft]
+/// Table 2; Text Data not available (estimated)
+inline constexpr double kRudderChordFt = 4.6;
+
+/// Outboard aileron area, one side (Table 2: 2 x 19.4). [ft2]
+/// Table 2 (report)
+inline constexpr double kAileronAreaOutboardFt2 = 19.4;
+
+/// Inboard aileron area, one side (Table 2: 2 x 39.8). [ft2]
+/// Table 2 (report)
+inline constexpr double kAileronAreaInboardFt2 = 39.8;
+
+/// Outboard aileron chord. [ft]
+/// Table 2 (report)
+inline constexpr double kAileronChordOutboardFt = 2.09;
+
+/// Inboard aileron chord. [ft]
+/// Table 2 (report)
+inline constexpr double kAileronChordInboardFt = 2.9;
+
+/// Elevator moment of inertia about its hinge, I_e (both sides). [slugft2]
+/// Table 2; Text Data not available (estimated)
+inline constexpr double kElevatorInertiaSlugft2 = 8.0;
+
+/// Rudder moment of inertia about its hinge, I_r. [slugft2]
+/// Table 2; Text Data not available (estimated)
+inline constexpr double kRudderInertiaSlugft2 = 25.0;
+
+/// Inboard aileron moment of inertia about its hinge, I_a (one side). [slugft2]
+/// Table 2; Text Data not available (estimated)
+inline constexpr double kAileronInertiaSlugft2 = 3.5;
+
+/// Mean distance of the engine thrust axis below the cg, l_E (already inside dC_mT: do not apply twice). [ft]
+/// Table 2 (report)
+inline constexpr double kThrustLineBelowCgFt = 2.28;
+
+/// Incidence of the engine thrust axis to the fuselage reference line, i_pr. [deg]
+/// Table 2 (report)
+inline constexpr double kThrustIncidenceDeg = 0.0;
+
+/// Acceleration of gravity as the report uses it. [fps2]
+/// Section LIST OF ABBREVIATIONS AND SYMBOLS; Text g Acceleration of gravity (32.2) (report)
+inline constexpr double kGravityFps2 = 32.2;
+
+/// Degrees per radian as the report's formulas write it (57.3). [1]
+/// Section ACCELERATION EQUATIONS; Text /57.3 (report)
+inline constexpr double kDegPerRad = 57.3;
+
+/// Dynamic pressure from equivalent airspeed: q = Ve^2 / 295 psf with Ve in knots. [1]
+/// Section LONGITUDINAL CONTROL SYSTEM; Text q = Ve^2/295 (PSF) (report)
+inline constexpr double kQbarFromVeDivisor = 295.0;
+
+/// Distance of the normal accelerometer ahead of the cg, x_accel. [ft]
+/// Section ACCELERATION EQUATIONS; Text x_accel distance from center of gravity to accelerometer station (estimated)
+inline constexpr double kAccelerometerStationFt = 0.0;
+
+/// Height of the main-gear contact point below the cg (body z), for touchdown detection. [ft]
+/// Figure 5 (estimated)
+inline constexpr double kMainGearBelowCgFt = 12.0;
+
+/// Distance of the main-gear contact point aft of the cg (body x), for touchdown detection with the nose up. [ft]
+/// Figure 5 (estimated)
+inline constexpr double kMainGearAftOfCgFt = 3.0;
+
+}  // namespace b720::tables::aircraft

@@ -1,0 +1,177 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/autopilot/autopilot.yaml   Template: concern.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Three-axis autopilot constants (report AUTOMATIC FLIGHT CONTROL SYSTEM, AUTOPILOT OPERATION, FLARE MODE). The report gives the limits; every gain of the lost block diagrams is an estimated slot with a declared min/max.
+
+#include <cmath>
+
+#include "b720/tables/support.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::autopilot {
+
+namespace detail_autopilot {
+inline constexpr double kLocDesensitizationAxis0[6] = {0.0, 200.0, 500.0, 1000.0, 1500.0, 2500.0};
+inline constexpr double kLocDesensitizationData[6] = {
+    0.25, 0.25, 0.333333, 0.666667, 1.0, 1.0,
+};
+}  // namespace detail_autopilot
+
+/// Autopilot elevator servo gearing (see controls/elevator.yaml elevator_per_servo). [deg/deg]
+/// Table 19 (report)
+inline constexpr double kApElevatorPerServoDegPerDeg = 0.26;
+
+/// Bank command limit in attitude hold and MANUAL (heading hold). [deg]
+/// Section NONE SELECTED MODE; Text bank angle is limited to +/-35 degrees (report)
+inline constexpr double kBankLimitAttitudeDeg = 35.0;
+
+/// Bank command limit in LOCALIZER until 60 s after GS track engages. [deg]
+/// Section LOCALIZER; Text limited to +/-30 degrees (report)
+inline constexpr double kBankLimitLocalizerDeg = 30.0;
+
+/// Bank command limit in LOCALIZER from 60 s after GS track engages. [deg]
+/// Section LOCALIZER; Text reduced to +/-17 degrees (report)
+inline constexpr double kBankLimitGlideslopeDeg = 17.0;
+
+/// Time after GS track engagement at which the LOCALIZER bank limit drops to 17 deg. [s]
+/// Section LOCALIZER; Text 60 seconds after glide slope track mode is engaged (report)
+inline constexpr double kBankLimitReductionDelayS = 60.0;
+
+/// Pitch attitude command limit. [deg]
+/// Section NONE SELECTED MODE; Text pitch angle is limited to +/-17 degrees (report)
+inline constexpr double kPitchLimitDeg = 17.0;
+
+/// Localizer error below which the localizer integrator runs (Gamma_R). [deg]
+/// Section LOCALIZER; Text less than Gamma_R (0.267 degrees) (report)
+inline constexpr double kLocIntegratorWindowDeg = 0.267;
+
+/// Localizer error below which LOCALIZER can activate, and above which it deactivates ('a preset constant whose value was not specified'). [deg]
+/// Figure 65 (estimated)
+inline constexpr double kLocCaptureThresholdDeg = 1.0;
+
+/// Rate at which the roll attitude command switch moves the bank command. [deg/s]
+/// Figure 65 (estimated)
+inline constexpr double kRollCommandRateDegps = 3.0;
+
+/// Rate at which the pitch attitude command switch moves the pitch command. [deg/s]
+/// Figure 66 (estimated)
+inline constexpr double kPitchCommandRateDegps = 1.0;
+
+/// Aileron servo per degree of bank error. [deg/deg]
+/// Figure 65 (estimated)
+inline constexpr double kRollAttitudeGainDegPerDeg = 1.5;
+
+/// Aileron servo per deg/s of roll rate (roll damping). [deg/degps]
+/// Figure 65 (estimated)
+inline constexpr double kRollRateGainDegPerDegps = 1.0;
+
+/// Bank command per degree of heading error (MANUAL heading hold). [deg/deg]
+/// Figure 65 (estimated)
+inline constexpr double kHeadingGainDegPerDeg = 1.5;
+
+/// Bank command per degree-second of heading error (low-gain integrator). [deg/(deg*s)]
+/// Figure 65 (estimated)
+inline constexpr double kHeadingIntegratorGainDegPerDegS = 0.02;
+
+/// Bank command per degree of localizer error (straight gain). [deg/deg]
+/// Figure 65 (estimated)
+inline constexpr double kLocGainDegPerDeg = 10.0;
+
+/// Bank command per degree-second of localizer error (inside Gamma_R only). [deg/(deg*s)]
+/// Figure 65 (estimated)
+inline constexpr double kLocIntegratorGainDegPerDegS = 0.3;
+
+/// Bank command per degree of heading error from the runway course (path damping the report assumes). [deg/deg]
+/// Figure 65 (estimated)
+inline constexpr double kLocPathDampingGainDegPerDeg = 1.5;
+
+/// Bank command per degree of the preset course signal. [deg/deg]
+/// Figure 65 (estimated)
+inline constexpr double kLocCoursePresetGainDegPerDeg = 1.0;
+
+/// Elevator servo per degree of pitch attitude error. [deg/deg]
+/// Figure 66 (estimated)
+inline constexpr double kPitchAttitudeGainDegPerDeg = 3.0;
+
+/// Elevator servo per deg/s of washed-out pitch rate. [deg/degps]
+/// Figure 66 (estimated)
+inline constexpr double kPitchRateGainDegPerDegps = 2.0;
+
+/// Time constant of the pitch-rate washout. [s]
+/// Figure 66 (estimated)
+inline constexpr double kPitchRateWashoutS = 2.0;
+
+/// Pitch command per foot of altitude error (ALT HOLD). [deg/ft]
+/// Figure 66 (estimated)
+inline constexpr double kAltitudeGainDegPerFt = 0.03;
+
+/// Pitch command per foot-second of altitude error (shared with GS track). [deg/(ft*s)]
+/// Figure 66 (estimated)
+inline constexpr double kAltitudeIntegratorGainDegPerFtS = 0.0008;
+
+/// Pitch command per degree of glide-slope error (straight gain). [deg/deg]
+/// Figure 66 (estimated)
+inline constexpr double kGlideslopeGainDegPerDeg = 8.0;
+
+/// Pitch command per degree-second of glide-slope error. [deg/(deg*s)]
+/// Figure 66 (estimated)
+inline constexpr double kGlideslopeIntegratorGainDegPerDegS = 0.4;
+
+/// Preset final altitude h_F of the exponential flare ('unspecified'). [ft]
+/// Figure 66 (estimated)
+inline constexpr double kFlareFinalAltitudeFt = -15.0;
+
+/// Preset flare time constant tau ('unspecified'). [s]
+/// Figure 66 (estimated)
+inline constexpr double kFlareTimeConstantS = 4.0;
+
+/// Pitch command per foot of flare altitude error. [deg/ft]
+/// Figure 66 (estimated)
+inline constexpr double kFlareGainDegPerFt = 0.3;
+
+/// Rudder servo per deg/s of washed-out yaw rate. [deg/degps]
+/// Figure 67 (estimated)
+inline constexpr double kYawDamperGainDegPerDegps = 2.0;
+
+/// Time constant of the yaw-rate washout. [s]
+/// Figure 67 (estimated)
+inline constexpr double kYawRateWashoutS = 3.0;
+
+/// Rudder servo per degree of roll command during GS track (turn coordination). [deg/deg]
+/// Figure 67 (estimated)
+inline constexpr double kRollToYawCrossfeedDegPerDeg = 0.1;
+
+/// Autopilot servo travel limit (all three channels). [deg]
+/// Figure 65 (estimated)
+inline constexpr double kServoLimitDeg = 40.0;
+
+/// Autopilot servo rate limit. [deg/s]
+/// Figure 65 (estimated)
+inline constexpr double kServoRateLimitDegps = 40.0;
+
+/// Glide-slope error band counted as crossing the centreline for GS AUTO engagement. [deg]
+/// Figure 66 (estimated)
+inline constexpr double kGlideslopeCaptureHysteresisDeg = 0.01;
+
+/// Localizer-error desensitization gain versus radio altitude (decreasing with decreasing altitude).
+/// Figure 65; Section LOCALIZER (estimated)
+/// @param h_ft [0.0, 2500.0] ft, clamped outside
+/// @return gain [1]
+/// 6 breakpoints, linear, clamp; h: unrolled search
+[[nodiscard]] inline double LocDesensitizationAt(Index h) noexcept {
+  const double f0 = ClampFrac(h.f);
+  const double* d = detail_autopilot::kLocDesensitizationData + h.i;
+  return Lerp(f0, d[0], d[1]);
+}
+
+/// LocDesensitization at raw inputs (locates each axis itself).
+[[nodiscard]] inline double LocDesensitization(double h_ft) noexcept {
+  return LocDesensitizationAt(LocateUnrolled<6>(h_ft, detail_autopilot::kLocDesensitizationAxis0));
+}
+
+}  // namespace b720::tables::autopilot

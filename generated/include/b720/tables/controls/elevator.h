@@ -1,0 +1,179 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/controls/elevator.yaml   Template: concern.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Longitudinal control system (report LONGITUDINAL CONTROL SYSTEM, Tables 16 and 19, Figures 37-43, 60-61). Figure 43 (force with no air load) is the Figure 41 spring plus the 2 lb friction and has no entry of its own; Figure 42 (stabilizer hinge moment) only serves manual trim-wheel forces, which the model does not simulate.
+
+#include <cmath>
+
+#include "b720/tables/support.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::controls {
+
+namespace detail_elevator {
+inline constexpr double kColumnCenteringForceAxis0[5] = {-8.0, -1.0, 0.0, 1.0, 8.0};
+inline constexpr double kColumnCenteringForceData[5] = {
+    -11.4, -3.0, 0.0, 3.0, 11.4,
+};
+inline constexpr double kElevatorTabHingeFlapsUpAxis0[5] = {-20.0, -10.0, 0.0, 10.0, 20.0};
+inline constexpr double kElevatorTabHingeFlapsUpAxis1[5] = {-20.0, -10.0, 0.0, 10.0, 15.0};
+inline constexpr double kElevatorTabHingeFlapsUpData[25] = {
+    0.086, 0.078, 0.07, 0.062, 0.058,
+    0.051, 0.043, 0.035, 0.027, 0.023,
+    0.016, 0.008, -0.0, -0.008, -0.012,
+    -0.019, -0.027, -0.035, -0.043, -0.047,
+    -0.054, -0.062, -0.07, -0.078, -0.082,
+};
+inline constexpr double kElevatorTabHingeFlapsDownAxis0[5] = {-20.0, -10.0, 0.0, 10.0, 20.0};
+inline constexpr double kElevatorTabHingeFlapsDownAxis1[5] = {-20.0, -10.0, 0.0, 10.0, 15.0};
+inline constexpr double kElevatorTabHingeFlapsDownData[25] = {
+    0.0946, 0.0858, 0.077, 0.0682, 0.0638,
+    0.0561, 0.0473, 0.0385, 0.0297, 0.0253,
+    0.0176, 0.0088, -0.0, -0.0088, -0.0132,
+    -0.0209, -0.0297, -0.0385, -0.0473, -0.0517,
+    -0.0594, -0.0682, -0.077, -0.0858, -0.0902,
+};
+}  // namespace detail_elevator
+
+/// Elevator quadrant motion per column motion (angular). [deg/deg]
+/// Table 16, 19 (report)
+/// Stated 1.66; the factors multiply to 1.6629044394281414.
+inline constexpr double kElevQuadrantPerColumnDegDegPerDeg = 1.66;
+
+/// Elevator quadrant motion per inch of column. [deg/in]
+/// Table 16, 19 (report)
+/// Stated 2.76; the factors multiply to 2.7570434782608695.
+inline constexpr double kElevQuadrantPerColumnDegPerIn = 2.76;
+
+/// Commanded tab motion per quadrant motion. [deg/deg]
+/// Table 16, 19 (erratum); erratum, chose Table 19: 3.16
+/// Stated 2.06; the factors multiply to 2.0629072092876664.
+inline constexpr double kElevTabPerQuadrantDegPerDeg = 2.06;
+
+/// Commanded elevator tab motion per inch of column. [deg/in]
+/// Table 16, 19 (report)
+/// Stated 5.69; the factors multiply to 5.6856.
+inline constexpr double kElevTabPerColumnDegPerIn = 5.69;
+
+/// Elevator quadrant motion per autopilot servo motion. [deg/deg]
+/// Table 19 (report)
+/// Stated .202; the factors multiply to 0.20154788777813606.
+inline constexpr double kElevQuadrantPerServoDegPerDeg = 0.202;
+
+/// Commanded tab motion per autopilot servo motion. [deg/deg]
+/// Table 19 (report)
+/// Stated .416; the factors multiply to 0.41612000000000005.
+inline constexpr double kElevTabPerServoDegPerDeg = 0.416;
+
+/// Elevator aerodynamic gain K_e (approach configuration, elevator under 10 deg). [1]
+/// Table 16, 19 (report)
+inline constexpr double kElevatorAeroGain = 1.67;
+
+/// Elevator motion per commanded tab motion, K_e/(1 + K_e), approach. [deg/deg]
+/// Table 16, 19 (report)
+/// Stated .625; the factors multiply to 0.6254681647940075.
+inline constexpr double kElevatorPerTabDegPerDeg = 0.625;
+
+/// Elevator motion per autopilot servo motion, approach. [deg/deg]
+/// Table 19 (report)
+/// Stated .26; the factors multiply to 0.26.
+inline constexpr double kElevatorPerServoDegPerDeg = 0.26;
+
+/// Elevator travel, trailing edge up (negative), relative to the stabilizer. [deg]
+/// Section LONGITUDINAL CONTROL SYSTEM; Text 23.5 deg up (report)
+inline constexpr double kElevatorUpLimitDeg = -23.5;
+
+/// Elevator travel, trailing edge down, relative to the stabilizer. [deg]
+/// Section LONGITUDINAL CONTROL SYSTEM; Text 15 deg down (report)
+inline constexpr double kElevatorDownLimitDeg = 15.0;
+
+/// Stabilizer incidence travel, lower end. [deg]
+/// Section LONGITUDINAL CONTROL SYSTEM; Text -13 deg to +1.5 deg (report)
+inline constexpr double kStabilizerMinDeg = -13.0;
+
+/// Stabilizer incidence travel, upper end. [deg]
+/// Section LONGITUDINAL CONTROL SYSTEM; Text -13 deg to +1.5 deg (report)
+inline constexpr double kStabilizerMaxDeg = 1.5;
+
+/// Electric stabilizer trim rate. [deg/s]
+/// Section LONGITUDINAL CONTROL SYSTEM; Text electric motor actuated by control switches (estimated)
+inline constexpr double kStabilizerTrimRateDegps = 0.5;
+
+/// Last part of elevator travel where the ground gust dampers engage (no effect in flight). [deg]
+/// Section LONGITUDINAL CONTROL SYSTEM (report)
+inline constexpr double kElevatorDamperBandDeg = 5.0;
+
+/// Tab hinge-moment gearing G S c of the stick-force equation F = F_spring + C_Ht q G S c + F_friction. [ft2]
+/// Section LONGITUDINAL CONTROL SYSTEM; Text GSc = 11.43 ft^2 (report)
+inline constexpr double kStickForceGscFt2 = 11.43;
+
+/// Column friction force (acts against column motion). [lbf]
+/// Section LONGITUDINAL CONTROL SYSTEM; Text F_friction = +/-2 lb (report)
+inline constexpr double kStickFrictionLbf = 2.0;
+
+/// Column travel forward of neutral. [in]
+/// Figure 40 (estimated)
+inline constexpr double kColumnForwardTravelIn = 4.5;
+
+/// Column travel aft of neutral. [in]
+/// Figure 40 (estimated)
+inline constexpr double kColumnAftTravelIn = 7.0;
+
+/// Elevator control-tab centering spring force versus column position (positive column is forward; force opposes displacement).
+/// Figure 41 (estimated)
+/// @param column_in [-8.0, 8.0] in, extrapolated linearly outside
+/// @return force_lbf [lbf]
+/// 5 breakpoints, linear, linear; column: unrolled search
+[[nodiscard]] inline double ColumnCenteringForceAt(Index column) noexcept {
+  const double f0 = LinearFrac(column.f);
+  const double* d = detail_elevator::kColumnCenteringForceData + column.i;
+  return Lerp(f0, d[0], d[1]);
+}
+
+/// ColumnCenteringForce at raw inputs (locates each axis itself).
+[[nodiscard]] inline double ColumnCenteringForce(double column_in) noexcept {
+  return ColumnCenteringForceAt(LocateUnrolled<5>(column_in, detail_elevator::kColumnCenteringForceAxis0));
+}
+
+/// Elevator control-tab hinge-moment coefficient C_Ht, flaps up, versus tab deflection relative to the elevator and elevator angle.
+/// Figure 38 (estimated)
+/// @param tab_deg [-20.0, 20.0] deg, extrapolated linearly outside
+/// @param elevator_deg [-20.0, 15.0] deg, extrapolated linearly outside
+/// @return c_ht [1]
+/// 5 x 5 breakpoints, bilinear, linear / linear; tab: uniform search, elevator: unrolled search
+[[nodiscard]] inline double ElevatorTabHingeFlapsUpAt(Index tab, Index elevator) noexcept {
+  const double f0 = LinearFrac(tab.f);
+  const double f1 = LinearFrac(elevator.f);
+  const double* d = detail_elevator::kElevatorTabHingeFlapsUpData + tab.i * 5 + elevator.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[5], d[6]));
+}
+
+/// ElevatorTabHingeFlapsUp at raw inputs (locates each axis itself).
+[[nodiscard]] inline double ElevatorTabHingeFlapsUp(double tab_deg, double elevator_deg) noexcept {
+  return ElevatorTabHingeFlapsUpAt(LocateUniform<5>(tab_deg, detail_elevator::kElevatorTabHingeFlapsUpAxis0, -20.0, 0.1), LocateUnrolled<5>(elevator_deg, detail_elevator::kElevatorTabHingeFlapsUpAxis1));
+}
+
+/// Elevator control-tab hinge-moment coefficient C_Ht, flaps down, versus tab deflection relative to the elevator and elevator angle.
+/// Figure 39, 61 (estimated)
+/// @param tab_deg [-20.0, 20.0] deg, extrapolated linearly outside
+/// @param elevator_deg [-20.0, 15.0] deg, extrapolated linearly outside
+/// @return c_ht [1]
+/// 5 x 5 breakpoints, bilinear, linear / linear; tab: uniform search, elevator: unrolled search
+[[nodiscard]] inline double ElevatorTabHingeFlapsDownAt(Index tab, Index elevator) noexcept {
+  const double f0 = LinearFrac(tab.f);
+  const double f1 = LinearFrac(elevator.f);
+  const double* d = detail_elevator::kElevatorTabHingeFlapsDownData + tab.i * 5 + elevator.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[5], d[6]));
+}
+
+/// ElevatorTabHingeFlapsDown at raw inputs (locates each axis itself).
+[[nodiscard]] inline double ElevatorTabHingeFlapsDown(double tab_deg, double elevator_deg) noexcept {
+  return ElevatorTabHingeFlapsDownAt(LocateUniform<5>(tab_deg, detail_elevator::kElevatorTabHingeFlapsDownAxis0, -20.0, 0.1), LocateUnrolled<5>(elevator_deg, detail_elevator::kElevatorTabHingeFlapsDownAxis1));
+}
+
+}  // namespace b720::tables::controls

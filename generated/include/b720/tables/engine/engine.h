@@ -1,0 +1,199 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/engine/engine.yaml   Template: concern.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Four Pratt & Whitney JT3D turbofans (report ENGINE THRUST DATA: Figures 30-36 lost). All estimated from the type certificate ratings and a generic lapse model until the Boeing/P&W charts are dropped in.
+
+#include <cmath>
+
+#include "b720/tables/support.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::engine {
+
+namespace detail_engine {
+inline constexpr double kEngineThrustAxis0[6] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+inline constexpr double kEngineThrustAxis1[3] = {0.0, 0.2, 0.4};
+inline constexpr double kEngineThrustAxis2[3] = {0.0, 10000.0, 20000.0};
+inline constexpr double kEngineThrustData[54] = {
+    900.0, 664.65, 479.52,
+    630.0, 465.255, 335.664,
+    360.0, 265.86, 191.808,
+    2591.48, 1916.49, 1382.89,
+    2231.97, 1661.24, 1204.13,
+    1967.12, 1473.87, 1075.39,
+    5363.85, 3968.28, 2863.52,
+    4857.63, 3621.49, 2627.57,
+    4601.21, 3453.81, 2523.6,
+    8774.77, 6492.64, 4685.17,
+    8088.04, 6033.23, 4378.86,
+    7842.01, 5889.78, 4305.37,
+    12680.2, 9382.97, 6770.93,
+    11786.8, 8794.61, 6384.04,
+    11552.6, 8678.91, 6345.45,
+    17000.0, 12580.0, 9078.0,
+    15878.0, 11849.0, 8602.0,
+    15657.0, 11764.0, 8602.0,
+};
+inline constexpr double kEngineEprAxis0[6] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+inline constexpr double kEngineEprData[6] = {
+    1.0, 1.24835, 1.4324, 1.59809, 1.75286, 1.9,
+};
+inline constexpr double kEngineN2Axis0[6] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+inline constexpr double kEngineN2Data[6] = {
+    60.0, 79.3876, 86.4842, 91.7854, 96.1785, 100.0,
+};
+inline constexpr double kEngineN1Axis0[6] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+inline constexpr double kEngineN1Data[6] = {
+    30.0, 56.6512, 70.3956, 81.5215, 91.2283, 100.0,
+};
+inline constexpr double kEngineEgtAxis0[6] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+inline constexpr double kEngineEgtData[6] = {
+    810.0, 882.0, 954.0, 1026.0, 1098.0, 1170.0,
+};
+inline constexpr double kEngineFuelFlowAxis0[5] = {0.0, 4000.0, 8000.0, 12000.0, 17000.0};
+inline constexpr double kEngineFuelFlowAxis1[3] = {0.0, 0.2, 0.4};
+inline constexpr double kEngineFuelFlowData[15] = {
+    600.0, 600.0, 600.0,
+    2800.0, 3080.0, 3360.0,
+    5000.0, 5560.0, 6120.0,
+    7200.0, 8040.0, 8880.0,
+    9950.0, 11140.0, 12330.0,
+};
+inline constexpr double kEngineSpoolTimeConstantAxis0[4] = {0.0, 0.3, 0.6, 1.0};
+inline constexpr double kEngineSpoolTimeConstantData[4] = {
+    3.0, 1.5, 0.8, 0.8,
+};
+}  // namespace detail_engine
+
+/// Net thrust per engine versus throttle (0 idle, 1 take-off), Mach and altitude.
+/// Figure 31 (estimated)
+/// @param throttle [0.0, 1.0] 1, clamped outside
+/// @param mach [0.0, 0.4] 1, clamped outside
+/// @param h_ft [0.0, 20000.0] ft, clamped outside
+/// @return thrust_lbf [lbf]
+/// 6 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; throttle: uniform search, mach: uniform search, h: uniform search
+[[nodiscard]] inline double EngineThrustAt(Index throttle, Index mach, Index h) noexcept {
+  const double f0 = ClampFrac(throttle.f);
+  const double f1 = ClampFrac(mach.f);
+  const double f2 = ClampFrac(h.f);
+  const double* d = detail_engine::kEngineThrustData + throttle.i * 9 + mach.i * 3 + h.i;
+  return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[3], d[4])), Lerp(f1, Lerp(f2, d[9], d[10]), Lerp(f2, d[12], d[13])));
+}
+
+/// EngineThrust at raw inputs (locates each axis itself).
+[[nodiscard]] inline double EngineThrust(double throttle, double mach, double h_ft) noexcept {
+  return EngineThrustAt(LocateUniform<6>(throttle, detail_engine::kEngineThrustAxis0, 0.0, 5.0), LocateUniform<3>(mach, detail_engine::kEngineThrustAxis1, 0.0, 5.0), LocateUniform<3>(h_ft, detail_engine::kEngineThrustAxis2, 0.0, 0.0001));
+}
+
+/// Engine pressure ratio versus thrust fraction of the take-off thrust available at the flight condition.
+/// Figure 32 (estimated)
+/// @param thrust_fraction [0.0, 1.0] 1, clamped outside
+/// @return epr [1]
+/// 6 breakpoints, linear, clamp; thrust_fraction: uniform search
+[[nodiscard]] inline double EngineEprAt(Index thrust_fraction) noexcept {
+  const double f0 = ClampFrac(thrust_fraction.f);
+  const double* d = detail_engine::kEngineEprData + thrust_fraction.i;
+  return Lerp(f0, d[0], d[1]);
+}
+
+/// EngineEpr at raw inputs (locates each axis itself).
+[[nodiscard]] inline double EngineEpr(double thrust_fraction) noexcept {
+  return EngineEprAt(LocateUniform<6>(thrust_fraction, detail_engine::kEngineEprAxis0, 0.0, 5.0));
+}
+
+/// High-pressure rotor speed N2 versus thrust fraction.
+/// Figure 33 (estimated)
+/// @param thrust_fraction [0.0, 1.0] 1, clamped outside
+/// @return n2_pct [pct]
+/// 6 breakpoints, linear, clamp; thrust_fraction: uniform search
+[[nodiscard]] inline double EngineN2At(Index thrust_fraction) noexcept {
+  const double f0 = ClampFrac(thrust_fraction.f);
+  const double* d = detail_engine::kEngineN2Data + thrust_fraction.i;
+  return Lerp(f0, d[0], d[1]);
+}
+
+/// EngineN2 at raw inputs (locates each axis itself).
+[[nodiscard]] inline double EngineN2(double thrust_fraction) noexcept {
+  return EngineN2At(LocateUniform<6>(thrust_fraction, detail_engine::kEngineN2Axis0, 0.0, 5.0));
+}
+
+/// Low-pressure rotor speed N1 versus thrust fraction.
+/// Figure 34 (estimated)
+/// @param thrust_fraction [0.0, 1.0] 1, clamped outside
+/// @return n1_pct [pct]
+/// 6 breakpoints, linear, clamp; thrust_fraction: uniform search
+[[nodiscard]] inline double EngineN1At(Index thrust_fraction) noexcept {
+  const double f0 = ClampFrac(thrust_fraction.f);
+  const double* d = detail_engine::kEngineN1Data + thrust_fraction.i;
+  return Lerp(f0, d[0], d[1]);
+}
+
+/// EngineN1 at raw inputs (locates each axis itself).
+[[nodiscard]] inline double EngineN1(double thrust_fraction) noexcept {
+  return EngineN1At(LocateUniform<6>(thrust_fraction, detail_engine::kEngineN1Axis0, 0.0, 5.0));
+}
+
+/// Exhaust gas temperature versus thrust fraction.
+/// Figure 35 (estimated)
+/// @param thrust_fraction [0.0, 1.0] 1, clamped outside
+/// @return egt_degR [degR]
+/// 6 breakpoints, linear, clamp; thrust_fraction: uniform search
+[[nodiscard]] inline double EngineEgtAt(Index thrust_fraction) noexcept {
+  const double f0 = ClampFrac(thrust_fraction.f);
+  const double* d = detail_engine::kEngineEgtData + thrust_fraction.i;
+  return Lerp(f0, d[0], d[1]);
+}
+
+/// EngineEgt at raw inputs (locates each axis itself).
+[[nodiscard]] inline double EngineEgt(double thrust_fraction) noexcept {
+  return EngineEgtAt(LocateUniform<6>(thrust_fraction, detail_engine::kEngineEgtAxis0, 0.0, 5.0));
+}
+
+/// Fuel flow per engine versus net thrust and Mach.
+/// Figure 36 (estimated)
+/// @param thrust_lbf [0.0, 17000.0] lbf, extrapolated linearly outside
+/// @param mach [0.0, 0.4] 1, clamped outside
+/// @return fuel_flow_lbph [lbph]
+/// 5 x 3 breakpoints, bilinear, linear / clamp; thrust: unrolled search, mach: uniform search
+[[nodiscard]] inline double EngineFuelFlowAt(Index thrust, Index mach) noexcept {
+  const double f0 = LinearFrac(thrust.f);
+  const double f1 = ClampFrac(mach.f);
+  const double* d = detail_engine::kEngineFuelFlowData + thrust.i * 3 + mach.i;
+  return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
+}
+
+/// EngineFuelFlow at raw inputs (locates each axis itself).
+[[nodiscard]] inline double EngineFuelFlow(double thrust_lbf, double mach) noexcept {
+  return EngineFuelFlowAt(LocateUnrolled<5>(thrust_lbf, detail_engine::kEngineFuelFlowAxis0), LocateUniform<3>(mach, detail_engine::kEngineFuelFlowAxis1, 0.0, 5.0));
+}
+
+/// First-order thrust time constant versus thrust fraction (spool-up is slow from idle).
+/// Figure 30 (estimated)
+/// @param thrust_fraction [0.0, 1.0] 1, clamped outside
+/// @return tau_s [s]
+/// 4 breakpoints, linear, clamp; thrust_fraction: unrolled search
+[[nodiscard]] inline double EngineSpoolTimeConstantAt(Index thrust_fraction) noexcept {
+  const double f0 = ClampFrac(thrust_fraction.f);
+  const double* d = detail_engine::kEngineSpoolTimeConstantData + thrust_fraction.i;
+  return Lerp(f0, d[0], d[1]);
+}
+
+/// EngineSpoolTimeConstant at raw inputs (locates each axis itself).
+[[nodiscard]] inline double EngineSpoolTimeConstant(double thrust_fraction) noexcept {
+  return EngineSpoolTimeConstantAt(LocateUnrolled<4>(thrust_fraction, detail_engine::kEngineSpoolTimeConstantAxis0));
+}
+
+/// Maximum continuous thrust, sea-level static, per engine. [lbf]
+/// Figure 31 (estimated)
+inline constexpr double kEngineMaxContinuousLbf = 14500.0;
+
+/// Take-off thrust, sea-level static, per engine (dry). [lbf]
+/// Figure 31 (estimated)
+inline constexpr double kEngineTakeoffThrustLbf = 17000.0;
+
+}  // namespace b720::tables::engine

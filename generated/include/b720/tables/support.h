@@ -1,0 +1,78 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: (none: fixed support code)   Template: support.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Segment search and interpolation helpers shared by every generated table.
+// Every Locate* returns the segment i in [0, N-2] and the unclamped fraction f,
+// so one prelookup of a shared axis serves tables with different out-of-range
+// policies: each table applies its own policy to f (ClampFrac/LinearFrac/ErrorFrac).
+// NaN inputs give NaN outputs and never an out-of-bounds index.
+
+#include <limits>
+
+#define B720_TABLES_ABI 1
+
+namespace b720::tables {
+
+/// Segment index and fraction along one axis (the result of a prelookup).
+struct Index {
+  int i;     ///< segment, 0 <= i <= N-2
+  double f;  ///< (x - bp[i]) / (bp[i+1] - bp[i]); outside [0, 1] beyond the ends
+};
+
+[[nodiscard]] constexpr double Lerp(double f, double a, double b) noexcept {
+  // (1-f)a + fb is exact at f = 0 and f = 1, so breakpoints reproduce the data bit for bit.
+  return a * (1.0 - f) + b * f;
+}
+
+[[nodiscard]] constexpr double ClampFrac(double f) noexcept {
+  return f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
+}
+[[nodiscard]] constexpr double LinearFrac(double f) noexcept { return f; }
+[[nodiscard]] constexpr double ErrorFrac(double f) noexcept {
+  return (f < 0.0 || f > 1.0) ? std::numeric_limits<double>::quiet_NaN() : f;
+}
+
+template <int N>
+[[nodiscard]] constexpr Index MakeIndex(int i, double x, const double (&bp)[N]) noexcept {
+  return Index{i, (x - bp[i]) / (bp[i + 1] - bp[i])};
+}
+
+/// Uniform axis: the segment comes from arithmetic, the fraction from the stored breakpoints.
+template <int N>
+[[nodiscard]] constexpr Index LocateUniform(double x, const double (&bp)[N], double x0, double inv_dx) noexcept {
+  double t = (x - x0) * inv_dx;
+  // Written so that NaN lands on segment 0 instead of an undefined int conversion.
+  if (!(t >= 0.0)) t = 0.0;
+  if (t > N - 2) t = N - 2;
+  return MakeIndex<N>(static_cast<int>(t), x, bp);
+}
+
+/// Short axis: a fixed-length, branch-free count the compiler unrolls.
+template <int N>
+[[nodiscard]] constexpr Index LocateUnrolled(double x, const double (&bp)[N]) noexcept {
+  int i = 0;
+  for (int k = 1; k < N - 1; ++k) i += (x >= bp[k]) ? 1 : 0;
+  return MakeIndex<N>(i, x, bp);
+}
+
+/// Long axis: bounded binary search (never a linear scan).
+template <int N>
+[[nodiscard]] constexpr Index LocateBinary(double x, const double (&bp)[N]) noexcept {
+  int lo = 0;
+  int hi = N - 2;
+  while (lo < hi) {
+    const int mid = (lo + hi + 1) / 2;
+    if (x >= bp[mid]) {
+      lo = mid;
+    } else {
+      hi = mid - 1;
+    }
+  }
+  return MakeIndex<N>(lo, x, bp);
+}
+
+}  // namespace b720::tables

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+#include "b720/cli/coeff_command.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "b720/tables/registry.h"
+
+namespace b720::cli {
+namespace {
+
+bool ParseDouble(std::string_view text, double* v) {
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (first != last && *first == '+') ++first;
+  const auto res = std::from_chars(first, last, *v);
+  return res.ec == std::errc() && res.ptr == last && std::isfinite(*v);
+}
+
+std::string InputList(const tables::RegistryEntry& e) {
+  std::string s;
+  for (const auto& in : e.inputs) {
+    if (!s.empty()) s += " ";
+    s += std::string(in.name) + "=<" + in.unit + ">";
+  }
+  return s.empty() ? "(no inputs)" : s;
+}
+
+}  // namespace
+
+std::string FormatDouble(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, res.ptr);
+}
+
+int RunCoeff(std::string_view id, const std::vector<std::string>& assignments, std::ostream& out,
+             std::ostream& err) {
+  const tables::RegistryEntry* e = tables::FindEntry(id);
+  if (e == nullptr) {
+    err << "b720 coeff: error: no entry with id '" << id << "' (b720 coeff --list shows them)\n";
+    return 2;
+  }
+  std::map<std::string, double, std::less<>> given;
+  for (const auto& a : assignments) {
+    const auto eq = a.find('=');
+    double v = 0.0;
+    if (eq == std::string::npos || eq == 0) {
+      err << "b720 coeff: error: '" << a << "' is not NAME=VALUE\n";
+      return 2;
+    }
+    if (!ParseDouble(std::string_view(a).substr(eq + 1), &v)) {
+      err << "b720 coeff: error: value of '" << a.substr(0, eq) << "' is not a finite number: '"
+          << a.substr(eq + 1) << "'\n";
+      return 2;
+    }
+    if (!given.emplace(a.substr(0, eq), v).second) {
+      err << "b720 coeff: error: '" << a.substr(0, eq) << "' is given twice\n";
+      return 2;
+    }
+  }
+  std::vector<double> args;
+  for (const auto& in : e->inputs) {
+    const auto it = given.find(in.name);
+    if (it == given.end()) {
+      err << "b720 coeff: error: " << e->id << " needs " << InputList(*e) << "; '" << in.name
+          << "' is missing\n";
+      return 2;
+    }
+    if (it->second < in.lo || it->second > in.hi) {
+      err << "b720 coeff: warning: " << in.name << "=" << FormatDouble(it->second)
+          << " is outside [" << FormatDouble(in.lo) << ", " << FormatDouble(in.hi) << "] "
+          << in.unit << "; the entry's out-of-range policy applies\n";
+    }
+    args.push_back(it->second);
+    given.erase(it);
+  }
+  if (!given.empty()) {
+    err << "b720 coeff: error: " << e->id << " has no input '" << given.begin()->first << "' (it takes "
+        << InputList(*e) << ")\n";
+    return 2;
+  }
+  const double v = e->eval(args.data());
+  out << e->id << " = " << FormatDouble(v) << " [" << e->unit << "]\n";
+  return std::isnan(v) ? 3 : 0;
+}
+
+void ListEntries(std::ostream& out) {
+  for (const auto& e : tables::AllEntries()) {
+    out << e.id << "  " << e.kind << "  [" << e.unit << "]  " << InputList(e) << "  " << e.provenance
+        << "  (" << e.source << ")\n";
+  }
+}
+
+void PrintDataSummary(std::ostream& out) {
+  const auto c = tables::CountProvenance();
+  out << "b720 data set: " << (c.report + c.erratum + c.estimated) << " entries\n"
+      << "  report     " << c.report << "\n"
+      << "  erratum    " << c.erratum << "\n"
+      << "  estimated  " << c.estimated << "\n"
+      << "Per-datum sources and estimate bases: docs/data-sheet.md\n";
+}
+
+}  // namespace b720::cli

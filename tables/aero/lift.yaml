@@ -1,0 +1,224 @@
+concern: lift
+doc: >-
+  Lift build-up in stability axes (report Table 4): CL = CL0 + dCL0 + dCLa*alpha + CLs*(S_FRL + 4)
+  + CLde*de + dCL_GE + dCL_AB. The ground-effect factor K is in ground_effect.yaml.
+entries:
+  - id: cl_basic
+    kind: table
+    doc: >-
+      Basic lift coefficient C_L0 versus angle of attack and trailing-edge flap angle.
+    source: {document: b720b-model-report, table: 10}
+    provenance: report
+    basis: >-
+      Interpolate for intermediate flap deflections (Table 10 footnote). Alpha extrapolates linearly
+      so trim stays continuous; the envelope monitor flags leaving 0-10 deg.
+    output: {name: c_l0, unit: "1"}
+    axes:
+      - {name: alpha, unit: deg, breakpoints: [0.0, 4.0, 8.0, 10.0, 12.0, 14.0, 16.0], extrapolation: linear}
+      - {ref: flap_three, extrapolation: clamp}
+    data:
+      - [.12, .575, .755]
+      - [.475, .93, 1.115]
+      - [.825, 1.29, 1.465]
+      - [1.0, 1.45, 1.60]
+      - [1.155, 1.57, 1.70]
+      - [1.245, 1.635, 1.75]
+      - [1.27, 1.645, 1.75]
+
+  - id: dcl0_mach_altitude
+    kind: table
+    doc: >-
+      Deviation of the basic lift coefficient due to Mach number and altitude, dC_L0.
+    source: {document: b720b-model-report, table: 11}
+    provenance: report
+    output: {name: dc_l0, unit: "1"}
+    axes:
+      - {ref: mach_table11, extrapolation: clamp}
+      - {ref: altitude_table11, extrapolation: clamp}
+    data:
+      - [0, 0, 0]
+      - [-.005, 0, 0]
+      - [-.02, -.015, -.005]
+
+  - id: dcla_mach_altitude
+    kind: table
+    doc: >-
+      Deviation of the lift-curve slope due to Mach number and altitude, dC_La (multiplies alpha in
+      deg).
+    source: {document: b720b-model-report, table: 12}
+    provenance: report
+    output: {name: dc_la, unit: 1/deg}
+    axes:
+      - {ref: mach_table11, extrapolation: clamp}
+      - {ref: altitude_table11, extrapolation: clamp}
+    data:
+      - [0, 0, 0]
+      - [-.004, -.00225, -.001]
+      - [-.0135, -.009, -.005]
+
+  - id: cl_stabilizer
+    kind: constant
+    doc: >-
+      Lift due to stabilizer angle from its -4 deg reference, C_L_SFRL (multiplies S_FRL + 4).
+    source: {document: b720b-model-report, table: 4, text: C_LSFRL is constant over the flight range of interest and is equal to .01/degree}
+    provenance: report
+    value: .01
+    unit: 1/deg
+
+  - id: stabilizer_reference
+    kind: constant
+    doc: >-
+      Stabilizer angle at which the basic lift and moment data hold (the 4 in S_FRL + 4).
+    source: {document: b720b-model-report, table: 4, text: change of stabilizer angle from S_FRL = -4}
+    provenance: report
+    value: -4.0
+    unit: deg
+
+  - id: cl_elevator
+    kind: constant
+    doc: "Lift due to elevator angle, C_L_de."
+    source: {document: b720b-model-report, table: 4, text: C_Lde = .0042/degree over the flight range of interest}
+    provenance: report
+    value: .0042
+    unit: 1/deg
+
+  - id: dcl_ground_effect
+    kind: formula
+    doc: >-
+      Lift increment in ground effect, dC_L_GE = K (.0125 + .009 dF + .004 alpha).
+    source: {document: b720b-model-report, table: 4, section: LIFT CHARACTERISTICS}
+    provenance: report
+    output: {name: dc_l_ge, unit: "1"}
+    inputs:
+      - {name: k_ge, unit: "1", range: [0.0, 1.0]}
+      - {name: flap, unit: deg, range: [0.0, 50.0]}
+      - {name: alpha, unit: deg, range: [-5.0, 16.0]}
+    expr: "k_ge * (0.0125 + 0.009 * flap + 0.004 * alpha)"
+
+  - id: dcl_airbrake_inboard_flaps_up
+    kind: table
+    doc: >-
+      Lift increment of the inboard airbrake, flaps up, alpha 2.5 deg, for either airbrake (double for
+      both at the same angle).
+    source: {document: b720b-model-report, figure: 7}
+    provenance: estimated
+    basis: >-
+      Shape S(d) = 0, .12, .35, .58, .77, .91, 1.0 at d = 0..60 deg (spoiler dead zone then
+      saturation, as for upper-surface spoilers on swept wings) times an aeroelastic factor 1 - .0012
+      q with q = 0.7 p(h) M^2 psf (US 1976 pressure), times the peak increment given below; peak
+      -0.055 at 60 deg: the inboard spoiler pair spans about 15 percent of the semispan, spoiling
+      roughly that share of the wing lift at alpha 2.5 deg (CL about 0.35).
+    reference: >-
+      public-facts.md section 4 (Roskam Part I drag increments, generic swept-wing transport); report
+      Figures 7-9, 14-16 captions
+    output: {name: dc_l_ab, unit: "1"}
+    axes:
+      - {name: airbrake, unit: deg, breakpoints: [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0], extrapolation: clamp}
+      - {name: mach, unit: "1", breakpoints: [0.2, 0.3, 0.4], extrapolation: clamp}
+      - {name: h, unit: ft, breakpoints: [0.0, 10000.0, 20000.0], extrapolation: clamp}
+    data:
+      - 
+        - [-0.0, -0.0, -0.0]
+        - [-0.0, -0.0, -0.0]
+        - [-0.0, -0.0, -0.0]
+      - 
+        - [-0.006131, -0.006277, -0.006384]
+        - [-0.005544, -0.005874, -0.006115]
+        - [-0.004723, -0.005309, -0.005737]
+      - 
+        - [-0.017881, -0.018309, -0.018621]
+        - [-0.01617, -0.017132, -0.017835]
+        - [-0.013775, -0.015485, -0.016734]
+      - 
+        - [-0.029632, -0.03034, -0.030858]
+        - [-0.026796, -0.02839, -0.029555]
+        - [-0.022827, -0.02566, -0.027731]
+      - 
+        - [-0.039339, -0.040279, -0.040966]
+        - [-0.035575, -0.037691, -0.039236]
+        - [-0.030305, -0.034066, -0.036815]
+      - 
+        - [-0.046491, -0.047603, -0.048415]
+        - [-0.042043, -0.044543, -0.04637]
+        - [-0.035815, -0.04026, -0.043508]
+      - 
+        - [-0.051089, -0.052311, -0.053203]
+        - [-0.046201, -0.048949, -0.050956]
+        - [-0.039357, -0.044242, -0.047811]
+
+  - id: dcl_airbrake_outboard_flaps_up
+    kind: table
+    doc: >-
+      Lift increment of the outboard airbrake, flaps up, alpha 2.5 deg, for either airbrake (double
+      for both at the same angle).
+    source: {document: b720b-model-report, figure: 8}
+    provenance: estimated
+    basis: >-
+      Shape S(d) = 0, .12, .35, .58, .77, .91, 1.0 at d = 0..60 deg (spoiler dead zone then
+      saturation, as for upper-surface spoilers on swept wings) times an aeroelastic factor 1 - .0012
+      q with q = 0.7 p(h) M^2 psf (US 1976 pressure), times the peak increment given below; peak -0.04
+      at 60 deg: the outboard spoiler pair spans about 15 percent of the semispan, spoiling roughly
+      that share of the wing lift at alpha 2.5 deg (CL about 0.35).
+    reference: >-
+      public-facts.md section 4 (Roskam Part I drag increments, generic swept-wing transport); report
+      Figures 7-9, 14-16 captions
+    output: {name: dc_l_ab, unit: "1"}
+    axes:
+      - {name: airbrake, unit: deg, breakpoints: [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0], extrapolation: clamp}
+      - {name: mach, unit: "1", breakpoints: [0.2, 0.3, 0.4], extrapolation: clamp}
+      - {name: h, unit: ft, breakpoints: [0.0, 10000.0, 20000.0], extrapolation: clamp}
+    data:
+      - 
+        - [-0.0, -0.0, -0.0]
+        - [-0.0, -0.0, -0.0]
+        - [-0.0, -0.0, -0.0]
+      - 
+        - [-0.004459, -0.004565, -0.004643]
+        - [-0.004032, -0.004272, -0.004447]
+        - [-0.003435, -0.003861, -0.004173]
+      - 
+        - [-0.013005, -0.013315, -0.013543]
+        - [-0.01176, -0.01246, -0.012971]
+        - [-0.010018, -0.011262, -0.01217]
+      - 
+        - [-0.02155, -0.022065, -0.022442]
+        - [-0.019488, -0.020647, -0.021494]
+        - [-0.016602, -0.018662, -0.020168]
+      - 
+        - [-0.02861, -0.029294, -0.029794]
+        - [-0.025872, -0.027411, -0.028536]
+        - [-0.02204, -0.024776, -0.026774]
+      - 
+        - [-0.033812, -0.03462, -0.035211]
+        - [-0.030576, -0.032395, -0.033724]
+        - [-0.026047, -0.02928, -0.031642]
+      - 
+        - [-0.037156, -0.038044, -0.038693]
+        - [-0.033601, -0.035599, -0.037059]
+        - [-0.028623, -0.032176, -0.034772]
+
+  - id: dcl_airbrake_flaps_down
+    kind: table
+    doc: >-
+      Lift increment of either airbrake with flaps down (double for both at the same angle).
+    source: {document: b720b-model-report, figure: 9}
+    provenance: estimated
+    basis: >-
+      S(d) as for Figures 7-8, peak -0.075 at 60 deg and flaps 30, growing .4 percent per flap degree:
+      spoilers ahead of a slotted flap also spoil the slot flow, so the flaps-down loss exceeds the
+      flaps-up loss.
+    reference: >-
+      public-facts.md section 4 (Roskam Part I drag increments, generic swept-wing transport); report
+      Figures 7-9, 14-16 captions
+    output: {name: dc_l_ab, unit: "1"}
+    axes:
+      - {name: airbrake, unit: deg, breakpoints: [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0], extrapolation: clamp}
+      - {name: flap, unit: deg, breakpoints: [30.0, 40.0, 50.0], extrapolation: clamp}
+    data:
+      - [-0.0, -0.0, -0.0]
+      - [-0.009, -0.00936, -0.00972]
+      - [-0.02625, -0.0273, -0.02835]
+      - [-0.0435, -0.04524, -0.04698]
+      - [-0.05775, -0.06006, -0.06237]
+      - [-0.06825, -0.07098, -0.07371]
+      - [-0.075, -0.078, -0.081]

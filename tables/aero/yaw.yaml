@@ -1,0 +1,141 @@
+concern: yaw
+doc: >-
+  Yawing-moment build-up in stability axes (report Table 9): Cn = Cn_beta beta + (b/2V)
+  Cn_beta-dot beta-dot + (b/2V) Cn_phi-dot phi-dot + (b/2V) Cn_psi-dot psi-dot + Cn_dr dr + Cn_dw
+  dw.
+entries:
+  - id: cn_sideslip
+    kind: table
+    doc: >-
+      Directional stability derivative C_n_beta (multiplies beta in deg) versus CL, flap angle and
+      gear (0 up, 1 down).
+    source: {document: b720b-model-report, figure: 26}
+    provenance: estimated
+    basis: >-
+      Cn_beta = (.0020 - .0003 CL)(1 - .002 dF) - .0001 gear per deg (.11/rad at cruise): fin arm .41
+      b (report Cn_dr/CY_dr) with fuselage destabilising; flaps and gear reduce it slightly (side area
+      ahead of the cg, wake at the fin). Between the FlightGear 707 (.12/rad) and the 747 approach set
+      (.184/rad).
+    reference: >-
+      public-facts.md section 1 (747 power approach: Clb -.281, Clp -.502, Clr .195, Cnb .184, Cnp
+      -.222, Cnr -.36, CYb -1.08 per rad; FlightGear 707: CYb -1, Clb -.1, Cnb .12, Cnr -.15 per rad);
+      report Tables 7-9
+    output: {name: c_n_beta, unit: 1/deg}
+    axes:
+      - {ref: cl_lateral, extrapolation: clamp}
+      - {ref: flap_three, extrapolation: clamp}
+      - {name: gear, unit: "1", breakpoints: [0.0, 1.0], extrapolation: clamp}
+    data:
+      - 
+        - [0.002, 0.0019]
+        - [0.00188, 0.00178]
+        - [0.0018, 0.0017]
+      - 
+        - [0.00188, 0.00178]
+        - [0.001767, 0.001667]
+        - [0.001692, 0.001592]
+      - 
+        - [0.00176, 0.00166]
+        - [0.001654, 0.001554]
+        - [0.001584, 0.001484]
+      - 
+        - [0.00164, 0.00154]
+        - [0.001542, 0.001442]
+        - [0.001476, 0.001376]
+      - 
+        - [0.00152, 0.00142]
+        - [0.001429, 0.001329]
+        - [0.001368, 0.001268]
+
+  - id: cn_sideslip_rate
+    kind: constant
+    doc: >-
+      Yaw due to sideslip rate C_n_beta-dot, per deg (used as (b/2V) C_n_beta-dot beta-dot).
+    source: {document: b720b-model-report, table: 9, section: YAWING MOMENT CHARACTERISTICS}
+    provenance: report
+    value: .0003
+    unit: 1/deg
+
+  - id: cn_roll_rate
+    kind: table
+    doc: >-
+      Yaw due to roll rate C_n_phi-dot, per deg (used as (b/2V) C_n_phi-dot phi-dot), versus CL and
+      flap angle.
+    source: {document: b720b-model-report, figure: 27}
+    provenance: estimated
+    basis: >-
+      Cn_p = -(.02 + .10 CL)(1 + .004 dF)/57.3 per deg: wing adverse yaw -CL/8 per rad (strip theory,
+      reduced by the fin's favourable part), stronger with flaps. -.22/rad at CL 1.76 in the 747 set
+      for comparison.
+    reference: >-
+      public-facts.md section 1 (747 power approach: Clb -.281, Clp -.502, Clr .195, Cnb .184, Cnp
+      -.222, Cnr -.36, CYb -1.08 per rad; FlightGear 707: CYb -1, Clb -.1, Cnb .12, Cnr -.15 per rad);
+      report Tables 7-9
+    output: {name: c_n_p, unit: 1/deg}
+    axes:
+      - {ref: cl_lateral, extrapolation: clamp}
+      - {ref: flap_three, extrapolation: clamp}
+    data:
+      - [-0.000349, -0.000391, -0.000419]
+      - [-0.001047, -0.001173, -0.001257]
+      - [-0.001745, -0.001955, -0.002094]
+      - [-0.002443, -0.002736, -0.002932]
+      - [-0.003141, -0.003518, -0.00377]
+
+  - id: cn_yaw_rate
+    kind: table
+    doc: >-
+      Yaw damping C_n_psi-dot, per deg (used as (b/2V) C_n_psi-dot psi-dot), versus CL and flap angle.
+    source: {document: b720b-model-report, figure: 28}
+    provenance: estimated
+    basis: >-
+      Cn_r = -(.16 + .04 CL^2)(1 + .002 dF)/57.3 per deg: fin damping -2 (l_v/b)^2 CY_beta,fin plus
+      wing profile and induced parts growing with CL^2. FlightGear 707 -.15/rad, 747 approach
+      -.36/rad.
+    reference: >-
+      public-facts.md section 1 (747 power approach: Clb -.281, Clp -.502, Clr .195, Cnb .184, Cnp
+      -.222, Cnr -.36, CYb -1.08 per rad; FlightGear 707: CYb -1, Clb -.1, Cnb .12, Cnr -.15 per rad);
+      report Tables 7-9
+    output: {name: c_n_r, unit: 1/deg}
+    axes:
+      - {ref: cl_lateral, extrapolation: clamp}
+      - {ref: flap_three, extrapolation: clamp}
+    data:
+      - [-0.002792, -0.00296, -0.003072]
+      - [-0.002904, -0.003078, -0.003194]
+      - [-0.003239, -0.003433, -0.003563]
+      - [-0.003798, -0.004025, -0.004177]
+      - [-0.004579, -0.004854, -0.005037]
+
+  - id: cn_rudder
+    kind: constant
+    doc: "Yaw due to rudder C_n_dr, per deg (positive rudder yaws nose left)."
+    source: {document: b720b-model-report, table: 9, section: YAWING MOMENT CHARACTERISTICS}
+    provenance: report
+    value: -.001625
+    unit: 1/deg
+
+  - id: cn_wheel
+    kind: table
+    doc: >-
+      Yaw due to lateral control C_n_dw, per deg of wheel, versus CL and flap angle.
+    source: {document: b720b-model-report, figure: 29}
+    provenance: estimated
+    basis: >-
+      Net adverse yaw of ailerons (Cn_da about -.1 CL Cl_da) partly cancelled by proverse spoiler yaw:
+      -(4 CL - 1) 1e-6 (1 + .005 dF) per wheel degree, with wheel-to-inboard-aileron gearing .2
+      deg/deg (report Table 17: .366 x .56).
+    reference: >-
+      report Tables 7, 17; public-facts.md section 1 (747 power approach: Clb -.281, Clp -.502, Clr
+      .195, Cnb .184, Cnp -.222, Cnr -.36, CYb -1.08 per rad; FlightGear 707: CYb -1, Clb -.1, Cnb
+      .12, Cnr -.15 per rad); report Tables 7-9
+    output: {name: c_n_dw, unit: 1/deg}
+    axes:
+      - {ref: cl_lateral, extrapolation: clamp}
+      - {ref: flap_three, extrapolation: clamp}
+    data:
+      - [1e-06, 1e-06, 1e-06]
+      - [-1e-06, -1e-06, -1e-06]
+      - [-2e-06, -3e-06, -3e-06]
+      - [-4e-06, -4e-06, -5e-06]
+      - [-5e-06, -6e-06, -7e-06]

@@ -1,0 +1,490 @@
+concern: autopilot
+doc: >-
+  Three-axis autopilot constants (report AUTOMATIC FLIGHT CONTROL SYSTEM, AUTOPILOT OPERATION,
+  FLARE MODE). The report gives the limits; every gain of the lost block diagrams is an estimated
+  slot with a declared min/max.
+entries:
+  - id: ap_elevator_per_servo
+    kind: constant
+    doc: >-
+      Autopilot elevator servo gearing (see controls/elevator.yaml elevator_per_servo).
+    source: {document: b720b-model-report, table: 19}
+    provenance: report
+    value: .26
+    unit: deg/deg
+
+  - id: bank_limit_attitude
+    kind: constant
+    doc: Bank command limit in attitude hold and MANUAL (heading hold).
+    source: {document: b720b-model-report, section: NONE SELECTED MODE, text: bank angle is limited to +/-35 degrees}
+    provenance: report
+    value: 35.0
+    unit: deg
+
+  - id: bank_limit_localizer
+    kind: constant
+    doc: Bank command limit in LOCALIZER until 60 s after GS track engages.
+    source: {document: b720b-model-report, section: LOCALIZER, text: limited to +/-30 degrees}
+    provenance: report
+    value: 30.0
+    unit: deg
+
+  - id: bank_limit_glideslope
+    kind: constant
+    doc: Bank command limit in LOCALIZER from 60 s after GS track engages.
+    source: {document: b720b-model-report, section: LOCALIZER, text: reduced to +/-17 degrees}
+    provenance: report
+    value: 17.0
+    unit: deg
+
+  - id: bank_limit_reduction_delay
+    kind: constant
+    doc: >-
+      Time after GS track engagement at which the LOCALIZER bank limit drops to 17 deg.
+    source: {document: b720b-model-report, section: LOCALIZER, text: 60 seconds after glide slope track mode is engaged}
+    provenance: report
+    value: 60.0
+    unit: s
+
+  - id: pitch_limit
+    kind: constant
+    doc: Pitch attitude command limit.
+    source: {document: b720b-model-report, section: NONE SELECTED MODE, text: pitch angle is limited to +/-17 degrees}
+    provenance: report
+    value: 17.0
+    unit: deg
+
+  - id: loc_integrator_window
+    kind: constant
+    doc: Localizer error below which the localizer integrator runs (Gamma_R).
+    source: {document: b720b-model-report, section: LOCALIZER, text: less than Gamma_R (0.267 degrees)}
+    provenance: report
+    value: 0.267
+    unit: deg
+
+  - id: loc_capture_threshold
+    kind: constant
+    doc: >-
+      Localizer error below which LOCALIZER can activate, and above which it deactivates ('a preset
+      constant whose value was not specified').
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      About 0.4 of full-scale deflection for a 2.5 deg full-scale localizer: the pilot captures, then
+      engages.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 1.0
+    unit: deg
+    min: 0.1
+    max: 5.0
+
+  - id: roll_command_rate
+    kind: constant
+    doc: Rate at which the roll attitude command switch moves the bank command.
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: Standard-rate roll-in in about 8 s.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 3.0
+    unit: deg/s
+    min: 0.5
+    max: 10.0
+
+  - id: pitch_command_rate
+    kind: constant
+    doc: >-
+      Rate at which the pitch attitude command switch moves the pitch command.
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: Gentle airline pitch changes.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 1.0
+    unit: deg/s
+    min: 0.1
+    max: 5.0
+
+  - id: roll_attitude_gain
+    kind: constant
+    doc: Aileron servo per degree of bank error.
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      With the .156 servo gearing gives .23 deg aileron per deg bank error; roll-mode bandwidth about
+      1 rad/s.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 1.5
+    unit: deg/deg
+    min: 0.0
+    max: 10.0
+
+  - id: roll_rate_gain
+    kind: constant
+    doc: Aileron servo per deg/s of roll rate (roll damping).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: Damps the bank loop to about 0.7.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 1.0
+    unit: deg/degps
+    min: 0.0
+    max: 10.0
+
+  - id: heading_gain
+    kind: constant
+    doc: Bank command per degree of heading error (MANUAL heading hold).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      Bank = 1.5 x heading error: 20 deg error saturates near the 35 deg limit, a usual autopilot
+      heading gain.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 1.5
+    unit: deg/deg
+    min: 0.0
+    max: 5.0
+
+  - id: heading_integrator_gain
+    kind: constant
+    doc: Bank command per degree-second of heading error (low-gain integrator).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: "Time constant about 75 s, far below the heading loop's bandwidth."
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 0.02
+    unit: "deg/(deg*s)"
+    min: 0.0
+    max: 1.0
+
+  - id: loc_gain
+    kind: constant
+    doc: Bank command per degree of localizer error (straight gain).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      At the 5 nmi point 1 deg of localizer error is about 500 ft; 10 deg of bank closes it in about
+      30 s.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 10.0
+    unit: deg/deg
+    min: 0.0
+    max: 50.0
+
+  - id: loc_integrator_gain
+    kind: constant
+    doc: >-
+      Bank command per degree-second of localizer error (inside Gamma_R only).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: Trims out crosswind in about a minute.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 0.3
+    unit: "deg/(deg*s)"
+    min: 0.0
+    max: 5.0
+
+  - id: loc_path_damping_gain
+    kind: constant
+    doc: >-
+      Bank command per degree of heading error from the runway course (path damping the report
+      assumes).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      The report assumes heading error provides path damping; equal to the heading-hold gain.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 1.5
+    unit: deg/deg
+    min: 0.0
+    max: 5.0
+
+  - id: loc_course_preset_gain
+    kind: constant
+    doc: Bank command per degree of the preset course signal.
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      The report calls the preset course signal's purpose unclear; unit gain on the selected course
+      error.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 1.0
+    unit: deg/deg
+    min: 0.0
+    max: 5.0
+
+  - id: pitch_attitude_gain
+    kind: constant
+    doc: Elevator servo per degree of pitch attitude error.
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: "With the .26 servo gearing, .78 deg elevator per deg pitch error."
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 3.0
+    unit: deg/deg
+    min: 0.0
+    max: 20.0
+
+  - id: pitch_rate_gain
+    kind: constant
+    doc: Elevator servo per deg/s of washed-out pitch rate.
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: Adds short-period damping to about 0.7.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 2.0
+    unit: deg/degps
+    min: 0.0
+    max: 20.0
+
+  - id: pitch_rate_washout
+    kind: constant
+    doc: Time constant of the pitch-rate washout.
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: >-
+      Passes the short period (about 1.5 rad/s), blocks the steady pitch rate of a turn.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 2.0
+    unit: s
+    min: 0.1
+    max: 20.0
+
+  - id: altitude_gain
+    kind: constant
+    doc: Pitch command per foot of altitude error (ALT HOLD).
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: 100 ft error commands 3 deg of pitch.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 0.03
+    unit: deg/ft
+    min: 0.0
+    max: 1.0
+
+  - id: altitude_integrator_gain
+    kind: constant
+    doc: >-
+      Pitch command per foot-second of altitude error (shared with GS track).
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: "Low-gain integrator, time constant about 40 s."
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 0.0008
+    unit: "deg/(ft*s)"
+    min: 0.0
+    max: 0.1
+
+  - id: glideslope_gain
+    kind: constant
+    doc: Pitch command per degree of glide-slope error (straight gain).
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: >-
+      At 4 nmi 0.1 deg of GS error is 42 ft; 0.8 deg of pitch corrects it in about 10 s.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 8.0
+    unit: deg/deg
+    min: 0.0
+    max: 50.0
+
+  - id: glideslope_integrator_gain
+    kind: constant
+    doc: Pitch command per degree-second of glide-slope error.
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: Removes the steady error from a wrong descent attitude in about 20 s.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 0.4
+    unit: "deg/(deg*s)"
+    min: 0.0
+    max: 5.0
+
+  - id: flare_final_altitude
+    kind: constant
+    doc: "Preset final altitude h_F of the exponential flare ('unspecified')."
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: >-
+      Below the runway so the exponential still sinks at touchdown (about 2 ft/s with tau 4 s from a
+      50 ft start).
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: -15.0
+    unit: ft
+    min: -100.0
+    max: 0.0
+
+  - id: flare_time_constant
+    kind: constant
+    doc: "Preset flare time constant tau ('unspecified')."
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: >-
+      Flare from about 50 ft at 12 ft/s sink: h - h_F decays with tau = (50 + 15)/12 ~ 5 s; 4 s for a
+      firmer capture.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 4.0
+    unit: s
+    min: 0.5
+    max: 20.0
+
+  - id: flare_gain
+    kind: constant
+    doc: Pitch command per foot of flare altitude error.
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: "Stiffer than ALT HOLD: the flare must track within a few feet in 10 s."
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 0.3
+    unit: deg/ft
+    min: 0.0
+    max: 5.0
+
+  - id: yaw_damper_gain
+    kind: constant
+    doc: Rudder servo per deg/s of washed-out yaw rate.
+    source: {document: b720b-model-report, figure: 67}
+    provenance: estimated
+    basis: >-
+      With the .22 servo gearing, .44 deg rudder per deg/s: Dutch-roll damping from about .1 to about
+      .4.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 2.0
+    unit: deg/degps
+    min: 0.0
+    max: 20.0
+
+  - id: yaw_rate_washout
+    kind: constant
+    doc: Time constant of the yaw-rate washout.
+    source: {document: b720b-model-report, figure: 67}
+    provenance: estimated
+    basis: >-
+      Passes the Dutch roll (about 1 rad/s), blocks the steady yaw rate of a turn.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 3.0
+    unit: s
+    min: 0.1
+    max: 20.0
+
+  - id: roll_to_yaw_crossfeed
+    kind: constant
+    doc: >-
+      Rudder servo per degree of roll command during GS track (turn coordination).
+    source: {document: b720b-model-report, figure: 67}
+    provenance: estimated
+    basis: Small coordination of localizer corrections.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 0.1
+    unit: deg/deg
+    min: 0.0
+    max: 2.0
+
+  - id: servo_limit
+    kind: constant
+    doc: Autopilot servo travel limit (all three channels).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      Keeps the surfaces inside their stops through the servo gearings (.26, .156, .22).
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 40.0
+    unit: deg
+    min: 1.0
+    max: 90.0
+
+  - id: servo_rate_limit
+    kind: constant
+    doc: Autopilot servo rate limit.
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: About 10 deg/s of elevator through .26 gearing.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 40.0
+    unit: deg/s
+    min: 1.0
+    max: 200.0
+
+  - id: glideslope_capture_hysteresis
+    kind: constant
+    doc: >-
+      Glide-slope error band counted as crossing the centreline for GS AUTO engagement.
+    source: {document: b720b-model-report, figure: 66}
+    provenance: estimated
+    basis: >-
+      The centreline crossing is detected as a sign change; this band absorbs numerical noise.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    value: 0.01
+    unit: deg
+    min: 0.0
+    max: 0.1
+
+  - id: loc_desensitization
+    kind: table
+    doc: >-
+      Localizer-error desensitization gain versus radio altitude (decreasing with decreasing
+      altitude).
+    source: {document: b720b-model-report, section: LOCALIZER, figure: 65}
+    provenance: estimated
+    basis: >-
+      Gain = h/1500 clipped to [0.25, 1]: the localizer's angular sensitivity per foot grows as range
+      shrinks, which on a 3 deg glide path is proportional to height.
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    output: {name: gain, unit: "1"}
+    axes:
+      - {name: h, unit: ft, breakpoints: [0.0, 200.0, 500.0, 1000.0, 1500.0, 2500.0], extrapolation: clamp}
+    data: [0.25, 0.25, 0.333333, 0.666667, 1.0, 1.0]
