@@ -472,6 +472,8 @@ def _load_table(ctx, raw, m):
             if missing:
                 ctx.err(an, f"axis has no '{missing}'", "give name, unit, breakpoints and extrapolation, or ref: <shared axis id>")
                 return False
+        if not okk:
+            return False
         if "extrapolation" not in am:
             ctx.err(an, "axis has no 'extrapolation'", "one of: clamp, linear, error (there is no default)")
             return False

@@ -24,8 +24,8 @@ TEST(CoeffCommandTest, EvaluatesConstantAndFormula) {
   EXPECT_EQ(RunCoeff("cl_elevator", {}, out, err), 0);
   EXPECT_EQ(out.str(), "cl_elevator = 0.0042 [1/deg]\n");
   out.str("");
-  EXPECT_EQ(RunCoeff("dcm_gear", {"flap=50"}, out, err), 0);
-  EXPECT_EQ(out.str(), "dcm_gear = -0.001 [1]\n");
+  EXPECT_EQ(RunCoeff("dcm_gear", {"flap=0"}, out, err), 0);
+  EXPECT_EQ(out.str(), "dcm_gear = 0.014 [1]\n");
 }
 
 TEST(CoeffCommandTest, RejectsBadArguments) {

@@ -1,0 +1,3 @@
+concern: non_utf8
+doc: Bad ÿ byte.
+entries: []

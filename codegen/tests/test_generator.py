@@ -1,0 +1,119 @@
+"""Generator tests: the bad-input corpus, determinism, --check, and edit-to-diff locality."""
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CODEGEN = os.path.dirname(HERE)
+REPO = os.path.dirname(CODEGEN)
+BAD = os.path.join(HERE, "bad")
+CASES = sorted(f[:-5] for f in os.listdir(BAD) if f.endswith(".yaml"))
+
+
+def run(root, *args):
+    return subprocess.run([sys.executable, "-B", "-m", "b720gen", "--root", str(root), *args],
+                          cwd=CODEGEN, capture_output=True, text=True)
+
+
+def make_root(tmp_path, case):
+    root = tmp_path / "repo"
+    (root / "tables" / "aero").mkdir(parents=True)
+    shutil.copy(os.path.join(BAD, case + ".yaml"), root / "tables" / "aero" / (case + ".yaml"))
+    # A generated tree that must survive the failed run byte for byte.
+    g = root / "generated" / "include"
+    g.mkdir(parents=True)
+    (g / "sentinel.h").write_text("// must not change\n")
+    (root / "docs").mkdir()
+    (root / "docs" / "data-sheet.md").write_text("old sheet\n")
+    return root
+
+
+def snapshot(root):
+    out = {}
+    for d in ("generated", "docs"):
+        for dp, _dn, fns in os.walk(root / d):
+            for fn in fns:
+                p = os.path.join(dp, fn)
+                out[os.path.relpath(p, root)] = open(p, "rb").read()
+    return out
+
+
+def test_corpus_is_large_enough():
+    assert len(CASES) >= 15
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_bad_input_is_refused_with_exact_location(tmp_path, case):
+    root = make_root(tmp_path, case)
+    before = snapshot(root)
+    r = run(root, "--write")
+    assert r.returncode == 1, r.stdout + r.stderr
+    expected = open(os.path.join(BAD, case + ".expected_error"), encoding="utf-8").read().strip()
+    first_error = next(l for l in r.stderr.splitlines() if ": error: " in l)
+    assert first_error == expected
+    assert "nothing was written" in r.stderr
+    assert snapshot(root) == before, "a failed run must leave generated/ and docs/ untouched"
+
+
+def test_output_is_deterministic(tmp_path):
+    roots = []
+    for name in ("a", "b"):
+        root = tmp_path / name
+        shutil.copytree(os.path.join(REPO, "tables"), root / "tables")
+        assert run(root, "--write").returncode == 0
+        roots.append(root)
+    assert snapshot(roots[0]) == snapshot(roots[1])
+
+
+def test_committed_generated_tree_is_current():
+    r = run(REPO, "--check")
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr
+
+
+def test_check_reports_hand_edit_and_stale_file(tmp_path):
+    root = tmp_path / "repo"
+    shutil.copytree(os.path.join(REPO, "tables"), root / "tables")
+    assert run(root, "--write").returncode == 0
+    h = root / "generated/include/b720/tables/aero/lift.h"
+    h.write_text(h.read_text().replace("0.0042", "0.0043"))
+    (root / "generated" / "orphan.h").write_text("x\n")
+    r = run(root, "--check")
+    assert r.returncode == 1
+    assert "+inline constexpr double kClElevatorPerDeg = 0.0042;" in r.stdout
+    assert "stale file nobody generates: generated/orphan.h" in r.stdout
+    assert run(root, "--write").returncode == 0
+    assert not (root / "generated" / "orphan.h").exists()
+    assert run(root, "--check").returncode == 0
+
+
+def test_one_value_edit_changes_only_matching_lines(tmp_path):
+    root = tmp_path / "repo"
+    shutil.copytree(os.path.join(REPO, "tables"), root / "tables")
+    assert run(root, "--write").returncode == 0
+    before = snapshot(root)
+    y = root / "tables/aero/lift.yaml"
+    y.write_text(y.read_text().replace("value: .0042", "value: .0044"))
+    r = run(root, "--write")
+    assert r.returncode == 0
+    after = snapshot(root)
+    changed = sorted(p for p in after if after[p] != before.get(p))
+    assert changed == ["docs/data-sheet.md", "generated/MANIFEST.txt", "generated/include/b720/tables/aero/lift.h",
+                       "generated/tests/check_points_test.cc"]
+    import difflib
+    old = before["generated/include/b720/tables/aero/lift.h"].decode().splitlines()
+    new = after["generated/include/b720/tables/aero/lift.h"].decode().splitlines()
+    diff = [l for l in difflib.unified_diff(old, new, lineterm="", n=0) if l[:1] in "+-" and not l.startswith(("+++", "---"))]
+    assert diff == ["-inline constexpr double kClElevatorPerDeg = 0.0042;", "+inline constexpr double kClElevatorPerDeg = 0.0044;"]
+
+
+def test_every_error_is_collected_before_exit(tmp_path):
+    root = tmp_path / "repo"
+    (root / "tables" / "aero").mkdir(parents=True)
+    for case in ("unknown_unit", "nan_value", "keyword_id"):
+        shutil.copy(os.path.join(BAD, case + ".yaml"), root / "tables" / "aero" / (case + ".yaml"))
+    r = run(root, "--write")
+    assert r.returncode == 1
+    assert r.stderr.count(": error: ") >= 3
