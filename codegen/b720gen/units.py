@@ -52,6 +52,9 @@ UNIT_SUFFIX = {
     "1/kt": "per_kt",
     "kt/s": "kt_per_s",
     "deg/s": "degps",
+    "deg/rad": "deg_per_rad",
+    "deg/lbf": "deg_per_lbf",
+    "s/deg": "s_per_deg",
 }
 
 # Suffixes a bare name must not already end with (the generator appends them).

@@ -399,7 +399,7 @@ TEST(CheckPoints, ChElevatorTab) {
 
 TEST(CheckPoints, ChElevatorRate) {
   using namespace b720::tables::aero;
-  ExpectClose(kChElevatorRatePerDeg, -0.00012);
+  ExpectClose(kChElevatorRateSPerDeg, -0.00012);
 }
 
 TEST(CheckPoints, ChAileronBeta) {
@@ -409,7 +409,7 @@ TEST(CheckPoints, ChAileronBeta) {
 
 TEST(CheckPoints, ChAileronRollRate) {
   using namespace b720::tables::aero;
-  ExpectClose(kChAileronRollRatePerDeg, -0.0001);
+  ExpectClose(kChAileronRollRateSPerDeg, -0.0001);
 }
 
 TEST(CheckPoints, ChAileronDelta) {
@@ -424,7 +424,7 @@ TEST(CheckPoints, ChAileronTab) {
 
 TEST(CheckPoints, ChAileronRate) {
   using namespace b720::tables::aero;
-  ExpectClose(kChAileronRatePerDeg, -0.0001);
+  ExpectClose(kChAileronRateSPerDeg, -0.0001);
 }
 
 TEST(CheckPoints, ChRudderBeta) {
@@ -434,7 +434,7 @@ TEST(CheckPoints, ChRudderBeta) {
 
 TEST(CheckPoints, ChRudderYawRate) {
   using namespace b720::tables::aero;
-  ExpectClose(kChRudderYawRatePerDeg, -0.0002);
+  ExpectClose(kChRudderYawRateSPerDeg, -0.0002);
 }
 
 TEST(CheckPoints, ChRudderDelta) {
@@ -449,7 +449,7 @@ TEST(CheckPoints, ChRudderTab) {
 
 TEST(CheckPoints, ChRudderRate) {
   using namespace b720::tables::aero;
-  ExpectClose(kChRudderRatePerDeg, -0.00015);
+  ExpectClose(kChRudderRateSPerDeg, -0.00015);
 }
 
 TEST(CheckPoints, ClBasic) {
@@ -2043,7 +2043,7 @@ TEST(CheckPoints, Gravity) {
 
 TEST(CheckPoints, DegPerRad) {
   using namespace b720::tables::aircraft;
-  ExpectClose(kDegPerRad, 57.3);
+  ExpectClose(kDegPerRadDegPerRad, 57.3);
 }
 
 TEST(CheckPoints, QbarFromVeDivisor) {
@@ -2628,7 +2628,7 @@ TEST(CheckPoints, CableStretchGradient) {
 
 TEST(CheckPoints, CableStretchCorrection) {
   using namespace b720::tables::controls;
-  ExpectClose(kCableStretchCorrectionDegPerDeg, 0.187);
+  ExpectClose(kCableStretchCorrectionDegPerLbf, 0.187);
 }
 
 TEST(CheckPoints, WheelSpringForce) {

@@ -58,7 +58,7 @@ entries:
       report HINGE MOMENT EQUATIONS; report Tables 16-20 (K_e, K_a); public-facts.md section 9 (no
       hinge data found)
     value: -0.00012
-    unit: 1/deg
+    unit: s/deg
 
   - id: ch_aileron_beta
     kind: constant
@@ -82,7 +82,7 @@ entries:
       report HINGE MOMENT EQUATIONS; report Tables 16-20 (K_e, K_a); public-facts.md section 9 (no
       hinge data found)
     value: -0.0001
-    unit: 1/deg
+    unit: s/deg
 
   - id: ch_aileron_delta
     kind: constant
@@ -120,7 +120,7 @@ entries:
       report HINGE MOMENT EQUATIONS; report Tables 16-20 (K_e, K_a); public-facts.md section 9 (no
       hinge data found)
     value: -0.0001
-    unit: 1/deg
+    unit: s/deg
 
   - id: ch_rudder_beta
     kind: constant
@@ -145,7 +145,7 @@ entries:
       report HINGE MOMENT EQUATIONS; report Tables 16-20 (K_e, K_a); public-facts.md section 9 (no
       hinge data found)
     value: -0.0002
-    unit: 1/deg
+    unit: s/deg
 
   - id: ch_rudder_delta
     kind: constant
@@ -181,4 +181,4 @@ entries:
       report HINGE MOMENT EQUATIONS; report Tables 16-20 (K_e, K_a); public-facts.md section 9 (no
       hinge data found)
     value: -0.00015
-    unit: 1/deg
+    unit: s/deg

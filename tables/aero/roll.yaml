@@ -207,7 +207,7 @@ entries:
       on: c_l
       extrapolation: clamp
       branches:
-        - {from: 0.0, to: 1.05, expr: "0.00145 + 0.0 * c_l"}
+        - {from: 0.0, to: 1.05, expr: "0.00145"}
         - {from: 1.05, to: 1.75, expr: "0.00145 * (1.0 - 0.878 * (c_l - 1.05))"}
 
   - id: aileron_aeroelastic_outboard

@@ -247,7 +247,7 @@ entries:
     source: {document: b720b-model-report, section: ACCELERATION EQUATIONS, text: /57.3}
     provenance: report
     value: 57.3
-    unit: "1"
+    unit: deg/rad
 
   - id: qbar_from_ve_divisor
     kind: constant

@@ -106,7 +106,7 @@ entries:
       extrapolation: clamp
       branches:
         - {from: -2000.0, to: 36089.24, expr: "sea_level_temperature - lapse_rate * h + delta_t"}
-        - {from: 36089.24, to: 65617.0, expr: "tropopause_temperature + delta_t + 0.0 * h"}
+        - {from: 36089.24, to: 65617.0, expr: "tropopause_temperature + delta_t"}
 
   - id: atmosphere_pressure
     kind: formula
@@ -155,4 +155,4 @@ entries:
       extrapolation: clamp
       branches:
         - {from: -2000.0, to: 36089.24, expr: "sqrt(heat_capacity_ratio * gas_constant * (sea_level_temperature - lapse_rate * h + delta_t))"}
-        - {from: 36089.24, to: 65617.0, expr: "sqrt(heat_capacity_ratio * gas_constant * (tropopause_temperature + delta_t)) + 0.0 * h"}
+        - {from: 36089.24, to: 65617.0, expr: "sqrt(heat_capacity_ratio * gas_constant * (tropopause_temperature + delta_t))"}

@@ -241,7 +241,7 @@ entries:
     source: {document: b720b-model-report, section: WHEEL FORCE CHARACTERISTICS}
     provenance: report
     value: .187
-    unit: deg/deg
+    unit: deg/lbf
     basis: >-
       Printed without units; read as degrees of wheel per pound of total wheel force.
 

@@ -299,7 +299,7 @@ def roll():
                  output=dict(name="re_rr_i", unit="1"), inputs=[dict(name="ve", unit="kt", range=[60.0, 400.0])], expr="0.91 - 0.00185 * ve"))
     e.append(rep("cl_aileron_outboard", "formula", "Outboard-aileron roll power C_l_dao, per deg: .00145 for 0 <= CL <= 1.05, .00145 [1 - .878 (CL - 1.05)] for 1.05 <= CL <= 1.75.", src(table=7, section="ROLLING MOMENT CHARACTERISTICS"),
                  output=dict(name="c_l_dao", unit="1/deg"), inputs=[dict(name="c_l", unit="1", range=[0.0, 1.75])],
-                 piecewise=dict(on="c_l", extrapolation="clamp", branches=[(0.0, 1.05, "0.00145 + 0.0 * c_l"), (1.05, 1.75, "0.00145 * (1.0 - 0.878 * (c_l - 1.05))")])))
+                 piecewise=dict(on="c_l", extrapolation="clamp", branches=[(0.0, 1.05, "0.00145"), (1.05, 1.75, "0.00145 * (1.0 - 0.878 * (c_l - 1.05))")])))
     e.append(rep("aileron_aeroelastic_outboard", "formula", "Outboard-aileron aeroelastic ratio (R_e/R_r)_o = .865 - .00315 Ve.", src(table=7, section="ROLLING MOMENT CHARACTERISTICS"),
                  output=dict(name="re_rr_o", unit="1"), inputs=[dict(name="ve", unit="kt", range=[60.0, 400.0])], expr="0.865 - 0.00315 * ve"))
     e.append(rep("aileron_outboard_ratio", "formula", "Outboard to inboard aileron deflection ratio da_o/da_i: .05 dF for dF <= 20 deg, 1 + .011 (dF - 20) for 20 <= dF <= 50 deg (locked at flaps up).", src(table=7, figure=50, section="ROLLING MOMENT CHARACTERISTICS"),

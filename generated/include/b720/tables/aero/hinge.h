@@ -30,17 +30,17 @@ inline constexpr double kChElevatorDeltaPerDeg = -0.006;
 /// Section HINGE MOMENT EQUATIONS (estimated)
 inline constexpr double kChElevatorTabPerDeg = 0.01;
 
-/// Elevator hinge moment due to elevator rate, C_he_de-dot. [1/deg]
+/// Elevator hinge moment due to elevator rate, C_he_de-dot. [s/deg]
 /// Section HINGE MOMENT EQUATIONS (estimated)
-inline constexpr double kChElevatorRatePerDeg = -0.00012;
+inline constexpr double kChElevatorRateSPerDeg = -0.00012;
 
 /// Aileron hinge moment due to sideslip, C_ha_beta. [1/deg]
 /// Section HINGE MOMENT EQUATIONS (estimated)
 inline constexpr double kChAileronBetaPerDeg = -0.0002;
 
-/// Aileron hinge moment due to roll rate, C_ha_p, per deg/s. [1/deg]
+/// Aileron hinge moment due to roll rate, C_ha_p, per deg/s. [s/deg]
 /// Section HINGE MOMENT EQUATIONS (estimated)
-inline constexpr double kChAileronRollRatePerDeg = -0.0001;
+inline constexpr double kChAileronRollRateSPerDeg = -0.0001;
 
 /// Aileron hinge moment due to aileron deflection, C_ha_da. [1/deg]
 /// Section HINGE MOMENT EQUATIONS (estimated)
@@ -50,17 +50,17 @@ inline constexpr double kChAileronDeltaPerDeg = -0.0055;
 /// Section HINGE MOMENT EQUATIONS (estimated)
 inline constexpr double kChAileronTabPerDeg = 0.006985;
 
-/// Aileron hinge moment due to aileron rate, C_ha_da-dot, per deg/s. [1/deg]
+/// Aileron hinge moment due to aileron rate, C_ha_da-dot, per deg/s. [s/deg]
 /// Section HINGE MOMENT EQUATIONS (estimated)
-inline constexpr double kChAileronRatePerDeg = -0.0001;
+inline constexpr double kChAileronRateSPerDeg = -0.0001;
 
 /// Rudder hinge moment due to sideslip, C_hr_beta (tab balancing mode only). [1/deg]
 /// Section HINGE MOMENT EQUATIONS (estimated)
 inline constexpr double kChRudderBetaPerDeg = -0.003;
 
-/// Rudder hinge moment due to yaw rate, C_hr_r, per deg/s. [1/deg]
+/// Rudder hinge moment due to yaw rate, C_hr_r, per deg/s. [s/deg]
 /// Section HINGE MOMENT EQUATIONS (estimated)
-inline constexpr double kChRudderYawRatePerDeg = -0.0002;
+inline constexpr double kChRudderYawRateSPerDeg = -0.0002;
 
 /// Rudder hinge moment due to rudder deflection, C_hr_dr. [1/deg]
 /// Section HINGE MOMENT EQUATIONS (estimated)
@@ -70,8 +70,8 @@ inline constexpr double kChRudderDeltaPerDeg = -0.005;
 /// Section HINGE MOMENT EQUATIONS (estimated)
 inline constexpr double kChRudderTabPerDeg = 0.004;
 
-/// Rudder hinge moment due to rudder rate, C_hr_dr-dot, per deg/s. [1/deg]
+/// Rudder hinge moment due to rudder rate, C_hr_dr-dot, per deg/s. [s/deg]
 /// Section HINGE MOMENT EQUATIONS (estimated)
-inline constexpr double kChRudderRatePerDeg = -0.00015;
+inline constexpr double kChRudderRateSPerDeg = -0.00015;
 
 }  // namespace b720::tables::aero

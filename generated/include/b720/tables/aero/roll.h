@@ -190,7 +190,7 @@ inline constexpr double kSpoilerAeroelasticRatioData[21] = {
 /// Piecewise in c_l on [0.0, 1.75], clamp outside.
 [[nodiscard]] inline double ClAileronOutboard(double c_l) noexcept {
   c_l = std::fmin(std::fmax(c_l, 0.0), 1.75);
-  if (c_l < 1.05) return (0.00145 + (0.0 * c_l));  // 0.00145 + 0.0 * c_l
+  if (c_l < 1.05) return 0.00145;  // 0.00145
   return (0.00145 * (1.0 - (0.878 * (c_l - 1.05))));  // 0.00145 * (1.0 - 0.878 * (c_l - 1.05))
 }
 

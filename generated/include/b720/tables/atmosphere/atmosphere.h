@@ -67,7 +67,7 @@ inline constexpr double kTropopausePressurePsf = 472.6799;
 [[nodiscard]] inline double AtmosphereTemperature(double h_ft, double delta_t_degR) noexcept {
   h_ft = std::fmin(std::fmax(h_ft, -2000.0), 65617.0);
   if (h_ft < 36089.24) return ((b720::tables::atmosphere::kSeaLevelTemperatureDegR - (b720::tables::atmosphere::kLapseRateDegRPerFt * h_ft)) + delta_t_degR);  // sea_level_temperature - lapse_rate * h + delta_t
-  return ((b720::tables::atmosphere::kTropopauseTemperatureDegR + delta_t_degR) + (0.0 * h_ft));  // tropopause_temperature + delta_t + 0.0 * h
+  return (b720::tables::atmosphere::kTropopauseTemperatureDegR + delta_t_degR);  // tropopause_temperature + delta_t
 }
 
 /// Ambient pressure at geopotential altitude h (a temperature offset leaves pressure at a given pressure altitude unchanged).
@@ -102,7 +102,7 @@ inline constexpr double kTropopausePressurePsf = 472.6799;
 [[nodiscard]] inline double AtmosphereSoundSpeed(double h_ft, double delta_t_degR) noexcept {
   h_ft = std::fmin(std::fmax(h_ft, -2000.0), 65617.0);
   if (h_ft < 36089.24) return std::sqrt(((b720::tables::atmosphere::kHeatCapacityRatio * b720::tables::atmosphere::kGasConstantFt2PerS2DegR) * ((b720::tables::atmosphere::kSeaLevelTemperatureDegR - (b720::tables::atmosphere::kLapseRateDegRPerFt * h_ft)) + delta_t_degR)));  // sqrt(heat_capacity_ratio * gas_constant * (sea_level_temperature - lapse_rate * h + delta_t))
-  return (std::sqrt(((b720::tables::atmosphere::kHeatCapacityRatio * b720::tables::atmosphere::kGasConstantFt2PerS2DegR) * (b720::tables::atmosphere::kTropopauseTemperatureDegR + delta_t_degR))) + (0.0 * h_ft));  // sqrt(heat_capacity_ratio * gas_constant * (tropopause_temperature + delta_t)) + 0.0 * h
+  return std::sqrt(((b720::tables::atmosphere::kHeatCapacityRatio * b720::tables::atmosphere::kGasConstantFt2PerS2DegR) * (b720::tables::atmosphere::kTropopauseTemperatureDegR + delta_t_degR)));  // sqrt(heat_capacity_ratio * gas_constant * (tropopause_temperature + delta_t))
 }
 
 }  // namespace b720::tables::atmosphere

@@ -170,9 +170,9 @@ inline constexpr double kCableStretchBaseLbfPerDeg = 0.025;
 /// Section WHEEL FORCE CHARACTERISTICS (report)
 inline constexpr double kCableStretchGradientLbfPerDeg = 7.92;
 
-/// Wheel angle correction for cable stretch: dw' = dw + .187 sum(forces). [deg/deg]
+/// Wheel angle correction for cable stretch: dw' = dw + .187 sum(forces). [deg/lbf]
 /// Section WHEEL FORCE CHARACTERISTICS (report)
-inline constexpr double kCableStretchCorrectionDegPerDeg = 0.187;
+inline constexpr double kCableStretchCorrectionDegPerLbf = 0.187;
 
 /// Combined trim and centering spring wheel force versus wheel angle (trim at neutral; positive is right wheel).
 /// Figure 44 (estimated)
