@@ -20,6 +20,8 @@ if(NOT _b720_py_ok EQUAL 0)
 endif()
 
 find_package(CLI11 CONFIG REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 
 include(cmake/codegen.cmake)

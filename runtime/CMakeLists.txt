@@ -1,7 +1,26 @@
 # SPDX-License-Identifier: MIT
-add_library(b720_cli STATIC src/cli/coeff_command.cc)
+# Data flows one way: generated tables -> model -> simulation -> CLI.
+add_library(b720_model STATIC
+  src/atmosphere/air_data.cc
+  src/aero/coefficients.cc
+  src/engine/engines.cc
+  src/eom/aircraft_model.cc)
+target_include_directories(b720_model PUBLIC include)
+target_link_libraries(b720_model PUBLIC b720_tables)
+
+add_library(b720_sim STATIC
+  src/sim/integrator.cc
+  src/sim/trim.cc
+  src/sim/linearize.cc
+  src/sim/scenario.cc
+  src/sim/envelope.cc
+  src/sim/runner.cc
+  src/sim/json.cc)
+target_link_libraries(b720_sim PUBLIC b720_model Eigen3::Eigen yaml-cpp)
+
+add_library(b720_cli STATIC src/cli/coeff_command.cc src/cli/flight_commands.cc)
 target_include_directories(b720_cli PUBLIC include)
-target_link_libraries(b720_cli PUBLIC b720_tables CLI11::CLI11)
+target_link_libraries(b720_cli PUBLIC b720_tables b720_sim CLI11::CLI11)
 
 add_executable(b720 src/cli/main.cc)
 target_link_libraries(b720 PRIVATE b720_cli)

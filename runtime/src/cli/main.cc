@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "b720/cli/coeff_command.h"
+#include "b720/cli/flight_commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"b720: Boeing 720B nonlinear simulation (DOT/TSC model)"};
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   coeff->add_flag("--list", list, "List every id with its units and provenance");
 
   auto* data = app.add_subcommand("data", "Print the provenance summary of the data set");
+  const auto flight = b720::cli::AddFlightCommands(app);
 
   CLI11_PARSE(app, argc, argv);
 
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
     }
     return b720::cli::RunCoeff(id, assignments, std::cout, std::cerr);
   }
+  if (const int rc = b720::cli::RunFlightCommand(flight); rc >= 0) return rc;
   if (data->parsed()) {
     b720::cli::PrintDataSummary(std::cout);
     return 0;

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Aerodynamic coefficient build-ups of report Tables 4-9, in stability axes.
+// Forces first (CL, CD, CY), then moments (Cl, Cm, Cn): the moments need alpha-dot and
+// beta-dot, which the force equations give, so there is no algebraic loop.
+
+namespace b720::aero {
+
+/// Flight condition and surface positions, in the report's units.
+struct AeroInput {
+  double alpha_deg, beta_deg, mach, h_ft, ve_kt;
+  double flap_deg, le_flap, gear;    ///< le_flap and gear run 0 (retracted) .. 1 (extended)
+  double stabilizer_deg, elevator_deg;
+  double aileron_inboard_deg, aileron_outboard_deg;
+  double rudder_deg, spoiler_deg;    ///< spoiler signed: + right-wing spoilers up
+  double airbrake_inboard_deg, airbrake_outboard_deg;
+  double k_ground;                   ///< ground-effect factor K (Figure 6)
+  double p_degps, q_degps, r_degps;  ///< stability-axis rates
+  double b_over_2v_s, c_over_2v_s;   ///< b/(2V) and c/(2V)
+  double thrust_lbf[4];
+};
+
+struct ForceCoefficients {
+  double c_l, c_d, c_y;
+};
+
+struct MomentCoefficients {
+  double c_roll, c_m, c_n;
+};
+
+/// Wheel angle implied by an inboard-aileron angle (no-air-load gearing, Table 17).
+[[nodiscard]] double WheelFromAileron(double aileron_inboard_deg) noexcept;
+
+[[nodiscard]] ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept;
+
+[[nodiscard]] MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, double c_l, double alpha_dot_degps,
+                                                           double beta_dot_degps) noexcept;
+
+}  // namespace b720::aero

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Four JT3D engines (tables/engine/engine.yaml): commanded thrust from throttle, Mach and
+// altitude, and first-order spool dynamics whose time constant depends on thrust level.
+
+namespace b720::engine {
+
+/// Steady thrust [lbf] one engine settles to at this throttle (0 idle .. 1 take-off).
+[[nodiscard]] double CommandedThrust(double throttle, double mach, double h_ft) noexcept;
+
+/// d(thrust)/dt [lbf/s] toward the commanded thrust.
+[[nodiscard]] double ThrustRate(double thrust_lbf, double commanded_lbf, double mach, double h_ft) noexcept;
+
+/// Throttle that gives `thrust_lbf` in steady state (inverse of CommandedThrust, bisection).
+[[nodiscard]] double ThrottleForThrust(double thrust_lbf, double mach, double h_ft) noexcept;
+
+}  // namespace b720::engine

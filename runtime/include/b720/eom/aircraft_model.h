@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The 720B continuous flight-regime model (report AIRCRAFT MODEL): assembles air data,
+// aerodynamics, engines and configuration into the state derivative. See
+// docs/equations.md for the equations and their sources.
+
+#include "b720/eom/state.h"
+
+namespace b720::eom {
+
+/// State derivative and outputs at (x, u). No heap allocation.
+void Derivatives(const StateVector& x, const Controls& u, const Environment& env, const ModelOptions& opt,
+                 StateVector* xdot, Outputs* y) noexcept;
+
+/// Leading-edge flap position the flap lever schedules (extended whenever trailing-edge flaps are out).
+[[nodiscard]] double ScheduledLeFlap(double flap_cmd_deg) noexcept;
+
+}  // namespace b720::eom

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Rigid-body core, independent of the 720B's data.
+// Frames: body axes x forward along the fuselage reference line, y right, z down;
+// NED earth axes (flat, non-rotating Earth, report ASSUMPTIONS b). Euler angles
+// psi, theta, phi in that order rotate NED into body (report EULER ANGLES).
+// Equations: Stevens, Lewis & Johnson, "Aircraft Control and Simulation", 3rd ed.,
+// eq. (1.7-18) rotational with Ixz, (1.4-4) Euler kinematics, (1.3-20) direction cosines.
+
+#include <cmath>
+
+namespace b720::eom {
+
+struct Vec3 {
+  double x, y, z;
+};
+
+/// Inertia coefficients c1..c9 of Stevens & Lewis (1.7-18), precomputed once.
+struct InertiaCoefficients {
+  double c1, c2, c3, c4, c5, c6, c7, c8, c9;
+};
+
+[[nodiscard]] constexpr InertiaCoefficients MakeInertiaCoefficients(double ix, double iy, double iz, double ixz) noexcept {
+  const double gam = ix * iz - ixz * ixz;
+  return InertiaCoefficients{((iy - iz) * iz - ixz * ixz) / gam, ((ix - iy + iz) * ixz) / gam, iz / gam, ixz / gam,
+                             (iz - ix) / iy, ixz / iy, 1.0 / iy, (ix * (ix - iy) + ixz * ixz) / gam, ix / gam};
+}
+
+/// Body angular accelerations [rad/s^2] from body rates [rad/s] and moments [ft lbf].
+[[nodiscard]] constexpr Vec3 BodyRateDerivatives(const InertiaCoefficients& c, const Vec3& w, const Vec3& m) noexcept {
+  const double p = w.x, q = w.y, r = w.z;
+  return Vec3{(c.c1 * r + c.c2 * p) * q + c.c3 * m.x + c.c4 * m.z,
+              c.c5 * p * r - c.c6 * (p * p - r * r) + c.c7 * m.y,
+              (c.c8 * p - c.c2 * r) * q + c.c4 * m.x + c.c9 * m.z};
+}
+
+/// Euler-angle rates [rad/s] (phi, theta, psi) from body rates. Singular at theta = +-90 deg.
+[[nodiscard]] inline Vec3 EulerRates(double phi, double theta, const Vec3& w) noexcept {
+  const double sp = std::sin(phi), cp = std::cos(phi);
+  const double tt = std::tan(theta), ct = std::cos(theta);
+  return Vec3{w.x + tt * (w.y * sp + w.z * cp), w.y * cp - w.z * sp, (w.y * sp + w.z * cp) / ct};
+}
+
+/// Body vector rotated into NED (ned_R_b * v_b).
+[[nodiscard]] inline Vec3 BodyToNed(double phi, double theta, double psi, const Vec3& v) noexcept {
+  const double sf = std::sin(phi), cf = std::cos(phi), st = std::sin(theta), ct = std::cos(theta);
+  const double ss = std::sin(psi), cs = std::cos(psi);
+  return Vec3{ct * cs * v.x + (sf * st * cs - cf * ss) * v.y + (cf * st * cs + sf * ss) * v.z,
+              ct * ss * v.x + (sf * st * ss + cf * cs) * v.y + (cf * st * ss - sf * cs) * v.z,
+              -st * v.x + sf * ct * v.y + cf * ct * v.z};
+}
+
+}  // namespace b720::eom

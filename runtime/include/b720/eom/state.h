@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The simulation state vector, its inputs, and the per-step outputs.
+// Angles are radians and rates rad/s inside the state; every interface that a person
+// reads (CSV, JSON, scenario YAML, CLI) uses degrees and knots, converted in b720/units.h.
+
+#include <array>
+#include <cstddef>
+
+namespace b720::eom {
+
+/// Indices into the state vector. The order is fixed: CSV columns, linearisation and
+/// golden files follow it.
+enum StateIndex : std::size_t {
+  kV = 0,       ///< true airspeed [ft/s]
+  kAlpha,       ///< angle of attack to the FRL [rad]
+  kBeta,        ///< sideslip [rad]
+  kP,           ///< body roll rate [rad/s]
+  kQ,           ///< body pitch rate [rad/s]
+  kR,           ///< body yaw rate [rad/s]
+  kPhi,         ///< roll angle [rad]
+  kTheta,       ///< pitch angle [rad]
+  kPsi,         ///< heading [rad]
+  kNorth,       ///< [ft]
+  kEast,        ///< [ft]
+  kH,           ///< altitude of the cg [ft]
+  kThrust1,     ///< net thrust, engine 1 (left outboard) [lbf]
+  kThrust2,     ///< engine 2 (left inboard)
+  kThrust3,     ///< engine 3 (right inboard)
+  kThrust4,     ///< engine 4 (right outboard)
+  kFlap,        ///< trailing-edge flap angle [deg]
+  kGear,        ///< gear extension, 0 up .. 1 down
+  kAirbrake,    ///< speed-brake (symmetric spoiler) angle [deg]
+  kLeFlap,      ///< leading-edge flap extension, 0 .. 1
+  kStabilizer,  ///< stabilizer incidence to the FRL [deg]
+  kStateCount
+};
+
+using StateVector = std::array<double, kStateCount>;
+
+/// Number of states of the rigid body plus engines (what linearisation perturbs).
+inline constexpr std::size_t kDynamicStateCount = kThrust4 + 1;
+
+/// Pilot or scenario commands, in the report's units. Surfaces are direct positions
+/// (the manual flight-control system of the autopilot issue maps column/wheel/pedal).
+struct Controls {
+  double elevator_deg = 0.0;        ///< + trailing edge down, relative to the stabilizer
+  double stabilizer_cmd_deg = -4.0; ///< commanded incidence; the stabilizer moves at its trim rate
+  double aileron_deg = 0.0;         ///< inboard aileron; + rolls right
+  double rudder_deg = 0.0;          ///< + trailing edge left (nose left)
+  double spoiler_deg = 0.0;         ///< lateral spoiler, signed: + right-wing spoilers up
+  double airbrake_cmd_deg = 0.0;    ///< speed-brake handle
+  std::array<double, 4> throttle{0.5, 0.5, 0.5, 0.5};  ///< 0 idle .. 1 take-off
+  double flap_cmd_deg = 0.0;
+  double gear_cmd = 0.0;            ///< 0 up, 1 down
+  double le_flap_cmd = -1.0;        ///< -1: scheduled with the trailing-edge flaps; else 0 or 1
+};
+
+/// Constant environment of a run.
+struct Environment {
+  double delta_t_degR = 0.0;       ///< temperature offset from US 1976
+  double wind_north_fps = 0.0;     ///< steady wind, velocity of the air over the ground
+  double wind_east_fps = 0.0;
+  double wind_down_fps = 0.0;
+  double runway_elevation_ft = 0.0;
+};
+
+/// Switches for the physics checks (ballistic flight with aerodynamics and thrust off).
+struct ModelOptions {
+  bool aerodynamics = true;
+  bool propulsion = true;
+};
+
+/// Everything a derivative evaluation computes besides the state derivative.
+struct Outputs {
+  double qbar_psf, mach, ve_kt, density_slugpft3, sound_speed_fps;
+  double u_fps, v_fps, w_fps;
+  double c_l, c_d, c_y, c_roll, c_m, c_n;
+  double alpha_dot_radps, beta_dot_radps;
+  double w_dot_fps2;       ///< report ACCELERATION EQUATIONS: vertical acceleration at the cg
+  double w_dot_accel_fps2; ///< at the accelerometer station
+  double a_n_fps2;         ///< measured normal acceleration (body z specific force, + down)
+  double n_y, n_z;         ///< load factors: lateral, and normal (+1 in level flight)
+  double h_dot_fps, gamma_rad, ground_speed_fps;
+  double h_gear_ft;        ///< main-gear contact point above the runway
+  double h_dot_gear_fps;
+  double k_ground;         ///< ground-effect factor K
+  double aileron_outboard_deg, airbrake_inboard_deg, airbrake_outboard_deg;
+  std::array<double, 4> thrust_cmd_lbf;
+};
+
+}  // namespace b720::eom

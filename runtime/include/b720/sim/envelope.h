@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Envelope monitor: the report's flight regime (tables/aircraft/envelope.yaml). Leaving
+// it is reported with time, variable and value, since the data are not valid there.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "b720/eom/state.h"
+
+namespace b720::sim {
+
+struct EnvelopeEvent {
+  double t_s;
+  std::string variable;
+  double value;
+  double limit;
+  bool left;  ///< true when leaving the range, false when coming back
+};
+
+class EnvelopeMonitor {
+ public:
+  /// Checks one sample; appends an event per boundary crossing. Returns true while outside anywhere.
+  bool Check(double t_s, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y);
+  const std::vector<EnvelopeEvent>& events() const { return events_; }
+
+ private:
+  static constexpr int kVariables = 12;
+  std::array<bool, kVariables> outside_{};
+  std::vector<EnvelopeEvent> events_;
+};
+
+}  // namespace b720::sim

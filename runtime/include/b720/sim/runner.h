@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Runs a scenario: fixed-step integration, output sampling, NaN guard, touchdown
+// detection on the main-gear height, envelope monitor; CSV written as the run goes and
+// a JSON summary at the end (or at the failure point).
+
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "b720/eom/state.h"
+#include "b720/sim/envelope.h"
+#include "b720/sim/scenario.h"
+
+namespace b720::sim {
+
+struct Touchdown {
+  double t_s;
+  double distance_past_threshold_ft, lateral_offset_ft;
+  double sink_rate_fps, pitch_deg, bank_deg, airspeed_kt, ve_kt;
+  double north_ft, east_ft;
+};
+
+enum class RunStatus { kCompleted, kTouchdown, kDiverged, kEnvelopeError };
+
+struct RunOutcome {
+  RunStatus status = RunStatus::kCompleted;
+  std::string message;
+  double t_end_s = 0.0;
+  eom::StateVector x_end{};
+  eom::Controls u_end{};
+  eom::Outputs y_end{};
+  std::vector<EnvelopeEvent> envelope_events;
+  std::optional<Touchdown> touchdown;
+  long steps = 0;
+};
+
+/// One output sample: the CSV row's content.
+using RowSink = std::function<void(double t_s, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y)>;
+
+/// Integrates the scenario, calling `sink` at the output rate (first row at t = 0).
+RunOutcome Simulate(const Scenario& sc, const RowSink& sink);
+
+/// CSV header (names carry units) and one row, fixed column order.
+std::string CsvHeader();
+void AppendCsvRow(std::string* out, double t_s, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y);
+
+struct RunOptions {
+  std::string csv_path;      ///< empty: no CSV
+  std::string summary_path;  ///< empty: no summary file
+};
+
+struct RunResult {
+  int exit_code = 0;
+  std::string report;  ///< human-readable end-of-run report
+  RunOutcome outcome;
+};
+
+RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ostream& err);
+
+/// The summary JSON text (end state, envelope events, touchdown).
+std::string SummaryJson(const Scenario& sc, const RunOutcome& out);
+
+}  // namespace b720::sim

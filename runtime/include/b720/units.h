@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Unit conversions, stated once. Interfaces keep the report's units (ft, slug, lbf,
+// deg, kt); the equations of motion run in ft, slug, lbf, s and radians.
+
+#include <numbers>
+
+namespace b720::units {
+
+inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+/// International knot: 1852 m/h over 0.3048 m/ft.
+inline constexpr double kFpsPerKt = 1852.0 / 3600.0 / 0.3048;
+
+[[nodiscard]] constexpr double DegToRad(double deg) noexcept { return deg * kRadPerDeg; }
+[[nodiscard]] constexpr double RadToDeg(double rad) noexcept { return rad * kDegPerRad; }
+[[nodiscard]] constexpr double KtToFps(double kt) noexcept { return kt * kFpsPerKt; }
+[[nodiscard]] constexpr double FpsToKt(double fps) noexcept { return fps / kFpsPerKt; }
+
+}  // namespace b720::units

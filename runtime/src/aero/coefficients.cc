@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+#include "b720/aero/coefficients.h"
+
+#include <cmath>
+
+#include "b720/tables/aero/drag.h"
+#include "b720/tables/aero/lift.h"
+#include "b720/tables/aero/pitch.h"
+#include "b720/tables/aero/roll.h"
+#include "b720/tables/aero/side.h"
+#include "b720/tables/aero/yaw.h"
+#include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/common/axes.h"
+#include "b720/tables/controls/aileron.h"
+
+namespace b720::aero {
+namespace {
+
+namespace t = b720::tables::aero;
+namespace tc = b720::tables::common;
+
+// Figures 9, 12 and 16 (flaps down) start at flaps 30; the report allows linear
+// interpolation between the flaps-up and flaps-down airbrake data.
+constexpr double kFlapsDownDataStartDeg = 30.0;
+
+double FlapsDownWeight(double flap_deg) noexcept {
+  const double w = flap_deg / kFlapsDownDataStartDeg;
+  return w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);
+}
+
+// Distance from the .25 MAC reference to the cg over the chord, + cg forward (report notation 'a').
+constexpr double kCgShiftOverChord = 0.25 - tables::aircraft::kCgPosition;
+
+}  // namespace
+
+double WheelFromAileron(double aileron_inboard_deg) noexcept {
+  return aileron_inboard_deg / (tables::controls::kAilTabPerWheelDegPerDeg * tables::controls::kAileronPerTabDegPerDeg);
+}
+
+ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept {
+  // Shared axes are located once and reused by every table on them (prelookup).
+  const tables::Index mach_t11 = tc::LocateMachTable11(in.mach);
+  const tables::Index h_t11 = tc::LocateAltitudeTable11(in.h_ft);
+  const tables::Index flap3 = tc::LocateFlapThree(in.flap_deg);
+  const double w_down = FlapsDownWeight(in.flap_deg);
+
+  // Lift, Table 4.
+  double c_l = t::ClBasic(in.alpha_deg, in.flap_deg) + t::Dcl0MachAltitudeAt(mach_t11, h_t11) +
+               t::DclaMachAltitudeAt(mach_t11, h_t11) * in.alpha_deg +
+               t::kClStabilizerPerDeg * (in.stabilizer_deg - t::kStabilizerReferenceDeg) +
+               t::kClElevatorPerDeg * in.elevator_deg + t::DclGroundEffect(in.k_ground, in.flap_deg, in.alpha_deg);
+  const double dcl_ab_up = t::DclAirbrakeInboardFlapsUp(in.airbrake_inboard_deg, in.mach, in.h_ft) +
+                           t::DclAirbrakeOutboardFlapsUp(in.airbrake_outboard_deg, in.mach, in.h_ft);
+  const double dcl_ab_down = t::DclAirbrakeFlapsDown(in.airbrake_inboard_deg, in.flap_deg) +
+                             t::DclAirbrakeFlapsDown(in.airbrake_outboard_deg, in.flap_deg);
+  c_l += (1.0 - w_down) * dcl_ab_up + w_down * dcl_ab_down;
+
+  // Drag, Table 5. Table 14 is given for right rudder only; mirror it for left rudder.
+  const double beta_for_table = in.rudder_deg >= 0.0 ? in.beta_deg : -in.beta_deg;
+  const double dcd_ab_up = t::DcdAirbrakeFlapsUp(in.airbrake_inboard_deg, c_l) + t::DcdAirbrakeFlapsUp(in.airbrake_outboard_deg, c_l);
+  const double dcd_ab_down = t::DcdAirbrakeFlapsDown(in.airbrake_inboard_deg, in.flap_deg) +
+                             t::DcdAirbrakeFlapsDown(in.airbrake_outboard_deg, in.flap_deg);
+  const double c_d = t::CdBasic(c_l, in.flap_deg, in.le_flap) + t::kDcdMach +
+                     in.k_ground * t::DcdGroundEffectBar(c_l, in.flap_deg) +
+                     (1.0 - w_down) * dcd_ab_up + w_down * dcd_ab_down + in.gear * t::kDcdGear +
+                     t::DcdSideslip(beta_for_table, std::fabs(in.rudder_deg));
+
+  // Side force (text of SIDE FORCE CHARACTERISTICS).
+  const tables::Index cl_lat = tc::LocateClLateral(c_l);
+  const double wheel_deg = WheelFromAileron(in.aileron_inboard_deg);
+  const double c_y = t::CySideslipAt(cl_lat, flap3) * in.beta_deg +
+                     in.b_over_2v_s * t::CyRollRate(c_l, in.flap_deg, in.mach, in.h_ft) * in.p_degps +
+                     in.b_over_2v_s * t::CyYawRateAt(cl_lat) * in.r_degps + t::CyWheelAt(cl_lat, flap3) * wheel_deg +
+                     t::kDcyAileronPerDeg * in.aileron_inboard_deg + t::kCyRudderPerDeg * in.rudder_deg;
+  return ForceCoefficients{c_l, c_d, c_y};
+}
+
+MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, double c_l, double alpha_dot_degps,
+                                             double beta_dot_degps) noexcept {
+  const tables::Index flap3 = tc::LocateFlapThree(in.flap_deg);
+  const tables::Index cl_lat = tc::LocateClLateral(c_l);
+  const double w_down = FlapsDownWeight(in.flap_deg);
+  const double a_c = kCgShiftOverChord;
+
+  // Pitching moment, Table 6.
+  const double dcm_ab_up = t::DcmAirbrakeInboardFlapsUp(in.airbrake_inboard_deg, in.mach, in.h_ft) +
+                           t::DcmAirbrakeOutboardFlapsUp(in.airbrake_outboard_deg, in.mach, in.h_ft);
+  const double dcm_ab_down = t::DcmAirbrakeFlapsDown(in.airbrake_inboard_deg) + t::DcmAirbrakeFlapsDown(in.airbrake_outboard_deg);
+  const double c_m = t::CmBasic(in.alpha_deg, in.flap_deg, in.le_flap) + t::Dcm0MachAltitude(in.mach, in.h_ft) +
+                     t::DcmAlpha(in.mach, in.h_ft) * in.alpha_deg +
+                     t::CmStabilizer(in.mach) * (in.stabilizer_deg - t::kStabilizerReferenceDeg) +
+                     t::DcmElevator(in.elevator_deg, in.ve_kt) + t::DcmCgShift(in.mach, in.h_ft, in.flap_deg) * a_c +
+                     t::DcmAlphaCgShift(in.mach, in.h_ft) * a_c * in.alpha_deg +
+                     // The report gives dCm_GE for the flaps-down condition only.
+                     w_down * t::DcmGroundEffect(in.k_ground, c_l) + (1.0 - w_down) * dcm_ab_up + w_down * dcm_ab_down +
+                     in.gear * t::DcmGear(in.flap_deg) + in.c_over_2v_s * t::CmAlphaDot(in.mach, in.h_ft) * alpha_dot_degps +
+                     in.c_over_2v_s * t::CmThetaDot(in.mach, in.h_ft) * in.q_degps +
+                     // dCm_T holds the thrust-line moment: the force equations add no T l_E moment.
+                     t::DcmThrust(in.thrust_lbf[0], in.thrust_lbf[1], in.thrust_lbf[2], in.thrust_lbf[3], in.ve_kt);
+
+  // Rolling moment, Table 7.
+  const double spoiler_mag = std::fabs(in.spoiler_deg);
+  const double spoiler_sign = in.spoiler_deg >= 0.0 ? 1.0 : -1.0;
+  const double c_roll =
+      t::ClSideslip(in.beta_deg, c_l, in.flap_deg) +
+      in.b_over_2v_s * t::ClRollRate(in.ve_kt) * in.p_degps +
+      in.b_over_2v_s * t::ClYawRate(c_l, in.flap_deg) * in.r_degps +
+      spoiler_sign * t::SpoilerAeroelasticRatio(in.ve_kt, in.h_ft) * t::DclSpoilerBar(spoiler_mag, in.flap_deg) +
+      t::AileronAeroelasticInboard(in.ve_kt) * t::ClAileronInboard(c_l, in.flap_deg) * in.aileron_inboard_deg +
+      t::AileronAeroelasticOutboard(in.ve_kt) * t::ClAileronOutboard(c_l) * in.aileron_outboard_deg +
+      t::ClRudder(in.flap_deg, c_l) * in.rudder_deg;
+
+  // Yawing moment, Table 9.
+  const double wheel_deg = WheelFromAileron(in.aileron_inboard_deg);
+  const double c_n = t::CnSideslip(c_l, in.flap_deg, in.gear) * in.beta_deg +
+                     in.b_over_2v_s * t::kCnSideslipRatePerDeg * beta_dot_degps +
+                     in.b_over_2v_s * t::CnRollRateAt(cl_lat, flap3) * in.p_degps +
+                     in.b_over_2v_s * t::CnYawRateAt(cl_lat, flap3) * in.r_degps + t::kCnRudderPerDeg * in.rudder_deg +
+                     t::CnWheelAt(cl_lat, flap3) * wheel_deg;
+  return MomentCoefficients{c_roll, c_m, c_n};
+}
+
+}  // namespace b720::aero

@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: MIT
+#include "b720/cli/flight_commands.h"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "b720/eom/state.h"
+#include "b720/sim/json.h"
+#include "b720/sim/linearize.h"
+#include "b720/sim/runner.h"
+#include "b720/sim/scenario.h"
+#include "b720/sim/trim.h"
+#include "b720/units.h"
+
+namespace b720::cli {
+namespace {
+
+using namespace b720::sim;
+using namespace b720::eom;
+using units::RadToDeg;
+
+struct TrimArgs {
+  TrimRequest req;
+  std::string gear = "up";
+  std::string pitch = "stabilizer";
+  double mach = -1.0, keas = -1.0;
+  bool json = false;
+};
+
+// One options struct per parsed subcommand, alive for the app's lifetime.
+TrimArgs g_trim, g_lin;
+struct RunArgs {
+  std::string scenario, csv, summary;
+} g_run;
+
+void AddTrimOptions(CLI::App* c, TrimArgs* a) {
+  c->add_option("--altitude-ft", a->req.altitude_ft, "Altitude [ft]")->required();
+  auto* m = c->add_option("--mach", a->mach, "Mach number");
+  auto* k = c->add_option("--keas", a->keas, "Equivalent airspeed [kt]");
+  m->excludes(k);
+  c->add_option("--flaps", a->req.flaps_deg, "Trailing-edge flaps [deg]")->default_val(0.0);
+  c->add_option("--gear", a->gear, "up or down")->check(CLI::IsMember({"up", "down"}))->default_val("up");
+  c->add_option("--gamma-deg", a->req.gamma_deg, "Flight-path angle [deg]")->default_val(0.0);
+  c->add_option("--bank-deg", a->req.bank_deg, "Bank angle for a steady coordinated turn [deg]")->default_val(0.0);
+  c->add_option("--trim-with", a->pitch, "stabilizer (elevator held at 0) or elevator (stabilizer held)")
+      ->check(CLI::IsMember({"stabilizer", "elevator"}))->default_val("stabilizer");
+  c->add_option("--stabilizer-deg", a->req.fixed_stabilizer_deg, "Stabilizer when trimming with the elevator")->default_val(-4.0);
+  c->add_flag("--json", a->json, "Print one JSON object");
+}
+
+bool Finish(TrimArgs* a) {
+  if ((a->mach > 0.0) == (a->keas > 0.0)) {
+    std::cerr << "b720: error: give exactly one of --mach or --keas (positive)\n";
+    return false;
+  }
+  a->req.mach = a->mach;
+  a->req.keas = a->keas > 0.0 ? a->keas : 0.0;
+  a->req.gear_down = a->gear == "down";
+  a->req.pitch_trim = a->pitch == "elevator" ? PitchTrim::kElevator : PitchTrim::kStabilizer;
+  return true;
+}
+
+void WriteTrimJson(JsonWriter& j, const TrimResult& r) {
+  j.Key("converged").Value(r.converged);
+  j.Key("message").Value(r.message);
+  j.Key("iterations").Value(r.iterations);
+  j.Key("residual").Value(r.residual);
+  j.Key("altitude_ft").Value(r.x[kH]);
+  j.Key("airspeed_fps").Value(r.x[kV]);
+  j.Key("mach").Value(r.y.mach);
+  j.Key("ve_kt").Value(r.y.ve_kt);
+  j.Key("alpha_deg").Value(RadToDeg(r.x[kAlpha]));
+  j.Key("beta_deg").Value(RadToDeg(r.x[kBeta]));
+  j.Key("theta_deg").Value(RadToDeg(r.x[kTheta]));
+  j.Key("phi_deg").Value(RadToDeg(r.x[kPhi]));
+  j.Key("gamma_deg").Value(RadToDeg(r.y.gamma_rad));
+  j.Key("turn_rate_degps").Value(RadToDeg(r.turn_rate_radps));
+  j.Key("elevator_deg").Value(r.u.elevator_deg);
+  j.Key("stabilizer_deg").Value(r.x[kStabilizer]);
+  j.Key("aileron_deg").Value(r.u.aileron_deg);
+  j.Key("rudder_deg").Value(r.u.rudder_deg);
+  j.Key("throttle").BeginArray();
+  for (double t : r.u.throttle) j.Value(t);
+  j.EndArray();
+  j.Key("thrust_lbf").BeginArray();
+  for (int i = 0; i < 4; ++i) j.Value(r.x[kThrust1 + i]);
+  j.EndArray();
+  j.Key("c_l").Value(r.y.c_l);
+  j.Key("c_d").Value(r.y.c_d);
+  j.Key("n_z").Value(r.y.n_z);
+}
+
+int RunTrim(TrimArgs& a) {
+  if (!Finish(&a)) return 2;
+  const TrimResult r = Trim(a.req);
+  if (a.json) {
+    JsonWriter j;
+    j.BeginObject();
+    WriteTrimJson(j, r);
+    j.EndObject();
+    std::cout << j.str() << "\n";
+  } else {
+    std::printf("trim %s at %.0f ft, %.1f KEAS (Mach %.3f), flaps %.0f, gear %s, gamma %.2f deg, bank %.1f deg\n",
+                r.converged ? "converged" : "FAILED", r.x[kH], r.y.ve_kt, r.y.mach, a.req.flaps_deg, a.gear.c_str(),
+                a.req.gamma_deg, a.req.bank_deg);
+    if (!r.converged) std::printf("  %s\n", r.message.c_str());
+    std::printf("  alpha %.4f deg  theta %.4f deg  beta %.4f deg\n", RadToDeg(r.x[kAlpha]), RadToDeg(r.x[kTheta]), RadToDeg(r.x[kBeta]));
+    std::printf("  stabilizer %.4f deg  elevator %.4f deg  aileron %.4f deg  rudder %.4f deg\n", r.x[kStabilizer], r.u.elevator_deg,
+                r.u.aileron_deg, r.u.rudder_deg);
+    std::printf("  throttle %.4f  thrust per engine %.1f lbf  CL %.4f  CD %.5f  n_z %.4f  turn rate %.4f deg/s\n", r.throttle,
+                r.x[kThrust1], r.y.c_l, r.y.c_d, r.y.n_z, RadToDeg(r.turn_rate_radps));
+    std::printf("  residual (largest steady-state derivative) %.3g after %d Newton iterations\n", r.residual, r.iterations);
+  }
+  return r.converged ? 0 : 1;
+}
+
+int RunLinearize(TrimArgs& a) {
+  if (!Finish(&a)) return 2;
+  const TrimResult r = Trim(a.req);
+  if (!r.converged) {
+    std::cerr << "b720 linearize: error: trim failed: " << r.message << "\n";
+    return 1;
+  }
+  const Linearization lin = Linearize(r.x, r.u, a.req.env);
+  if (a.json) {
+    JsonWriter j;
+    j.BeginObject();
+    j.Key("trim").BeginObject();
+    WriteTrimJson(j, r);
+    j.EndObject();
+    j.Key("modes").BeginArray();
+    for (const auto& m : lin.modes) {
+      j.BeginObject().Key("name").Value(m.name).Key("wn_rad_s").Value(m.wn_radps).Key("zeta").Value(m.zeta);
+      j.Key("eigenvalue_re").Value(m.eigenvalue_re).Key("eigenvalue_im").Value(m.eigenvalue_im);
+      j.Key("t_half_s").Value(m.t_half_s).Key("t_double_s").Value(m.t_double_s).EndObject();
+    }
+    j.EndArray();
+    auto mat = [&](const char* name, const Eigen::MatrixXd& m) {
+      j.Key(name).BeginArray();
+      for (int i = 0; i < m.rows(); ++i) {
+        j.BeginArray();
+        for (int k = 0; k < m.cols(); ++k) j.Value(m(i, k));
+        j.EndArray();
+      }
+      j.EndArray();
+    };
+    mat("A", lin.a);
+    mat("B", lin.b);
+    mat("C", lin.c);
+    mat("D", lin.d);
+    auto names = [&](const char* key, const std::vector<std::string>& v) {
+      j.Key(key).BeginArray();
+      for (const auto& s : v) j.Value(s);
+      j.EndArray();
+    };
+    names("states", lin.states);
+    names("inputs", lin.inputs);
+    names("outputs", lin.outputs);
+    j.EndObject();
+    std::cout << j.str() << "\n";
+    return 0;
+  }
+  std::printf("linearized at %.0f ft, %.1f KEAS, flaps %.0f, gear %s (alpha %.3f deg)\n", r.x[kH], r.y.ve_kt, a.req.flaps_deg,
+              a.gear.c_str(), RadToDeg(r.x[kAlpha]));
+  std::printf("  %-26s %12s %12s %10s %8s %10s\n", "mode", "re [1/s]", "im [rad/s]", "wn [rad/s]", "zeta", "t1/2 [s]");
+  for (const auto& m : lin.modes) {
+    const double t = std::isnan(m.t_half_s) ? -m.t_double_s : m.t_half_s;
+    std::printf("  %-26s %12.5f %12.5f %10.4f %8.4f %10.2f%s\n", m.name.c_str(), m.eigenvalue_re, m.eigenvalue_im, m.wn_radps, m.zeta,
+                std::fabs(t), std::isnan(m.t_half_s) ? " (doubles)" : "");
+  }
+  return 0;
+}
+
+int RunScenario(const RunArgs& a) {
+  ScenarioError err;
+  const auto sc = LoadScenario(a.scenario, &err);
+  if (!sc) {
+    std::cerr << err.Format() << "\n";
+    return 2;
+  }
+  RunOptions ro;
+  ro.csv_path = a.csv;
+  ro.summary_path = a.summary;
+  const RunResult res = RunScenarioToFiles(*sc, ro, std::cerr);
+  std::cout << res.report;
+  return res.exit_code;
+}
+
+}  // namespace
+
+FlightCommands AddFlightCommands(CLI::App& app) {
+  FlightCommands c;
+  c.trim = app.add_subcommand("trim", "Trim for steady wings-level or turning flight");
+  AddTrimOptions(c.trim, &g_trim);
+  c.linearize = app.add_subcommand("linearize", "Trim, then linearise: A, B, C, D, eigenvalues and named modes");
+  AddTrimOptions(c.linearize, &g_lin);
+  c.run = app.add_subcommand("run", "Fly a scenario YAML; write a CSV trajectory and a JSON summary");
+  c.run->add_option("scenario", g_run.scenario, "Scenario YAML")->required()->check(CLI::ExistingFile);
+  c.run->add_option("-o,--output", g_run.csv, "CSV output (written as the run goes)");
+  c.run->add_option("--summary", g_run.summary, "JSON summary output");
+  return c;
+}
+
+int RunFlightCommand(const FlightCommands& c) {
+  if (c.trim->parsed()) return RunTrim(g_trim);
+  if (c.linearize->parsed()) return RunLinearize(g_lin);
+  if (c.run->parsed()) return RunScenario(g_run);
+  return -1;
+}
+
+}  // namespace b720::cli

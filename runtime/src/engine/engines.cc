@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+#include "b720/engine/engines.h"
+
+#include "b720/tables/engine/engine.h"
+
+namespace b720::engine {
+
+namespace t = b720::tables::engine;
+
+double CommandedThrust(double throttle, double mach, double h_ft) noexcept {
+  return t::EngineThrust(throttle, mach, h_ft);
+}
+
+double ThrustRate(double thrust_lbf, double commanded_lbf, double mach, double h_ft) noexcept {
+  // The spool time constant is scheduled on the thrust fraction of what take-off
+  // throttle gives at this flight condition (slow from idle, quick near full power).
+  const double full = t::EngineThrust(1.0, mach, h_ft);
+  const double tau_s = t::EngineSpoolTimeConstant(thrust_lbf / full);
+  return (commanded_lbf - thrust_lbf) / tau_s;
+}
+
+double ThrottleForThrust(double thrust_lbf, double mach, double h_ft) noexcept {
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (CommandedThrust(mid, mach, h_ft) < thrust_lbf ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace b720::engine

@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: MIT
+// Body axes x forward, y right, z down; stability axes rotated from body by alpha about y.
+// Translational equations: Stevens & Lewis (3rd ed.) (2.4-?) in wind-axis variables,
+// obtained from the body-axis force equations (1.7-18) by differentiating
+// V = |v_b|, alpha = atan(w/u), beta = asin(v/V); this is the wind-axis form exactly.
+
+#include "b720/eom/aircraft_model.h"
+
+#include <cmath>
+
+#include "b720/aero/coefficients.h"
+#include "b720/atmosphere/air_data.h"
+#include "b720/engine/engines.h"
+#include "b720/eom/rigid_body.h"
+#include "b720/tables/aero/ground_effect.h"
+#include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/aircraft/envelope.h"
+#include "b720/tables/aero/roll.h"
+#include "b720/tables/controls/elevator.h"
+#include "b720/tables/controls/spoiler.h"
+#include "b720/units.h"
+
+namespace b720::eom {
+namespace {
+
+namespace ta = b720::tables::aircraft;
+using units::kDegPerRad;
+using units::kRadPerDeg;
+
+constexpr InertiaCoefficients kInertia = MakeInertiaCoefficients(ta::kIxxSlugft2, ta::kIyySlugft2, ta::kIzzSlugft2, ta::kIxzSlugft2);
+
+/// Moves `pos` toward `cmd` at `rate` per second: the configuration actuators.
+double Slew(double pos, double cmd, double rate) noexcept {
+  const double e = cmd - pos;
+  // A proportional band of 0.1 s keeps the derivative continuous for the integrator.
+  const double v = e / 0.1;
+  return v > rate ? rate : (v < -rate ? -rate : v);
+}
+
+}  // namespace
+
+double ScheduledLeFlap(double flap_cmd_deg) noexcept { return flap_cmd_deg > 0.0 ? 1.0 : 0.0; }
+
+void Derivatives(const StateVector& x, const Controls& u, const Environment& env, const ModelOptions& opt,
+                 StateVector* xdot, Outputs* y) noexcept {
+  const double v = x[kV], alpha = x[kAlpha], beta = x[kBeta];
+  const Vec3 w_b{x[kP], x[kQ], x[kR]};
+  const double phi = x[kPhi], theta = x[kTheta], psi = x[kPsi];
+  const double h = x[kH];
+
+  const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+  const double ub = v * ca * cb, vb = v * sb, wb = v * sa * cb;
+  const auto air = atmosphere::ComputeAirData(h, env.delta_t_degR, v);
+
+  // Gear contact point height (body offsets from aircraft.yaml) and ground-effect factor.
+  const double gear_down_ft = -std::sin(theta) * (-ta::kMainGearAftOfCgFt) + std::cos(phi) * std::cos(theta) * ta::kMainGearBelowCgFt;
+  const double h_gear = h - env.runway_elevation_ft - gear_down_ft;
+  const double k_ground = tables::aero::GroundEffectFactor(h_gear);
+
+  // Stability-axis rates, deg/s (the report's p_s, q_s, r_s).
+  const double p_s = w_b.x * ca + w_b.z * sa, r_s = -w_b.x * sa + w_b.z * ca;
+
+  aero::AeroInput in{};
+  in.alpha_deg = alpha * kDegPerRad;
+  in.beta_deg = beta * kDegPerRad;
+  in.mach = air.mach;
+  in.h_ft = h;
+  in.ve_kt = air.ve_kt;
+  in.flap_deg = x[kFlap];
+  in.le_flap = x[kLeFlap];
+  in.gear = x[kGear];
+  in.stabilizer_deg = x[kStabilizer];
+  in.elevator_deg = u.elevator_deg;
+  in.aileron_inboard_deg = u.aileron_deg;
+  in.aileron_outboard_deg = tables::aero::AileronOutboardRatio(x[kFlap]) * u.aileron_deg;
+  in.rudder_deg = u.rudder_deg;
+  in.spoiler_deg = u.spoiler_deg;
+  in.airbrake_inboard_deg = x[kAirbrake];
+  // The flap cam forces the outboard airbrakes up to 7 deg as the flaps go 40 -> 50.
+  in.airbrake_outboard_deg = std::fmax(x[kAirbrake], tables::controls::OutboardAirbrakeFlapSchedule(x[kFlap]));
+  in.k_ground = k_ground;
+  in.p_degps = p_s * kDegPerRad;
+  in.q_degps = w_b.y * kDegPerRad;
+  in.r_degps = r_s * kDegPerRad;
+  in.b_over_2v_s = ta::kWingSpanFt / (2.0 * v);
+  in.c_over_2v_s = ta::kMeanChordFt / (2.0 * v);
+  for (int i = 0; i < 4; ++i) in.thrust_lbf[i] = opt.propulsion ? x[kThrust1 + i] : 0.0;
+
+  const double qs = air.qbar_psf * ta::kWingAreaFt2;
+  const double m = ta::kMassSlug, g = ta::kGravityFps2;
+
+  // Forces: aerodynamic (stability -> body), thrust along the FRL (i_pr = 0), gravity.
+  aero::ForceCoefficients fc{0.0, 0.0, 0.0};
+  if (opt.aerodynamics) fc = aero::ComputeForceCoefficients(in);
+  const double xs = -qs * fc.c_d, zs = -qs * fc.c_l, ys = qs * fc.c_y;
+  const double thrust = in.thrust_lbf[0] + in.thrust_lbf[1] + in.thrust_lbf[2] + in.thrust_lbf[3];
+  const double fx = xs * ca - zs * sa + thrust;
+  const double fy = ys;
+  const double fz = xs * sa + zs * ca;
+  const double gx = -g * std::sin(theta), gy = g * std::sin(phi) * std::cos(theta), gz = g * std::cos(phi) * std::cos(theta);
+
+  const double udot = w_b.z * vb - w_b.y * wb + fx / m + gx;
+  const double vdot = w_b.x * wb - w_b.z * ub + fy / m + gy;
+  const double wdot = w_b.y * ub - w_b.x * vb + fz / m + gz;
+  const double vdot_air = (ub * udot + vb * vdot + wb * wdot) / v;
+  const double alpha_dot = (ub * wdot - wb * udot) / (ub * ub + wb * wb);
+  const double beta_dot = (v * vdot - vb * vdot_air) / (v * v * cb);
+
+  // Moments (stability -> body), now that alpha-dot and beta-dot are known.
+  aero::MomentCoefficients mc{0.0, 0.0, 0.0};
+  if (opt.aerodynamics) mc = aero::ComputeMomentCoefficients(in, fc.c_l, alpha_dot * kDegPerRad, beta_dot * kDegPerRad);
+  const double ls = qs * ta::kWingSpanFt * mc.c_roll, ms = qs * ta::kMeanChordFt * mc.c_m, ns = qs * ta::kWingSpanFt * mc.c_n;
+  const Vec3 m_b{ls * ca - ns * sa, ms, ls * sa + ns * ca};
+  const Vec3 wdot_b = BodyRateDerivatives(kInertia, w_b, m_b);
+  const Vec3 euler = EulerRates(phi, theta, w_b);
+  const Vec3 v_ned = BodyToNed(phi, theta, psi, Vec3{ub, vb, wb});
+
+  StateVector& d = *xdot;
+  d[kV] = vdot_air;
+  d[kAlpha] = alpha_dot;
+  d[kBeta] = beta_dot;
+  d[kP] = wdot_b.x;
+  d[kQ] = wdot_b.y;
+  d[kR] = wdot_b.z;
+  d[kPhi] = euler.x;
+  d[kTheta] = euler.y;
+  d[kPsi] = euler.z;
+  d[kNorth] = v_ned.x + env.wind_north_fps;
+  d[kEast] = v_ned.y + env.wind_east_fps;
+  d[kH] = -(v_ned.z + env.wind_down_fps);
+
+  if (y != nullptr) y->thrust_cmd_lbf = {0.0, 0.0, 0.0, 0.0};
+  for (int i = 0; i < 4; ++i) {
+    const double cmd = engine::CommandedThrust(u.throttle[i], air.mach, h);
+    d[kThrust1 + i] = engine::ThrustRate(x[kThrust1 + i], cmd, air.mach, h);
+    if (y != nullptr) y->thrust_cmd_lbf[i] = cmd;
+  }
+  namespace te = b720::tables::aircraft;
+  d[kFlap] = Slew(x[kFlap], u.flap_cmd_deg, te::kFlapRateDegps);
+  d[kGear] = Slew(x[kGear], u.gear_cmd, 1.0 / te::kGearTransitTimeS);
+  d[kAirbrake] = Slew(x[kAirbrake], u.airbrake_cmd_deg, te::kAirbrakeRateDegps);
+  const double le_cmd = u.le_flap_cmd < 0.0 ? ScheduledLeFlap(u.flap_cmd_deg) : u.le_flap_cmd;
+  d[kLeFlap] = Slew(x[kLeFlap], le_cmd, 1.0 / te::kLeFlapTransitTimeS);
+  d[kStabilizer] = Slew(x[kStabilizer], u.stabilizer_cmd_deg, tables::controls::kStabilizerTrimRateDegps);
+
+  if (y == nullptr) return;
+  Outputs& o = *y;
+  o.qbar_psf = air.qbar_psf;
+  o.mach = air.mach;
+  o.ve_kt = air.ve_kt;
+  o.density_slugpft3 = air.density_slugpft3;
+  o.sound_speed_fps = air.sound_speed_fps;
+  o.u_fps = ub;
+  o.v_fps = vb;
+  o.w_fps = wb;
+  o.c_l = fc.c_l;
+  o.c_d = fc.c_d;
+  o.c_y = fc.c_y;
+  o.c_roll = mc.c_roll;
+  o.c_m = mc.c_m;
+  o.c_n = mc.c_n;
+  o.alpha_dot_radps = alpha_dot;
+  o.beta_dot_radps = beta_dot;
+  // Report ACCELERATION EQUATIONS (rates in rad/s rather than deg/s over 57.3). dw/dt is
+  // the exact derivative of w = V sin(alpha) cos(beta); the report's form drops beta.
+  o.w_dot_fps2 = wdot;
+  o.w_dot_accel_fps2 = o.w_dot_fps2 - ta::kAccelerometerStationFt * wdot_b.y;
+  o.a_n_fps2 = o.w_dot_accel_fps2 + w_b.x * vb - w_b.y * ub;
+  o.n_y = fy / (m * g);
+  o.n_z = -fz / (m * g);
+  o.h_dot_fps = d[kH];
+  o.ground_speed_fps = std::hypot(d[kNorth], d[kEast]);
+  o.gamma_rad = std::atan2(d[kH], o.ground_speed_fps);
+  o.h_gear_ft = h_gear;
+  const double gear_down_rate = -std::cos(theta) * euler.y * (-ta::kMainGearAftOfCgFt) -
+                                ta::kMainGearBelowCgFt * (std::sin(phi) * std::cos(theta) * euler.x + std::cos(phi) * std::sin(theta) * euler.y);
+  o.h_dot_gear_fps = d[kH] - gear_down_rate;
+  o.k_ground = k_ground;
+  o.aileron_outboard_deg = in.aileron_outboard_deg;
+  o.airbrake_inboard_deg = in.airbrake_inboard_deg;
+  o.airbrake_outboard_deg = in.airbrake_outboard_deg;
+}
+
+}  // namespace b720::eom

@@ -1,0 +1,254 @@
+// SPDX-License-Identifier: MIT
+#include "b720/sim/runner.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+#include "b720/eom/aircraft_model.h"
+#include "b720/sim/integrator.h"
+#include "b720/sim/json.h"
+#include "b720/units.h"
+
+namespace b720::sim {
+namespace {
+
+using namespace b720::eom;
+using units::RadToDeg;
+
+const char* const kStateNames[kStateCount] = {"V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi", "north", "east", "h",
+                                              "thrust1", "thrust2", "thrust3", "thrust4", "flap", "gear", "airbrake", "le_flap", "stabilizer"};
+
+void Num(std::string* out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  out->append(buf, r.ptr);
+}
+
+Touchdown MakeTouchdown(const Scenario& sc, double t, const StateVector& x, const Outputs& y) {
+  const double hdg = units::DegToRad(sc.runway.heading_deg);
+  const double dn = x[kNorth] - sc.runway.threshold_north_ft, de = x[kEast] - sc.runway.threshold_east_ft;
+  Touchdown td{};
+  td.t_s = t;
+  td.distance_past_threshold_ft = dn * std::cos(hdg) + de * std::sin(hdg);
+  td.lateral_offset_ft = -dn * std::sin(hdg) + de * std::cos(hdg);
+  td.sink_rate_fps = -y.h_dot_gear_fps;
+  td.pitch_deg = RadToDeg(x[kTheta]);
+  td.bank_deg = RadToDeg(x[kPhi]);
+  td.airspeed_kt = units::FpsToKt(x[kV]);
+  td.ve_kt = y.ve_kt;
+  td.north_ft = x[kNorth];
+  td.east_ft = x[kEast];
+  return td;
+}
+
+}  // namespace
+
+std::string CsvHeader() {
+  return "t_s,north_ft,east_ft,h_ft,V_fps,alpha_deg,beta_deg,p_degps,q_degps,r_degps,phi_deg,theta_deg,psi_deg,"
+         "u_fps,v_fps,w_fps,qbar_psf,mach,ve_kt,c_l,c_d,c_y,c_roll,c_m,c_n,"
+         "thrust1_lbf,thrust2_lbf,thrust3_lbf,thrust4_lbf,throttle1,throttle2,throttle3,throttle4,"
+         "elevator_deg,stabilizer_deg,aileron_deg,aileron_outboard_deg,rudder_deg,spoiler_deg,airbrake_deg,flap_deg,le_flap,gear,"
+         "w_dot_fps2,a_n_fps2,n_z,n_y,h_dot_fps,gamma_deg,h_gear_ft,k_ground\n";
+}
+
+void AppendCsvRow(std::string* o, double t, const StateVector& x, const Controls& u, const Outputs& y) {
+  const double vals[] = {t, x[kNorth], x[kEast], x[kH], x[kV], RadToDeg(x[kAlpha]), RadToDeg(x[kBeta]), RadToDeg(x[kP]),
+                         RadToDeg(x[kQ]), RadToDeg(x[kR]), RadToDeg(x[kPhi]), RadToDeg(x[kTheta]), RadToDeg(x[kPsi]),
+                         y.u_fps, y.v_fps, y.w_fps, y.qbar_psf, y.mach, y.ve_kt, y.c_l, y.c_d, y.c_y, y.c_roll, y.c_m, y.c_n,
+                         x[kThrust1], x[kThrust2], x[kThrust3], x[kThrust4], u.throttle[0], u.throttle[1], u.throttle[2], u.throttle[3],
+                         u.elevator_deg, x[kStabilizer], u.aileron_deg, y.aileron_outboard_deg, u.rudder_deg, u.spoiler_deg,
+                         x[kAirbrake], x[kFlap], x[kLeFlap], x[kGear], y.w_dot_fps2, y.a_n_fps2, y.n_z, y.n_y, y.h_dot_fps,
+                         RadToDeg(y.gamma_rad), y.h_gear_ft, y.k_ground};
+  bool first = true;
+  for (double v : vals) {
+    if (!first) o->push_back(',');
+    first = false;
+    Num(o, v);
+  }
+  o->push_back('\n');
+}
+
+RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
+  RunOutcome out;
+  const double dt = 1.0 / sc.rate_hz;
+  const long n_steps = std::lround(sc.duration_s * sc.rate_hz);
+  const long out_every = std::lround(sc.rate_hz / sc.output_rate_hz);
+  StateVector x = sc.x0;
+  EnvelopeMonitor env_mon;
+  auto deriv = [&](double t, const StateVector& xs, StateVector* d) {
+    Derivatives(xs, ControlsAt(sc, t), sc.env, sc.options, d, nullptr);
+  };
+  auto sample = [&](double t, const StateVector& xs, Controls* u, Outputs* y) {
+    *u = ControlsAt(sc, t);
+    StateVector d;
+    Derivatives(xs, *u, sc.env, sc.options, &d, y);
+  };
+  Controls u;
+  Outputs y;
+  sample(0.0, x, &u, &y);
+  if (sink) sink(0.0, x, u, y);
+  const bool out_at_start = env_mon.Check(0.0, x, u, y);
+  double h_gear_prev = y.h_gear_ft;
+  StateVector x_prev = x;
+  Outputs y_prev = y;
+  out.status = RunStatus::kCompleted;
+  if (out_at_start && sc.envelope_is_error) {
+    out.status = RunStatus::kEnvelopeError;
+    out.message = "initial state is outside the model envelope";
+  }
+  long k = 0;
+  for (; k < n_steps && out.status == RunStatus::kCompleted; ++k) {
+    const double t = k * dt;
+    Step(sc.method, deriv, t, dt, &x);
+    const double t1 = (k + 1) * dt;
+    for (std::size_t i = 0; i < kStateCount; ++i) {
+      if (!std::isfinite(x[i])) {
+        out.status = RunStatus::kDiverged;
+        out.message = std::string("state '") + kStateNames[i] + "' became non-finite at t = " + FormatNumber(t1) +
+                      " s; the last good state (t = " + FormatNumber(t) + " s) is in the summary";
+        x = x_prev;
+        out.t_end_s = t;
+        break;
+      }
+    }
+    if (out.status == RunStatus::kDiverged) break;
+    sample(t1, x, &u, &y);
+    if (env_mon.Check(t1, x, u, y) && sc.envelope_is_error) {
+      out.status = RunStatus::kEnvelopeError;
+      out.message = "left the model envelope (" + env_mon.events().back().variable + ") at t = " + FormatNumber(t1) + " s";
+    }
+    if (y.h_gear_ft <= 0.0 && h_gear_prev > 0.0) {
+      // Touchdown between the two steps: interpolate to where the gear height is zero.
+      const double f = h_gear_prev / (h_gear_prev - y.h_gear_ft);
+      StateVector xt;
+      for (std::size_t i = 0; i < kStateCount; ++i) xt[i] = x_prev[i] + f * (x[i] - x_prev[i]);
+      Outputs yt = y;
+      yt.h_dot_gear_fps = y_prev.h_dot_gear_fps + f * (y.h_dot_gear_fps - y_prev.h_dot_gear_fps);
+      out.touchdown = MakeTouchdown(sc, t + f * dt, xt, yt);
+      out.status = RunStatus::kTouchdown;
+      out.message = "touchdown at t = " + FormatNumber(t + f * dt) + " s";
+    }
+    if (sink && (((k + 1) % out_every) == 0 || out.status != RunStatus::kCompleted)) sink(t1, x, u, y);
+    h_gear_prev = y.h_gear_ft;
+    x_prev = x;
+    y_prev = y;
+    out.t_end_s = t1;
+  }
+  out.steps = k;
+  out.x_end = x;
+  sample(out.t_end_s, x, &out.u_end, &out.y_end);
+  out.envelope_events = env_mon.events();
+  return out;
+}
+
+std::string SummaryJson(const Scenario& sc, const RunOutcome& o) {
+  JsonWriter j;
+  j.BeginObject();
+  j.Key("scenario").Value(sc.name);
+  static const char* const kStatus[] = {"completed", "touchdown", "diverged", "envelope_error"};
+  j.Key("status").Value(kStatus[static_cast<int>(o.status)]);
+  j.Key("message").Value(o.message);
+  j.Key("integrator").Value(MethodName(sc.method));
+  j.Key("rate_hz").Value(sc.rate_hz);
+  j.Key("t_end_s").Value(o.t_end_s);
+  j.Key("steps").Value(static_cast<double>(o.steps));
+  const StateVector& x = o.x_end;
+  j.Key("end_state").BeginObject();
+  j.Key("t_s").Value(o.t_end_s).Key("north_ft").Value(x[kNorth]).Key("east_ft").Value(x[kEast]).Key("h_ft").Value(x[kH]);
+  j.Key("V_fps").Value(x[kV]).Key("ve_kt").Value(o.y_end.ve_kt).Key("mach").Value(o.y_end.mach);
+  j.Key("alpha_deg").Value(RadToDeg(x[kAlpha])).Key("beta_deg").Value(RadToDeg(x[kBeta]));
+  j.Key("p_degps").Value(RadToDeg(x[kP])).Key("q_degps").Value(RadToDeg(x[kQ])).Key("r_degps").Value(RadToDeg(x[kR]));
+  j.Key("phi_deg").Value(RadToDeg(x[kPhi])).Key("theta_deg").Value(RadToDeg(x[kTheta])).Key("psi_deg").Value(RadToDeg(x[kPsi]));
+  j.Key("thrust_lbf").BeginArray();
+  for (int i = 0; i < 4; ++i) j.Value(x[kThrust1 + i]);
+  j.EndArray();
+  j.Key("flap_deg").Value(x[kFlap]).Key("gear").Value(x[kGear]).Key("stabilizer_deg").Value(x[kStabilizer]);
+  j.EndObject();
+  j.Key("envelope_events").BeginArray();
+  for (const auto& e : o.envelope_events) {
+    j.BeginObject().Key("t_s").Value(e.t_s).Key("variable").Value(e.variable).Key("value").Value(e.value);
+    j.Key("limit").Value(e.limit).Key("event").Value(e.left ? "left" : "returned").EndObject();
+  }
+  j.EndArray();
+  j.Key("touchdown");
+  if (o.touchdown) {
+    const Touchdown& t = *o.touchdown;
+    j.BeginObject().Key("t_s").Value(t.t_s).Key("distance_past_threshold_ft").Value(t.distance_past_threshold_ft);
+    j.Key("lateral_offset_ft").Value(t.lateral_offset_ft).Key("sink_rate_fps").Value(t.sink_rate_fps);
+    j.Key("pitch_deg").Value(t.pitch_deg).Key("bank_deg").Value(t.bank_deg).Key("airspeed_kt").Value(t.airspeed_kt);
+    j.Key("ve_kt").Value(t.ve_kt).Key("north_ft").Value(t.north_ft).Key("east_ft").Value(t.east_ft).EndObject();
+  } else {
+    j.Null();
+  }
+  j.EndObject();
+  return j.str() + "\n";
+}
+
+RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ostream& err) {
+  RunResult res;
+  std::FILE* csv = nullptr;
+  if (!opt.csv_path.empty()) {
+    csv = std::fopen(opt.csv_path.c_str(), "wb");
+    if (csv == nullptr) {
+      err << "b720 run: error: cannot open '" << opt.csv_path << "' for writing\n";
+      res.exit_code = 2;
+      return res;
+    }
+  }
+  std::string buf = CsvHeader();
+  buf.reserve(1 << 17);
+  auto flush = [&] {
+    if (csv != nullptr && !buf.empty()) std::fwrite(buf.data(), 1, buf.size(), csv);
+    buf.clear();
+  };
+  RowSink sink;
+  if (csv != nullptr) {
+    sink = [&](double t, const StateVector& x, const Controls& u, const Outputs& y) {
+      AppendCsvRow(&buf, t, x, u, y);
+      // Written as the run goes: whole rows only, so the file is valid up to any failure.
+      if (buf.size() > (1 << 16)) flush();
+    };
+  }
+  res.outcome = Simulate(sc, sink);
+  flush();
+  if (csv != nullptr) std::fclose(csv);
+  const RunOutcome& o = res.outcome;
+  if (!opt.summary_path.empty()) {
+    std::FILE* f = std::fopen(opt.summary_path.c_str(), "wb");
+    if (f == nullptr) {
+      err << "b720 run: error: cannot open '" << opt.summary_path << "' for writing\n";
+      res.exit_code = 2;
+    } else {
+      const std::string js = SummaryJson(sc, o);
+      std::fwrite(js.data(), 1, js.size(), f);
+      std::fclose(f);
+    }
+  }
+  char line[512];
+  std::snprintf(line, sizeof(line), "%s: %s at t = %.2f s (%ld steps, %s at %.0f Hz)\n", sc.name.c_str(),
+                o.status == RunStatus::kCompleted ? "completed" : o.message.c_str(), o.t_end_s, o.steps, MethodName(sc.method), sc.rate_hz);
+  res.report = line;
+  if (o.touchdown) {
+    const Touchdown& t = *o.touchdown;
+    std::snprintf(line, sizeof(line),
+                  "touchdown: %.0f ft past threshold, %.1f ft lateral, sink %.2f ft/s, pitch %.2f deg, bank %.2f deg, %.1f kt (%.1f KEAS)\n",
+                  t.distance_past_threshold_ft, t.lateral_offset_ft, t.sink_rate_fps, t.pitch_deg, t.bank_deg, t.airspeed_kt, t.ve_kt);
+    res.report += line;
+  }
+  for (const auto& e : o.envelope_events) {
+    std::snprintf(line, sizeof(line), "envelope %s: %s = %.4g at t = %.2f s (limit %.4g)\n", e.left ? "warning, left" : "returned",
+                  e.variable.c_str(), e.value, e.t_s, e.limit);
+    res.report += line;
+  }
+  if (o.status == RunStatus::kDiverged) {
+    err << "b720 run: error: " << o.message << "\n";
+    res.exit_code = 3;
+  } else if (o.status == RunStatus::kEnvelopeError) {
+    err << "b720 run: error: " << o.message << "\n";
+    res.exit_code = 4;
+  }
+  return res;
+}
+
+}  // namespace b720::sim

@@ -1,0 +1,326 @@
+// SPDX-License-Identifier: MIT
+#include "b720/sim/scenario.h"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "b720/engine/engines.h"
+#include "b720/eom/aircraft_model.h"
+#include "b720/tables/controls/aileron.h"
+#include "b720/tables/controls/elevator.h"
+#include "b720/tables/controls/rudder.h"
+#include "b720/units.h"
+
+namespace b720::sim {
+namespace {
+
+using namespace b720::eom;
+using units::DegToRad;
+
+struct Fail {
+  YAML::Mark mark;
+  std::string key, message;
+};
+
+[[noreturn]] void Throw(const YAML::Node& n, const std::string& key, const std::string& msg) { throw Fail{n.Mark(), key, msg}; }
+
+void Keys(const YAML::Node& n, const std::string& what, const std::set<std::string>& allowed) {
+  if (!n.IsMap()) Throw(n, what, what + " must be a mapping");
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    if (!allowed.count(k)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw Fail{kv.first.Mark(), k, "unknown key '" + k + "' in " + what + " (allowed: " + list + ")"};
+    }
+  }
+}
+
+double Num(const YAML::Node& parent, const std::string& key, double lo, double hi, std::optional<double> def = std::nullopt) {
+  const YAML::Node n = parent[key];
+  if (!n) {
+    if (def) return *def;
+    Throw(parent, key, "missing required key '" + key + "'");
+  }
+  double v;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    Throw(n, key, "'" + key + "' must be a number");
+  }
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    Throw(n, key, "'" + key + "' = " + n.as<std::string>() + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return v;
+}
+
+std::string Str(const YAML::Node& parent, const std::string& key, const std::set<std::string>& allowed, const std::string& def) {
+  const YAML::Node n = parent[key];
+  if (!n) return def;
+  if (!n.IsScalar()) Throw(n, key, "'" + key + "' must be a string");
+  const std::string v = n.as<std::string>();
+  if (!allowed.empty() && !allowed.count(v)) {
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    Throw(n, key, "'" + key + "' = '" + v + "' is not one of " + list);
+  }
+  return v;
+}
+
+bool GearDown(const YAML::Node& parent) { return Str(parent, "gear", {"up", "down"}, "up") == "down"; }
+
+void ParseTrim(const YAML::Node& n, Scenario* sc) {
+  Keys(n, "initial.trim", {"altitude_ft", "mach", "keas", "flaps_deg", "gear", "gamma_deg", "bank_deg", "heading_deg", "trim_with", "stabilizer_deg"});
+  TrimRequest& t = sc->trim;
+  t.altitude_ft = Num(n, "altitude_ft", -1000.0, 40000.0);
+  if (n["mach"] && n["keas"]) Throw(n, "keas", "give mach or keas, not both");
+  if (n["keas"]) t.keas = Num(n, "keas", 60.0, 450.0);
+  else t.mach = Num(n, "mach", 0.05, 0.9);
+  t.flaps_deg = Num(n, "flaps_deg", 0.0, 50.0, 0.0);
+  t.gear_down = GearDown(n);
+  t.gamma_deg = Num(n, "gamma_deg", -10.0, 10.0, 0.0);
+  t.bank_deg = Num(n, "bank_deg", -60.0, 60.0, 0.0);
+  t.heading_deg = Num(n, "heading_deg", -360.0, 360.0, 0.0);
+  t.pitch_trim = Str(n, "trim_with", {"stabilizer", "elevator"}, "stabilizer") == "elevator" ? PitchTrim::kElevator : PitchTrim::kStabilizer;
+  t.fixed_stabilizer_deg = Num(n, "stabilizer_deg", -13.0, 1.5, -4.0);
+  sc->trimmed = true;
+}
+
+void ParseState(const YAML::Node& n, Scenario* sc) {
+  // The report's Table 3 list, one key per item.
+  Keys(n, "initial.state", {"gear", "flaps_deg", "speed_brake_deg", "altitude_ft", "airspeed_kt", "p_degps", "q_degps", "r_degps",
+                            "alpha_deg", "beta_deg", "phi_deg", "theta_deg", "psi_deg", "thrust_lbf", "elevator_deg", "stabilizer_deg",
+                            "aileron_deg", "rudder_deg"});
+  StateVector& x = sc->x0;
+  x.fill(0.0);
+  x[kV] = units::KtToFps(Num(n, "airspeed_kt", 40.0, 500.0));
+  x[kAlpha] = DegToRad(Num(n, "alpha_deg", -20.0, 30.0));
+  x[kBeta] = DegToRad(Num(n, "beta_deg", -30.0, 30.0, 0.0));
+  x[kP] = DegToRad(Num(n, "p_degps", -100.0, 100.0, 0.0));
+  x[kQ] = DegToRad(Num(n, "q_degps", -100.0, 100.0, 0.0));
+  x[kR] = DegToRad(Num(n, "r_degps", -100.0, 100.0, 0.0));
+  x[kPhi] = DegToRad(Num(n, "phi_deg", -180.0, 180.0, 0.0));
+  x[kTheta] = DegToRad(Num(n, "theta_deg", -89.0, 89.0));
+  x[kPsi] = DegToRad(Num(n, "psi_deg", -360.0, 360.0, 0.0));
+  x[kH] = Num(n, "altitude_ft", -1000.0, 40000.0);
+  x[kFlap] = Num(n, "flaps_deg", 0.0, 50.0, 0.0);
+  x[kGear] = GearDown(n) ? 1.0 : 0.0;
+  x[kAirbrake] = Num(n, "speed_brake_deg", 0.0, 60.0, 0.0);
+  x[kLeFlap] = ScheduledLeFlap(x[kFlap]);
+  x[kStabilizer] = Num(n, "stabilizer_deg", -13.0, 1.5, -4.0);
+  const YAML::Node t = n["thrust_lbf"];
+  if (!t) Throw(n, "thrust_lbf", "missing required key 'thrust_lbf' (one value for all engines, or a list of four)");
+  std::array<double, 4> thr{};
+  if (t.IsSequence()) {
+    if (t.size() != 4) Throw(t, "thrust_lbf", "thrust_lbf lists one value per engine (four)");
+    for (int i = 0; i < 4; ++i) thr[i] = t[i].as<double>();
+  } else {
+    thr.fill(Num(n, "thrust_lbf", 0.0, 25000.0));
+  }
+  Controls& u = sc->u0;
+  for (int i = 0; i < 4; ++i) {
+    if (!(thr[i] >= 0.0 && thr[i] <= 25000.0)) Throw(t, "thrust_lbf", "thrust must be within [0, 25000] lbf");
+    x[kThrust1 + i] = thr[i];
+  }
+  u.elevator_deg = Num(n, "elevator_deg", -23.5, 15.0, 0.0);
+  u.aileron_deg = Num(n, "aileron_deg", -20.0, 20.0, 0.0);
+  u.rudder_deg = Num(n, "rudder_deg", -25.0, 25.0, 0.0);
+  u.stabilizer_cmd_deg = x[kStabilizer];
+  u.flap_cmd_deg = x[kFlap];
+  u.gear_cmd = x[kGear];
+  u.airbrake_cmd_deg = x[kAirbrake];
+  sc->trimmed = false;
+}
+
+Channel ParseChannel(const YAML::Node& n) {
+  static const std::map<std::string, Channel> kMap = {
+      {"elevator_deg", Channel::kElevator}, {"stabilizer_deg", Channel::kStabilizer}, {"aileron_deg", Channel::kAileron},
+      {"rudder_deg", Channel::kRudder},     {"spoiler_deg", Channel::kSpoiler},       {"airbrake_deg", Channel::kAirbrake},
+      {"throttle", Channel::kThrottle},     {"flaps_deg", Channel::kFlaps},           {"gear", Channel::kGear},
+      {"column_in", Channel::kColumn},      {"wheel_deg", Channel::kWheel},           {"pedal_in", Channel::kPedal}};
+  std::set<std::string> names;
+  for (const auto& kv : kMap) names.insert(kv.first);
+  return kMap.at(Str(n, "channel", names, ""));
+}
+
+void ParseInputs(const YAML::Node& n, Scenario* sc) {
+  if (!n.IsSequence()) Throw(n, "inputs", "inputs must be a list");
+  for (const auto& e : n) {
+    Keys(e, "an input", {"channel", "shape", "engine", "start_s", "duration_s", "amplitude", "to"});
+    if (!e["channel"]) Throw(e, "channel", "input has no 'channel'");
+    InputEvent ev{};
+    ev.channel = ParseChannel(e);
+    const std::string shape = Str(e, "shape", {"step", "ramp", "doublet"}, "");
+    if (shape.empty()) Throw(e, "shape", "input has no 'shape' (step, ramp or doublet)");
+    ev.shape = shape == "step" ? Shape::kStep : (shape == "ramp" ? Shape::kRamp : Shape::kDoublet);
+    ev.engine = static_cast<int>(Num(e, "engine", 0.0, 4.0, 0.0));
+    if (e["engine"] && ev.channel != Channel::kThrottle) Throw(e["engine"], "engine", "'engine' applies to the throttle channel only");
+    ev.start_s = Num(e, "start_s", 0.0, 1e6);
+    if (ev.start_s > sc->duration_s) Throw(e["start_s"], "start_s", "input starts after the end of the run");
+    ev.duration_s = Num(e, "duration_s", 0.0, 1e6, 0.0);
+    if (ev.shape != Shape::kStep && !(ev.duration_s > 0.0)) Throw(e, "duration_s", "ramp and doublet need duration_s > 0");
+    if (e["to"]) {
+      if (ev.shape == Shape::kDoublet) Throw(e["to"], "to", "a doublet takes 'amplitude', not 'to'");
+      if (e["amplitude"]) Throw(e["to"], "to", "give 'amplitude' (change) or 'to' (target), not both");
+      ev.to = Num(e, "to", -1e6, 1e6);
+    } else {
+      ev.amplitude = Num(e, "amplitude", -1e6, 1e6);
+    }
+    sc->inputs.push_back(ev);
+  }
+}
+
+void ParseTolerances(const YAML::Node& n, Scenario* sc) {
+  if (!n.IsMap()) Throw(n, "golden", "golden must be a mapping of column -> {abs, rel}");
+  for (const auto& kv : n) {
+    Keys(kv.second, "a golden tolerance", {"abs", "rel"});
+    ColumnTolerance t;
+    t.abs = Num(kv.second, "abs", 0.0, 1e9, 0.0);
+    t.rel = Num(kv.second, "rel", 0.0, 1.0, 0.0);
+    sc->tolerances[kv.first.as<std::string>()] = t;
+  }
+}
+
+}  // namespace
+
+std::string ScenarioError::Format() const {
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message + (key.empty() ? "" : " [key: " + key + "]");
+}
+
+std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err) {
+  err->file = path;
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    Scenario sc;
+    sc.path = path;
+    Keys(root, "the scenario", {"name", "description", "initial", "environment", "simulation", "inputs", "golden", "model"});
+    sc.name = Str(root, "name", {}, path);
+    if (root["simulation"]) {
+      const YAML::Node s = root["simulation"];
+      Keys(s, "simulation", {"duration_s", "rate_hz", "output_rate_hz", "integrator", "envelope"});
+      sc.duration_s = Num(s, "duration_s", 0.001, 7200.0, 60.0);
+      sc.rate_hz = Num(s, "rate_hz", 1.0, 10000.0, 100.0);
+      sc.output_rate_hz = Num(s, "output_rate_hz", 0.001, 10000.0, 10.0);
+      if (sc.output_rate_hz > sc.rate_hz) Throw(s["output_rate_hz"], "output_rate_hz", "output_rate_hz exceeds rate_hz");
+      const double ratio = sc.rate_hz / sc.output_rate_hz;
+      if (std::fabs(ratio - std::round(ratio)) > 1e-9) Throw(s["output_rate_hz"], "output_rate_hz", "rate_hz must be a whole multiple of output_rate_hz");
+      ParseMethod(Str(s, "integrator", {"rk4", "rk2", "euler"}, "rk4"), &sc.method);
+      sc.envelope_is_error = Str(s, "envelope", {"warn", "error"}, "warn") == "error";
+    }
+    if (!root["initial"]) Throw(root, "initial", "missing required key 'initial' (trim: or state:)");
+    const YAML::Node ini = root["initial"];
+    Keys(ini, "initial", {"trim", "state", "north_ft", "east_ft"});
+    if (ini["trim"] && ini["state"]) Throw(ini, "initial", "give initial.trim or initial.state, not both");
+    if (ini["trim"]) ParseTrim(ini["trim"], &sc);
+    else if (ini["state"]) ParseState(ini["state"], &sc);
+    else Throw(ini, "initial", "initial needs trim: or state:");
+    const double north = Num(ini, "north_ft", -1e7, 1e7, 0.0), east = Num(ini, "east_ft", -1e7, 1e7, 0.0);
+    if (root["environment"]) {
+      const YAML::Node e = root["environment"];
+      Keys(e, "environment", {"delta_t_degR", "wind_from_deg", "wind_speed_kt", "runway"});
+      sc.env.delta_t_degR = Num(e, "delta_t_degR", -90.0, 90.0, 0.0);
+      const double from = DegToRad(Num(e, "wind_from_deg", -360.0, 360.0, 0.0));
+      const double spd = units::KtToFps(Num(e, "wind_speed_kt", 0.0, 100.0, 0.0));
+      // Wind blows from `from`: the air moves toward from + 180 deg.
+      sc.env.wind_north_fps = -spd * std::cos(from);
+      sc.env.wind_east_fps = -spd * std::sin(from);
+      if (e["runway"]) {
+        const YAML::Node r = e["runway"];
+        Keys(r, "environment.runway", {"threshold_north_ft", "threshold_east_ft", "heading_deg", "elevation_ft"});
+        sc.runway.threshold_north_ft = Num(r, "threshold_north_ft", -1e7, 1e7, 0.0);
+        sc.runway.threshold_east_ft = Num(r, "threshold_east_ft", -1e7, 1e7, 0.0);
+        sc.runway.heading_deg = Num(r, "heading_deg", 0.0, 360.0, 0.0);
+        sc.runway.elevation_ft = Num(r, "elevation_ft", -1000.0, 14000.0, 0.0);
+      }
+      sc.env.runway_elevation_ft = sc.runway.elevation_ft;
+    }
+    if (root["model"]) {
+      const YAML::Node m = root["model"];
+      Keys(m, "model", {"aerodynamics", "propulsion"});
+      sc.options.aerodynamics = Str(m, "aerodynamics", {"on", "off"}, "on") == "on";
+      sc.options.propulsion = Str(m, "propulsion", {"on", "off"}, "on") == "on";
+    }
+    if (root["inputs"]) ParseInputs(root["inputs"], &sc);
+    if (root["golden"]) ParseTolerances(root["golden"], &sc);
+    if (sc.trimmed) {
+      sc.trim.env = sc.env;
+      const TrimResult tr = Trim(sc.trim, sc.options);
+      if (!tr.converged) Throw(ini["trim"], "initial.trim", "no trim: " + tr.message);
+      sc.x0 = tr.x;
+      sc.u0 = tr.u;
+    }
+    sc.x0[kNorth] = north;
+    sc.x0[kEast] = east;
+    return sc;
+  } catch (const Fail& f) {
+    err->line = f.mark.line + 1;
+    err->column = f.mark.column + 1;
+    err->key = f.key;
+    err->message = f.message;
+  } catch (const YAML::BadFile&) {
+    err->message = "cannot read the file";
+  } catch (const YAML::Exception& e) {
+    err->line = e.mark.line + 1;
+    err->column = e.mark.column + 1;
+    err->message = "YAML: " + e.msg;
+  }
+  return std::nullopt;
+}
+
+Controls ControlsAt(const Scenario& sc, double t) noexcept {
+  Controls u = sc.u0;
+  for (const InputEvent& e : sc.inputs) {
+    if (t < e.start_s) continue;
+    const double tau = t - e.start_s;
+    double base = 0.0;
+    switch (e.channel) {
+      case Channel::kElevator: base = sc.u0.elevator_deg; break;
+      case Channel::kStabilizer: base = sc.u0.stabilizer_cmd_deg; break;
+      case Channel::kAileron: base = sc.u0.aileron_deg; break;
+      case Channel::kRudder: base = sc.u0.rudder_deg; break;
+      case Channel::kSpoiler: base = sc.u0.spoiler_deg; break;
+      case Channel::kAirbrake: base = sc.u0.airbrake_cmd_deg; break;
+      case Channel::kThrottle: base = sc.u0.throttle[e.engine > 0 ? e.engine - 1 : 0]; break;
+      case Channel::kFlaps: base = sc.u0.flap_cmd_deg; break;
+      case Channel::kGear: base = sc.u0.gear_cmd; break;
+      default: base = 0.0; break;
+    }
+    const double span = e.to ? *e.to - base : e.amplitude;
+    double delta = 0.0;
+    switch (e.shape) {
+      case Shape::kStep: delta = span; break;
+      case Shape::kRamp: delta = span * std::fmin(1.0, tau / e.duration_s); break;
+      case Shape::kDoublet: delta = tau < 0.5 * e.duration_s ? span : (tau < e.duration_s ? -span : 0.0); break;
+    }
+    namespace tc = b720::tables::controls;
+    switch (e.channel) {
+      case Channel::kElevator: u.elevator_deg += delta; break;
+      case Channel::kStabilizer: u.stabilizer_cmd_deg += delta; break;
+      case Channel::kAileron: u.aileron_deg += delta; break;
+      case Channel::kRudder: u.rudder_deg += delta; break;
+      case Channel::kSpoiler: u.spoiler_deg += delta; break;
+      case Channel::kAirbrake: u.airbrake_cmd_deg += delta; break;
+      case Channel::kFlaps: u.flap_cmd_deg += delta; break;
+      case Channel::kGear: u.gear_cmd += delta; break;
+      case Channel::kThrottle:
+        for (int i = 0; i < 4; ++i) {
+          if (e.engine == 0 || e.engine == i + 1) u.throttle[i] += delta;
+        }
+        break;
+      // Cockpit controls through the no-air-load linkages (Tables 16, 17, 22); forward column is elevator down.
+      case Channel::kColumn: u.elevator_deg += delta * tc::kElevTabPerColumnDegPerIn * tc::kElevatorPerTabDegPerDeg; break;
+      case Channel::kWheel: u.aileron_deg += delta * tc::kAilTabPerWheelDegPerDeg * tc::kAileronPerTabDegPerDeg; break;
+      case Channel::kPedal: u.rudder_deg += delta * tc::kRudderPerPedalDegPerIn; break;
+    }
+  }
+  // Keep commands inside their physical ranges.
+  for (double& th : u.throttle) th = std::fmin(1.0, std::fmax(0.0, th));
+  u.gear_cmd = std::fmin(1.0, std::fmax(0.0, u.gear_cmd));
+  u.flap_cmd_deg = std::fmin(50.0, std::fmax(0.0, u.flap_cmd_deg));
+  return u;
+}
+
+}  // namespace b720::sim

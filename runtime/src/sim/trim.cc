@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+#include "b720/sim/trim.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/Dense>
+
+#include "b720/atmosphere/air_data.h"
+#include "b720/engine/engines.h"
+#include "b720/eom/aircraft_model.h"
+#include "b720/tables/atmosphere/atmosphere.h"
+#include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/controls/aileron.h"
+#include "b720/tables/controls/elevator.h"
+#include "b720/tables/controls/rudder.h"
+#include "b720/units.h"
+
+namespace b720::sim {
+namespace {
+
+using namespace b720::eom;
+using units::DegToRad;
+using Vec8 = Eigen::Matrix<double, 8, 1>;
+using Mat8 = Eigen::Matrix<double, 8, 8>;
+
+// Unknowns: alpha, beta, pitch control, throttle, aileron, rudder, theta, turn rate.
+enum Unknown { kUAlpha, kUBeta, kUPitch, kUThrottle, kUAileron, kURudder, kUTheta, kUOmega };
+
+struct Built {
+  StateVector x;
+  Controls u;
+};
+
+Built Build(const TrimRequest& r, double v_fps, const Vec8& z) {
+  Built b{};
+  StateVector& x = b.x;
+  x.fill(0.0);
+  const double phi = DegToRad(r.bank_deg), theta = z[kUTheta], omega = z[kUOmega];
+  x[kV] = v_fps;
+  x[kAlpha] = z[kUAlpha];
+  x[kBeta] = z[kUBeta];
+  // Steady turn about the vertical: body rates from psi-dot = omega (Stevens & Lewis 3.6-?).
+  x[kP] = -omega * std::sin(theta);
+  x[kQ] = omega * std::cos(theta) * std::sin(phi);
+  x[kR] = omega * std::cos(theta) * std::cos(phi);
+  x[kPhi] = phi;
+  x[kTheta] = theta;
+  x[kPsi] = DegToRad(r.heading_deg);
+  x[kH] = r.altitude_ft;
+  x[kFlap] = r.flaps_deg;
+  x[kGear] = r.gear_down ? 1.0 : 0.0;
+  x[kLeFlap] = ScheduledLeFlap(r.flaps_deg);
+  Controls& u = b.u;
+  u.flap_cmd_deg = r.flaps_deg;
+  u.gear_cmd = x[kGear];
+  u.aileron_deg = z[kUAileron];
+  u.rudder_deg = z[kURudder];
+  if (r.pitch_trim == PitchTrim::kStabilizer) {
+    x[kStabilizer] = z[kUPitch];
+    u.elevator_deg = r.fixed_elevator_deg;
+  } else {
+    x[kStabilizer] = r.fixed_stabilizer_deg;
+    u.elevator_deg = z[kUPitch];
+  }
+  u.stabilizer_cmd_deg = x[kStabilizer];
+  u.throttle.fill(z[kUThrottle]);
+  const auto air = atmosphere::ComputeAirData(r.altitude_ft, r.env.delta_t_degR, v_fps);
+  const double t = engine::CommandedThrust(z[kUThrottle], air.mach, r.altitude_ft);
+  for (int i = 0; i < 4; ++i) x[kThrust1 + i] = t;
+  return b;
+}
+
+Vec8 Residual(const TrimRequest& r, double v_fps, const Vec8& z, const ModelOptions& opt) {
+  const Built b = Build(r, v_fps, z);
+  StateVector d;
+  Outputs y;
+  Derivatives(b.x, b.u, r.env, opt, &d, &y);
+  Vec8 res;
+  res << d[kV], d[kAlpha], d[kBeta], d[kP], d[kQ], d[kR], d[kH] + r.env.wind_down_fps - v_fps * std::sin(DegToRad(r.gamma_deg)), y.n_y;
+  return res;
+}
+
+}  // namespace
+
+double SteadyResidual(const StateVector& d) noexcept {
+  double m = 0.0;
+  for (std::size_t i : {kV, kAlpha, kBeta, kP, kQ, kR, kPhi, kTheta, kThrust1, kThrust2, kThrust3, kThrust4, kFlap, kGear,
+                        kAirbrake, kLeFlap, kStabilizer}) {
+    m = std::fmax(m, std::fabs(d[i]));
+  }
+  return m;
+}
+
+TrimResult Trim(const TrimRequest& r, const ModelOptions& opt) {
+  TrimResult out;
+  double v_fps;
+  const auto air0 = atmosphere::ComputeAirData(r.altitude_ft, r.env.delta_t_degR, 1.0);
+  if (r.keas > 0.0) {
+    v_fps = units::KtToFps(r.keas) / std::sqrt(air0.density_slugpft3 / tables::atmosphere::kSeaLevelDensitySlugpft3);
+  } else {
+    v_fps = r.mach * air0.sound_speed_fps;
+  }
+  if (!(v_fps > 10.0) || !(std::fabs(r.bank_deg) < 80.0)) {
+    out.message = "trim request out of range (airspeed must be positive, |bank| below 80 deg)";
+    return out;
+  }
+  Vec8 z;
+  const double g = tables::aircraft::kGravityFps2;
+  z << DegToRad(4.0), 0.0, (r.pitch_trim == PitchTrim::kStabilizer ? -4.0 : 0.0), 0.5, 0.0, 0.0,
+      DegToRad(4.0 + r.gamma_deg), g * std::tan(DegToRad(r.bank_deg)) / v_fps;
+  const Vec8 scale = (Vec8() << 1.0, 1.0, 1.0 / 57.3, 0.1, 1.0 / 57.3, 1.0 / 57.3, 1.0, 0.01).finished();
+  Vec8 res = Residual(r, v_fps, z, opt);
+  for (int it = 0; it < 60 && res.lpNorm<Eigen::Infinity>() > 1e-11; ++it) {
+    out.iterations = it + 1;
+    Mat8 j;
+    for (int k = 0; k < 8; ++k) {
+      // Central differences, step sized to each unknown's scale.
+      const double h = 1e-6 * scale[k] * 57.3;
+      Vec8 zp = z, zm = z;
+      zp[k] += h;
+      zm[k] -= h;
+      j.col(k) = (Residual(r, v_fps, zp, opt) - Residual(r, v_fps, zm, opt)) / (2.0 * h);
+    }
+    const Vec8 dz = j.fullPivLu().solve(-res);
+    if (!dz.allFinite()) break;
+    double lambda = 1.0;
+    const double n0 = res.norm();
+    Vec8 zn = z + dz;
+    Vec8 rn = Residual(r, v_fps, zn, opt);
+    for (int ls = 0; ls < 12 && !(rn.norm() < n0); ++ls) {
+      lambda *= 0.5;
+      zn = z + lambda * dz;
+      rn = Residual(r, v_fps, zn, opt);
+    }
+    z = zn;
+    res = rn;
+  }
+  const Built b = Build(r, v_fps, z);
+  out.x = b.x;
+  out.u = b.u;
+  out.throttle = z[kUThrottle];
+  out.turn_rate_radps = z[kUOmega];
+  StateVector d;
+  Derivatives(out.x, out.u, r.env, opt, &d, &out.y);
+  out.residual = SteadyResidual(d);
+  const bool finite = z.allFinite() && res.allFinite();
+  char buf[256];
+  namespace tcl = b720::tables::controls;
+  if (!finite || res.lpNorm<Eigen::Infinity>() > 1e-8) {
+    std::snprintf(buf, sizeof(buf), "Newton did not converge (residual %.3g after %d iterations): no steady flight at this condition",
+                  res.lpNorm<Eigen::Infinity>(), out.iterations);
+    out.message = buf;
+  } else if (opt.propulsion && (out.throttle < 0.0 || out.throttle > 1.0)) {
+    std::snprintf(buf, sizeof(buf), "trim needs throttle %.3f, outside idle..take-off [0, 1]", out.throttle);
+    out.message = buf;
+  } else if (out.x[kStabilizer] < tcl::kStabilizerMinDeg || out.x[kStabilizer] > tcl::kStabilizerMaxDeg) {
+    std::snprintf(buf, sizeof(buf), "trim needs stabilizer %.2f deg, outside its travel [%.1f, %.1f] deg", out.x[kStabilizer],
+                  tcl::kStabilizerMinDeg, tcl::kStabilizerMaxDeg);
+    out.message = buf;
+  } else if (out.u.elevator_deg < tcl::kElevatorUpLimitDeg || out.u.elevator_deg > tcl::kElevatorDownLimitDeg) {
+    std::snprintf(buf, sizeof(buf), "trim needs elevator %.2f deg, outside its travel", out.u.elevator_deg);
+    out.message = buf;
+  } else if (std::fabs(out.u.aileron_deg) > tcl::kAileronInboardStopDeg || std::fabs(out.u.rudder_deg) > tcl::kRudderLimitDeg) {
+    out.message = "trim needs aileron or rudder beyond its stop";
+  } else {
+    out.converged = true;
+  }
+  return out;
+}
+
+}  // namespace b720::sim
