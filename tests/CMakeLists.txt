@@ -32,3 +32,25 @@ add_test(NAME cli_coeff_runs COMMAND b720 coeff cl_basic alpha=4 flap=30)
 set_tests_properties(cli_coeff_runs PROPERTIES PASS_REGULAR_EXPRESSION "^cl_basic = 0.93 \\[1\\]")
 add_test(NAME cli_data_runs COMMAND b720 data)
 set_tests_properties(cli_data_runs PROPERTIES PASS_REGULAR_EXPRESSION "estimated")
+
+# Flight-dynamics runtime: rigid-body core, physics checks, trim, scenarios, goldens.
+add_executable(runtime_test
+  runtime/eom/rigid_body_test.cc
+  runtime/eom/physics_test.cc
+  runtime/sim/trim_test.cc
+  runtime/sim/scenario_test.cc)
+target_link_libraries(runtime_test PRIVATE b720_sim GTest::gtest_main)
+target_compile_definitions(runtime_test PRIVATE B720_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(runtime_test DISCOVERY_MODE PRE_TEST)
+
+add_executable(golden_test golden/golden_test.cc)
+target_link_libraries(golden_test PRIVATE b720_sim GTest::gtest_main)
+target_compile_definitions(golden_test PRIVATE B720_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+gtest_discover_tests(golden_test DISCOVERY_MODE PRE_TEST)
+
+# Regenerate tests/golden/*.csv after a deliberate change; commit them with the reason.
+add_custom_target(update_goldens
+  COMMAND ${CMAKE_COMMAND} -E env B720_UPDATE_GOLDENS=1 $<TARGET_FILE:golden_test> --gtest_filter=Cases/GoldenTest.*
+  DEPENDS golden_test
+  COMMENT "Rewriting tests/golden/*.csv"
+  VERBATIM)

@@ -42,7 +42,6 @@ JsonWriter& JsonWriter::EndArray() {
   return *this;
 }
 JsonWriter& JsonWriter::Key(std::string_view k) {
-  Sep();
   Value(k);
   out_ += ':';
   need_comma_ = false;

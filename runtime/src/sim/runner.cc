@@ -237,7 +237,7 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     res.report += line;
   }
   for (const auto& e : o.envelope_events) {
-    std::snprintf(line, sizeof(line), "envelope %s: %s = %.4g at t = %.2f s (limit %.4g)\n", e.left ? "warning, left" : "returned",
+    std::snprintf(line, sizeof(line), "envelope %s: %s = %.8g at t = %.2f s (limit %.8g)\n", e.left ? "warning, left" : "returned",
                   e.variable.c_str(), e.value, e.t_s, e.limit);
     res.report += line;
   }

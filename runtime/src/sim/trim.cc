@@ -148,8 +148,14 @@ TrimResult Trim(const TrimRequest& r, const ModelOptions& opt) {
   char buf[256];
   namespace tcl = b720::tables::controls;
   if (!finite || res.lpNorm<Eigen::Infinity>() > 1e-8) {
-    std::snprintf(buf, sizeof(buf), "Newton did not converge (residual %.3g after %d iterations): no steady flight at this condition",
-                  res.lpNorm<Eigen::Infinity>(), out.iterations);
+    // Say which limit stopped it when the search ran into one (the thrust table clamps
+    // the throttle, so Newton stalls there rather than leaving the range).
+    const char* why = "no steady flight at this condition";
+    if (finite && opt.propulsion && z[kUThrottle] >= 1.0 - 1e-6) why = "needs more than take-off throttle (1.0)";
+    else if (finite && opt.propulsion && z[kUThrottle] <= 1e-6) why = "needs less than idle throttle (0.0)";
+    else if (finite && units::RadToDeg(z[kUAlpha]) > 16.0) why = "needs an angle of attack beyond the 16 deg of the lift data (stall)";
+    std::snprintf(buf, sizeof(buf), "Newton did not converge (residual %.3g after %d iterations): %s", res.lpNorm<Eigen::Infinity>(),
+                  out.iterations, why);
     out.message = buf;
   } else if (opt.propulsion && (out.throttle < 0.0 || out.throttle > 1.0)) {
     std::snprintf(buf, sizeof(buf), "trim needs throttle %.3f, outside idle..take-off [0, 1]", out.throttle);

@@ -20,6 +20,8 @@ class JsonWriter {
   JsonWriter& Value(int v);
   JsonWriter& Value(bool v);
   JsonWriter& Value(std::string_view s);
+  /// String literals are text, never bool.
+  JsonWriter& Value(const char* s) { return Value(std::string_view(s)); }
   JsonWriter& Null();
   const std::string& str() const { return out_; }
 

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+// Golden trajectories: every tests/golden/<case>.yaml is flown and compared with
+// <case>.csv column by column under the case's tolerances. B720_UPDATE_GOLDENS=1
+// rewrites the CSVs instead (cmake --build build --target update_goldens).
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "b720/sim/runner.h"
+#include "b720/sim/scenario.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace b720::sim;
+
+struct Table {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+};
+
+Table Parse(std::istream& in) {
+  Table t;
+  std::string line, c;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  while (std::getline(hs, c, ',')) t.names.push_back(c);
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::stringstream ss(line);
+    while (std::getline(ss, c, ',')) r.push_back(std::strtod(c.c_str(), nullptr));
+    t.rows.push_back(r);
+  }
+  return t;
+}
+
+std::vector<std::string> Cases() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(B720_GOLDEN_DIR)) {
+    if (e.path().extension() == ".yaml") out.push_back(e.path().stem().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string Fly(const Scenario& sc) {
+  std::string csv = CsvHeader();
+  Simulate(sc, [&](double t, const auto& x, const auto& u, const auto& y) { AppendCsvRow(&csv, t, x, u, y); });
+  return csv;
+}
+
+class GoldenTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GoldenTest, MatchesStoredTrajectory) {
+  const std::string base = std::string(B720_GOLDEN_DIR) + "/" + GetParam();
+  ScenarioError err;
+  const auto sc = LoadScenario(base + ".yaml", &err);
+  ASSERT_TRUE(sc.has_value()) << err.Format();
+  const std::string got_text = Fly(*sc);
+  const char* update = std::getenv("B720_UPDATE_GOLDENS");
+  if (update != nullptr && std::string(update) == "1") {
+    std::ofstream(base + ".csv", std::ios::binary) << got_text;
+    GTEST_SKIP() << "rewrote " << base << ".csv";
+  }
+  std::ifstream f(base + ".csv", std::ios::binary);
+  ASSERT_TRUE(f.good()) << "no " << base << ".csv: run cmake --build build --target update_goldens";
+  const Table want = Parse(f);
+  std::stringstream gs(got_text);
+  const Table got = Parse(gs);
+  ASSERT_EQ(got.names, want.names) << "CSV columns changed: regenerate the goldens";
+  ASSERT_EQ(got.rows.size(), want.rows.size()) << "row count changed (run length or output rate)";
+  auto tol = [&](const std::string& col) {
+    const auto it = sc->tolerances.find(col);
+    if (it != sc->tolerances.end()) return it->second;
+    const auto d = sc->tolerances.find("default");
+    return d != sc->tolerances.end() ? d->second : ColumnTolerance{1e-9, 1e-9};
+  };
+  bool first_reported = false;
+  double worst_excess = 0.0;
+  std::string worst;
+  for (std::size_t r = 0; r < want.rows.size(); ++r) {
+    for (std::size_t c = 0; c < want.names.size(); ++c) {
+      const double ref = want.rows[r][c], val = got.rows[r][c];
+      const ColumnTolerance t = tol(want.names[c]);
+      const double allowed = t.abs + t.rel * std::fabs(ref);
+      const double delta = std::fabs(val - ref);
+      if (!(delta <= allowed)) {
+        char buf[256];
+        std::snprintf(buf, sizeof(buf), "t = %.4g s, column %s: reference %.17g, value %.17g, delta %.3g (allowed %.3g)",
+                      want.rows[r][0], want.names[c].c_str(), ref, val, delta, allowed);
+        if (!first_reported) {
+          ADD_FAILURE() << "first divergence at " << buf;
+          first_reported = true;
+        }
+        if (delta - allowed > worst_excess || std::isnan(delta)) {
+          worst_excess = std::isnan(delta) ? INFINITY : delta - allowed;
+          worst = buf;
+        }
+      }
+    }
+  }
+  if (first_reported) ADD_FAILURE() << "worst point: " << worst;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, GoldenTest, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
+TEST(DeterminismTest, SameScenarioGivesByteIdenticalCsv) {
+  ScenarioError err;
+  const auto sc = LoadScenario(std::string(B720_GOLDEN_DIR) + "/rudder_doublet.yaml", &err);
+  ASSERT_TRUE(sc.has_value()) << err.Format();
+  EXPECT_EQ(Fly(*sc), Fly(*sc));
+}
+
+}  // namespace

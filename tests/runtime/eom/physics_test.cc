@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+// Physics checks of the assembled model: ballistic flight with aerodynamics and thrust off,
+// the report's roll sign convention, and no lateral motion from symmetric inputs.
+
+#include "b720/eom/aircraft_model.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "b720/sim/integrator.h"
+#include "b720/sim/trim.h"
+#include "b720/tables/aircraft/aircraft.h"
+#include "b720/units.h"
+
+namespace {
+
+using namespace b720::eom;
+using namespace b720::sim;
+using b720::units::RadToDeg;
+
+TEST(PhysicsTest, BallisticWithAeroAndThrustOff) {
+  StateVector x{};
+  x[kV] = 400.0;
+  x[kH] = 10000.0;
+  x[kStabilizer] = -4.0;
+  Controls u;
+  u.stabilizer_cmd_deg = -4.0;
+  const ModelOptions off{false, false};
+  const Environment env{};
+  auto f = [&](double, const StateVector& s, StateVector* d) { Derivatives(s, u, env, off, d, nullptr); };
+  const double dt = 0.01;
+  for (int k = 0; k < 1000; ++k) Step(Method::kRk4, f, k * dt, dt, &x);
+  const double g = b720::tables::aircraft::kGravityFps2, t = 10.0;
+  // Uniform gravity, no forces: a parabola (RK4 integrates it exactly up to rounding).
+  EXPECT_NEAR(x[kNorth], 400.0 * t, 1e-6);
+  EXPECT_NEAR(x[kH], 10000.0 - 0.5 * g * t * t, 1e-6);
+  EXPECT_NEAR(x[kV], std::hypot(400.0, g * t), 1e-8);
+  EXPECT_NEAR(x[kEast], 0.0, 1e-9);
+  EXPECT_NEAR(x[kTheta], 0.0, 1e-12);  // no moments, no rotation
+}
+
+TEST(PhysicsTest, PositiveAileronRollsRight) {
+  TrimRequest r;
+  r.altitude_ft = 20000.0;
+  r.mach = 0.4;
+  const TrimResult t = Trim(r);
+  ASSERT_TRUE(t.converged);
+  Controls u = t.u;
+  u.aileron_deg += 2.0;
+  StateVector d;
+  Outputs y;
+  Derivatives(t.x, u, r.env, ModelOptions{}, &d, &y);
+  EXPECT_GT(y.c_roll, 0.0);  // report: + wheel is right wheel, C_l_dai > 0
+  EXPECT_GT(d[kP], 0.0);     // right wing down
+  // Positive rudder: positive side force, nose-left yaw (C_Y_dr > 0, C_n_dr < 0).
+  u = t.u;
+  u.rudder_deg = 2.0;
+  Derivatives(t.x, u, r.env, ModelOptions{}, &d, &y);
+  EXPECT_GT(y.c_y, 0.0);
+  EXPECT_LT(d[kR], 0.0);
+}
+
+TEST(PhysicsTest, SymmetricInputsExciteNoLateralMotion) {
+  TrimRequest r;
+  r.altitude_ft = 1500.0;
+  r.keas = 140.0;
+  r.flaps_deg = 50.0;
+  r.gear_down = true;
+  r.gamma_deg = -3.0;
+  const TrimResult t = Trim(r);
+  ASSERT_TRUE(t.converged);
+  StateVector x = t.x;
+  auto f = [&](double time, const StateVector& s, StateVector* d) {
+    Controls u = t.u;
+    u.elevator_deg += time < 2.0 ? 3.0 : -1.0;
+    u.throttle.fill(time < 5.0 ? 0.9 : 0.1);
+    u.airbrake_cmd_deg = time > 3.0 ? 20.0 : 0.0;
+    Derivatives(s, u, r.env, ModelOptions{}, d, nullptr);
+  };
+  for (int k = 0; k < 1500; ++k) Step(Method::kRk4, f, k * 0.01, 0.01, &x);
+  EXPECT_EQ(x[kBeta], 0.0);
+  EXPECT_EQ(x[kP], 0.0);
+  EXPECT_EQ(x[kR], 0.0);
+  EXPECT_EQ(x[kPhi], 0.0);
+  EXPECT_EQ(x[kPsi], 0.0);
+  EXPECT_EQ(x[kEast], 0.0);
+  EXPECT_NE(x[kQ], t.x[kQ]);  // but it did pitch
+}
+
+}  // namespace
