@@ -689,10 +689,10 @@ constexpr RegistryEntry kEntries[] = {
      "Section LIST OF ABBREVIATIONS AND SYMBOLS; Text g Acceleration of gravity (32.2)", "tables/aircraft/aircraft.yaml", "Acceleration of gravity as the report uses it.",
      std::span<const RegistryInput>(),
      [](const double*) { return aircraft::kGravityFps2; }},
-    {"deg_per_rad", "constant", "b720::tables::aircraft::kDegPerRadDegPerRad", "deg/rad", "report",
-     "Section ACCELERATION EQUATIONS; Text /57.3", "tables/aircraft/aircraft.yaml", "Degrees per radian as the report's formulas write it (57.3).",
+    {"radian", "constant", "b720::tables::aircraft::kRadianDegPerRad", "deg/rad", "report",
+     "Section ACCELERATION EQUATIONS; Text /57.3", "tables/aircraft/aircraft.yaml", "One radian in degrees as the report's formulas write it (57.3); the runtime uses the exact value.",
      std::span<const RegistryInput>(),
-     [](const double*) { return aircraft::kDegPerRadDegPerRad; }},
+     [](const double*) { return aircraft::kRadianDegPerRad; }},
     {"qbar_from_ve_divisor", "constant", "b720::tables::aircraft::kQbarFromVeDivisor", "1", "report",
      "Section LONGITUDINAL CONTROL SYSTEM; Text q = Ve^2/295 (PSF)", "tables/aircraft/aircraft.yaml", "Dynamic pressure from equivalent airspeed: q = Ve^2 / 295 psf with Ve in knots.",
      std::span<const RegistryInput>(),
@@ -821,6 +821,10 @@ constexpr RegistryEntry kEntries[] = {
      "Section DEFINITION OF FLIGHT REGIME; Text L.E. flaps: retracted or fully extended", "tables/aircraft/envelope.yaml", "Leading-edge flap extension/retraction time.",
      std::span<const RegistryInput>(),
      [](const double*) { return aircraft::kLeFlapTransitTimeS; }},
+    {"actuator_time_constant", "constant", "b720::tables::aircraft::kActuatorTimeConstantS", "s", "estimated",
+     "Section DEFINITION OF FLIGHT REGIME; Text rate of change ... not available", "tables/aircraft/envelope.yaml", "Time constant of the proportional band with which flaps, gear, airbrakes and stabilizer approach their commands (they move at their rate limits otherwise).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return aircraft::kActuatorTimeConstantS; }},
     {"sea_level_temperature", "constant", "b720::tables::atmosphere::kSeaLevelTemperatureDegR", "degR", "report",
      "Section GENERAL DISCUSSION; Text available from any standard atmospheric table such as that given in Reference 6", "tables/atmosphere/atmosphere.yaml", "US 1976 sea-level temperature T0.",
      std::span<const RegistryInput>(),
@@ -1415,7 +1419,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{145, 20, 108};
+  return ProvenanceCounts{145, 20, 109};
 }
 
 }  // namespace b720::tables

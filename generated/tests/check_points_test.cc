@@ -2041,9 +2041,9 @@ TEST(CheckPoints, Gravity) {
   ExpectClose(kGravityFps2, 32.2);
 }
 
-TEST(CheckPoints, DegPerRad) {
+TEST(CheckPoints, Radian) {
   using namespace b720::tables::aircraft;
-  ExpectClose(kDegPerRadDegPerRad, 57.3);
+  ExpectClose(kRadianDegPerRad, 57.3);
 }
 
 TEST(CheckPoints, QbarFromVeDivisor) {
@@ -2204,6 +2204,11 @@ TEST(CheckPoints, AirbrakeRate) {
 TEST(CheckPoints, LeFlapTransitTime) {
   using namespace b720::tables::aircraft;
   ExpectClose(kLeFlapTransitTimeS, 4.0);
+}
+
+TEST(CheckPoints, ActuatorTimeConstant) {
+  using namespace b720::tables::aircraft;
+  ExpectClose(kActuatorTimeConstantS, 0.1);
 }
 
 TEST(CheckPoints, SeaLevelTemperature) {

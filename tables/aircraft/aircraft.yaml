@@ -241,9 +241,11 @@ entries:
     value: 32.2
     unit: fps2
 
-  - id: deg_per_rad
+  - id: radian
     kind: constant
-    doc: "Degrees per radian as the report's formulas write it (57.3)."
+    doc: >-
+      One radian in degrees as the report's formulas write it (57.3); the runtime uses the exact
+      value.
     source: {document: b720b-model-report, section: ACCELERATION EQUATIONS, text: /57.3}
     provenance: report
     value: 57.3

@@ -281,3 +281,17 @@ entries:
     reference: typical hydraulic Krueger flap
     value: 4.0
     unit: s
+
+  - id: actuator_time_constant
+    kind: constant
+    doc: >-
+      Time constant of the proportional band with which flaps, gear, airbrakes and stabilizer approach
+      their commands (they move at their rate limits otherwise).
+    source: {document: b720b-model-report, section: DEFINITION OF FLIGHT REGIME, text: rate of change ... not available}
+    provenance: estimated
+    basis: >-
+      0.1 s: short against every rate-limited transit, long against the 0.01 s step, so the actuator
+      derivative stays continuous for RK4.
+    reference: numerical choice
+    value: 0.1
+    unit: s

@@ -55,7 +55,7 @@ def aircraft(out):
         rep("thrust_line_below_cg", "constant", "Mean distance of the engine thrust axis below the cg, l_E (already inside dC_mT: do not apply twice).", src(table=2), value="2.28", unit="ft"),
         rep("thrust_incidence", "constant", "Incidence of the engine thrust axis to the fuselage reference line, i_pr.", src(table=2), value="0.0", unit="deg"),
         rep("gravity", "constant", "Acceleration of gravity as the report uses it.", src(section="LIST OF ABBREVIATIONS AND SYMBOLS", text="g Acceleration of gravity (32.2)"), value="32.2", unit="fps2"),
-        rep("deg_per_rad", "constant", "Degrees per radian as the report's formulas write it (57.3).", src(section="ACCELERATION EQUATIONS", text="/57.3"), value="57.3", unit="deg/rad"),
+        rep("radian", "constant", "One radian in degrees as the report's formulas write it (57.3); the runtime uses the exact value.", src(section="ACCELERATION EQUATIONS", text="/57.3"), value="57.3", unit="deg/rad"),
         rep("qbar_from_ve_divisor", "constant", "Dynamic pressure from equivalent airspeed: q = Ve^2 / 295 psf with Ve in knots.", src(section="LONGITUDINAL CONTROL SYSTEM", text="q = Ve^2/295 (PSF)"), value="295.0", unit="1"),
         est("accelerometer_station", "constant", "Distance of the normal accelerometer ahead of the cg, x_accel.", src(section="ACCELERATION EQUATIONS", text="x_accel distance from center of gravity to accelerometer station"),
             basis="Not given. 0 places the accelerometer at the cg, so a_n is the cg normal acceleration until the real station is known.", reference="report notation list", value=0.0, unit="ft"),
@@ -133,6 +133,8 @@ def envelope(out):
                  basis="Hydraulic spoiler actuators: full 60 deg in about 2 s.", reference="typical hydraulic spoiler actuator rates", value=30.0, unit="deg/s"))
     e.append(est("le_flap_transit_time", "constant", "Leading-edge flap extension/retraction time.", src(section="DEFINITION OF FLIGHT REGIME", text="L.E. flaps: retracted or fully extended"),
                  basis="Krueger flaps extend in a few seconds: 4 s.", reference="typical hydraulic Krueger flap", value=4.0, unit="s"))
+    e.append(est("actuator_time_constant", "constant", "Time constant of the proportional band with which flaps, gear, airbrakes and stabilizer approach their commands (they move at their rate limits otherwise).", src(section="DEFINITION OF FLIGHT REGIME", text="rate of change ... not available"),
+                 basis="0.1 s: short against every rate-limited transit, long against the 0.01 s step, so the actuator derivative stays continuous for RK4.", reference="numerical choice", value=0.1, unit="s"))
     write_file(os.path.join(out, "aircraft/envelope.yaml"), "envelope",
                "Flight regime and configuration limits (report DEFINITION OF FLIGHT REGIME items a-n): where the data are valid. Leaving them is reported, not prevented. Thrust limits are in engine.yaml; gross weight and cg are fixed at the initial condition.", e)
 

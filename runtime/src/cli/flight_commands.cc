@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
-#include <memory>
 #include <string>
 
 #include "b720/eom/state.h"
@@ -30,11 +29,9 @@ struct TrimArgs {
   bool json = false;
 };
 
-// One options struct per parsed subcommand, alive for the app's lifetime.
-TrimArgs g_trim, g_lin;
 struct RunArgs {
   std::string scenario, csv, summary;
-} g_run;
+};
 
 void AddTrimOptions(CLI::App* c, TrimArgs* a) {
   c->add_option("--altitude-ft", a->req.altitude_ft, "Altitude [ft]")->required();
@@ -191,8 +188,17 @@ int RunScenario(const RunArgs& a) {
 
 }  // namespace
 
+struct FlightArgs {
+  TrimArgs trim, lin;
+  RunArgs run;
+};
+
 FlightCommands AddFlightCommands(CLI::App& app) {
   FlightCommands c;
+  c.args = std::make_shared<FlightArgs>();
+  TrimArgs& g_trim = c.args->trim;
+  TrimArgs& g_lin = c.args->lin;
+  RunArgs& g_run = c.args->run;
   c.trim = app.add_subcommand("trim", "Trim for steady wings-level or turning flight");
   AddTrimOptions(c.trim, &g_trim);
   c.linearize = app.add_subcommand("linearize", "Trim, then linearise: A, B, C, D, eigenvalues and named modes");
@@ -205,9 +211,9 @@ FlightCommands AddFlightCommands(CLI::App& app) {
 }
 
 int RunFlightCommand(const FlightCommands& c) {
-  if (c.trim->parsed()) return RunTrim(g_trim);
-  if (c.linearize->parsed()) return RunLinearize(g_lin);
-  if (c.run->parsed()) return RunScenario(g_run);
+  if (c.trim->parsed()) return RunTrim(c.args->trim);
+  if (c.linearize->parsed()) return RunLinearize(c.args->lin);
+  if (c.run->parsed()) return RunScenario(c.args->run);
   return -1;
 }
 

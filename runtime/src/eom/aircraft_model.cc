@@ -31,9 +31,8 @@ constexpr InertiaCoefficients kInertia = MakeInertiaCoefficients(ta::kIxxSlugft2
 
 /// Moves `pos` toward `cmd` at `rate` per second: the configuration actuators.
 double Slew(double pos, double cmd, double rate) noexcept {
-  const double e = cmd - pos;
-  // A proportional band of 0.1 s keeps the derivative continuous for the integrator.
-  const double v = e / 0.1;
+  // A proportional band keeps the derivative continuous for the integrator.
+  const double v = (cmd - pos) / tables::aircraft::kActuatorTimeConstantS;
   return v > rate ? rate : (v < -rate ? -rate : v);
 }
 

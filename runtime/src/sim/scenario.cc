@@ -9,6 +9,7 @@
 
 #include "b720/engine/engines.h"
 #include "b720/eom/aircraft_model.h"
+#include "b720/tables/aircraft/envelope.h"
 #include "b720/tables/controls/aileron.h"
 #include "b720/tables/controls/elevator.h"
 #include "b720/tables/controls/rudder.h"
@@ -319,7 +320,8 @@ Controls ControlsAt(const Scenario& sc, double t) noexcept {
   // Keep commands inside their physical ranges.
   for (double& th : u.throttle) th = std::fmin(1.0, std::fmax(0.0, th));
   u.gear_cmd = std::fmin(1.0, std::fmax(0.0, u.gear_cmd));
-  u.flap_cmd_deg = std::fmin(50.0, std::fmax(0.0, u.flap_cmd_deg));
+  namespace te = b720::tables::aircraft;
+  u.flap_cmd_deg = std::fmin(te::kEnvelopeFlapMaxDeg, std::fmax(te::kEnvelopeFlapMinDeg, u.flap_cmd_deg));
   return u;
 }
 

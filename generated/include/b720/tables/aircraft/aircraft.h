@@ -114,9 +114,9 @@ inline constexpr double kThrustIncidenceDeg = 0.0;
 /// Section LIST OF ABBREVIATIONS AND SYMBOLS; Text g Acceleration of gravity (32.2) (report)
 inline constexpr double kGravityFps2 = 32.2;
 
-/// Degrees per radian as the report's formulas write it (57.3). [deg/rad]
+/// One radian in degrees as the report's formulas write it (57.3); the runtime uses the exact value. [deg/rad]
 /// Section ACCELERATION EQUATIONS; Text /57.3 (report)
-inline constexpr double kDegPerRadDegPerRad = 57.3;
+inline constexpr double kRadianDegPerRad = 57.3;
 
 /// Dynamic pressure from equivalent airspeed: q = Ve^2 / 295 psf with Ve in knots. [1]
 /// Section LONGITUDINAL CONTROL SYSTEM; Text q = Ve^2/295 (PSF) (report)

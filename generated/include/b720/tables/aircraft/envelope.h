@@ -130,4 +130,8 @@ inline constexpr double kAirbrakeRateDegps = 30.0;
 /// Section DEFINITION OF FLIGHT REGIME; Text L.E. flaps: retracted or fully extended (estimated)
 inline constexpr double kLeFlapTransitTimeS = 4.0;
 
+/// Time constant of the proportional band with which flaps, gear, airbrakes and stabilizer approach their commands (they move at their rate limits otherwise). [s]
+/// Section DEFINITION OF FLIGHT REGIME; Text rate of change ... not available (estimated)
+inline constexpr double kActuatorTimeConstantS = 0.1;
+
 }  // namespace b720::tables::aircraft
