@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Body axes x forward, y right, z down; stability axes rotated from body by alpha about y.
-// Translational equations: Stevens & Lewis (3rd ed.) (2.4-?) in wind-axis variables,
-// obtained from the body-axis force equations (1.7-18) by differentiating
-// V = |v_b|, alpha = atan(w/u), beta = asin(v/V); this is the wind-axis form exactly.
+// Translational equations in wind-axis variables (Stevens & Lewis, 3rd ed., ch. 2): dV/dt,
+// dalpha/dt and dbeta/dt obtained from the body-axis force equations by differentiating
+// V = |v_b|, alpha = atan(w/u), beta = asin(v/V), which is the wind-axis form exactly.
 
 #include "b720/eom/aircraft_model.h"
 

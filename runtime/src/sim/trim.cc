@@ -40,7 +40,7 @@ Built Build(const TrimRequest& r, double v_fps, const Vec8& z) {
   x[kV] = v_fps;
   x[kAlpha] = z[kUAlpha];
   x[kBeta] = z[kUBeta];
-  // Steady turn about the vertical: body rates from psi-dot = omega (Stevens & Lewis 3.6-?).
+  // Steady turn about the vertical: body rates from psi-dot = omega with phi-dot = theta-dot = 0.
   x[kP] = -omega * std::sin(theta);
   x[kQ] = omega * std::cos(theta) * std::sin(phi);
   x[kR] = omega * std::cos(theta) * std::cos(phi);

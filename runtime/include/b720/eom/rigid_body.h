@@ -6,7 +6,8 @@
 // NED earth axes (flat, non-rotating Earth, report ASSUMPTIONS b). Euler angles
 // psi, theta, phi in that order rotate NED into body (report EULER ANGLES).
 // Equations: Stevens, Lewis & Johnson, "Aircraft Control and Simulation", 3rd ed.,
-// eq. (1.7-18) rotational with Ixz, (1.4-4) Euler kinematics, (1.3-20) direction cosines.
+// ch. 1, flat-Earth rigid-body equations: moment equations with Ixz (their c1..c9 form),
+// Euler-angle kinematics and the body-to-NED direction-cosine matrix.
 
 #include <cmath>
 
@@ -16,7 +17,7 @@ struct Vec3 {
   double x, y, z;
 };
 
-/// Inertia coefficients c1..c9 of Stevens & Lewis (1.7-18), precomputed once.
+/// Inertia coefficients c1..c9 of Stevens & Lewis ch. 1, precomputed once.
 struct InertiaCoefficients {
   double c1, c2, c3, c4, c5, c6, c7, c8, c9;
 };
