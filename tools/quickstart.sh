@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Quick start: install what is missing, build, run the main job.
-# The main job becomes the default ILS approach (scenarios/approach.yaml) once the
-# flight-dynamics and autopilot work lands; until then it shows the data layer.
+# The main job is the default ILS approach (scenarios/approach.yaml) once the autopilot
+# lands; until then it trims at cruise and flies the open-loop approach configuration.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh
@@ -10,7 +10,7 @@ if [ -f scenarios/approach.yaml ] && build/b720 run --help >/dev/null 2>&1; then
 fi
 build/b720 data
 echo
-echo "Example lookups (b720 coeff --list shows every id):"
-build/b720 coeff cl_basic alpha=4 flap=30
-build/b720 coeff cm_stabilizer mach=0.4
-build/b720 coeff atmosphere_density h=20000 delta_t=0
+build/b720 trim --altitude-ft 20000 --mach 0.4 --flaps 0 --gear up
+echo
+build/b720 run tests/golden/approach_config.yaml -o build/approach_config.csv --summary build/approach_config.json
+echo "trajectory: build/approach_config.csv   summary: build/approach_config.json"
