@@ -4,6 +4,7 @@ add_library(b720_model STATIC
   src/atmosphere/air_data.cc
   src/aero/coefficients.cc
   src/engine/engines.cc
+  src/fcs/flight_controls.cc
   src/eom/aircraft_model.cc)
 target_include_directories(b720_model PUBLIC include)
 target_link_libraries(b720_model PUBLIC b720_tables)
@@ -15,7 +16,11 @@ add_library(b720_sim STATIC
   src/sim/scenario.cc
   src/sim/envelope.cc
   src/sim/runner.cc
-  src/sim/json.cc)
+  src/sim/json.cc
+  src/sim/pilot_aid.cc
+  src/ils/ils.cc
+  src/autopilot/mode_logic.cc
+  src/autopilot/autopilot.cc)
 target_link_libraries(b720_sim PUBLIC b720_model Eigen3::Eigen yaml-cpp)
 
 add_library(b720_cli STATIC src/cli/coeff_command.cc src/cli/flight_commands.cc)

@@ -2211,6 +2211,16 @@ TEST(CheckPoints, ActuatorTimeConstant) {
   ExpectClose(kActuatorTimeConstantS, 0.1);
 }
 
+TEST(CheckPoints, SurfaceStopStiffness) {
+  using namespace b720::tables::aircraft;
+  ExpectClose(kSurfaceStopStiffnessPerS2, 2000.0);
+}
+
+TEST(CheckPoints, SurfaceStopDamping) {
+  using namespace b720::tables::aircraft;
+  ExpectClose(kSurfaceStopDampingPerS, 60.0);
+}
+
 TEST(CheckPoints, SeaLevelTemperature) {
   using namespace b720::tables::atmosphere;
   ExpectClose(kSeaLevelTemperatureDegR, 518.67);
@@ -2434,27 +2444,32 @@ TEST(CheckPoints, AltitudeIntegratorGain) {
 
 TEST(CheckPoints, GlideslopeGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kGlideslopeGainDegPerDeg, 8.0);
+  ExpectClose(kGlideslopeGainDegPerFt, 0.03);
 }
 
-TEST(CheckPoints, GlideslopeIntegratorGain) {
+TEST(CheckPoints, GlideslopeCapturePitchStep) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kGlideslopeIntegratorGainDegPerDegS, 0.4);
+  ExpectClose(kGlideslopeCapturePitchStepDeg, -3.0);
 }
 
 TEST(CheckPoints, FlareFinalAltitude) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kFlareFinalAltitudeFt, -15.0);
+  ExpectClose(kFlareFinalAltitudeFt, -25.0);
 }
 
 TEST(CheckPoints, FlareTimeConstant) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kFlareTimeConstantS, 4.0);
+  ExpectClose(kFlareTimeConstantS, 10.0);
 }
 
 TEST(CheckPoints, FlareGain) {
   using namespace b720::tables::autopilot;
   ExpectClose(kFlareGainDegPerFt, 0.3);
+}
+
+TEST(CheckPoints, FlareRateGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlareRateGainDegPerFps, 0.25);
 }
 
 TEST(CheckPoints, YawDamperGain) {
@@ -2502,6 +2517,71 @@ TEST(CheckPoints, LocDesensitization) {
   ExpectClose(LocDesensitization(2000.0), 1.0);
   ExpectClose(LocDesensitization(-625.0), 0.25);
   ExpectClose(LocDesensitization(3125.0), 1.0);
+}
+
+TEST(CheckPoints, ServoTimeConstant) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kServoTimeConstantS, 0.05);
+}
+
+TEST(CheckPoints, GlideslopeAngle) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kGlideslopeAngleDeg, 3.0);
+}
+
+TEST(CheckPoints, GlideslopeAntennaPastThreshold) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kGlideslopeAntennaPastThresholdFt, 1000.0);
+}
+
+TEST(CheckPoints, GlideslopeFullScale) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kGlideslopeFullScaleDeg, 0.7);
+}
+
+TEST(CheckPoints, LocalizerBeyondFarEnd) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kLocalizerBeyondFarEndFt, 1000.0);
+}
+
+TEST(CheckPoints, LocalizerWidthAtThreshold) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kLocalizerWidthAtThresholdFt, 700.0);
+}
+
+TEST(CheckPoints, OuterMarkerDistance) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kOuterMarkerDistanceFt, 30380.0);
+}
+
+TEST(CheckPoints, MiddleMarkerDistance) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kMiddleMarkerDistanceFt, 3500.0);
+}
+
+TEST(CheckPoints, InnerMarkerDistance) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kInnerMarkerDistanceFt, 1000.0);
+}
+
+TEST(CheckPoints, SpeedHoldGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kSpeedHoldGainPerKt, 0.02);
+}
+
+TEST(CheckPoints, SpeedHoldIntegralGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kSpeedHoldIntegralGainPerKt, 0.001);
+}
+
+TEST(CheckPoints, SpeedHoldRateGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kSpeedHoldRateGainPerKt, 0.05);
+}
+
+TEST(CheckPoints, ThrottleRateLimit) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kThrottleRateLimitPerS, 0.25);
 }
 
 TEST(CheckPoints, AilQuadrantPerWheel) {
@@ -3118,6 +3198,11 @@ TEST(CheckPoints, RudderBoostLimit) {
   ExpectClose(RudderBoostLimit(375.0), 4.612245);
   ExpectClose(RudderBoostLimit(-100.0), 25.0);
   ExpectClose(RudderBoostLimit(500.0), 4.0);
+}
+
+TEST(CheckPoints, RudderPcuTimeConstant) {
+  using namespace b720::tables::controls;
+  ExpectClose(kRudderPcuTimeConstantS, 0.1);
 }
 
 TEST(CheckPoints, SpoilerFullDeflectionSpeed) {

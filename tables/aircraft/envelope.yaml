@@ -295,3 +295,22 @@ entries:
     reference: numerical choice
     value: 0.1
     unit: s
+
+  - id: surface_stop_stiffness
+    kind: constant
+    doc: Stiffness of the mechanical stops of the free-floating elevator and aileron (surface acceleration per degree beyond the stop).
+    source: {document: b720b-model-report, section: "LONGITUDINAL CONTROL SYSTEM", text: "elevator deflection limits are 23.5 deg up and 15 deg down"}
+    provenance: estimated
+    basis: 2,000 1/s^2 (a 45 rad/s stop mode) holds the surface within a few hundredths of a degree of its stop and stays well inside the RK4 stability limit at 100 Hz.
+    reference: numerical choice
+    value: 2000.0
+    unit: 1/s2
+  - id: surface_stop_damping
+    kind: constant
+    doc: Damping of the surface stops (per second).
+    source: {document: b720b-model-report, section: "LONGITUDINAL CONTROL SYSTEM"}
+    provenance: estimated
+    basis: 60 1/s, about 0.7 of critical for the stop stiffness.
+    reference: numerical choice
+    value: 60.0
+    unit: 1/s

@@ -307,48 +307,49 @@ entries:
 
   - id: glideslope_gain
     kind: constant
-    doc: Pitch command per degree of glide-slope error (straight gain).
+    doc: >-
+      Pitch command per foot of glide-slope deviation (straight gain). The receiver's angular error is
+      turned into feet below/above the path with the range to the antenna, which desensitizes it as
+      the beam narrows.
     source: {document: b720b-model-report, figure: 66}
     provenance: estimated
     basis: >-
-      At 4 nmi 0.1 deg of GS error is 42 ft; 0.8 deg of pitch corrects it in about 10 s.
-    reference: >-
-      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
-      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 8.0
-    unit: deg/deg
+      0.03 deg/ft, as for ALT HOLD: with the pitch-attitude loop the path loop K V T is about 0.2
+      (well damped) and a 30 ft deviation commands about 1 deg of pitch.
+    reference: report GLIDE SLOPE TRACK MODE (straight gain and integrated GS error); design value
+    value: 0.03
     min: 0.0
-    max: 50.0
+    max: 1.0
+    unit: deg/ft
 
-  - id: glideslope_integrator_gain
+  - id: glideslope_capture_pitch_step
     kind: constant
-    doc: Pitch command per degree-second of glide-slope error.
+    doc: Pitch-attitude reference change at glide-slope engagement (the level-to-descent preset).
     source: {document: b720b-model-report, figure: 66}
     provenance: estimated
-    basis: Removes the steady error from a wrong descent attitude in about 20 s.
-    reference: >-
-      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
-      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 0.4
-    unit: "deg/(deg*s)"
-    min: 0.0
-    max: 5.0
+    basis: >-
+      Minus the 3 deg glide-path angle: from ALT HOLD the airplane must pitch down by the path angle;
+      without this preset the straight gain would need a 100 ft deviation to command it, and the
+      low-gain integrator takes about a minute.
+    reference: report GLIDE SLOPE TRACK MODE; tables/autopilot/ils.yaml glideslope_angle
+    value: -3.0
+    min: -6.0
+    max: 0.0
+    unit: deg
 
   - id: flare_final_altitude
     kind: constant
-    doc: "Preset final altitude h_F of the exponential flare ('unspecified')."
+    doc: "Preset final altitude h_F of the exponential flare ('unspecified'), as main-gear height above the runway."
     source: {document: b720b-model-report, figure: 66}
     provenance: estimated
     basis: >-
-      Below the runway so the exponential still sinks at touchdown (about 2 ft/s with tau 4 s from a
-      50 ft start).
-    reference: >-
-      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
-      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: -15.0
-    unit: ft
+      Below the runway so the exponential still sinks at touchdown: the sink rate there is |h_F|/tau,
+      2.5 ft/s with tau 10 s, inside the 1-4 ft/s of a good automatic landing.
+    reference: report FLARE MODE; design value
+    value: -25.0
     min: -100.0
     max: 0.0
+    unit: ft
 
   - id: flare_time_constant
     kind: constant
@@ -356,29 +357,35 @@ entries:
     source: {document: b720b-model-report, figure: 66}
     provenance: estimated
     basis: >-
-      Flare from about 50 ft at 12 ft/s sink: h - h_F decays with tau = (50 + 15)/12 ~ 5 s; 4 s for a
-      firmer capture.
-    reference: >-
-      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
-      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 4.0
-    unit: s
+      Flare from the inner marker (main gear about 90 ft up, sinking 12 ft/s): tau = (90 + 25)/12,
+      about 10 s, matches the exponential's initial rate to the glide-path sink.
+    reference: report FLARE MODE; tables/autopilot/ils.yaml inner_marker_distance
+    value: 10.0
     min: 0.5
     max: 20.0
-
+    unit: s
   - id: flare_gain
     kind: constant
-    doc: Pitch command per foot of flare altitude error.
-    source: {document: b720b-model-report, figure: 66}
+    doc: Pitch command per foot of flare altitude error h_e.
+    source: {document: b720b-model-report, figure: 66, section: "FLARE MODE"}
     provenance: estimated
-    basis: "Stiffer than ALT HOLD: the flare must track within a few feet in 10 s."
-    reference: >-
-      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
-      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
+    basis: 0.3 deg/ft with the rate term below gives a flare path loop of about 0.9 rad/s and 0.7 damping (K V T about 1.9).
+    reference: report FLARE MODE; design value
     value: 0.3
-    unit: deg/ft
     min: 0.0
     max: 5.0
+    unit: deg/ft
+  - id: flare_rate_gain
+    kind: constant
+    doc: Pitch command per ft/s of sink-rate error against the exponential's own rate, -(h - h_F)/tau.
+    source: {document: b720b-model-report, figure: 66, section: "FLARE MODE"}
+    provenance: estimated
+    basis: 0.25 deg/(ft/s) damps the flare loop to about 0.7; the report's programmed descent defines the rate as well as the height.
+    reference: report FLARE MODE; design value
+    value: 0.25
+    min: 0.0
+    max: 5.0
+    unit: deg/fps
 
   - id: yaw_damper_gain
     kind: constant
@@ -488,3 +495,13 @@ entries:
     axes:
       - {name: h, unit: ft, breakpoints: [0.0, 200.0, 500.0, 1000.0, 1500.0, 2500.0], extrapolation: clamp}
     data: [0.25, 0.25, 0.333333, 0.666667, 1.0, 1.0]
+
+  - id: servo_time_constant
+    kind: constant
+    doc: First-order lag of the three autopilot servos (electro-hydraulic actuators).
+    source: {document: b720b-model-report, figure: "65, 66, 67"}
+    provenance: estimated
+    basis: 0.05 s, a 20 rad/s servo bandwidth, well above the 1-2 rad/s loops it closes.
+    reference: typical autopilot servo of the period
+    value: 0.05
+    unit: s

@@ -387,3 +387,13 @@ entries:
     axes:
       - {name: ve, unit: kt, breakpoints: [0.0, 160.0, 200.0, 250.0, 300.0, 350.0, 400.0], extrapolation: clamp}
     data: [25.0, 25.0, 16.0, 10.24, 7.11111, 5.22449, 4.0]
+
+  - id: rudder_pcu_time_constant
+    kind: constant
+    doc: First-order lag of the rudder power control unit (programmed boost).
+    source: {document: b720b-model-report, section: "Programmed Boost", figure: 64}
+    provenance: estimated
+    basis: Hydraulic PCU valve-to-piston response, 0.1 s.
+    reference: typical hydraulic boost of the period
+    value: 0.1
+    unit: s

@@ -34,9 +34,16 @@ Table Parse(std::istream& in) {
   std::stringstream hs(line);
   while (std::getline(hs, c, ',')) t.names.push_back(c);
   while (std::getline(in, line)) {
+    // Split by hand: an empty field (not applicable) is NaN, including a trailing one.
     std::vector<double> r;
-    std::stringstream ss(line);
-    while (std::getline(ss, c, ',')) r.push_back(std::strtod(c.c_str(), nullptr));
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = line.find(',', start);
+      const std::string f = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      r.push_back(f.empty() ? NAN : std::strtod(f.c_str(), nullptr));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
     t.rows.push_back(r);
   }
   return t;
@@ -53,7 +60,7 @@ std::vector<std::string> Cases() {
 
 std::string Fly(const Scenario& sc) {
   std::string csv = CsvHeader();
-  Simulate(sc, [&](double t, const auto& x, const auto& u, const auto& y) { AppendCsvRow(&csv, t, x, u, y); });
+  Simulate(sc, [&](double t, const auto& x, const auto& u, const auto& y, const auto& e) { AppendCsvRow(&csv, t, x, u, y, e); });
   return csv;
 }
 
@@ -77,6 +84,10 @@ TEST_P(GoldenTest, MatchesStoredTrajectory) {
   const Table got = Parse(gs);
   ASSERT_EQ(got.names, want.names) << "CSV columns changed: regenerate the goldens";
   ASSERT_EQ(got.rows.size(), want.rows.size()) << "row count changed (run length or output rate)";
+  for (std::size_t r = 0; r < want.rows.size(); ++r) {
+    ASSERT_EQ(want.rows[r].size(), want.names.size()) << "stored row " << r << " has the wrong field count";
+    ASSERT_EQ(got.rows[r].size(), want.names.size()) << "row " << r << " has the wrong field count";
+  }
   auto tol = [&](const std::string& col) {
     const auto it = sc->tolerances.find(col);
     if (it != sc->tolerances.end()) return it->second;
@@ -91,6 +102,7 @@ TEST_P(GoldenTest, MatchesStoredTrajectory) {
       const double ref = want.rows[r][c], val = got.rows[r][c];
       const ColumnTolerance t = tol(want.names[c]);
       const double allowed = t.abs + t.rel * std::fabs(ref);
+      if (std::isnan(ref) && std::isnan(val)) continue;  // both "not applicable"
       const double delta = std::fabs(val - ref);
       if (!(delta <= allowed)) {
         char buf[256];

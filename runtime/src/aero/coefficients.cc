@@ -11,7 +11,6 @@
 #include "b720/tables/aero/yaw.h"
 #include "b720/tables/aircraft/aircraft.h"
 #include "b720/tables/common/axes.h"
-#include "b720/tables/controls/aileron.h"
 
 namespace b720::aero {
 namespace {
@@ -32,10 +31,6 @@ double FlapsDownWeight(double flap_deg) noexcept {
 constexpr double kCgShiftOverChord = 0.25 - tables::aircraft::kCgPosition;
 
 }  // namespace
-
-double WheelFromAileron(double aileron_inboard_deg) noexcept {
-  return aileron_inboard_deg / (tables::controls::kAilTabPerWheelDegPerDeg * tables::controls::kAileronPerTabDegPerDeg);
-}
 
 ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept {
   // Shared axes are located once and reused by every table on them (prelookup).
@@ -67,7 +62,7 @@ ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept {
 
   // Side force (text of SIDE FORCE CHARACTERISTICS).
   const tables::Index cl_lat = tc::LocateClLateral(c_l);
-  const double wheel_deg = WheelFromAileron(in.aileron_inboard_deg);
+  const double wheel_deg = in.wheel_deg;
   const double c_y = t::CySideslipAt(cl_lat, flap3) * in.beta_deg +
                      in.b_over_2v_s * t::CyRollRate(c_l, in.flap_deg, in.mach, in.h_ft) * in.p_degps +
                      in.b_over_2v_s * t::CyYawRateAt(cl_lat) * in.r_degps + t::CyWheelAt(cl_lat, flap3) * wheel_deg +
@@ -111,7 +106,7 @@ MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, double c_l, do
       t::ClRudder(in.flap_deg, c_l) * in.rudder_deg;
 
   // Yawing moment, Table 9.
-  const double wheel_deg = WheelFromAileron(in.aileron_inboard_deg);
+  const double wheel_deg = in.wheel_deg;
   const double c_n = t::CnSideslip(c_l, in.flap_deg, in.gear) * in.beta_deg +
                      in.b_over_2v_s * t::kCnSideslipRatePerDeg * beta_dot_degps +
                      in.b_over_2v_s * t::CnRollRateAt(cl_lat, flap3) * in.p_degps +

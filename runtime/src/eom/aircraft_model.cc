@@ -12,6 +12,7 @@
 #include "b720/atmosphere/air_data.h"
 #include "b720/engine/engines.h"
 #include "b720/eom/rigid_body.h"
+#include "b720/fcs/flight_controls.h"
 #include "b720/tables/aero/ground_effect.h"
 #include "b720/tables/aircraft/aircraft.h"
 #include "b720/tables/aircraft/envelope.h"
@@ -69,11 +70,13 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   in.le_flap = x[kLeFlap];
   in.gear = x[kGear];
   in.stabilizer_deg = x[kStabilizer];
-  in.elevator_deg = u.elevator_deg;
-  in.aileron_inboard_deg = u.aileron_deg;
-  in.aileron_outboard_deg = tables::aero::AileronOutboardRatio(x[kFlap]) * u.aileron_deg;
-  in.rudder_deg = u.rudder_deg;
-  in.spoiler_deg = u.spoiler_deg;
+  const fcs::Surfaces surf = fcs::SurfacePositions(x, u, air.ve_kt);
+  in.elevator_deg = surf.elevator_deg;
+  in.aileron_inboard_deg = surf.aileron_inboard_deg;
+  in.aileron_outboard_deg = surf.aileron_outboard_deg;
+  in.rudder_deg = surf.rudder_deg;
+  in.spoiler_deg = surf.spoiler_lateral_deg;
+  in.wheel_deg = surf.wheel_equivalent_deg;
   in.airbrake_inboard_deg = x[kAirbrake];
   // The flap cam forces the outboard airbrakes up to 7 deg as the flaps go 40 -> 50.
   in.airbrake_outboard_deg = std::fmax(x[kAirbrake], tables::controls::OutboardAirbrakeFlapSchedule(x[kFlap]));
@@ -142,8 +145,18 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   d[kLeFlap] = Slew(x[kLeFlap], le_cmd, 1.0 / te::kLeFlapTransitTimeS);
   d[kStabilizer] = Slew(x[kStabilizer], u.stabilizer_cmd_deg, tables::controls::kStabilizerTrimRateDegps);
 
+  const fcs::FlightCondition fcond{air.qbar_psf, air.ve_kt, in.alpha_deg, in.beta_deg, in.p_degps, in.r_degps};
+  fcs::SurfaceDerivatives(x, u, fcond, wdot_b.y * kDegPerRad, xdot);
+
   if (y == nullptr) return;
   Outputs& o = *y;
+  o.elevator_deg = surf.elevator_deg;
+  o.aileron_deg = surf.aileron_inboard_deg;
+  o.rudder_deg = surf.rudder_deg;
+  o.spoiler_left_deg = surf.spoiler_left_deg;
+  o.spoiler_right_deg = surf.spoiler_right_deg;
+  o.q_dot_radps2 = wdot_b.y;
+  fcs::ControlForces(x, u, fcond, d, y);
   o.qbar_psf = air.qbar_psf;
   o.mach = air.mach;
   o.ve_kt = air.ve_kt;

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "b720/sim/runner.h"
 
+#include <algorithm>
 #include <charconv>
+#include <map>
 #include <cmath>
 #include <cstdio>
 
 #include "b720/eom/aircraft_model.h"
 #include "b720/sim/integrator.h"
 #include "b720/sim/json.h"
+#include "b720/sim/pilot_aid.h"
 #include "b720/units.h"
 
 namespace b720::sim {
@@ -17,7 +20,9 @@ using namespace b720::eom;
 using units::RadToDeg;
 
 const char* const kStateNames[kStateCount] = {"V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi", "north", "east", "h",
-                                              "thrust1", "thrust2", "thrust3", "thrust4", "flap", "gear", "airbrake", "le_flap", "stabilizer"};
+                                              "thrust1", "thrust2", "thrust3", "thrust4", "flap", "gear", "airbrake", "le_flap", "stabilizer",
+                                              "elevator", "elevator_rate", "aileron", "aileron_rate", "rudder", "servo_elevator",
+                                              "servo_aileron", "servo_rudder"};
 
 void Num(std::string* out, double v) {
   char buf[32];
@@ -49,25 +54,153 @@ std::string CsvHeader() {
          "u_fps,v_fps,w_fps,qbar_psf,mach,ve_kt,c_l,c_d,c_y,c_roll,c_m,c_n,"
          "thrust1_lbf,thrust2_lbf,thrust3_lbf,thrust4_lbf,throttle1,throttle2,throttle3,throttle4,"
          "elevator_deg,stabilizer_deg,aileron_deg,aileron_outboard_deg,rudder_deg,spoiler_deg,airbrake_deg,flap_deg,le_flap,gear,"
-         "w_dot_fps2,a_n_fps2,n_z,n_y,h_dot_fps,gamma_deg,h_gear_ft,k_ground\n";
+         "w_dot_fps2,a_n_fps2,n_z,n_y,h_dot_fps,gamma_deg,h_gear_ft,k_ground,"
+         "column_in,wheel_deg,pedal_in,servo_elevator_deg,servo_aileron_deg,servo_rudder_deg,spoiler_left_deg,spoiler_right_deg,"
+         "elevator_tab_deg,aileron_tab_deg,rudder_tab_deg,stick_force_lbf,wheel_force_lbf,pedal_force_lbf,"
+         "along_runway_ft,cross_runway_ft,loc_error_deg,gs_error_deg,loc_dots,gs_dots,marker,"
+         "ap_roll_mode,ap_pitch_mode,ap_theta_cmd_deg,ap_phi_cmd_deg,pilot_speed_cmd_kt\n";
 }
 
-void AppendCsvRow(std::string* o, double t, const StateVector& x, const Controls& u, const Outputs& y) {
+void AppendCsvRow(std::string* o, double t, const StateVector& x, const Controls& u, const Outputs& y, const RowExtras& e) {
   const double vals[] = {t, x[kNorth], x[kEast], x[kH], x[kV], RadToDeg(x[kAlpha]), RadToDeg(x[kBeta]), RadToDeg(x[kP]),
                          RadToDeg(x[kQ]), RadToDeg(x[kR]), RadToDeg(x[kPhi]), RadToDeg(x[kTheta]), RadToDeg(x[kPsi]),
                          y.u_fps, y.v_fps, y.w_fps, y.qbar_psf, y.mach, y.ve_kt, y.c_l, y.c_d, y.c_y, y.c_roll, y.c_m, y.c_n,
                          x[kThrust1], x[kThrust2], x[kThrust3], x[kThrust4], u.throttle[0], u.throttle[1], u.throttle[2], u.throttle[3],
-                         u.elevator_deg, x[kStabilizer], u.aileron_deg, y.aileron_outboard_deg, u.rudder_deg, u.spoiler_deg,
+                         y.elevator_deg, x[kStabilizer], y.aileron_deg, y.aileron_outboard_deg, y.rudder_deg, u.spoiler_deg,
                          x[kAirbrake], x[kFlap], x[kLeFlap], x[kGear], y.w_dot_fps2, y.a_n_fps2, y.n_z, y.n_y, y.h_dot_fps,
-                         RadToDeg(y.gamma_rad), y.h_gear_ft, y.k_ground};
+                         RadToDeg(y.gamma_rad), y.h_gear_ft, y.k_ground,
+                         u.column_in, u.wheel_deg, u.pedal_in, x[kServoElevator], x[kServoAileron], x[kServoRudder],
+                         y.spoiler_left_deg, y.spoiler_right_deg, y.elevator_tab_deg, y.aileron_tab_deg, y.rudder_tab_deg,
+                         y.stick_force_lbf, y.wheel_force_lbf, y.pedal_force_lbf,
+                         e.ils.along_ft, e.ils.cross_ft, e.ils.loc_error_deg, e.ils.gs_error_deg, e.ils.loc_dots, e.ils.gs_dots,
+                         static_cast<double>(e.ils.last_marker_passed), static_cast<double>(e.roll_mode),
+                         static_cast<double>(e.pitch_mode), e.theta_cmd_deg, e.phi_cmd_deg, e.pilot_speed_cmd_kt};
   bool first = true;
   for (double v : vals) {
     if (!first) o->push_back(',');
     first = false;
-    Num(o, v);
+    // An empty field for "not applicable" (e.g. no speed target), never the text "nan".
+    if (std::isfinite(v)) Num(o, v);
   }
   o->push_back('\n');
 }
+
+namespace {
+
+/// The world around the model during a run: base controls as events change them, the
+/// autopilot, the scenario pilot, and the one-shot events.
+class Crew {
+ public:
+  explicit Crew(const Scenario& sc) : sc_(sc), base_(sc.u0), fired_(sc.events.size(), false) {
+    if (sc.speed_hold_keas) pilot_.Engage(*sc.speed_hold_keas, sc.u0.throttle[0]);
+  }
+  const Controls& base() const { return base_; }
+  const autopilot::Autopilot& ap() const { return ap_; }
+  const PilotSpeedHold& pilot() const { return pilot_; }
+  std::vector<autopilot::ModeEvent>& log() { return log_; }
+
+  autopilot::Sensors Sense(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) const {
+    return autopilot::Sensors{t, RadToDeg(x[kTheta]), RadToDeg(x[kPhi]), RadToDeg(x[kPsi]), RadToDeg(x[kP]), RadToDeg(x[kQ]),
+                              RadToDeg(x[kR]), x[kH], y.h_gear_ft, y.h_dot_fps, il};
+  }
+
+  /// Once per step, before integrating it: events, autopilot, pilot.
+  void Act(double t, double dt, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
+    const autopilot::Sensors s = Sense(t, x, y, il);
+    for (std::size_t i = 0; i < sc_.events.size(); ++i) {
+      if (fired_[i] || !Holds(sc_.events[i].when, t, x, il)) continue;
+      fired_[i] = true;
+      for (const auto& a : sc_.events[i].actions) Apply(a, s, x, y);
+    }
+    if (ap_.pitch_engaged() || ap_.roll_engaged() || ap_.yaw_engaged()) {
+      const autopilot::ServoCommands c = ap_.Update(s, dt);
+      base_.servo_elevator_cmd_deg = c.elevator_deg;
+      base_.servo_aileron_cmd_deg = c.aileron_deg;
+      base_.servo_rudder_cmd_deg = c.rudder_deg;
+    }
+    if (pilot_.active()) {
+      const double ve_dot = have_ve_ ? (y.ve_kt - last_ve_) / dt : 0.0;
+      base_.throttle.fill(pilot_.Update(y.ve_kt, ve_dot, dt));
+    }
+    last_ve_ = y.ve_kt;
+    have_ve_ = true;
+  }
+
+ private:
+  bool Holds(const EventCondition& c, double t, const StateVector& x, const ils::IlsSignals& il) const {
+    switch (c.kind) {
+      case EventCondition::kTime: return t >= c.value - 1e-9;
+      case EventCondition::kAltitudeBelow: return x[kH] < c.value;
+      case EventCondition::kAltitudeAbove: return x[kH] > c.value;
+      case EventCondition::kRangeBelow: return -il.along_ft < c.value;
+      case EventCondition::kMarker: return static_cast<int>(il.last_marker_passed) >= static_cast<int>(c.marker);
+      case EventCondition::kModeEngaged:
+        if (c.mode == "localizer") return ap_.roll_mode() == autopilot::RollMode::kLocalizer;
+        if (c.mode == "altitude_hold") return ap_.pitch_mode() == autopilot::PitchMode::kAltitudeHold;
+        if (c.mode == "glideslope") return ap_.pitch_mode() == autopilot::PitchMode::kGlideslope;
+        return ap_.pitch_mode() == autopilot::PitchMode::kFlare;
+    }
+    return false;
+  }
+
+  void Apply(const EventAction& a, const autopilot::Sensors& s, const StateVector& x, const Outputs& y) {
+    using K = EventAction;
+    std::string what;
+    switch (a.kind) {
+      case K::kEngage:
+      case K::kDisengage: {
+        const bool on = a.kind == K::kEngage;
+        ap_.Engage(a.arg == "pitch" ? on : ap_.pitch_engaged(), a.arg == "roll" ? on : ap_.roll_engaged(),
+                   a.arg == "yaw" ? on : ap_.yaw_engaged(), s);
+        return;
+      }
+      case K::kSelect:
+      case K::kDeselect: {
+        static const std::map<std::string, autopilot::Selector> kSel = {{"manual", autopilot::Selector::kManual},
+                                                                        {"localizer", autopilot::Selector::kLocalizer},
+                                                                        {"alt_hold", autopilot::Selector::kAltHold},
+                                                                        {"gs_auto", autopilot::Selector::kGsAuto},
+                                                                        {"gs_man", autopilot::Selector::kGsMan}};
+        ap_.Select(kSel.at(a.arg), a.kind == K::kSelect, s);
+        return;
+      }
+      case K::kFlaps: base_.flap_cmd_deg = a.value; what = "flaps " + FormatNumber(a.value); break;
+      case K::kGear: base_.gear_cmd = a.value; what = a.value > 0.5 ? "gear down" : "gear up"; break;
+      case K::kAirbrake: base_.airbrake_cmd_deg = a.value; what = "speed brakes " + FormatNumber(a.value); break;
+      case K::kThrottle:
+        pilot_.Disengage();
+        base_.throttle.fill(a.value);
+        what = "pilot: throttles " + FormatNumber(a.value);
+        break;
+      case K::kSpeed:
+        if (!pilot_.active()) pilot_.Engage(a.value, base_.throttle[0]);
+        pilot_.SetSpeed(a.value);
+        what = "pilot: speed " + FormatNumber(a.value) + " KEAS";
+        break;
+      case K::kSpeedHoldOff: pilot_.Disengage(); what = "pilot: speed hold off"; break;
+      case K::kPitchSwitch: ap_.SetPitchSwitch(static_cast<int>(a.value)); what = "pitch command switch " + FormatNumber(a.value); break;
+      case K::kRollSwitch: ap_.SetRollSwitch(static_cast<int>(a.value)); what = "roll command switch " + FormatNumber(a.value); break;
+      case K::kColumn: base_.column_in = a.value; what = "column " + FormatNumber(a.value) + " in"; break;
+      case K::kWheel: base_.wheel_deg = a.value; what = "wheel " + FormatNumber(a.value) + " deg"; break;
+      case K::kPedal: base_.pedal_in = a.value; what = "pedal " + FormatNumber(a.value) + " in"; break;
+      case K::kStabilizer: base_.stabilizer_cmd_deg = a.value; what = "stabilizer trim to " + FormatNumber(a.value); break;
+    }
+    (void)x;
+    (void)y;
+    log_.push_back(autopilot::ModeEvent{s.t_s, what});
+  }
+
+  const Scenario& sc_;
+  Controls base_;
+  autopilot::Autopilot ap_;
+  PilotSpeedHold pilot_;
+  std::vector<bool> fired_;
+  std::vector<autopilot::ModeEvent> log_;
+  double last_ve_ = 0.0;
+  bool have_ve_ = false;
+};
+
+}  // namespace
 
 RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
   RunOutcome out;
@@ -76,18 +209,29 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
   const long out_every = std::lround(sc.rate_hz / sc.output_rate_hz);
   StateVector x = sc.x0;
   EnvelopeMonitor env_mon;
+  Crew crew(sc);
   auto deriv = [&](double t, const StateVector& xs, StateVector* d) {
-    Derivatives(xs, ControlsAt(sc, t), sc.env, sc.options, d, nullptr);
-  };
-  auto sample = [&](double t, const StateVector& xs, Controls* u, Outputs* y) {
-    *u = ControlsAt(sc, t);
-    StateVector d;
-    Derivatives(xs, *u, sc.env, sc.options, &d, y);
+    Derivatives(xs, ControlsAt(sc, crew.base(), t), sc.env, sc.options, d, nullptr);
   };
   Controls u;
   Outputs y;
-  sample(0.0, x, &u, &y);
-  if (sink) sink(0.0, x, u, y);
+  ils::IlsSignals il{};
+  auto sample = [&](double t, const StateVector& xs) {
+    u = ControlsAt(sc, crew.base(), t);
+    StateVector d;
+    Derivatives(xs, u, sc.env, sc.options, &d, &y);
+    il = ils::Compute(sc.runway, xs[kNorth], xs[kEast], xs[kH], RadToDeg(xs[kPsi]));
+  };
+  auto extras = [&] {
+    const auto& ap = crew.ap();
+    return RowExtras{il, static_cast<int>(ap.roll_mode()), static_cast<int>(ap.pitch_mode()),
+                     ap.pitch_engaged() ? ap.theta_cmd_deg() : NAN, ap.roll_engaged() ? ap.phi_cmd_deg() : NAN,
+                     crew.pilot().active() ? crew.pilot().target_kt() : NAN};
+  };
+  sample(0.0, x);
+  crew.Act(0.0, dt, x, y, il);
+  sample(0.0, x);
+  if (sink) sink(0.0, x, u, y, extras());
   const bool out_at_start = env_mon.Check(0.0, x, u, y);
   double h_gear_prev = y.h_gear_ft;
   StateVector x_prev = x;
@@ -100,6 +244,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
   long k = 0;
   for (; k < n_steps && out.status == RunStatus::kCompleted; ++k) {
     const double t = k * dt;
+    if (k > 0) crew.Act(t, dt, x, y, il);
     Step(sc.method, deriv, t, dt, &x);
     const double t1 = (k + 1) * dt;
     for (std::size_t i = 0; i < kStateCount; ++i) {
@@ -113,7 +258,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
       }
     }
     if (out.status == RunStatus::kDiverged) break;
-    sample(t1, x, &u, &y);
+    sample(t1, x);
     if (env_mon.Check(t1, x, u, y) && sc.envelope_is_error) {
       out.status = RunStatus::kEnvelopeError;
       out.message = "left the model envelope (" + env_mon.events().back().variable + ") at t = " + FormatNumber(t1) + " s";
@@ -129,7 +274,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
       out.status = RunStatus::kTouchdown;
       out.message = "touchdown at t = " + FormatNumber(t + f * dt) + " s";
     }
-    if (sink && (((k + 1) % out_every) == 0 || out.status != RunStatus::kCompleted)) sink(t1, x, u, y);
+    if (sink && (((k + 1) % out_every) == 0 || out.status != RunStatus::kCompleted)) sink(t1, x, u, y, extras());
     h_gear_prev = y.h_gear_ft;
     x_prev = x;
     y_prev = y;
@@ -137,8 +282,16 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
   }
   out.steps = k;
   out.x_end = x;
-  sample(out.t_end_s, x, &out.u_end, &out.y_end);
+  out.u_end = u;
+  out.y_end = y;
   out.envelope_events = env_mon.events();
+  // One log, in time order: scenario actions and the autopilot's own events.
+  out.mode_events = crew.log();
+  for (const auto& e : crew.ap().events()) out.mode_events.push_back(e);
+  std::stable_sort(out.mode_events.begin(), out.mode_events.end(), [](const auto& a, const auto& b) { return a.t_s < b.t_s; });
+  out.t_localizer_s = crew.ap().loc_engaged_t();
+  out.t_glideslope_s = crew.ap().gs_engaged_t();
+  out.t_flare_s = crew.ap().flare_engaged_t();
   return out;
 }
 
@@ -171,6 +324,12 @@ std::string SummaryJson(const Scenario& sc, const RunOutcome& o) {
     j.Key("limit").Value(e.limit).Key("event").Value(e.left ? "left" : "returned").EndObject();
   }
   j.EndArray();
+  j.Key("mode_events").BeginArray();
+  for (const auto& e : o.mode_events) j.BeginObject().Key("t_s").Value(e.t_s).Key("event").Value(e.what).EndObject();
+  j.EndArray();
+  j.Key("mode_engaged_t_s").BeginObject().Key("localizer").Value(o.t_localizer_s < 0 ? NAN : o.t_localizer_s);
+  j.Key("glideslope").Value(o.t_glideslope_s < 0 ? NAN : o.t_glideslope_s).Key("flare").Value(o.t_flare_s < 0 ? NAN : o.t_flare_s);
+  j.EndObject();
   j.Key("touchdown");
   if (o.touchdown) {
     const Touchdown& t = *o.touchdown;
@@ -204,8 +363,8 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
   };
   RowSink sink;
   if (csv != nullptr) {
-    sink = [&](double t, const StateVector& x, const Controls& u, const Outputs& y) {
-      AppendCsvRow(&buf, t, x, u, y);
+    sink = [&](double t, const StateVector& x, const Controls& u, const Outputs& y, const RowExtras& e) {
+      AppendCsvRow(&buf, t, x, u, y, e);
       // Written as the run goes: whole rows only, so the file is valid up to any failure.
       if (buf.size() > (1 << 16)) flush();
     };
@@ -234,6 +393,14 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     std::snprintf(line, sizeof(line),
                   "touchdown: %.0f ft past threshold, %.1f ft lateral, sink %.2f ft/s, pitch %.2f deg, bank %.2f deg, %.1f kt (%.1f KEAS)\n",
                   t.distance_past_threshold_ft, t.lateral_offset_ft, t.sink_rate_fps, t.pitch_deg, t.bank_deg, t.airspeed_kt, t.ve_kt);
+    res.report += line;
+  }
+  for (const auto& e : o.mode_events) {
+    std::snprintf(line, sizeof(line), "  t = %8.2f s  %s\n", e.t_s, e.what.c_str());
+    res.report += line;
+  }
+  for (const auto& e : o.mode_events) {
+    std::snprintf(line, sizeof(line), "  t = %8.2f s  %s\n", e.t_s, e.what.c_str());
     res.report += line;
   }
   for (const auto& e : o.envelope_events) {

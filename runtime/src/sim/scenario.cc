@@ -9,6 +9,7 @@
 
 #include "b720/engine/engines.h"
 #include "b720/eom/aircraft_model.h"
+#include "b720/fcs/flight_controls.h"
 #include "b720/tables/aircraft/envelope.h"
 #include "b720/tables/controls/aileron.h"
 #include "b720/tables/controls/elevator.h"
@@ -174,6 +175,78 @@ void ParseInputs(const YAML::Node& n, Scenario* sc) {
   }
 }
 
+void ParseEvents(const YAML::Node& n, Scenario* sc) {
+  if (!n.IsSequence()) Throw(n, "events", "events must be a list");
+  for (const auto& e : n) {
+    Keys(e, "an event", {"when", "do"});
+    if (!e["when"] || !e["do"]) Throw(e, "when", "an event needs 'when' and 'do'");
+    ScenarioEvent ev;
+    ev.line = e.Mark().line + 1;
+    const YAML::Node w = e["when"];
+    Keys(w, "event.when", {"t_s", "altitude_below_ft", "altitude_above_ft", "range_to_threshold_below_ft", "marker", "mode_engaged"});
+    if (w.size() != 1) Throw(w, "when", "event.when takes exactly one condition");
+    if (w["t_s"]) ev.when = {EventCondition::kTime, Num(w, "t_s", 0.0, sc->duration_s), ils::Marker::kNone, ""};
+    else if (w["altitude_below_ft"]) ev.when = {EventCondition::kAltitudeBelow, Num(w, "altitude_below_ft", -1000.0, 40000.0), ils::Marker::kNone, ""};
+    else if (w["altitude_above_ft"]) ev.when = {EventCondition::kAltitudeAbove, Num(w, "altitude_above_ft", -1000.0, 40000.0), ils::Marker::kNone, ""};
+    else if (w["range_to_threshold_below_ft"]) ev.when = {EventCondition::kRangeBelow, Num(w, "range_to_threshold_below_ft", 0.0, 1e7), ils::Marker::kNone, ""};
+    else if (w["marker"]) {
+      const std::string m = Str(w, "marker", {"outer", "middle", "inner"}, "");
+      ev.when.kind = EventCondition::kMarker;
+      ev.when.marker = m == "outer" ? ils::Marker::kOuter : (m == "middle" ? ils::Marker::kMiddle : ils::Marker::kInner);
+    } else {
+      ev.when.kind = EventCondition::kModeEngaged;
+      ev.when.mode = Str(w, "mode_engaged", {"localizer", "altitude_hold", "glideslope", "flare"}, "");
+    }
+    const YAML::Node d = e["do"];
+    if (!d.IsSequence()) Throw(d, "do", "event.do is a list of actions");
+    for (const auto& a : d) {
+      Keys(a, "an event action", {"engage", "disengage", "select", "deselect", "flaps_deg", "gear", "airbrake_deg", "throttle",
+                                  "speed_keas", "speed_hold", "pitch_switch", "roll_switch", "column_in", "wheel_deg", "pedal_in",
+                                  "stabilizer_deg"});
+      if (a.size() != 1) Throw(a, "do", "each action is one key");
+      const std::string k = a.begin()->first.as<std::string>();
+      EventAction act{};
+      auto names = [&](const std::set<std::string>& allowed) {
+        const YAML::Node v = a[k];
+        std::vector<std::string> out;
+        if (v.IsSequence()) for (const auto& x : v) out.push_back(x.as<std::string>());
+        else out.push_back(v.as<std::string>());
+        for (const auto& o : out) {
+          if (!allowed.count(o)) Throw(v, k, "'" + o + "' is not a valid " + k + " argument");
+        }
+        return out;
+      };
+      if (k == "engage" || k == "disengage") {
+        for (const auto& c : names({"pitch", "roll", "yaw"})) ev.actions.push_back({k == "engage" ? EventAction::kEngage : EventAction::kDisengage, c, 0.0});
+        continue;
+      }
+      if (k == "select" || k == "deselect") {
+        for (const auto& c : names({"manual", "localizer", "alt_hold", "gs_auto", "gs_man"})) {
+          ev.actions.push_back({k == "select" ? EventAction::kSelect : EventAction::kDeselect, c, 0.0});
+        }
+        continue;
+      }
+      if (k == "gear") {
+        act = {EventAction::kGear, "", Str(a, "gear", {"up", "down"}, "") == "down" ? 1.0 : 0.0};
+      } else if (k == "speed_hold") {
+        Str(a, "speed_hold", {"off"}, "");
+        act = {EventAction::kSpeedHoldOff, "", 0.0};
+      } else if (k == "flaps_deg") act = {EventAction::kFlaps, "", Num(a, k, 0.0, 50.0)};
+      else if (k == "airbrake_deg") act = {EventAction::kAirbrake, "", Num(a, k, 0.0, 60.0)};
+      else if (k == "throttle") act = {EventAction::kThrottle, "", Num(a, k, 0.0, 1.0)};
+      else if (k == "speed_keas") act = {EventAction::kSpeed, "", Num(a, k, 60.0, 400.0)};
+      else if (k == "pitch_switch") act = {EventAction::kPitchSwitch, "", Num(a, k, -1.0, 1.0)};
+      else if (k == "roll_switch") act = {EventAction::kRollSwitch, "", Num(a, k, -1.0, 1.0)};
+      else if (k == "column_in") act = {EventAction::kColumn, "", Num(a, k, -8.0, 8.0)};
+      else if (k == "wheel_deg") act = {EventAction::kWheel, "", Num(a, k, -120.0, 120.0)};
+      else if (k == "pedal_in") act = {EventAction::kPedal, "", Num(a, k, -4.2, 4.2)};
+      else act = {EventAction::kStabilizer, "", Num(a, k, -13.0, 1.5)};
+      ev.actions.push_back(act);
+    }
+    sc->events.push_back(ev);
+  }
+}
+
 void ParseTolerances(const YAML::Node& n, Scenario* sc) {
   if (!n.IsMap()) Throw(n, "golden", "golden must be a mapping of column -> {abs, rel}");
   for (const auto& kv : n) {
@@ -197,11 +270,12 @@ std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err
     const YAML::Node root = YAML::LoadFile(path);
     Scenario sc;
     sc.path = path;
-    Keys(root, "the scenario", {"name", "description", "initial", "environment", "simulation", "inputs", "golden", "model"});
+    Keys(root, "the scenario", {"name", "description", "initial", "environment", "simulation", "inputs", "golden", "model", "pilot", "events"});
     sc.name = Str(root, "name", {}, path);
     if (root["simulation"]) {
       const YAML::Node s = root["simulation"];
-      Keys(s, "simulation", {"duration_s", "rate_hz", "output_rate_hz", "integrator", "envelope"});
+      Keys(s, "simulation", {"duration_s", "rate_hz", "output_rate_hz", "integrator", "envelope", "controls"});
+      sc.cockpit = Str(s, "controls", {"direct", "cockpit"}, "direct") == "cockpit";
       sc.duration_s = Num(s, "duration_s", 0.001, 7200.0, 60.0);
       sc.rate_hz = Num(s, "rate_hz", 1.0, 10000.0, 100.0);
       sc.output_rate_hz = Num(s, "output_rate_hz", 0.001, 10000.0, 10.0);
@@ -230,7 +304,8 @@ std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err
       sc.env.wind_east_fps = -spd * std::sin(from);
       if (e["runway"]) {
         const YAML::Node r = e["runway"];
-        Keys(r, "environment.runway", {"threshold_north_ft", "threshold_east_ft", "heading_deg", "elevation_ft"});
+        Keys(r, "environment.runway", {"threshold_north_ft", "threshold_east_ft", "heading_deg", "elevation_ft", "length_ft"});
+        sc.runway.length_ft = Num(r, "length_ft", 3000.0, 20000.0, 10000.0);
         sc.runway.threshold_north_ft = Num(r, "threshold_north_ft", -1e7, 1e7, 0.0);
         sc.runway.threshold_east_ft = Num(r, "threshold_east_ft", -1e7, 1e7, 0.0);
         sc.runway.heading_deg = Num(r, "heading_deg", 0.0, 360.0, 0.0);
@@ -245,6 +320,12 @@ std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err
       sc.options.propulsion = Str(m, "propulsion", {"on", "off"}, "on") == "on";
     }
     if (root["inputs"]) ParseInputs(root["inputs"], &sc);
+    if (root["pilot"]) {
+      const YAML::Node p = root["pilot"];
+      Keys(p, "pilot", {"speed_hold_keas"});
+      if (p["speed_hold_keas"]) sc.speed_hold_keas = Num(p, "speed_hold_keas", 60.0, 400.0);
+    }
+    if (root["events"]) ParseEvents(root["events"], &sc);
     if (root["golden"]) ParseTolerances(root["golden"], &sc);
     if (sc.trimmed) {
       sc.trim.env = sc.env;
@@ -252,6 +333,20 @@ std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err
       if (!tr.converged) Throw(ini["trim"], "initial.trim", "no trim: " + tr.message);
       sc.x0 = tr.x;
       sc.u0 = tr.u;
+      if (sc.cockpit) {
+        const fcs::FlightCondition fc{tr.y.qbar_psf, tr.y.ve_kt, units::RadToDeg(tr.x[kAlpha]), units::RadToDeg(tr.x[kBeta]),
+                                      units::RadToDeg(tr.x[kP]), units::RadToDeg(tr.x[kR])};
+        fcs::CockpitFromSurfaces(fc, &sc.x0, &sc.u0);
+      }
+    } else if (sc.cockpit) {
+      Throw(ini, "initial", "simulation.controls: cockpit needs initial.trim (the surfaces start at their hinge equilibrium)");
+    }
+    for (const auto& ev : sc.events) {
+      for (const auto& a : ev.actions) {
+        if (!sc.cockpit && (a.kind == EventAction::kEngage || a.kind == EventAction::kSelect)) {
+          Throw(root["events"], "events", "the autopilot acts through the servos: it needs simulation.controls: cockpit");
+        }
+      }
     }
     sc.x0[kNorth] = north;
     sc.x0[kEast] = east;
@@ -271,23 +366,25 @@ std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err
   return std::nullopt;
 }
 
-Controls ControlsAt(const Scenario& sc, double t) noexcept {
-  Controls u = sc.u0;
+Controls ControlsAt(const Scenario& sc, const Controls& base_u, double t) noexcept {
+  Controls u = base_u;
   for (const InputEvent& e : sc.inputs) {
     if (t < e.start_s) continue;
     const double tau = t - e.start_s;
     double base = 0.0;
     switch (e.channel) {
-      case Channel::kElevator: base = sc.u0.elevator_deg; break;
-      case Channel::kStabilizer: base = sc.u0.stabilizer_cmd_deg; break;
-      case Channel::kAileron: base = sc.u0.aileron_deg; break;
-      case Channel::kRudder: base = sc.u0.rudder_deg; break;
-      case Channel::kSpoiler: base = sc.u0.spoiler_deg; break;
-      case Channel::kAirbrake: base = sc.u0.airbrake_cmd_deg; break;
-      case Channel::kThrottle: base = sc.u0.throttle[e.engine > 0 ? e.engine - 1 : 0]; break;
-      case Channel::kFlaps: base = sc.u0.flap_cmd_deg; break;
-      case Channel::kGear: base = sc.u0.gear_cmd; break;
-      default: base = 0.0; break;
+      case Channel::kElevator: base = base_u.elevator_deg; break;
+      case Channel::kStabilizer: base = base_u.stabilizer_cmd_deg; break;
+      case Channel::kAileron: base = base_u.aileron_deg; break;
+      case Channel::kRudder: base = base_u.rudder_deg; break;
+      case Channel::kSpoiler: base = base_u.spoiler_deg; break;
+      case Channel::kAirbrake: base = base_u.airbrake_cmd_deg; break;
+      case Channel::kThrottle: base = base_u.throttle[e.engine > 0 ? e.engine - 1 : 0]; break;
+      case Channel::kFlaps: base = base_u.flap_cmd_deg; break;
+      case Channel::kGear: base = base_u.gear_cmd; break;
+      case Channel::kColumn: base = base_u.column_in; break;
+      case Channel::kWheel: base = base_u.wheel_deg; break;
+      case Channel::kPedal: base = base_u.pedal_in; break;
     }
     const double span = e.to ? *e.to - base : e.amplitude;
     double delta = 0.0;
@@ -311,10 +408,20 @@ Controls ControlsAt(const Scenario& sc, double t) noexcept {
           if (e.engine == 0 || e.engine == i + 1) u.throttle[i] += delta;
         }
         break;
-      // Cockpit controls through the no-air-load linkages (Tables 16, 17, 22); forward column is elevator down.
-      case Channel::kColumn: u.elevator_deg += delta * tc::kElevTabPerColumnDegPerIn * tc::kElevatorPerTabDegPerDeg; break;
-      case Channel::kWheel: u.aileron_deg += delta * tc::kAilTabPerWheelDegPerDeg * tc::kAileronPerTabDegPerDeg; break;
-      case Channel::kPedal: u.rudder_deg += delta * tc::kRudderPerPedalDegPerIn; break;
+      // Cockpit controls: through the flight-control system in cockpit mode; in direct mode
+      // through the approach-configuration linkage gains (Tables 16, 17, 22).
+      case Channel::kColumn:
+        if (u.cockpit) u.column_in += delta;
+        else u.elevator_deg += delta * tc::kElevTabPerColumnDegPerIn * tc::kElevatorPerTabDegPerDeg;
+        break;
+      case Channel::kWheel:
+        if (u.cockpit) u.wheel_deg += delta;
+        else u.aileron_deg += delta * tc::kAilTabPerWheelDegPerDeg * tc::kAileronPerTabDegPerDeg;
+        break;
+      case Channel::kPedal:
+        if (u.cockpit) u.pedal_in += delta;
+        else u.rudder_deg += delta * tc::kRudderPerPedalDegPerIn;
+        break;
     }
   }
   // Keep commands inside their physical ranges.

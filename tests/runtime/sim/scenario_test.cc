@@ -72,14 +72,14 @@ TEST(ScenarioTest, InputShapes) {
                                &err);
   ASSERT_TRUE(sc.has_value()) << err.Format();
   const double de0 = sc->u0.elevator_deg;
-  EXPECT_DOUBLE_EQ(ControlsAt(*sc, 0.5).elevator_deg, de0);
-  EXPECT_DOUBLE_EQ(ControlsAt(*sc, 1.5).elevator_deg, de0 + 1.0);
-  EXPECT_DOUBLE_EQ(ControlsAt(*sc, 2.5).elevator_deg, de0 - 1.0);
-  EXPECT_DOUBLE_EQ(ControlsAt(*sc, 3.5).elevator_deg, de0);
-  EXPECT_DOUBLE_EQ(ControlsAt(*sc, 0.25).rudder_deg, 1.0);
-  EXPECT_DOUBLE_EQ(ControlsAt(*sc, 0.6).flap_cmd_deg, 30.0);
-  EXPECT_DOUBLE_EQ(ControlsAt(*sc, 0.1).throttle[1], sc->u0.throttle[1] + 0.1);
-  EXPECT_DOUBLE_EQ(ControlsAt(*sc, 0.1).throttle[0], sc->u0.throttle[0]);
+  EXPECT_DOUBLE_EQ(ControlsAt(*sc, sc->u0, 0.5).elevator_deg, de0);
+  EXPECT_DOUBLE_EQ(ControlsAt(*sc, sc->u0, 1.5).elevator_deg, de0 + 1.0);
+  EXPECT_DOUBLE_EQ(ControlsAt(*sc, sc->u0, 2.5).elevator_deg, de0 - 1.0);
+  EXPECT_DOUBLE_EQ(ControlsAt(*sc, sc->u0, 3.5).elevator_deg, de0);
+  EXPECT_DOUBLE_EQ(ControlsAt(*sc, sc->u0, 0.25).rudder_deg, 1.0);
+  EXPECT_DOUBLE_EQ(ControlsAt(*sc, sc->u0, 0.6).flap_cmd_deg, 30.0);
+  EXPECT_DOUBLE_EQ(ControlsAt(*sc, sc->u0, 0.1).throttle[1], sc->u0.throttle[1] + 0.1);
+  EXPECT_DOUBLE_EQ(ControlsAt(*sc, sc->u0, 0.1).throttle[0], sc->u0.throttle[0]);
 }
 
 TEST(RunnerTest, CsvIsCompleteAndSummaryHasTheInterfaceKeys) {

@@ -18,6 +18,8 @@
 #include "b720/tables/aircraft/envelope.h"
 #include "b720/tables/atmosphere/atmosphere.h"
 #include "b720/tables/autopilot/autopilot.h"
+#include "b720/tables/autopilot/ils.h"
+#include "b720/tables/autopilot/pilot_aid.h"
 #include "b720/tables/common/axes.h"
 #include "b720/tables/controls/aileron.h"
 #include "b720/tables/controls/elevator.h"

@@ -14,6 +14,7 @@ struct AeroInput {
   double stabilizer_deg, elevator_deg;
   double aileron_inboard_deg, aileron_outboard_deg;
   double rudder_deg, spoiler_deg;    ///< spoiler signed: + right-wing spoilers up
+  double wheel_deg;                  ///< lateral control as wheel angle (C_Y_dw, C_n_dw)
   double airbrake_inboard_deg, airbrake_outboard_deg;
   double k_ground;                   ///< ground-effect factor K (Figure 6)
   double p_degps, q_degps, r_degps;  ///< stability-axis rates
@@ -28,9 +29,6 @@ struct ForceCoefficients {
 struct MomentCoefficients {
   double c_roll, c_m, c_n;
 };
-
-/// Wheel angle implied by an inboard-aileron angle (no-air-load gearing, Table 17).
-[[nodiscard]] double WheelFromAileron(double aileron_inboard_deg) noexcept;
 
 [[nodiscard]] ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept;
 

@@ -34,6 +34,15 @@ enum StateIndex : std::size_t {
   kAirbrake,    ///< speed-brake (symmetric spoiler) angle [deg]
   kLeFlap,      ///< leading-edge flap extension, 0 .. 1
   kStabilizer,  ///< stabilizer incidence to the FRL [deg]
+  // Cockpit-driven flight controls (used when Controls::cockpit is set):
+  kElevator,        ///< free-floating elevator [deg], hinge-moment equation
+  kElevatorRate,    ///< [deg/s]
+  kAileron,         ///< free-floating inboard aileron [deg]
+  kAileronRate,     ///< [deg/s]
+  kRudder,          ///< rudder behind the boost PCU [deg]
+  kServoElevator,   ///< autopilot servo positions [deg]
+  kServoAileron,
+  kServoRudder,
   kStateCount
 };
 
@@ -42,9 +51,18 @@ using StateVector = std::array<double, kStateCount>;
 /// Number of states of the rigid body plus engines (what linearisation perturbs).
 inline constexpr std::size_t kDynamicStateCount = kThrust4 + 1;
 
-/// Pilot or scenario commands, in the report's units. Surfaces are direct positions
-/// (the manual flight-control system of the autopilot issue maps column/wheel/pedal).
+/// Pilot or scenario commands, in the report's units. With `cockpit` false the surface
+/// fields are positions set directly; with `cockpit` true the column, wheel, pedal and the
+/// autopilot servo commands drive the surfaces through the manual flight-control system
+/// (linkages, spring tabs, hinge moments, boost).
 struct Controls {
+  bool cockpit = false;
+  double column_in = 0.0;           ///< + forward (nose down)
+  double wheel_deg = 0.0;           ///< + right
+  double pedal_in = 0.0;            ///< + right pedal forward (nose right)
+  double servo_elevator_cmd_deg = 0.0;
+  double servo_aileron_cmd_deg = 0.0;
+  double servo_rudder_cmd_deg = 0.0;
   double elevator_deg = 0.0;        ///< + trailing edge down, relative to the stabilizer
   double stabilizer_cmd_deg = -4.0; ///< commanded incidence; the stabilizer moves at its trim rate
   double aileron_deg = 0.0;         ///< inboard aileron; + rolls right
@@ -86,7 +104,11 @@ struct Outputs {
   double h_gear_ft;        ///< main-gear contact point above the runway
   double h_dot_gear_fps;
   double k_ground;         ///< ground-effect factor K
-  double aileron_outboard_deg, airbrake_inboard_deg, airbrake_outboard_deg;
+  double elevator_deg, aileron_deg, aileron_outboard_deg, rudder_deg;  ///< surface positions in effect
+  double spoiler_left_deg, spoiler_right_deg, airbrake_inboard_deg, airbrake_outboard_deg;
+  double elevator_tab_deg, aileron_tab_deg, rudder_tab_deg;  ///< tab relative to its surface
+  double stick_force_lbf, wheel_force_lbf, pedal_force_lbf;  ///< control-loader forces
+  double q_dot_radps2;
   std::array<double, 4> thrust_cmd_lbf;
 };
 

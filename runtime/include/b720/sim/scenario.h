@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "b720/eom/state.h"
+#include "b720/ils/ils.h"
 #include "b720/sim/integrator.h"
 #include "b720/sim/trim.h"
 
@@ -33,11 +34,27 @@ struct InputEvent {
   std::optional<double> to;
 };
 
-struct Runway {
-  double threshold_north_ft = 0.0;
-  double threshold_east_ft = 0.0;
-  double heading_deg = 0.0;
-  double elevation_ft = 0.0;
+/// When a scenario event fires (once, the first step its condition holds).
+struct EventCondition {
+  enum Kind { kTime, kAltitudeBelow, kAltitudeAbove, kRangeBelow, kMarker, kModeEngaged } kind;
+  double value = 0.0;  ///< s, ft, or ft to the threshold
+  ils::Marker marker = ils::Marker::kNone;
+  std::string mode;    ///< localizer, altitude_hold, glideslope, flare
+};
+
+struct EventAction {
+  enum Kind {
+    kEngage, kDisengage, kSelect, kDeselect, kFlaps, kGear, kAirbrake, kThrottle, kSpeed, kSpeedHoldOff, kPitchSwitch,
+    kRollSwitch, kColumn, kWheel, kPedal, kStabilizer
+  } kind;
+  std::string arg;  ///< channel or selector name
+  double value = 0.0;
+};
+
+struct ScenarioEvent {
+  EventCondition when;
+  std::vector<EventAction> actions;
+  int line = 0;  ///< YAML line, for the log
 };
 
 struct ColumnTolerance {
@@ -54,7 +71,10 @@ struct Scenario {
   eom::Controls u0{};
   eom::Environment env{};
   eom::ModelOptions options{};
-  Runway runway{};
+  ils::Runway runway{};
+  bool cockpit = false;  ///< simulation.controls: cockpit (column/wheel/pedal + autopilot) or direct surfaces
+  std::optional<double> speed_hold_keas;  ///< scenario pilot holds this speed from the start
+  std::vector<ScenarioEvent> events;
   double duration_s = 60.0;
   double rate_hz = 100.0;
   double output_rate_hz = 10.0;
@@ -75,7 +95,8 @@ struct ScenarioError {
 /// Parses and checks a scenario. On error returns nullopt and fills `err`.
 [[nodiscard]] std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err);
 
-/// Control positions at time t: initial settings plus every scheduled input.
-[[nodiscard]] eom::Controls ControlsAt(const Scenario& sc, double t) noexcept;
+/// Control positions at time t: `base` (the initial settings as events have changed them)
+/// plus every scheduled input.
+[[nodiscard]] eom::Controls ControlsAt(const Scenario& sc, const eom::Controls& base, double t) noexcept;
 
 }  // namespace b720::sim

@@ -134,4 +134,12 @@ inline constexpr double kLeFlapTransitTimeS = 4.0;
 /// Section DEFINITION OF FLIGHT REGIME; Text rate of change ... not available (estimated)
 inline constexpr double kActuatorTimeConstantS = 0.1;
 
+/// Stiffness of the mechanical stops of the free-floating elevator and aileron (surface acceleration per degree beyond the stop). [1/s2]
+/// Section LONGITUDINAL CONTROL SYSTEM; Text elevator deflection limits are 23.5 deg up and 15 deg down (estimated)
+inline constexpr double kSurfaceStopStiffnessPerS2 = 2000.0;
+
+/// Damping of the surface stops (per second). [1/s]
+/// Section LONGITUDINAL CONTROL SYSTEM (estimated)
+inline constexpr double kSurfaceStopDampingPerS = 60.0;
+
 }  // namespace b720::tables::aircraft

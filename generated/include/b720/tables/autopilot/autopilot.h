@@ -114,25 +114,29 @@ inline constexpr double kAltitudeGainDegPerFt = 0.03;
 /// Figure 66 (estimated)
 inline constexpr double kAltitudeIntegratorGainDegPerFtS = 0.0008;
 
-/// Pitch command per degree of glide-slope error (straight gain). [deg/deg]
+/// Pitch command per foot of glide-slope deviation (straight gain). The receiver's angular error is turned into feet below/above the path with the range to the antenna, which desensitizes it as the beam narrows. [deg/ft]
 /// Figure 66 (estimated)
-inline constexpr double kGlideslopeGainDegPerDeg = 8.0;
+inline constexpr double kGlideslopeGainDegPerFt = 0.03;
 
-/// Pitch command per degree-second of glide-slope error. [deg/(deg*s)]
+/// Pitch-attitude reference change at glide-slope engagement (the level-to-descent preset). [deg]
 /// Figure 66 (estimated)
-inline constexpr double kGlideslopeIntegratorGainDegPerDegS = 0.4;
+inline constexpr double kGlideslopeCapturePitchStepDeg = -3.0;
 
-/// Preset final altitude h_F of the exponential flare ('unspecified'). [ft]
+/// Preset final altitude h_F of the exponential flare ('unspecified'), as main-gear height above the runway. [ft]
 /// Figure 66 (estimated)
-inline constexpr double kFlareFinalAltitudeFt = -15.0;
+inline constexpr double kFlareFinalAltitudeFt = -25.0;
 
 /// Preset flare time constant tau ('unspecified'). [s]
 /// Figure 66 (estimated)
-inline constexpr double kFlareTimeConstantS = 4.0;
+inline constexpr double kFlareTimeConstantS = 10.0;
 
-/// Pitch command per foot of flare altitude error. [deg/ft]
-/// Figure 66 (estimated)
+/// Pitch command per foot of flare altitude error h_e. [deg/ft]
+/// Figure 66; Section FLARE MODE (estimated)
 inline constexpr double kFlareGainDegPerFt = 0.3;
+
+/// Pitch command per ft/s of sink-rate error against the exponential's own rate, -(h - h_F)/tau. [deg/fps]
+/// Figure 66; Section FLARE MODE (estimated)
+inline constexpr double kFlareRateGainDegPerFps = 0.25;
 
 /// Rudder servo per deg/s of washed-out yaw rate. [deg/degps]
 /// Figure 67 (estimated)
@@ -173,5 +177,9 @@ inline constexpr double kGlideslopeCaptureHysteresisDeg = 0.01;
 [[nodiscard]] inline double LocDesensitization(double h_ft) noexcept {
   return LocDesensitizationAt(LocateUnrolled<6>(h_ft, detail_autopilot::kLocDesensitizationAxis0));
 }
+
+/// First-order lag of the three autopilot servos (electro-hydraulic actuators). [s]
+/// Figure 65, 66, 67 (estimated)
+inline constexpr double kServoTimeConstantS = 0.05;
 
 }  // namespace b720::tables::autopilot

@@ -218,4 +218,8 @@ inline constexpr double kRudderTrimSpringGradientLbfPerIn = 15.0;
   return RudderBoostLimitAt(LocateUnrolled<7>(ve_kt, detail_rudder::kRudderBoostLimitAxis0));
 }
 
+/// First-order lag of the rudder power control unit (programmed boost). [s]
+/// Figure 64; Section Programmed Boost (estimated)
+inline constexpr double kRudderPcuTimeConstantS = 0.1;
+
 }  // namespace b720::tables::controls

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// ILS and runway: localizer at the far end, glide-slope antenna abeam the touchdown zone,
+// angular deviations and receiver outputs (dots, clipped at full scale), marker passage.
+// Geometry constants in tables/autopilot/ils.yaml; the runway itself comes from the scenario.
+
+namespace b720::ils {
+
+struct Runway {
+  double threshold_north_ft = 0.0;
+  double threshold_east_ft = 0.0;
+  double heading_deg = 0.0;  ///< landing direction, true
+  double length_ft = 10000.0;
+  double elevation_ft = 0.0;
+};
+
+enum class Marker { kNone = 0, kOuter = 1, kMiddle = 2, kInner = 3 };
+
+struct IlsSignals {
+  double along_ft;          ///< distance past the threshold along the runway (negative on approach)
+  double cross_ft;          ///< right of the centreline
+  double height_ft;         ///< cg height above the runway
+  double loc_error_deg;     ///< + aircraft right of course (fly left)
+  double gs_error_deg;      ///< + aircraft above the glide path (fly down)
+  double loc_dots, gs_dots; ///< receiver outputs, two dots full scale, clipped
+  double loc_full_scale_deg;
+  double range_to_gs_ft;    ///< horizontal distance to the glide-slope antenna
+  double course_error_deg;  ///< heading minus runway heading, wrapped to +-180
+  Marker last_marker_passed;
+};
+
+/// Deviations at the aircraft's position. `psi_deg` is the aircraft heading.
+[[nodiscard]] IlsSignals Compute(const Runway& rwy, double north_ft, double east_ft, double h_ft, double psi_deg) noexcept;
+
+}  // namespace b720::ils

@@ -1,0 +1,215 @@
+// SPDX-License-Identifier: MIT
+// Sign conventions: + elevator servo pitches nose down, + aileron servo rolls right,
+// + rudder servo yaws nose left (report derivative signs, docs/equations.md).
+
+#include "b720/autopilot/autopilot.h"
+
+#include <cmath>
+
+#include "b720/tables/autopilot/autopilot.h"
+#include "b720/tables/autopilot/ils.h"
+#include "b720/units.h"
+
+namespace b720::autopilot {
+namespace {
+
+namespace t = b720::tables::autopilot;
+
+double Clamp(double v, double lim) noexcept { return v > lim ? lim : (v < -lim ? -lim : v); }
+
+}  // namespace
+
+void Autopilot::Log(double time, std::string what) { events_.push_back(ModeEvent{time, std::move(what)}); }
+
+double Autopilot::bank_limit_deg() const {
+  if (roll_mode_ == RollMode::kLocalizer) return bank_limit_reduced_ ? t::kBankLimitGlideslopeDeg : t::kBankLimitLocalizerDeg;
+  return t::kBankLimitAttitudeDeg;
+}
+
+void Autopilot::Engage(bool pitch, bool roll, bool yaw, const Sensors& s) {
+  if (pitch && !pitch_on_) {
+    theta_ref_ = s.theta_deg;
+    q_lowpass_ = s.q_degps;
+    alt_integrator_deg_ = 0.0;
+    EnterPitch(sel_.alt_hold ? PitchMode::kAltitudeHold : (sel_.gs_man ? PitchMode::kGlideslope : PitchMode::kAttitude), s);
+  }
+  if (roll && !roll_on_) {
+    phi_ref_ = s.phi_deg;
+    psi_ref_ = s.psi_deg;
+    heading_integrator_deg_ = loc_integrator_deg_ = 0.0;
+  }
+  if (yaw && !yaw_on_) r_lowpass_ = s.r_degps;
+  if (pitch != pitch_on_) Log(s.t_s, std::string("pitch channel ") + (pitch ? "engaged" : "disengaged"));
+  if (roll != roll_on_) Log(s.t_s, std::string("roll channel ") + (roll ? "engaged" : "disengaged"));
+  if (yaw != yaw_on_) Log(s.t_s, std::string("yaw channel ") + (yaw ? "engaged" : "disengaged"));
+  pitch_on_ = pitch;
+  roll_on_ = roll;
+  yaw_on_ = yaw;
+}
+
+void Autopilot::EnterPitch(PitchMode m, const Sensors& s) {
+  if (m == pitch_mode_ && !(m == PitchMode::kAttitude)) return;
+  switch (m) {
+    case PitchMode::kAttitude:
+      theta_ref_ = s.theta_deg;
+      break;
+    case PitchMode::kAltitudeHold:
+      h_ref_ = s.h_ft;
+      theta_base_ = s.theta_deg;
+      alt_integrator_deg_ = 0.0;
+      break;
+    case PitchMode::kGlideslope:
+      // The integrator carries over from ALT HOLD (report: the same integrator serves both).
+      theta_base_ = s.theta_deg + t::kGlideslopeCapturePitchStepDeg;
+      if (t_gs_ < 0.0) t_gs_ = s.t_s;
+      break;
+    case PitchMode::kFlare:
+      flare_h0_ = s.h_radio_ft;
+      theta_base_ = s.theta_deg;
+      t_flare_ = s.t_s;
+      break;
+  }
+  if (m != pitch_mode_) Log(s.t_s, std::string(PitchModeName(m)) + " engaged");
+  pitch_mode_ = m;
+}
+
+std::string Autopilot::Select(Selector which, bool on, const Sensors& s) {
+  const bool gs_track = pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare;
+  std::string why = Request(&sel_, which, on, gs_track);
+  if (!why.empty()) {
+    Log(s.t_s, why);
+    return why;
+  }
+  Log(s.t_s, std::string(SelectorName(which)) + (on ? " selected" : " deselected"));
+  // Immediate consequences in the pitch channel.
+  if (on && which == Selector::kGsMan) EnterPitch(PitchMode::kGlideslope, s);
+  if (on && which == Selector::kAltHold) EnterPitch(PitchMode::kAltitudeHold, s);
+  if (!on && which == Selector::kAltHold && pitch_mode_ == PitchMode::kAltitudeHold) EnterPitch(PitchMode::kAttitude, s);
+  if (!on && which == Selector::kGsMan && gs_track) EnterPitch(PitchMode::kAttitude, s);
+  if (on && which == Selector::kManual) psi_ref_ = s.psi_deg;  // heading hold at the engagement value
+  return "";
+}
+
+void Autopilot::UpdateModes(const Sensors& s) {
+  // Roll channel.
+  if (sel_.manual) {
+    roll_mode_ = RollMode::kHeading;
+  } else if (sel_.localizer) {
+    const bool within = std::fabs(s.ils.loc_error_deg) < t::kLocCaptureThresholdDeg;
+    if (roll_mode_ != RollMode::kLocalizer && within) {
+      roll_mode_ = RollMode::kLocalizer;
+      loc_integrator_deg_ = 0.0;
+      if (t_loc_ < 0.0) t_loc_ = s.t_s;
+      Log(s.t_s, "localizer track engaged");
+    } else if (roll_mode_ == RollMode::kLocalizer && !within) {
+      // Beyond the capture threshold the LOCALIZER mode deactivates itself.
+      roll_mode_ = RollMode::kAttitude;
+      phi_ref_ = s.phi_deg;
+      Log(s.t_s, "localizer deactivated: error beyond the capture threshold");
+      if (sel_.gs_auto && pitch_mode_ == PitchMode::kAltitudeHold) sel_.gs_auto = false;
+      sel_.localizer = false;
+    } else if (roll_mode_ != RollMode::kLocalizer) {
+      roll_mode_ = RollMode::kLocalizerArmed;
+    }
+  } else if (roll_mode_ != RollMode::kAttitude) {
+    roll_mode_ = RollMode::kAttitude;
+    phi_ref_ = s.phi_deg;
+  }
+  if (roll_mode_ == RollMode::kLocalizerArmed && !sel_.localizer) roll_mode_ = RollMode::kAttitude;
+
+  // Pitch channel: GS AUTO switches from ALT HOLD at the glide-slope centreline crossing.
+  const double e = s.ils.gs_error_deg;
+  if (sel_.gs_auto && sel_.localizer && roll_mode_ == RollMode::kLocalizer &&
+      (pitch_mode_ == PitchMode::kAltitudeHold || pitch_mode_ == PitchMode::kAttitude) && have_last_gs_ &&
+      ((last_gs_error_ < -t::kGlideslopeCaptureHysteresisDeg && e >= 0.0) || (last_gs_error_ > t::kGlideslopeCaptureHysteresisDeg && e <= 0.0) ||
+       std::fabs(e) <= t::kGlideslopeCaptureHysteresisDeg)) {
+    sel_.alt_hold = false;
+    EnterPitch(PitchMode::kGlideslope, s);
+  }
+  last_gs_error_ = e;
+  have_last_gs_ = true;
+  // Flare at the inner marker.
+  if (pitch_mode_ == PitchMode::kGlideslope && s.ils.last_marker_passed == ils::Marker::kInner) EnterPitch(PitchMode::kFlare, s);
+  if (t_gs_ >= 0.0 && !bank_limit_reduced_ && s.t_s - t_gs_ >= t::kBankLimitReductionDelayS) {
+    bank_limit_reduced_ = true;
+    Log(s.t_s, "localizer bank limit reduced to 17 deg (60 s after GS track)");
+  }
+}
+
+ServoCommands Autopilot::Update(const Sensors& s, double dt) {
+  UpdateModes(s);
+  ServoCommands c;
+  // Pitch channel (Figure 66).
+  if (pitch_on_) {
+    switch (pitch_mode_) {
+      case PitchMode::kAttitude:
+        theta_ref_ = Clamp(theta_ref_ + pitch_switch_ * t::kPitchCommandRateDegps * dt, t::kPitchLimitDeg);
+        theta_cmd_ = theta_ref_;
+        break;
+      case PitchMode::kAltitudeHold: {
+        const double err_ft = h_ref_ - s.h_ft;
+        alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * err_ft * dt;
+        theta_cmd_ = theta_base_ + t::kAltitudeGainDegPerFt * err_ft + alt_integrator_deg_;
+        break;
+      }
+      case PitchMode::kGlideslope: {
+        // Angular error times range: feet below (+) the path; desensitizes as the beam narrows.
+        const double below_ft = -s.ils.range_to_gs_ft * std::tan(units::DegToRad(s.ils.gs_error_deg));
+        alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * below_ft * dt;
+        theta_cmd_ = theta_base_ + t::kGlideslopeGainDegPerFt * below_ft + alt_integrator_deg_;
+        break;
+      }
+      case PitchMode::kFlare: {
+        // Report FLARE MODE: h_e = (h0 - hF) exp(-t/tau) - (h - hF), on the main-gear height.
+        const double tf = s.t_s - t_flare_;
+        const double hf = t::kFlareFinalAltitudeFt, tau = t::kFlareTimeConstantS;
+        flare_h_cmd_ = hf + (flare_h0_ - hf) * std::exp(-tf / tau);
+        const double h_e = flare_h_cmd_ - s.h_radio_ft;
+        const double sink_cmd = -(s.h_radio_ft - hf) / tau;
+        theta_cmd_ = theta_base_ + t::kFlareGainDegPerFt * h_e + t::kFlareRateGainDegPerFps * (sink_cmd - s.h_dot_fps);
+        break;
+      }
+    }
+    theta_cmd_ = Clamp(theta_cmd_, t::kPitchLimitDeg);
+    q_lowpass_ += (s.q_degps - q_lowpass_) * dt / t::kPitchRateWashoutS;
+    const double q_wo = s.q_degps - q_lowpass_;
+    c.elevator_deg = t::kPitchAttitudeGainDegPerDeg * (s.theta_deg - theta_cmd_) + t::kPitchRateGainDegPerDegps * q_wo;
+  }
+  // Roll channel (Figure 65).
+  if (roll_on_) {
+    double phi_cmd = 0.0;
+    switch (roll_mode_) {
+      case RollMode::kAttitude:
+      case RollMode::kLocalizerArmed:
+        phi_ref_ = Clamp(phi_ref_ + roll_switch_ * t::kRollCommandRateDegps * dt, t::kBankLimitAttitudeDeg);
+        phi_cmd = phi_ref_;
+        break;
+      case RollMode::kHeading: {
+        const double err = std::remainder(psi_ref_ - s.psi_deg, 360.0);
+        heading_integrator_deg_ += t::kHeadingIntegratorGainDegPerDegS * err * dt;
+        phi_cmd = t::kHeadingGainDegPerDeg * err + heading_integrator_deg_;
+        break;
+      }
+      case RollMode::kLocalizer: {
+        const double e = s.ils.loc_error_deg * tables::autopilot::LocDesensitization(s.h_radio_ft);
+        // The integrator runs only while |error| < Gamma_R (report LOCALIZER).
+        if (std::fabs(s.ils.loc_error_deg) < t::kLocIntegratorWindowDeg) loc_integrator_deg_ += t::kLocIntegratorGainDegPerDegS * e * dt;
+        // Path damping from the heading error to the runway course (the report's assumption);
+        // the preset course signal is the selected course's offset from the runway (zero here).
+        phi_cmd = -t::kLocGainDegPerDeg * e - loc_integrator_deg_ - t::kLocPathDampingGainDegPerDeg * s.ils.course_error_deg;
+        break;
+      }
+    }
+    phi_cmd_ = Clamp(phi_cmd, bank_limit_deg());
+    c.aileron_deg = t::kRollAttitudeGainDegPerDeg * (phi_cmd_ - s.phi_deg) - t::kRollRateGainDegPerDegps * s.p_degps;
+  }
+  // Yaw channel (Figure 67): washed-out yaw rate; roll command fed across during GS track.
+  if (yaw_on_) {
+    r_lowpass_ += (s.r_degps - r_lowpass_) * dt / t::kYawRateWashoutS;
+    c.rudder_deg = t::kYawDamperGainDegPerDegps * (s.r_degps - r_lowpass_);
+    if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) c.rudder_deg -= t::kRollToYawCrossfeedDegPerDeg * phi_cmd_;
+  }
+  return c;
+}
+
+}  // namespace b720::autopilot

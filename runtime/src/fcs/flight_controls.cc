@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: MIT
+#include "b720/fcs/flight_controls.h"
+
+#include <cmath>
+
+#include "b720/tables/aero/hinge.h"
+#include "b720/tables/aero/roll.h"
+#include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/aircraft/envelope.h"
+#include "b720/tables/autopilot/autopilot.h"
+#include "b720/tables/controls/aileron.h"
+#include "b720/tables/controls/elevator.h"
+#include "b720/tables/controls/rudder.h"
+#include "b720/tables/controls/spoiler.h"
+#include "b720/units.h"
+
+namespace b720::fcs {
+namespace {
+
+using namespace b720::eom;
+namespace ta = b720::tables::aircraft;
+namespace th = b720::tables::aero;
+namespace tc = b720::tables::controls;
+namespace tp = b720::tables::autopilot;
+using units::kDegPerRad;
+
+double Clamp(double v, double lo, double hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
+double Sign(double v) noexcept { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+
+// Commanded tab angles at the quadrants (Tables 16/19 and 17/20).
+double ElevatorTabCommand(const StateVector& x, const Controls& u) noexcept {
+  return tc::kElevTabPerColumnDegPerIn * u.column_in + tc::kElevTabPerServoDegPerDeg * x[kServoElevator];
+}
+double AileronTabCommand(const StateVector& x, const Controls& u) noexcept {
+  return tc::kAilTabPerWheelDegPerDeg * u.wheel_deg + tc::kAilTabPerServoDegPerDeg * x[kServoAileron];
+}
+double RudderLimit(double ve_kt) noexcept { return std::fmin(tc::kRudderLimitDeg, tc::RudderBoostLimit(ve_kt)); }
+
+/// Surface acceleration from a mechanical stop, beyond it only.
+double StopAccel(double pos, double rate, double lo, double hi) noexcept {
+  const double over = pos > hi ? pos - hi : (pos < lo ? pos - lo : 0.0);
+  return over == 0.0 ? 0.0 : -ta::kSurfaceStopStiffnessPerS2 * over - ta::kSurfaceStopDampingPerS * rate;
+}
+
+double ServoRate(double pos, double cmd) noexcept {
+  const double c = Clamp(cmd, -tp::kServoLimitDeg, tp::kServoLimitDeg);
+  return Clamp((c - pos) / tp::kServoTimeConstantS, -tp::kServoRateLimitDegps, tp::kServoRateLimitDegps);
+}
+
+}  // namespace
+
+Surfaces SurfacePositions(const StateVector& x, const Controls& u, double ve_kt) noexcept {
+  Surfaces s{};
+  const double ratio_o = th::AileronOutboardRatio(x[kFlap]);
+  if (!u.cockpit) {
+    s.elevator_deg = u.elevator_deg;
+    s.aileron_inboard_deg = u.aileron_deg;
+    s.rudder_deg = u.rudder_deg;
+    s.spoiler_lateral_deg = u.spoiler_deg;
+    s.spoiler_right_deg = x[kAirbrake] + std::fmax(0.0, u.spoiler_deg);
+    s.spoiler_left_deg = x[kAirbrake] + std::fmax(0.0, -u.spoiler_deg);
+    s.wheel_equivalent_deg = u.aileron_deg / (tc::kAilTabPerWheelDegPerDeg * tc::kAileronPerTabDegPerDeg);
+  } else {
+    s.elevator_deg = Clamp(x[kElevator], tc::kElevatorUpLimitDeg, tc::kElevatorDownLimitDeg);
+    s.aileron_inboard_deg = Clamp(x[kAileron], -tc::kAileronInboardStopDeg, tc::kAileronInboardStopDeg);
+    s.rudder_deg = x[kRudder];
+    // The spoiler valve follows the inboard aileron quadrant (wheel and servo both drive it).
+    s.wheel_equivalent_deg = u.wheel_deg + x[kServoAileron] * tc::kAilQuadrantPerServoDegPerDeg / tc::kAilQuadrantPerWheelDegPerDeg;
+    const double w = std::fabs(s.wheel_equivalent_deg);
+    const double max_dev = tc::AirbrakeMaxDeflection(ve_kt);
+    const double up = std::fmin(max_dev, tc::SpoilerUpWingWithAirbrake(w, x[kAirbrake]));
+    const double down = std::fmin(max_dev, tc::SpoilerDownWingWithAirbrake(w, x[kAirbrake]));
+    const bool right = s.wheel_equivalent_deg >= 0.0;
+    s.spoiler_right_deg = right ? up : down;
+    s.spoiler_left_deg = right ? down : up;
+    s.spoiler_lateral_deg = s.spoiler_right_deg - s.spoiler_left_deg;
+  }
+  s.aileron_outboard_deg = Clamp(ratio_o * s.aileron_inboard_deg, -tc::kAileronOutboardStopDeg, tc::kAileronOutboardStopDeg);
+  return s;
+}
+
+void SurfaceDerivatives(const StateVector& x, const Controls& u, const FlightCondition& fc, double q_dot_degps2,
+                        StateVector* xdot) noexcept {
+  StateVector& d = *xdot;
+  if (!u.cockpit) {
+    for (std::size_t i = kElevator; i <= kServoRudder; ++i) d[i] = 0.0;
+    return;
+  }
+  // Hinge-moment equations (report HINGE MOMENT EQUATIONS); the bracket is in hinge-moment
+  // coefficient, q S c / (2 I) in rad/s^2, so the surface acceleration in deg/s^2 carries 57.3.
+  const double de = x[kElevator], de_dot = x[kElevatorRate];
+  const double tab_e = ElevatorTabCommand(x, u) - de;  // follow-up ratio 1:1
+  const double ch_e = th::kChElevatorAlphaPerDeg * fc.alpha_deg + th::kChElevatorDeltaPerDeg * de +
+                      th::kChElevatorTabPerDeg * tab_e + th::kChElevatorRateSPerDeg * de_dot;
+  const double k_e = fc.qbar_psf * ta::kElevatorAreaFt2 * ta::kElevatorChordFt / (2.0 * ta::kElevatorInertiaSlugft2);
+  d[kElevator] = de_dot;
+  d[kElevatorRate] = kDegPerRad * k_e * ch_e - q_dot_degps2 +
+                     StopAccel(de, de_dot, tc::kElevatorUpLimitDeg, tc::kElevatorDownLimitDeg);
+
+  const double da = x[kAileron], da_dot = x[kAileronRate];
+  const double tab_a = AileronTabCommand(x, u) - da;
+  const double ch_a = th::kChAileronBetaPerDeg * fc.beta_deg + th::kChAileronRollRateSPerDeg * fc.p_degps +
+                      th::kChAileronDeltaPerDeg * da + th::kChAileronTabPerDeg * tab_a + th::kChAileronRateSPerDeg * da_dot;
+  const double k_a = fc.qbar_psf * ta::kAileronAreaInboardFt2 * ta::kAileronChordInboardFt / (2.0 * ta::kAileronInertiaSlugft2);
+  d[kAileron] = da_dot;
+  d[kAileronRate] = kDegPerRad * k_a * ch_a + StopAccel(da, da_dot, -tc::kAileronInboardStopDeg, tc::kAileronInboardStopDeg);
+
+  // Rudder: operated directly from the quadrant through the programmed-boost PCU (the report
+  // leaves its hinge equation out), inside the boost limit line.
+  const double lim = RudderLimit(fc.ve_kt);
+  const double dr_cmd = Clamp(tc::kRudderPerPedalDegPerIn * u.pedal_in + tc::kRudderPerServoDegPerDeg * x[kServoRudder], -lim, lim);
+  d[kRudder] = (dr_cmd - x[kRudder]) / tc::kRudderPcuTimeConstantS;
+
+  d[kServoElevator] = ServoRate(x[kServoElevator], u.servo_elevator_cmd_deg);
+  d[kServoAileron] = ServoRate(x[kServoAileron], u.servo_aileron_cmd_deg);
+  d[kServoRudder] = ServoRate(x[kServoRudder], u.servo_rudder_cmd_deg);
+}
+
+void ControlForces(const StateVector& x, const Controls& u, const FlightCondition& fc, const StateVector& xdot,
+                   Outputs* y) noexcept {
+  const Surfaces s = SurfacePositions(x, u, fc.ve_kt);
+  // The report's control-force equations use q = Ve^2/295 psf.
+  const double q = fc.ve_kt * fc.ve_kt / ta::kQbarFromVeDivisor;
+  const double tab_e = ElevatorTabCommand(x, u) - s.elevator_deg;
+  const double tab_a = AileronTabCommand(x, u) - s.aileron_inboard_deg;
+  y->elevator_tab_deg = tab_e;
+  y->aileron_tab_deg = tab_a;
+  y->rudder_tab_deg = std::fabs(s.rudder_deg) <= tc::kRudderProgrammedBoostLimitDeg ? tc::kRudderTabRatioDegPerDeg * s.rudder_deg : 0.0;
+
+  // Stick (LONGITUDINAL CONTROL SYSTEM): F = F_spring + C_Ht q G S c + F_friction. The
+  // friction sign follows the column's motion, which a control loader supplies; at rest it is 0.
+  const bool flaps_down = x[kFlap] > 0.0;
+  const double c_ht = flaps_down ? tc::ElevatorTabHingeFlapsDown(tab_e, s.elevator_deg) : tc::ElevatorTabHingeFlapsUp(tab_e, s.elevator_deg);
+  y->stick_force_lbf = tc::ColumnCenteringForce(u.column_in) + c_ht * q * tc::kStickForceGscFt2;
+
+  // Wheel (WHEEL FORCE CHARACTERISTICS): spring + aero by flap law + cable stretch beyond dw2.
+  const double w = std::fabs(u.wheel_deg);
+  const double dw1 = tc::WheelStopAngle(x[kFlap]), dw2 = tc::WheelTabStopAngle(x[kFlap]);
+  double f_aero = flaps_down ? tc::WheelAeroForceFlapsDown(q, w, dw1, dw2) : tc::WheelAeroForceFlapsUp(q, w, dw1, dw2);
+  if (w > dw2) f_aero += tc::kCableStretchBaseLbfPerDeg * dw2 + tc::kCableStretchGradientLbfPerDeg * (w - dw2);
+  y->wheel_force_lbf = tc::WheelSpringForce(u.wheel_deg) + Sign(u.wheel_deg) * f_aero;
+
+  // Pedal (DIRECTIONAL CONTROL FORCES): programmed boost below 17 deg, full-time boost above.
+  const double dr = s.rudder_deg;
+  const double dr_ddot = xdot[kRudder] / tc::kRudderPcuTimeConstantS;  // derivative of the PCU lag's rate
+  double f_p;
+  if (std::fabs(dr) <= tc::kRudderProgrammedBoostLimitDeg) {
+    const double f_a = tc::kPedalForcePerTabHingeLbfPerPsf * q * tc::RudderTabHinge(dr, fc.beta_deg);
+    f_p = f_a + tc::PedalCenteringForce(u.pedal_in) + tc::kPedalInertiaAccelLbfS2PerDeg * dr_ddot + tc::kPedalInertiaDeflectionLbfPerDeg * dr;
+  } else {
+    f_p = tc::kQBellowsGradientLbfPerPsfDeg * q * dr + tc::kQSpringGradientLbfPerIn * u.pedal_in + tc::PedalCenteringForce(u.pedal_in);
+  }
+  y->pedal_force_lbf = f_p;
+}
+
+void CockpitFromSurfaces(const FlightCondition& fc, StateVector* x, Controls* u) noexcept {
+  // Equilibrium of the hinge equations with the servos at zero (follow-up tab, 1:1):
+  // Ch_a alpha + Ch_d d + Ch_t (tc - d) = 0  ->  tc = (d (Ch_t - Ch_d) - Ch_a alpha) / Ch_t.
+  const double de = u->elevator_deg;
+  const double tc_e = (de * (th::kChElevatorTabPerDeg - th::kChElevatorDeltaPerDeg) - th::kChElevatorAlphaPerDeg * fc.alpha_deg) /
+                      th::kChElevatorTabPerDeg;
+  u->column_in = tc_e / tc::kElevTabPerColumnDegPerIn;
+  const double da = u->aileron_deg;
+  const double tc_a = (da * (th::kChAileronTabPerDeg - th::kChAileronDeltaPerDeg) - th::kChAileronBetaPerDeg * fc.beta_deg -
+                       th::kChAileronRollRateSPerDeg * fc.p_degps) / th::kChAileronTabPerDeg;
+  u->wheel_deg = tc_a / tc::kAilTabPerWheelDegPerDeg;
+  u->pedal_in = u->rudder_deg / tc::kRudderPerPedalDegPerIn;
+  u->cockpit = true;
+  (*x)[kElevator] = de;
+  (*x)[kElevatorRate] = 0.0;
+  (*x)[kAileron] = da;
+  (*x)[kAileronRate] = 0.0;
+  (*x)[kRudder] = u->rudder_deg;
+  (*x)[kServoElevator] = (*x)[kServoAileron] = (*x)[kServoRudder] = 0.0;
+  u->servo_elevator_cmd_deg = u->servo_aileron_cmd_deg = u->servo_rudder_cmd_deg = 0.0;
+}
+
+}  // namespace b720::fcs
