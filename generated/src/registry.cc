@@ -1037,6 +1037,14 @@ constexpr RegistryEntry kEntries[] = {
      "Figure 65, 66, 67", "tables/autopilot/autopilot.yaml", "First-order lag of the three autopilot servos (electro-hydraulic actuators).",
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kServoTimeConstantS; }},
+    {"autotrim_band", "constant", "b720::tables::autopilot::kAutotrimBandDeg", "deg", "estimated",
+     "Section LONGITUDINAL CONTROL SYSTEM; Text stabilizer ... electric motor", "tables/autopilot/autopilot.yaml", "Elevator-servo offset beyond which the pitch channel runs the stabilizer trim to unload it.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kAutotrimBandDeg; }},
+    {"autotrim_rate", "constant", "b720::tables::autopilot::kAutotrimRateDegps", "deg/s", "estimated",
+     "Section LONGITUDINAL CONTROL SYSTEM", "tables/autopilot/autopilot.yaml", "Stabilizer rate when the autopilot trims.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kAutotrimRateDegps; }},
     {"glideslope_angle", "constant", "b720::tables::autopilot::kGlideslopeAngleDeg", "deg", "estimated",
      "Figure 68; Section APPROACH AND LANDING MODE DESCRIPTION", "tables/autopilot/ils.yaml", "Glide-slope angle.",
      std::span<const RegistryInput>(),
@@ -1487,7 +1495,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{145, 20, 126};
+  return ProvenanceCounts{145, 20, 128};
 }
 
 }  // namespace b720::tables

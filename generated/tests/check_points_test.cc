@@ -2419,12 +2419,12 @@ TEST(CheckPoints, LocCoursePresetGain) {
 
 TEST(CheckPoints, PitchAttitudeGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kPitchAttitudeGainDegPerDeg, 3.0);
+  ExpectClose(kPitchAttitudeGainDegPerDeg, 6.0);
 }
 
 TEST(CheckPoints, PitchRateGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kPitchRateGainDegPerDegps, 2.0);
+  ExpectClose(kPitchRateGainDegPerDegps, 4.0);
 }
 
 TEST(CheckPoints, PitchRateWashout) {
@@ -2454,12 +2454,12 @@ TEST(CheckPoints, GlideslopeCapturePitchStep) {
 
 TEST(CheckPoints, FlareFinalAltitude) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kFlareFinalAltitudeFt, -25.0);
+  ExpectClose(kFlareFinalAltitudeFt, -40.0);
 }
 
 TEST(CheckPoints, FlareTimeConstant) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kFlareTimeConstantS, 10.0);
+  ExpectClose(kFlareTimeConstantS, 11.5);
 }
 
 TEST(CheckPoints, FlareGain) {
@@ -2522,6 +2522,16 @@ TEST(CheckPoints, LocDesensitization) {
 TEST(CheckPoints, ServoTimeConstant) {
   using namespace b720::tables::autopilot;
   ExpectClose(kServoTimeConstantS, 0.05);
+}
+
+TEST(CheckPoints, AutotrimBand) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kAutotrimBandDeg, 2.0);
+}
+
+TEST(CheckPoints, AutotrimRate) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kAutotrimRateDegps, 0.15);
 }
 
 TEST(CheckPoints, GlideslopeAngle) {

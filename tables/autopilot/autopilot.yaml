@@ -242,7 +242,7 @@ entries:
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 3.0
+    value: 6.0
     unit: deg/deg
     min: 0.0
     max: 20.0
@@ -256,7 +256,7 @@ entries:
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 2.0
+    value: 4.0
     unit: deg/degps
     min: 0.0
     max: 20.0
@@ -343,10 +343,13 @@ entries:
     source: {document: b720b-model-report, figure: 66}
     provenance: estimated
     basis: >-
-      Below the runway so the exponential still sinks at touchdown: the sink rate there is |h_F|/tau,
-      2.5 ft/s with tau 10 s, inside the 1-4 ft/s of a good automatic landing.
+      Below the runway so the exponential still sinks at touchdown: the sink rate there is |h_F|/tau.
+      With the flare starting at the inner marker (main gear near 100 ft, 12 ft/s sink) and tau
+      matched to that sink, tau = (100 + |h_F|)/12; |h_F| = 40 ft gives tau 11.7 s, a 3.4 ft/s design
+      sink at touchdown and a 14.5 s flare (about 3,400 ft, touching down near 2,400 ft past the
+      threshold). A smaller |h_F| floats past the 2,700 ft end of the touchdown box.
     reference: report FLARE MODE; design value
-    value: -25.0
+    value: -40.0
     min: -100.0
     max: 0.0
     unit: ft
@@ -357,10 +360,11 @@ entries:
     source: {document: b720b-model-report, figure: 66}
     provenance: estimated
     basis: >-
-      Flare from the inner marker (main gear about 90 ft up, sinking 12 ft/s): tau = (90 + 25)/12,
-      about 10 s, matches the exponential's initial rate to the glide-path sink.
+      Flare from the inner marker (main gear about 100 ft up, sinking 12 ft/s): tau = (100 + 40)/12,
+      about 11.5 s, matches the exponential's initial rate to the glide-path sink so the flare
+      starts without a pitch jump.
     reference: report FLARE MODE; tables/autopilot/ils.yaml inner_marker_distance
-    value: 10.0
+    value: 11.5
     min: 0.5
     max: 20.0
     unit: s
@@ -505,3 +509,30 @@ entries:
     reference: typical autopilot servo of the period
     value: 0.05
     unit: s
+
+  - id: autotrim_band
+    kind: constant
+    doc: Elevator-servo offset beyond which the pitch channel runs the stabilizer trim to unload it.
+    source: {document: b720b-model-report, section: "LONGITUDINAL CONTROL SYSTEM", text: "stabilizer ... electric motor"}
+    provenance: estimated
+    basis: >-
+      The report's autopilot section does not describe automatic trim, but a servo that holds a steady
+      offset (flap and speed changes on the approach need 3-4 deg of stabilizer) would saturate at its
+      +/-40 deg (10 deg of elevator); airline autopilots of the period trimmed the stabilizer
+      automatically. 2 deg of servo is 0.5 deg of elevator.
+    reference: report LONGITUDINAL CONTROL SYSTEM (electric stabilizer trim); design value
+    value: 2.0
+    min: 0.0
+    max: 40.0
+    unit: deg
+  - id: autotrim_rate
+    kind: constant
+    doc: Stabilizer rate when the autopilot trims.
+    source: {document: b720b-model-report, section: "LONGITUDINAL CONTROL SYSTEM"}
+    provenance: estimated
+    basis: A third of the 0.5 deg/s electric trim rate, slow against the pitch loop so trim and servo do not fight.
+    reference: tables/controls/elevator.yaml stabilizer_trim_rate; design value
+    value: 0.15
+    min: 0.0
+    max: 0.5
+    unit: deg/s

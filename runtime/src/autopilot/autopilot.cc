@@ -174,6 +174,9 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     q_lowpass_ += (s.q_degps - q_lowpass_) * dt / t::kPitchRateWashoutS;
     const double q_wo = s.q_degps - q_lowpass_;
     c.elevator_deg = t::kPitchAttitudeGainDegPerDeg * (s.theta_deg - theta_cmd_) + t::kPitchRateGainDegPerDegps * q_wo;
+    // Automatic trim: a steady servo offset moves the stabilizer the way that unloads it
+    // (+ servo, trailing edge down, is relieved by a nose-down, more positive stabilizer).
+    if (std::fabs(s.servo_elevator_deg) > t::kAutotrimBandDeg) c.stabilizer_trim_degps = s.servo_elevator_deg > 0 ? t::kAutotrimRateDegps : -t::kAutotrimRateDegps;
   }
   // Roll channel (Figure 65).
   if (roll_on_) {

@@ -11,6 +11,7 @@
 #include "b720/sim/integrator.h"
 #include "b720/sim/json.h"
 #include "b720/sim/pilot_aid.h"
+#include "b720/tables/controls/elevator.h"
 #include "b720/units.h"
 
 namespace b720::sim {
@@ -101,7 +102,7 @@ class Crew {
 
   autopilot::Sensors Sense(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) const {
     return autopilot::Sensors{t, RadToDeg(x[kTheta]), RadToDeg(x[kPhi]), RadToDeg(x[kPsi]), RadToDeg(x[kP]), RadToDeg(x[kQ]),
-                              RadToDeg(x[kR]), x[kH], y.h_gear_ft, y.h_dot_fps, il};
+                              RadToDeg(x[kR]), x[kH], y.h_gear_ft, y.h_dot_fps, x[kServoElevator], il};
   }
 
   /// Once per step, before integrating it: events, autopilot, pilot.
@@ -117,6 +118,8 @@ class Crew {
       base_.servo_elevator_cmd_deg = c.elevator_deg;
       base_.servo_aileron_cmd_deg = c.aileron_deg;
       base_.servo_rudder_cmd_deg = c.rudder_deg;
+      namespace tc = b720::tables::controls;
+      base_.stabilizer_cmd_deg = std::fmin(tc::kStabilizerMaxDeg, std::fmax(tc::kStabilizerMinDeg, base_.stabilizer_cmd_deg + c.stabilizer_trim_degps * dt));
     }
     if (pilot_.active()) {
       const double ve_dot = have_ve_ ? (y.ve_kt - last_ve_) / dt : 0.0;
@@ -393,10 +396,6 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     std::snprintf(line, sizeof(line),
                   "touchdown: %.0f ft past threshold, %.1f ft lateral, sink %.2f ft/s, pitch %.2f deg, bank %.2f deg, %.1f kt (%.1f KEAS)\n",
                   t.distance_past_threshold_ft, t.lateral_offset_ft, t.sink_rate_fps, t.pitch_deg, t.bank_deg, t.airspeed_kt, t.ve_kt);
-    res.report += line;
-  }
-  for (const auto& e : o.mode_events) {
-    std::snprintf(line, sizeof(line), "  t = %8.2f s  %s\n", e.t_s, e.what.c_str());
     res.report += line;
   }
   for (const auto& e : o.mode_events) {

@@ -22,11 +22,13 @@ struct Sensors {
   double h_ft;        ///< barometric altitude (ALT HOLD)
   double h_radio_ft;  ///< main-gear height above the runway (flare)
   double h_dot_fps;
+  double servo_elevator_deg;  ///< servo position (auto-trim unloads it)
   ils::IlsSignals ils;
 };
 
 struct ServoCommands {
   double elevator_deg = 0.0, aileron_deg = 0.0, rudder_deg = 0.0;
+  double stabilizer_trim_degps = 0.0;  ///< automatic trim rate (pitch channel engaged)
 };
 
 /// One line of the mode log (engagements, transitions, refusals).

@@ -96,11 +96,11 @@ inline constexpr double kLocCoursePresetGainDegPerDeg = 1.0;
 
 /// Elevator servo per degree of pitch attitude error. [deg/deg]
 /// Figure 66 (estimated)
-inline constexpr double kPitchAttitudeGainDegPerDeg = 3.0;
+inline constexpr double kPitchAttitudeGainDegPerDeg = 6.0;
 
 /// Elevator servo per deg/s of washed-out pitch rate. [deg/degps]
 /// Figure 66 (estimated)
-inline constexpr double kPitchRateGainDegPerDegps = 2.0;
+inline constexpr double kPitchRateGainDegPerDegps = 4.0;
 
 /// Time constant of the pitch-rate washout. [s]
 /// Figure 66 (estimated)
@@ -124,11 +124,11 @@ inline constexpr double kGlideslopeCapturePitchStepDeg = -3.0;
 
 /// Preset final altitude h_F of the exponential flare ('unspecified'), as main-gear height above the runway. [ft]
 /// Figure 66 (estimated)
-inline constexpr double kFlareFinalAltitudeFt = -25.0;
+inline constexpr double kFlareFinalAltitudeFt = -40.0;
 
 /// Preset flare time constant tau ('unspecified'). [s]
 /// Figure 66 (estimated)
-inline constexpr double kFlareTimeConstantS = 10.0;
+inline constexpr double kFlareTimeConstantS = 11.5;
 
 /// Pitch command per foot of flare altitude error h_e. [deg/ft]
 /// Figure 66; Section FLARE MODE (estimated)
@@ -181,5 +181,13 @@ inline constexpr double kGlideslopeCaptureHysteresisDeg = 0.01;
 /// First-order lag of the three autopilot servos (electro-hydraulic actuators). [s]
 /// Figure 65, 66, 67 (estimated)
 inline constexpr double kServoTimeConstantS = 0.05;
+
+/// Elevator-servo offset beyond which the pitch channel runs the stabilizer trim to unload it. [deg]
+/// Section LONGITUDINAL CONTROL SYSTEM; Text stabilizer ... electric motor (estimated)
+inline constexpr double kAutotrimBandDeg = 2.0;
+
+/// Stabilizer rate when the autopilot trims. [deg/s]
+/// Section LONGITUDINAL CONTROL SYSTEM (estimated)
+inline constexpr double kAutotrimRateDegps = 0.15;
 
 }  // namespace b720::tables::autopilot

@@ -1,0 +1,37 @@
+name: approach
+description: >-
+  The report's typical approach (APPROACH AND LANDING MODE DESCRIPTION, Figure 68), flown by the
+  autopilot with the scenario pilot on the throttles and configuration. Cruise at 20,000 ft,
+  Mach 0.4, 50 nmi from touchdown on the extended centreline; descent with speed brakes; level at
+  3,000 ft in ALT HOLD at 180 KEAS; flaps 30, gear; GS AUTO captures the glide slope at its
+  centreline; flaps 50 and 140 KEAS at the outer marker; flare at the inner marker; touchdown.
+  Speeds: the report's 340 KIAS cruise is Mach 0.77 at 20,000 ft, outside the model's Mach 0.4
+  limit, so cruise is Mach 0.4 (179 KEAS). Its 200 KIAS with flaps 30 and 190 KIAS with flaps 50
+  would need alpha below 0 deg (outside the 0-10 deg envelope); flaps 30 is flown at 180 KEAS and
+  the flaps-50 approach at 140 KEAS.
+initial:
+  trim: {altitude_ft: 20000, mach: 0.4, flaps_deg: 0, gear: up, heading_deg: 0}
+  north_ft: -303805.0   # 50 nmi before the threshold
+environment:
+  runway: {threshold_north_ft: 0, threshold_east_ft: 0, heading_deg: 0, length_ft: 10000, elevation_ft: 0}
+simulation: {duration_s: 1800, rate_hz: 100, output_rate_hz: 10, controls: cockpit}
+pilot: {speed_hold_keas: 179}
+events:
+  - when: {t_s: 0}
+    do: [{engage: [pitch, roll, yaw]}, {select: localizer}]
+  - when: {t_s: 20}
+    do: [{airbrake_deg: 30}, {pitch_switch: -1}]
+  - when: {t_s: 25}
+    do: [{pitch_switch: 0}]
+  - when: {altitude_below_ft: 3600}
+    do: [{select: alt_hold}, {airbrake_deg: 0}, {speed_keas: 180}]
+  - when: {mode_engaged: altitude_hold}
+    do: [{select: gs_auto}]
+  - when: {range_to_threshold_below_ft: 85000}
+    do: [{flaps_deg: 30}]
+  - when: {range_to_threshold_below_ft: 72000}
+    do: [{gear: down}]
+  - when: {marker: outer}
+    do: [{flaps_deg: 50}, {speed_keas: 140}]
+  - when: {mode_engaged: flare}
+    do: [{throttle: 0.0}]   # the pilot retards the throttles in the flare
