@@ -54,3 +54,10 @@ add_custom_target(update_goldens
   DEPENDS golden_test
   COMMENT "Rewriting tests/golden/*.csv"
   VERBATIM)
+
+# Autopilot: mode logic, and closed-loop flying of tests/closed_loop/*.yaml and the default approach.
+add_executable(autopilot_test runtime/autopilot/mode_logic_test.cc closed_loop/closed_loop_test.cc)
+target_link_libraries(autopilot_test PRIVATE b720_sim GTest::gtest_main)
+target_compile_definitions(autopilot_test PRIVATE B720_CLOSED_LOOP_DIR="${PROJECT_SOURCE_DIR}/tests/closed_loop"
+                                                  B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+gtest_discover_tests(autopilot_test DISCOVERY_MODE PRE_TEST)

@@ -2379,12 +2379,12 @@ TEST(CheckPoints, PitchCommandRate) {
 
 TEST(CheckPoints, RollAttitudeGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kRollAttitudeGainDegPerDeg, 1.5);
+  ExpectClose(kRollAttitudeGainDegPerDeg, 5.0);
 }
 
 TEST(CheckPoints, RollRateGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kRollRateGainDegPerDegps, 1.0);
+  ExpectClose(kRollRateGainDegPerDegps, 3.0);
 }
 
 TEST(CheckPoints, HeadingGain) {
@@ -2404,7 +2404,7 @@ TEST(CheckPoints, LocGain) {
 
 TEST(CheckPoints, LocIntegratorGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kLocIntegratorGainDegPerDegS, 0.3);
+  ExpectClose(kLocIntegratorGainDegPerDegS, 0.05);
 }
 
 TEST(CheckPoints, LocPathDampingGain) {

@@ -120,7 +120,7 @@ entries:
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 1.5
+    value: 5.0
     unit: deg/deg
     min: 0.0
     max: 10.0
@@ -134,7 +134,7 @@ entries:
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 1.0
+    value: 3.0
     unit: deg/degps
     min: 0.0
     max: 10.0
@@ -195,7 +195,7 @@ entries:
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 0.3
+    value: 0.05
     unit: "deg/(deg*s)"
     min: 0.0
     max: 5.0

@@ -233,6 +233,12 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
   };
   sample(0.0, x);
   crew.Act(0.0, dt, x, y, il);
+  x[kTheta] += units::DegToRad(sc.disturbance.theta_deg);
+  x[kPsi] += units::DegToRad(sc.disturbance.psi_deg);
+  x[kPhi] += units::DegToRad(sc.disturbance.phi_deg);
+  x[kH] += sc.disturbance.h_ft;
+  x[kEast] += sc.disturbance.east_ft;
+  x[kNorth] += sc.disturbance.north_ft;
   sample(0.0, x);
   if (sink) sink(0.0, x, u, y, extras());
   const bool out_at_start = env_mon.Check(0.0, x, u, y);

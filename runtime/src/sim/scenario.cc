@@ -287,7 +287,17 @@ std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err
     }
     if (!root["initial"]) Throw(root, "initial", "missing required key 'initial' (trim: or state:)");
     const YAML::Node ini = root["initial"];
-    Keys(ini, "initial", {"trim", "state", "north_ft", "east_ft"});
+    Keys(ini, "initial", {"trim", "state", "north_ft", "east_ft", "disturbance"});
+    if (ini["disturbance"]) {
+      const YAML::Node d = ini["disturbance"];
+      Keys(d, "initial.disturbance", {"theta_deg", "psi_deg", "phi_deg", "h_ft", "east_ft", "north_ft"});
+      sc.disturbance.theta_deg = Num(d, "theta_deg", -20.0, 20.0, 0.0);
+      sc.disturbance.psi_deg = Num(d, "psi_deg", -180.0, 180.0, 0.0);
+      sc.disturbance.phi_deg = Num(d, "phi_deg", -60.0, 60.0, 0.0);
+      sc.disturbance.h_ft = Num(d, "h_ft", -5000.0, 5000.0, 0.0);
+      sc.disturbance.east_ft = Num(d, "east_ft", -1e5, 1e5, 0.0);
+      sc.disturbance.north_ft = Num(d, "north_ft", -1e5, 1e5, 0.0);
+    }
     if (ini["trim"] && ini["state"]) Throw(ini, "initial", "give initial.trim or initial.state, not both");
     if (ini["trim"]) ParseTrim(ini["trim"], &sc);
     else if (ini["state"]) ParseState(ini["state"], &sc);

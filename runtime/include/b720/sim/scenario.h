@@ -75,6 +75,11 @@ struct Scenario {
   bool cockpit = false;  ///< simulation.controls: cockpit (column/wheel/pedal + autopilot) or direct surfaces
   std::optional<double> speed_hold_keas;  ///< scenario pilot holds this speed from the start
   std::vector<ScenarioEvent> events;
+  /// Offsets added to the state right after the t = 0 events (so an autopilot engaged at
+  /// t = 0 has captured its references): the disturbance of a closed-loop test.
+  struct Disturbance {
+    double theta_deg = 0.0, psi_deg = 0.0, phi_deg = 0.0, h_ft = 0.0, east_ft = 0.0, north_ft = 0.0;
+  } disturbance;
   double duration_s = 60.0;
   double rate_hz = 100.0;
   double output_rate_hz = 10.0;

@@ -64,11 +64,11 @@ inline constexpr double kPitchCommandRateDegps = 1.0;
 
 /// Aileron servo per degree of bank error. [deg/deg]
 /// Figure 65 (estimated)
-inline constexpr double kRollAttitudeGainDegPerDeg = 1.5;
+inline constexpr double kRollAttitudeGainDegPerDeg = 5.0;
 
 /// Aileron servo per deg/s of roll rate (roll damping). [deg/degps]
 /// Figure 65 (estimated)
-inline constexpr double kRollRateGainDegPerDegps = 1.0;
+inline constexpr double kRollRateGainDegPerDegps = 3.0;
 
 /// Bank command per degree of heading error (MANUAL heading hold). [deg/deg]
 /// Figure 65 (estimated)
@@ -84,7 +84,7 @@ inline constexpr double kLocGainDegPerDeg = 10.0;
 
 /// Bank command per degree-second of localizer error (inside Gamma_R only). [deg/(deg*s)]
 /// Figure 65 (estimated)
-inline constexpr double kLocIntegratorGainDegPerDegS = 0.3;
+inline constexpr double kLocIntegratorGainDegPerDegS = 0.05;
 
 /// Bank command per degree of heading error from the runway course (path damping the report assumes). [deg/deg]
 /// Figure 65 (estimated)
