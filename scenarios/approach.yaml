@@ -9,6 +9,8 @@ description: >-
   limit, so cruise is Mach 0.4 (179 KEAS). Its 200 KIAS with flaps 30 and 190 KIAS with flaps 50
   would need alpha below 0 deg (outside the 0-10 deg envelope); flaps 30 is flown at 180 KEAS and
   the flaps-50 approach at 140 KEAS.
+golden:
+  default: {abs: 1.0e-6, rel: 1.0e-6}
 initial:
   trim: {altitude_ft: 20000, mach: 0.4, flaps_deg: 0, gear: up, heading_deg: 0}
   north_ft: -303805.0   # 50 nmi before the threshold

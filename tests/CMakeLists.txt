@@ -45,7 +45,8 @@ gtest_discover_tests(runtime_test DISCOVERY_MODE PRE_TEST)
 
 add_executable(golden_test golden/golden_test.cc)
 target_link_libraries(golden_test PRIVATE b720_sim GTest::gtest_main)
-target_compile_definitions(golden_test PRIVATE B720_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+target_compile_definitions(golden_test PRIVATE B720_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+                                               B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(golden_test DISCOVERY_MODE PRE_TEST)
 
 # Regenerate tests/golden/*.csv after a deliberate change; commit them with the reason.

@@ -49,18 +49,28 @@ Table Parse(std::istream& in) {
   return t;
 }
 
+// tests/golden/<case>.yaml, plus the default approach (scenarios/approach.yaml), whose
+// stored trajectory keeps one row per second and the touchdown row.
 std::vector<std::string> Cases() {
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(B720_GOLDEN_DIR)) {
     if (e.path().extension() == ".yaml") out.push_back(e.path().stem().string());
   }
   std::sort(out.begin(), out.end());
+  out.push_back("approach");
   return out;
 }
 
-std::string Fly(const Scenario& sc) {
+std::string YamlFor(const std::string& c) {
+  return c == "approach" ? std::string(B720_SCENARIO_DIR) + "/approach.yaml" : std::string(B720_GOLDEN_DIR) + "/" + c + ".yaml";
+}
+
+std::string Fly(const Scenario& sc, bool whole_seconds_only = false) {
   std::string csv = CsvHeader();
-  Simulate(sc, [&](double t, const auto& x, const auto& u, const auto& y, const auto& e) { AppendCsvRow(&csv, t, x, u, y, e); });
+  Simulate(sc, [&](double t, const auto& x, const auto& u, const auto& y, const auto& e) {
+    const bool keep = !whole_seconds_only || std::fabs(t - std::round(t)) < 1e-9 || y.h_gear_ft <= 0.0;
+    if (keep) AppendCsvRow(&csv, t, x, u, y, e);
+  });
   return csv;
 }
 
@@ -69,9 +79,9 @@ class GoldenTest : public ::testing::TestWithParam<std::string> {};
 TEST_P(GoldenTest, MatchesStoredTrajectory) {
   const std::string base = std::string(B720_GOLDEN_DIR) + "/" + GetParam();
   ScenarioError err;
-  const auto sc = LoadScenario(base + ".yaml", &err);
+  const auto sc = LoadScenario(YamlFor(GetParam()), &err);
   ASSERT_TRUE(sc.has_value()) << err.Format();
-  const std::string got_text = Fly(*sc);
+  const std::string got_text = Fly(*sc, GetParam() == "approach");
   const char* update = std::getenv("B720_UPDATE_GOLDENS");
   if (update != nullptr && std::string(update) == "1") {
     std::ofstream(base + ".csv", std::ios::binary) << got_text;

@@ -281,7 +281,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
       yt.h_dot_gear_fps = y_prev.h_dot_gear_fps + f * (y.h_dot_gear_fps - y_prev.h_dot_gear_fps);
       out.touchdown = MakeTouchdown(sc, t + f * dt, xt, yt);
       out.status = RunStatus::kTouchdown;
-      out.message = "touchdown at t = " + FormatNumber(t + f * dt) + " s";
+      out.message = "touchdown";
     }
     if (sink && (((k + 1) % out_every) == 0 || out.status != RunStatus::kCompleted)) sink(t1, x, u, y, extras());
     h_gear_prev = y.h_gear_ft;
@@ -394,8 +394,9 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     }
   }
   char line[512];
-  std::snprintf(line, sizeof(line), "%s: %s at t = %.2f s (%ld steps, %s at %.0f Hz)\n", sc.name.c_str(),
-                o.status == RunStatus::kCompleted ? "completed" : o.message.c_str(), o.t_end_s, o.steps, MethodName(sc.method), sc.rate_hz);
+  static const char* const kWhat[] = {"completed", "touchdown", "diverged", "left the envelope"};
+  std::snprintf(line, sizeof(line), "%s: %s at t = %.2f s (%ld steps, %s at %.0f Hz)\n", sc.name.c_str(), kWhat[static_cast<int>(o.status)],
+                o.touchdown ? o.touchdown->t_s : o.t_end_s, o.steps, MethodName(sc.method), sc.rate_hz);
   res.report = line;
   if (o.touchdown) {
     const Touchdown& t = *o.touchdown;
