@@ -13,6 +13,7 @@ add_library(b720_sim STATIC
   src/sim/integrator.cc
   src/sim/trim.cc
   src/sim/linearize.cc
+  src/sim/margins.cc
   src/sim/scenario.cc
   src/sim/envelope.cc
   src/sim/runner.cc

@@ -114,9 +114,7 @@ entries:
     doc: Aileron servo per degree of bank error.
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: >-
-      With the .156 servo gearing gives .23 deg aileron per deg bank error; roll-mode bandwidth about
-      1 rad/s.
+    basis: "5 deg servo (0.78 deg inboard aileron through .156) per deg of bank error, raised from 1.5: the inboard aileron alone rolls only about 0.3 deg/s per deg at cruise (report C_l_dai with its aeroelastic ratio), so 1.5 left a 14 s bank loop and a heading loop with 50 percent overshoot. Measured with b720 margins at cruise (20,000 ft M .4), flaps 30 (3,000 ft 180 KEAS) and approach (1,500 ft 140 KEAS flaps 50 gear down): phase margin 89/93/102 deg at 0.15/0.35/0.18 rad/s, no phase crossover."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -130,7 +128,7 @@ entries:
     doc: Aileron servo per deg/s of roll rate (roll damping).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: Damps the bank loop to about 0.7.
+    basis: "3 deg servo per deg/s of roll rate: lateral closed-loop damping at least 0.10/0.19/0.20 with the roll loop closed; see roll_attitude_gain."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -144,9 +142,7 @@ entries:
     doc: Bank command per degree of heading error (MANUAL heading hold).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: >-
-      Bank = 1.5 x heading error: 20 deg error saturates near the 35 deg limit, a usual autopilot
-      heading gain.
+    basis: "1.5 deg of bank per deg of heading error: 20 deg of error asks for 30 deg, inside the 35 deg limiter. Measured with b720 margins at cruise (20,000 ft M .4), flaps 30 (3,000 ft 180 KEAS) and approach (1,500 ft 140 KEAS flaps 50 gear down): phase margin 52/55/41 deg at 0.18/0.32/0.21 rad/s; gain may fall 23/28 dB (conditionally stable through the integrator) or rise 26 dB (approach). Closed-loop test: a 20 deg heading change settles with a 3.4 deg overshoot and 19.5 deg peak bank."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -174,9 +170,7 @@ entries:
     doc: Bank command per degree of localizer error (straight gain).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: >-
-      At the 5 nmi point 1 deg of localizer error is about 500 ft; 10 deg of bank closes it in about
-      30 s.
+    basis: "10 deg of bank per deg of localizer error (times the altitude desensitization). With the 1.5 deg/deg path damping the linear track loop at 12 nmi from the antenna has wn 0.067 rad/s and damping 1.2. Closed-loop test: from one dot (1,141 ft) 10 nmi out, one 15 ft overshoot, within 10 ft after 140 s."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -191,7 +185,7 @@ entries:
       Bank command per degree-second of localizer error (inside Gamma_R only).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: Trims out crosswind in about a minute.
+    basis: "0.05 deg of bank per deg-second inside Gamma_R: 0.3 made the integrator's pole comparable to the track loop's (g K_i / R against wn^3) and left a sustained 100 ft S-turn; 0.05 still removes a crosswind offset in a few minutes."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -238,7 +232,7 @@ entries:
     doc: Elevator servo per degree of pitch attitude error.
     source: {document: b720b-model-report, figure: 66}
     provenance: estimated
-    basis: "With the .26 servo gearing, .78 deg elevator per deg pitch error."
+    basis: "6 deg servo (1.56 deg elevator through .26) per deg of pitch error, raised from 3 because the flare must hold attitude against the report's ground-effect pitch-down (dCm_GE about -0.09 at K = 1, CL 1.2). Measured with b720 margins at cruise (20,000 ft M .4), flaps 30 (3,000 ft 180 KEAS) and approach (1,500 ft 140 KEAS flaps 50 gear down): phase margin 99/109/111 deg at 1.96/1.64/0.92 rad/s, no phase crossover (gain margin unbounded without the surface modes), closed-loop short-period damping 0.77/0.86/0.76."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -252,7 +246,7 @@ entries:
     doc: Elevator servo per deg/s of washed-out pitch rate.
     source: {document: b720b-model-report, figure: 66}
     provenance: estimated
-    basis: Adds short-period damping to about 0.7.
+    basis: "4 deg servo per deg/s of washed-out pitch rate: short-period damping with the loop closed 0.76-0.86 (open loop 0.55-0.66); see pitch_attitude_gain for the margins."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -281,7 +275,7 @@ entries:
     doc: Pitch command per foot of altitude error (ALT HOLD).
     source: {document: b720b-model-report, figure: 66}
     provenance: estimated
-    basis: 100 ft error commands 3 deg of pitch.
+    basis: "0.03 deg of pitch per ft: a 100 ft error commands 3 deg. Measured with b720 margins at cruise (20,000 ft M .4), flaps 30 (3,000 ft 180 KEAS) and approach (1,500 ft 140 KEAS flaps 50 gear down): phase margin 100/112/107 deg, least closed-loop damping in pitch 0.46/0.59/0.53. At cruise one real root is +0.0019 1/s (time to double 6 min): the estimated polar puts the 179 KEAS cruise at minimum drag, so with the throttles fixed the speed is neutrally stable; the scenario pilot's speed hold removes it. Closed-loop test: a 5 deg pitch disturbance peaks at 65 ft and settles within 2 ft after 30 s."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -396,9 +390,7 @@ entries:
     doc: Rudder servo per deg/s of washed-out yaw rate.
     source: {document: b720b-model-report, figure: 67}
     provenance: estimated
-    basis: >-
-      With the .22 servo gearing, .44 deg rudder per deg/s: Dutch-roll damping from about .1 to about
-      .4.
+    basis: "2 deg servo (0.44 deg rudder through .22) per deg/s of washed-out yaw rate. Dutch-roll damping with the damper on: 0.20 at cruise (0.09 open loop), 0.27 at flaps 30, 0.20 at the approach (0.12 open loop); phase margin 129 deg at cruise, loop gain below 1 at low dynamic pressure."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize

@@ -9,6 +9,7 @@
 #include "b720/eom/state.h"
 #include "b720/sim/json.h"
 #include "b720/sim/linearize.h"
+#include "b720/sim/margins.h"
 #include "b720/sim/runner.h"
 #include "b720/sim/scenario.h"
 #include "b720/sim/trim.h"
@@ -32,6 +33,7 @@ struct TrimArgs {
 struct RunArgs {
   std::string scenario, csv, summary;
 };
+
 
 void AddTrimOptions(CLI::App* c, TrimArgs* a) {
   c->add_option("--altitude-ft", a->req.altitude_ft, "Altitude [ft]")->required();
@@ -171,6 +173,39 @@ int RunLinearize(TrimArgs& a) {
   return 0;
 }
 
+int RunMargins(TrimArgs& a) {
+  if (!Finish(&a)) return 2;
+  const TrimResult r = Trim(a.req);
+  if (!r.converged) {
+    std::cerr << "b720 margins: error: trim failed: " << r.message << "\n";
+    return 1;
+  }
+  const Linearization lin = Linearize(r.x, r.u, a.req.env);
+  const auto ms = AutopilotMargins(lin, r.x[kV]);
+  if (a.json) {
+    JsonWriter j;
+    j.BeginObject().Key("loops").BeginArray();
+    for (const auto& m : ms) {
+      j.BeginObject().Key("loop").Value(m.loop).Key("gain_margin_db").Value(m.gain_margin_db);
+      j.Key("phase_crossover_rad_s").Value(m.phase_crossover_radps).Key("phase_margin_deg").Value(m.phase_margin_deg);
+      j.Key("gain_crossover_rad_s").Value(m.gain_crossover_radps).Key("min_closed_loop_zeta").Value(m.min_closed_loop_zeta);
+      j.Key("max_closed_loop_re").Value(m.max_closed_loop_re).Key("gain_reduction_margin_db").Value(m.gain_reduction_margin_db).EndObject();
+    }
+    j.EndArray().EndObject();
+    std::cout << j.str() << "\n";
+    return 0;
+  }
+  std::printf("autopilot loop margins at %.0f ft, %.1f KEAS, flaps %.0f, gear %s (linear plant, servo lag, linkage gearing)\n",
+              r.x[kH], r.y.ve_kt, a.req.flaps_deg, a.gear.c_str());
+  std::printf("  %-34s %8s %11s %9s %10s %9s %10s %12s\n", "loop", "GM [dB]", "w180 [r/s]", "PM [deg]", "wc [r/s]", "min zeta",
+              "max re", "GM down [dB]");
+  for (const auto& m : ms) {
+    std::printf("  %-34s %8.1f %11.3f %9.1f %10.3f %9.3f %10.4f %12.1f\n", m.loop.c_str(), m.gain_margin_db, m.phase_crossover_radps,
+                m.phase_margin_deg, m.gain_crossover_radps, m.min_closed_loop_zeta, m.max_closed_loop_re, m.gain_reduction_margin_db);
+  }
+  return 0;
+}
+
 int RunScenario(const RunArgs& a) {
   ScenarioError err;
   const auto sc = LoadScenario(a.scenario, &err);
@@ -189,7 +224,7 @@ int RunScenario(const RunArgs& a) {
 }  // namespace
 
 struct FlightArgs {
-  TrimArgs trim, lin;
+  TrimArgs trim, lin, margins;
   RunArgs run;
 };
 
@@ -203,6 +238,8 @@ FlightCommands AddFlightCommands(CLI::App& app) {
   AddTrimOptions(c.trim, &g_trim);
   c.linearize = app.add_subcommand("linearize", "Trim, then linearise: A, B, C, D, eigenvalues and named modes");
   AddTrimOptions(c.linearize, &g_lin);
+  c.margins = app.add_subcommand("margins", "Trim, linearise, and report the autopilot loops' gain and phase margins");
+  AddTrimOptions(c.margins, &c.args->margins);
   c.run = app.add_subcommand("run", "Fly a scenario YAML; write a CSV trajectory and a JSON summary");
   c.run->add_option("scenario", g_run.scenario, "Scenario YAML")->required()->check(CLI::ExistingFile);
   c.run->add_option("-o,--output", g_run.csv, "CSV output (written as the run goes)");
@@ -214,6 +251,7 @@ int RunFlightCommand(const FlightCommands& c) {
   if (c.trim->parsed()) return RunTrim(c.args->trim);
   if (c.linearize->parsed()) return RunLinearize(c.args->lin);
   if (c.run->parsed()) return RunScenario(c.args->run);
+  if (c.margins->parsed()) return RunMargins(c.args->margins);
   return -1;
 }
 

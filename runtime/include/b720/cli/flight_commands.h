@@ -17,6 +17,7 @@ struct FlightCommands {
   CLI::App* trim = nullptr;
   CLI::App* linearize = nullptr;
   CLI::App* run = nullptr;
+  CLI::App* margins = nullptr;
   std::shared_ptr<FlightArgs> args;
 };
 
