@@ -38,7 +38,8 @@ add_executable(runtime_test
   runtime/eom/rigid_body_test.cc
   runtime/eom/physics_test.cc
   runtime/sim/trim_test.cc
-  runtime/sim/scenario_test.cc)
+  runtime/sim/scenario_test.cc
+  runtime/fcs/flight_controls_test.cc)
 target_link_libraries(runtime_test PRIVATE b720_sim GTest::gtest_main)
 target_compile_definitions(runtime_test PRIVATE B720_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(runtime_test DISCOVERY_MODE PRE_TEST)

@@ -218,10 +218,7 @@ entries:
       the elevator and elevator angle.
     source: {document: b720b-model-report, figure: 38}
     provenance: estimated
-    basis: >-
-      C_Ht = 1.0 (-.0035 dt - .0008 de) per deg: tab hinge slope of a plain tab at 25-30 percent tab
-      chord, and the elevator's flow turning; flaps down adds 10 percent (higher tail downwash). With
-      11.43 ft^2 gearing it gives about 6 lb per column inch at 140 KEAS, plus the spring.
+    basis: "C_Ht = 1.0 (.0035 dt + .0008 de) per deg, signed so that the report's F = F_spring + C_Ht q G S c pushes back against a forward (nose-down) tab command: plain-tab hinge slope at 25-30 percent tab chord plus the elevator's flow turning; flaps down adds 10 percent (higher tail downwash). At the spring-tab equilibrium (elevator .625, tab .375 of the command) it gives about 8 lb per column inch at 140 KEAS on top of the centering spring."
     reference: >-
       report stick-force equation (LONGITUDINAL CONTROL SYSTEM); generic tab hinge data
     output: {name: c_ht, unit: "1"}
@@ -229,11 +226,11 @@ entries:
       - {name: tab, unit: deg, breakpoints: [-20.0, -10.0, 0.0, 10.0, 20.0], extrapolation: linear}
       - {name: elevator, unit: deg, breakpoints: [-20.0, -10.0, 0.0, 10.0, 15.0], extrapolation: linear}
     data:
-      - [0.086, 0.078, 0.07, 0.062, 0.058]
-      - [0.051, 0.043, 0.035, 0.027, 0.023]
-      - [0.016, 0.008, -0.0, -0.008, -0.012]
-      - [-0.019, -0.027, -0.035, -0.043, -0.047]
-      - [-0.054, -0.062, -0.07, -0.078, -0.082]
+      - [-0.086, -0.078, -0.07, -0.062, -0.058]
+      - [-0.051, -0.043, -0.035, -0.027, -0.023]
+      - [-0.016, -0.008, 0.0, 0.008, 0.012]
+      - [0.019, 0.027, 0.035, 0.043, 0.047]
+      - [0.054, 0.062, 0.07, 0.078, 0.082]
 
   - id: elevator_tab_hinge_flaps_down
     kind: table
@@ -242,10 +239,7 @@ entries:
       to the elevator and elevator angle.
     source: {document: b720b-model-report, figure: "39, 61"}
     provenance: estimated
-    basis: >-
-      C_Ht = 1.1 (-.0035 dt - .0008 de) per deg: tab hinge slope of a plain tab at 25-30 percent tab
-      chord, and the elevator's flow turning; flaps down adds 10 percent (higher tail downwash). With
-      11.43 ft^2 gearing it gives about 6 lb per column inch at 140 KEAS, plus the spring.
+    basis: "C_Ht = 1.1 (.0035 dt + .0008 de) per deg, signed so that the report's F = F_spring + C_Ht q G S c pushes back against a forward (nose-down) tab command: plain-tab hinge slope at 25-30 percent tab chord plus the elevator's flow turning; flaps down adds 10 percent (higher tail downwash). At the spring-tab equilibrium (elevator .625, tab .375 of the command) it gives about 8 lb per column inch at 140 KEAS on top of the centering spring."
     reference: >-
       report stick-force equation (LONGITUDINAL CONTROL SYSTEM); generic tab hinge data
     output: {name: c_ht, unit: "1"}
@@ -253,8 +247,8 @@ entries:
       - {name: tab, unit: deg, breakpoints: [-20.0, -10.0, 0.0, 10.0, 20.0], extrapolation: linear}
       - {name: elevator, unit: deg, breakpoints: [-20.0, -10.0, 0.0, 10.0, 15.0], extrapolation: linear}
     data:
-      - [0.0946, 0.0858, 0.077, 0.0682, 0.0638]
-      - [0.0561, 0.0473, 0.0385, 0.0297, 0.0253]
-      - [0.0176, 0.0088, -0.0, -0.0088, -0.0132]
-      - [-0.0209, -0.0297, -0.0385, -0.0473, -0.0517]
-      - [-0.0594, -0.0682, -0.077, -0.0858, -0.0902]
+      - [-0.0946, -0.0858, -0.077, -0.0682, -0.0638]
+      - [-0.0561, -0.0473, -0.0385, -0.0297, -0.0253]
+      - [-0.0176, -0.0088, 0.0, 0.0088, 0.0132]
+      - [0.0209, 0.0297, 0.0385, 0.0473, 0.0517]
+      - [0.0594, 0.0682, 0.077, 0.0858, 0.0902]

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+// Manual flight controls: the free-floating elevator settles at K_e/(1+K_e) of its tab
+// command (report Tables 16/19), the linkages reach the surfaces with the report's signs,
+// the outboard aileron and airbrake cam follow the flaps, and the control forces respond.
+
+#include "b720/fcs/flight_controls.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "b720/eom/aircraft_model.h"
+#include "b720/sim/integrator.h"
+#include "b720/sim/trim.h"
+#include "b720/tables/controls/elevator.h"
+#include "b720/units.h"
+
+namespace {
+
+using namespace b720::eom;
+using namespace b720::fcs;
+namespace tc = b720::tables::controls;
+
+TEST(FlightControlsTest, ElevatorFloatsToTheSpringTabEquilibrium) {
+  // No air-load dependence at alpha = 0: d_e = K_e/(1+K_e) x tab command = .625 x 5.69 x column.
+  StateVector x{};
+  x[kV] = 300.0;
+  x[kH] = 5000.0;
+  Controls u;
+  u.cockpit = true;
+  u.column_in = 1.0;
+  const FlightCondition fc{100.0, 170.0, 0.0, 0.0, 0.0, 0.0};
+  for (int k = 0; k < 2000; ++k) {  // 4 s of the hinge equation alone, semi-implicit Euler
+    StateVector d{};
+    SurfaceDerivatives(x, u, fc, 0.0, &d);
+    x[kElevatorRate] += 0.002 * d[kElevatorRate];
+    x[kElevator] += 0.002 * x[kElevatorRate];
+  }
+  const double ratio = tc::kElevatorAeroGain / (1.0 + tc::kElevatorAeroGain);
+  EXPECT_NEAR(x[kElevator], ratio * tc::kElevTabPerColumnDegPerIn, 0.01);
+  EXPECT_NEAR(ratio, tc::kElevatorPerTabDegPerDeg, 0.0005);  // the report's .625
+}
+
+TEST(FlightControlsTest, CockpitTrimHoldsTheDirectTrim) {
+  b720::sim::TrimRequest r;
+  r.altitude_ft = 1500.0;
+  r.keas = 140.0;
+  r.flaps_deg = 50.0;
+  r.gear_down = true;
+  r.gamma_deg = -3.0;
+  const auto t = b720::sim::Trim(r);
+  ASSERT_TRUE(t.converged);
+  StateVector x = t.x;
+  Controls u = t.u;
+  const FlightCondition fc{t.y.qbar_psf, t.y.ve_kt, b720::units::RadToDeg(x[kAlpha]), 0.0, 0.0, 0.0};
+  CockpitFromSurfaces(fc, &x, &u);
+  StateVector d;
+  Outputs y;
+  Derivatives(x, u, r.env, ModelOptions{}, &d, &y);
+  EXPECT_LT(std::fabs(d[kElevatorRate]), 1e-9);
+  EXPECT_LT(std::fabs(d[kQ]), 1e-9);
+  EXPECT_NEAR(y.elevator_deg, t.u.elevator_deg, 1e-12);
+  // The outboard aileron is slaved at 1.33 with flaps 50; the cam has the outboard airbrakes at 7 deg.
+  u.wheel_deg = 30.0;
+  Derivatives(x, u, r.env, ModelOptions{}, &d, &y);
+  EXPECT_GT(d[kAileronRate], 0.0);  // right wheel drives the aileron right-roll
+  EXPECT_GT(y.wheel_force_lbf, 0.0);
+  EXPECT_NEAR(y.airbrake_outboard_deg, 7.0, 1e-9);
+  u.column_in = 1.0;  // forward column: nose-down elevator, push force
+  Derivatives(x, u, r.env, ModelOptions{}, &d, &y);
+  EXPECT_GT(d[kElevatorRate], 0.0);
+  EXPECT_GT(y.stick_force_lbf, 0.0);
+  u.pedal_in = 1.0;
+  Derivatives(x, u, r.env, ModelOptions{}, &d, &y);
+  EXPECT_GT(d[kRudder], 0.0);
+  EXPECT_GT(y.pedal_force_lbf, 0.0);
+}
+
+TEST(FlightControlsTest, WheelSpoilersFollowTheQuadrantAndSpeedBrakes) {
+  StateVector x{};
+  Controls u;
+  u.cockpit = true;
+  u.wheel_deg = 60.0;
+  const Surfaces s = SurfacePositions(x, u, 150.0);
+  EXPECT_GT(s.spoiler_right_deg, 0.0);
+  EXPECT_EQ(s.spoiler_left_deg, 0.0);
+  x[kAirbrake] = 30.0;
+  const Surfaces b = SurfacePositions(x, u, 150.0);
+  EXPECT_GT(b.spoiler_right_deg, 30.0);
+  EXPECT_LT(b.spoiler_left_deg, 30.0);
+  // Above 200 KEAS the hydraulics cannot hold full deflection (Figure 47 estimate).
+  x[kAirbrake] = 60.0;
+  const Surfaces fast = SurfacePositions(x, u, 300.0);
+  EXPECT_LT(fast.spoiler_right_deg, 60.0);
+}
+
+}  // namespace
