@@ -63,3 +63,12 @@ target_link_libraries(autopilot_test PRIVATE b720_sim GTest::gtest_main)
 target_compile_definitions(autopilot_test PRIVATE B720_CLOSED_LOOP_DIR="${PROJECT_SOURCE_DIR}/tests/closed_loop"
                                                   B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(autopilot_test DISCOVERY_MODE PRE_TEST)
+
+# Benchmarks (not a test): cmake --build build --target bench runs them; docs/performance.md.
+find_package(benchmark REQUIRED)
+add_executable(b720_bench bench/bench_main.cc)
+target_link_libraries(b720_bench PRIVATE b720_sim benchmark::benchmark yaml-cpp)
+target_compile_definitions(b720_bench PRIVATE B720_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
+                                              B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+                                              B720_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
+add_custom_target(bench COMMAND $<TARGET_FILE:b720_bench> DEPENDS b720_bench USES_TERMINAL)

@@ -44,17 +44,24 @@ ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept {
                t::DclaMachAltitudeAt(mach_t11, h_t11) * in.alpha_deg +
                t::kClStabilizerPerDeg * (in.stabilizer_deg - t::kStabilizerReferenceDeg) +
                t::kClElevatorPerDeg * in.elevator_deg + t::DclGroundEffect(in.k_ground, in.flap_deg, in.alpha_deg);
-  const double dcl_ab_up = t::DclAirbrakeInboardFlapsUp(in.airbrake_inboard_deg, in.mach, in.h_ft) +
-                           t::DclAirbrakeOutboardFlapsUp(in.airbrake_outboard_deg, in.mach, in.h_ft);
-  const double dcl_ab_down = t::DclAirbrakeFlapsDown(in.airbrake_inboard_deg, in.flap_deg) +
-                             t::DclAirbrakeFlapsDown(in.airbrake_outboard_deg, in.flap_deg);
-  c_l += (1.0 - w_down) * dcl_ab_up + w_down * dcl_ab_down;
+  // Airbrake increments are zero at zero deflection (AirbrakeTablesTest checks it), so they
+  // are only looked up when a brake is out, and each flap condition only when it has weight.
+  const bool brakes = in.airbrake_inboard_deg > 0.0 || in.airbrake_outboard_deg > 0.0;
+  const bool up = brakes && w_down < 1.0, down = brakes && w_down > 0.0;
+  if (up) {
+    c_l += (1.0 - w_down) * (t::DclAirbrakeInboardFlapsUp(in.airbrake_inboard_deg, in.mach, in.h_ft) +
+                             t::DclAirbrakeOutboardFlapsUp(in.airbrake_outboard_deg, in.mach, in.h_ft));
+  }
+  if (down) {
+    c_l += w_down * (t::DclAirbrakeFlapsDown(in.airbrake_inboard_deg, in.flap_deg) + t::DclAirbrakeFlapsDown(in.airbrake_outboard_deg, in.flap_deg));
+  }
 
   // Drag, Table 5. Table 14 is given for right rudder only; mirror it for left rudder.
   const double beta_for_table = in.rudder_deg >= 0.0 ? in.beta_deg : -in.beta_deg;
-  const double dcd_ab_up = t::DcdAirbrakeFlapsUp(in.airbrake_inboard_deg, c_l) + t::DcdAirbrakeFlapsUp(in.airbrake_outboard_deg, c_l);
-  const double dcd_ab_down = t::DcdAirbrakeFlapsDown(in.airbrake_inboard_deg, in.flap_deg) +
-                             t::DcdAirbrakeFlapsDown(in.airbrake_outboard_deg, in.flap_deg);
+  const double dcd_ab_up = up ? t::DcdAirbrakeFlapsUp(in.airbrake_inboard_deg, c_l) + t::DcdAirbrakeFlapsUp(in.airbrake_outboard_deg, c_l) : 0.0;
+  const double dcd_ab_down = down ? t::DcdAirbrakeFlapsDown(in.airbrake_inboard_deg, in.flap_deg) +
+                                        t::DcdAirbrakeFlapsDown(in.airbrake_outboard_deg, in.flap_deg)
+                                  : 0.0;
   const double c_d = t::CdBasic(c_l, in.flap_deg, in.le_flap) + t::kDcdMach +
                      in.k_ground * t::DcdGroundEffectBar(c_l, in.flap_deg) +
                      (1.0 - w_down) * dcd_ab_up + w_down * dcd_ab_down + in.gear * t::kDcdGear +
@@ -78,9 +85,12 @@ MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, double c_l, do
   const double a_c = kCgShiftOverChord;
 
   // Pitching moment, Table 6.
-  const double dcm_ab_up = t::DcmAirbrakeInboardFlapsUp(in.airbrake_inboard_deg, in.mach, in.h_ft) +
-                           t::DcmAirbrakeOutboardFlapsUp(in.airbrake_outboard_deg, in.mach, in.h_ft);
-  const double dcm_ab_down = t::DcmAirbrakeFlapsDown(in.airbrake_inboard_deg) + t::DcmAirbrakeFlapsDown(in.airbrake_outboard_deg);
+  const bool brakes = in.airbrake_inboard_deg > 0.0 || in.airbrake_outboard_deg > 0.0;
+  const double dcm_ab_up = brakes && w_down < 1.0 ? t::DcmAirbrakeInboardFlapsUp(in.airbrake_inboard_deg, in.mach, in.h_ft) +
+                                                        t::DcmAirbrakeOutboardFlapsUp(in.airbrake_outboard_deg, in.mach, in.h_ft)
+                                                  : 0.0;
+  const double dcm_ab_down =
+      brakes && w_down > 0.0 ? t::DcmAirbrakeFlapsDown(in.airbrake_inboard_deg) + t::DcmAirbrakeFlapsDown(in.airbrake_outboard_deg) : 0.0;
   const double c_m = t::CmBasic(in.alpha_deg, in.flap_deg, in.le_flap) + t::Dcm0MachAltitude(in.mach, in.h_ft) +
                      t::DcmAlpha(in.mach, in.h_ft) * in.alpha_deg +
                      t::CmStabilizer(in.mach) * (in.stabilizer_deg - t::kStabilizerReferenceDeg) +

@@ -11,11 +11,10 @@ double CommandedThrust(double throttle, double mach, double h_ft) noexcept {
   return t::EngineThrust(throttle, mach, h_ft);
 }
 
-double ThrustRate(double thrust_lbf, double commanded_lbf, double mach, double h_ft) noexcept {
+double ThrustRate(double thrust_lbf, double commanded_lbf, double full_lbf) noexcept {
   // The spool time constant is scheduled on the thrust fraction of what take-off
   // throttle gives at this flight condition (slow from idle, quick near full power).
-  const double full = t::EngineThrust(1.0, mach, h_ft);
-  const double tau_s = t::EngineSpoolTimeConstant(thrust_lbf / full);
+  const double tau_s = t::EngineSpoolTimeConstant(thrust_lbf / full_lbf);
   return (commanded_lbf - thrust_lbf) / tau_s;
 }
 

@@ -49,11 +49,12 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   const double h = x[kH];
 
   const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+  const EulerTrig e = MakeEulerTrig(phi, theta, psi);
   const double ub = v * ca * cb, vb = v * sb, wb = v * sa * cb;
   const auto air = atmosphere::ComputeAirData(h, env.delta_t_degR, v);
 
   // Gear contact point height (body offsets from aircraft.yaml) and ground-effect factor.
-  const double gear_down_ft = -std::sin(theta) * (-ta::kMainGearAftOfCgFt) + std::cos(phi) * std::cos(theta) * ta::kMainGearBelowCgFt;
+  const double gear_down_ft = -e.st * (-ta::kMainGearAftOfCgFt) + e.cf * e.ct * ta::kMainGearBelowCgFt;
   const double h_gear = h - env.runway_elevation_ft - gear_down_ft;
   const double k_ground = tables::aero::GroundEffectFactor(h_gear);
 
@@ -99,7 +100,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   const double fx = xs * ca - zs * sa + thrust;
   const double fy = ys;
   const double fz = xs * sa + zs * ca;
-  const double gx = -g * std::sin(theta), gy = g * std::sin(phi) * std::cos(theta), gz = g * std::cos(phi) * std::cos(theta);
+  const double gx = -g * e.st, gy = g * e.sf * e.ct, gz = g * e.cf * e.ct;
 
   const double udot = w_b.z * vb - w_b.y * wb + fx / m + gx;
   const double vdot = w_b.x * wb - w_b.z * ub + fy / m + gy;
@@ -114,8 +115,8 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   const double ls = qs * ta::kWingSpanFt * mc.c_roll, ms = qs * ta::kMeanChordFt * mc.c_m, ns = qs * ta::kWingSpanFt * mc.c_n;
   const Vec3 m_b{ls * ca - ns * sa, ms, ls * sa + ns * ca};
   const Vec3 wdot_b = BodyRateDerivatives(kInertia, w_b, m_b);
-  const Vec3 euler = EulerRates(phi, theta, w_b);
-  const Vec3 v_ned = BodyToNed(phi, theta, psi, Vec3{ub, vb, wb});
+  const Vec3 euler = EulerRates(e, w_b);
+  const Vec3 v_ned = BodyToNed(e, Vec3{ub, vb, wb});
 
   StateVector& d = *xdot;
   d[kV] = vdot_air;
@@ -131,11 +132,14 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   d[kEast] = v_ned.y + env.wind_east_fps;
   d[kH] = -(v_ned.z + env.wind_down_fps);
 
-  if (y != nullptr) y->thrust_cmd_lbf = {0.0, 0.0, 0.0, 0.0};
+  // Engine tables once per evaluation: full thrust is shared, and the commanded thrust is
+  // shared while the four throttles agree (the usual case).
+  const double full_lbf = engine::CommandedThrust(1.0, air.mach, h);
+  double cmd_lbf = engine::CommandedThrust(u.throttle[0], air.mach, h);
   for (int i = 0; i < 4; ++i) {
-    const double cmd = engine::CommandedThrust(u.throttle[i], air.mach, h);
-    d[kThrust1 + i] = engine::ThrustRate(x[kThrust1 + i], cmd, air.mach, h);
-    if (y != nullptr) y->thrust_cmd_lbf[i] = cmd;
+    if (i > 0 && u.throttle[i] != u.throttle[i - 1]) cmd_lbf = engine::CommandedThrust(u.throttle[i], air.mach, h);
+    d[kThrust1 + i] = engine::ThrustRate(x[kThrust1 + i], cmd_lbf, full_lbf);
+    if (y != nullptr) y->thrust_cmd_lbf[i] = cmd_lbf;
   }
   namespace te = b720::tables::aircraft;
   d[kFlap] = Slew(x[kFlap], u.flap_cmd_deg, te::kFlapRateDegps);
@@ -184,8 +188,8 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   o.ground_speed_fps = std::hypot(d[kNorth], d[kEast]);
   o.gamma_rad = std::atan2(d[kH], o.ground_speed_fps);
   o.h_gear_ft = h_gear;
-  const double gear_down_rate = -std::cos(theta) * euler.y * (-ta::kMainGearAftOfCgFt) -
-                                ta::kMainGearBelowCgFt * (std::sin(phi) * std::cos(theta) * euler.x + std::cos(phi) * std::sin(theta) * euler.y);
+  const double gear_down_rate = -e.ct * euler.y * (-ta::kMainGearAftOfCgFt) -
+                                ta::kMainGearBelowCgFt * (e.sf * e.ct * euler.x + e.cf * e.st * euler.y);
   o.h_dot_gear_fps = d[kH] - gear_down_rate;
   o.k_ground = k_ground;
   o.aileron_outboard_deg = in.aileron_outboard_deg;

@@ -365,7 +365,7 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     }
   }
   std::string buf = CsvHeader();
-  buf.reserve(1 << 17);
+  buf.reserve((1 << 20) + 4096);
   auto flush = [&] {
     if (csv != nullptr && !buf.empty()) std::fwrite(buf.data(), 1, buf.size(), csv);
     buf.clear();
@@ -375,7 +375,7 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     sink = [&](double t, const StateVector& x, const Controls& u, const Outputs& y, const RowExtras& e) {
       AppendCsvRow(&buf, t, x, u, y, e);
       // Written as the run goes: whole rows only, so the file is valid up to any failure.
-      if (buf.size() > (1 << 16)) flush();
+      if (buf.size() > (1 << 20)) flush();
     };
   }
   res.outcome = Simulate(sc, sink);

@@ -9,8 +9,8 @@ namespace b720::engine {
 /// Steady thrust [lbf] one engine settles to at this throttle (0 idle .. 1 take-off).
 [[nodiscard]] double CommandedThrust(double throttle, double mach, double h_ft) noexcept;
 
-/// d(thrust)/dt [lbf/s] toward the commanded thrust.
-[[nodiscard]] double ThrustRate(double thrust_lbf, double commanded_lbf, double mach, double h_ft) noexcept;
+/// d(thrust)/dt [lbf/s] toward the commanded thrust; `full_lbf` is CommandedThrust(1, M, h).
+[[nodiscard]] double ThrustRate(double thrust_lbf, double commanded_lbf, double full_lbf) noexcept;
 
 /// Throttle that gives `thrust_lbf` in steady state (inverse of CommandedThrust, bisection).
 [[nodiscard]] double ThrottleForThrust(double thrust_lbf, double mach, double h_ft) noexcept;

@@ -36,20 +36,32 @@ struct InertiaCoefficients {
               (c.c8 * p - c.c2 * r) * q + c.c4 * m.x + c.c9 * m.z};
 }
 
+/// Sines and cosines of the Euler angles, computed once per evaluation.
+struct EulerTrig {
+  double sf, cf, st, ct, ss, cs;
+};
+
+[[nodiscard]] inline EulerTrig MakeEulerTrig(double phi, double theta, double psi) noexcept {
+  return EulerTrig{std::sin(phi), std::cos(phi), std::sin(theta), std::cos(theta), std::sin(psi), std::cos(psi)};
+}
+
 /// Euler-angle rates [rad/s] (phi, theta, psi) from body rates. Singular at theta = +-90 deg.
+[[nodiscard]] constexpr Vec3 EulerRates(const EulerTrig& e, const Vec3& w) noexcept {
+  const double lift = w.y * e.sf + w.z * e.cf;
+  return Vec3{w.x + e.st / e.ct * lift, w.y * e.cf - w.z * e.sf, lift / e.ct};
+}
 [[nodiscard]] inline Vec3 EulerRates(double phi, double theta, const Vec3& w) noexcept {
-  const double sp = std::sin(phi), cp = std::cos(phi);
-  const double tt = std::tan(theta), ct = std::cos(theta);
-  return Vec3{w.x + tt * (w.y * sp + w.z * cp), w.y * cp - w.z * sp, (w.y * sp + w.z * cp) / ct};
+  return EulerRates(MakeEulerTrig(phi, theta, 0.0), w);
 }
 
 /// Body vector rotated into NED (ned_R_b * v_b).
+[[nodiscard]] constexpr Vec3 BodyToNed(const EulerTrig& e, const Vec3& v) noexcept {
+  return Vec3{e.ct * e.cs * v.x + (e.sf * e.st * e.cs - e.cf * e.ss) * v.y + (e.cf * e.st * e.cs + e.sf * e.ss) * v.z,
+              e.ct * e.ss * v.x + (e.sf * e.st * e.ss + e.cf * e.cs) * v.y + (e.cf * e.st * e.ss - e.sf * e.cs) * v.z,
+              -e.st * v.x + e.sf * e.ct * v.y + e.cf * e.ct * v.z};
+}
 [[nodiscard]] inline Vec3 BodyToNed(double phi, double theta, double psi, const Vec3& v) noexcept {
-  const double sf = std::sin(phi), cf = std::cos(phi), st = std::sin(theta), ct = std::cos(theta);
-  const double ss = std::sin(psi), cs = std::cos(psi);
-  return Vec3{ct * cs * v.x + (sf * st * cs - cf * ss) * v.y + (cf * st * cs + sf * ss) * v.z,
-              ct * ss * v.x + (sf * st * ss + cf * cs) * v.y + (cf * st * ss - sf * cs) * v.z,
-              -st * v.x + sf * ct * v.y + cf * ct * v.z};
+  return BodyToNed(MakeEulerTrig(phi, theta, psi), v);
 }
 
 }  // namespace b720::eom

@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: MIT
+// b720 benchmark suite (`cmake --build build --target bench`, docs/performance.md):
+// generated lookups against a generic std::vector/upper_bound interpreter built from the
+// same YAML, one derivative evaluation, one RK4 step, and whole runs of the default approach
+// with and without full CSV logging.
+
+#include <sys/resource.h>
+#include <sys/utsname.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <thread>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "b720/eom/aircraft_model.h"
+#include "b720/sim/integrator.h"
+#include "b720/sim/runner.h"
+#include "b720/sim/scenario.h"
+#include "b720/sim/trim.h"
+#include "b720/tables/aero/drag.h"
+#include "b720/tables/aero/ground_effect.h"
+#include "b720/tables/aero/lift.h"
+#include "b720/tables/aero/pitch.h"
+#include "b720/tables/atmosphere/atmosphere.h"
+#include "generic_table.h"
+
+namespace {
+
+using namespace b720;
+
+// Inputs cycle through a fixed pseudo-random set so the branch predictor cannot learn one point.
+struct Inputs {
+  std::vector<double> a, b, c;
+  explicit Inputs(double a0, double a1, double b0, double b1, double c0, double c1) {
+    std::mt19937_64 rng(720);
+    std::uniform_real_distribution<double> da(a0, a1), db(b0, b1), dc(c0, c1);
+    for (int i = 0; i < 1024; ++i) {
+      a.push_back(da(rng));
+      b.push_back(db(rng));
+      c.push_back(dc(rng));
+    }
+  }
+};
+
+const std::string kTables = B720_TABLES_DIR;
+
+void BM_Generated1D_GroundEffect(benchmark::State& st) {
+  Inputs in(0, 220, 0, 1, 0, 1);
+  std::size_t i = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(tables::aero::GroundEffectFactor(in.a[i++ & 1023]));
+  }
+}
+void BM_Generic1D_GroundEffect(benchmark::State& st) {
+  bench::GenericTable t(kTables, "aero/ground_effect.yaml", "ground_effect_factor");
+  Inputs in(0, 220, 0, 1, 0, 1);
+  std::size_t i = 0;
+  std::vector<double> x(1);
+  for (auto _ : st) {
+    x[0] = in.a[i++ & 1023];
+    benchmark::DoNotOptimize(t.Eval(x));
+  }
+}
+void BM_Generated2D_ClBasic(benchmark::State& st) {
+  Inputs in(0, 16, 0, 50, 0, 1);
+  std::size_t i = 0;
+  for (auto _ : st) {
+    const std::size_t k = i++ & 1023;
+    benchmark::DoNotOptimize(tables::aero::ClBasic(in.a[k], in.b[k]));
+  }
+}
+void BM_Generic2D_ClBasic(benchmark::State& st) {
+  bench::GenericTable t(kTables, "aero/lift.yaml", "cl_basic");
+  Inputs in(0, 16, 0, 50, 0, 1);
+  std::size_t i = 0;
+  std::vector<double> x(2);
+  for (auto _ : st) {
+    const std::size_t k = i++ & 1023;
+    x[0] = in.a[k];
+    x[1] = in.b[k];
+    benchmark::DoNotOptimize(t.Eval(x));
+  }
+}
+void BM_Generated3D_CdBasic(benchmark::State& st) {
+  Inputs in(0, 1.8, 0, 50, 0, 1);
+  std::size_t i = 0;
+  for (auto _ : st) {
+    const std::size_t k = i++ & 1023;
+    benchmark::DoNotOptimize(tables::aero::CdBasic(in.a[k], in.b[k], in.c[k]));
+  }
+}
+void BM_Generic3D_CdBasic(benchmark::State& st) {
+  bench::GenericTable t(kTables, "aero/drag.yaml", "cd_basic");
+  Inputs in(0, 1.8, 0, 50, 0, 1);
+  std::size_t i = 0;
+  std::vector<double> x(3);
+  for (auto _ : st) {
+    const std::size_t k = i++ & 1023;
+    x[0] = in.a[k];
+    x[1] = in.b[k];
+    x[2] = in.c[k];
+    benchmark::DoNotOptimize(t.Eval(x));
+  }
+}
+void BM_GeneratedFormula_DcmElevator(benchmark::State& st) {
+  Inputs in(-20, 15, 100, 300, 0, 1);
+  std::size_t i = 0;
+  for (auto _ : st) {
+    const std::size_t k = i++ & 1023;
+    benchmark::DoNotOptimize(tables::aero::DcmElevator(in.a[k], in.b[k]));
+  }
+}
+void BM_GeneratedFormula_AtmospherePressure(benchmark::State& st) {
+  Inputs in(0, 20000, 0, 1, 0, 1);
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(tables::atmosphere::AtmospherePressure(in.a[i++ & 1023]));
+}
+
+sim::TrimResult TrimAt(bool approach) {
+  sim::TrimRequest r;
+  if (approach) {
+    r.altitude_ft = 1500.0;
+    r.keas = 140.0;
+    r.flaps_deg = 50.0;
+    r.gear_down = true;
+    r.gamma_deg = -3.0;
+  } else {
+    r.altitude_ft = 20000.0;
+    r.mach = 0.4;
+  }
+  return sim::Trim(r);
+}
+
+void BM_Derivative(benchmark::State& st) {
+  const auto t = TrimAt(st.range(0) == 1);
+  eom::StateVector d;
+  eom::Controls u = t.u;
+  const eom::Environment env{};
+  for (auto _ : st) {
+    eom::Derivatives(t.x, u, env, eom::ModelOptions{}, &d, nullptr);
+    benchmark::DoNotOptimize(d);
+  }
+  st.SetLabel(st.range(0) == 1 ? "approach" : "cruise");
+}
+
+void BM_Rk4Step(benchmark::State& st) {
+  const auto t = TrimAt(st.range(0) == 1);
+  eom::StateVector x = t.x;
+  const eom::Environment env{};
+  auto f = [&](double, const eom::StateVector& s, eom::StateVector* d) { eom::Derivatives(s, t.u, env, eom::ModelOptions{}, d, nullptr); };
+  double time = 0.0;
+  for (auto _ : st) {
+    sim::Step(sim::Method::kRk4, f, time, 0.01, &x);
+    time += 0.01;
+    benchmark::DoNotOptimize(x);
+    if (time > 100.0) {  // stay near the trim point
+      x = t.x;
+      time = 0.0;
+    }
+  }
+  st.SetLabel(st.range(0) == 1 ? "approach" : "cruise");
+}
+
+sim::Scenario ApproachScenario(double output_rate_hz) {
+  sim::ScenarioError err;
+  auto sc = sim::LoadScenario(std::string(B720_SCENARIO_DIR) + "/approach.yaml", &err);
+  if (!sc) {
+    std::fprintf(stderr, "%s\n", err.Format().c_str());
+    std::abort();
+  }
+  sc->output_rate_hz = output_rate_hz;
+  return *sc;
+}
+
+void BM_ApproachRun(benchmark::State& st) {
+  const bool logging = st.range(0) == 1;
+  const sim::Scenario sc = ApproachScenario(logging ? 100.0 : 0.001);
+  double sim_s = 0.0, bytes = 0.0, values = 0.0;
+  for (auto _ : st) {
+    sim::RunOptions o;
+    if (logging) o.csv_path = "/tmp/b720_bench_approach.csv";
+    std::ostringstream err;
+    const auto r = sim::RunScenarioToFiles(sc, o, err);
+    sim_s += r.outcome.t_end_s;
+    if (logging) {
+      std::ifstream f(o.csv_path, std::ios::ate | std::ios::binary);
+      bytes += static_cast<double>(f.tellg());
+      values += static_cast<double>(r.outcome.steps + 1) * 77.0;
+    }
+  }
+  st.counters["sim_s_per_wall_s"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+  if (logging) {
+    st.counters["csv_bytes_per_s"] = benchmark::Counter(bytes, benchmark::Counter::kIsRate);
+    st.counters["csv_values_per_s"] = benchmark::Counter(values, benchmark::Counter::kIsRate);
+  }
+  st.SetLabel(logging ? "CSV every column every step" : "no logging");
+}
+
+void BM_CsvRowFormatting(benchmark::State& st) {
+  const auto t = TrimAt(false);
+  eom::StateVector d;
+  eom::Outputs y;
+  eom::Derivatives(t.x, t.u, eom::Environment{}, eom::ModelOptions{}, &d, &y);
+  sim::RowExtras e{};
+  std::string buf;
+  buf.reserve(1 << 20);
+  for (auto _ : st) {
+    buf.clear();
+    sim::AppendCsvRow(&buf, 1.23, t.x, t.u, y, e);
+    benchmark::DoNotOptimize(buf.data());
+  }
+  st.counters["ns_per_value"] = benchmark::Counter(77.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+BENCHMARK(BM_Generated1D_GroundEffect);
+BENCHMARK(BM_Generic1D_GroundEffect);
+BENCHMARK(BM_Generated2D_ClBasic);
+BENCHMARK(BM_Generic2D_ClBasic);
+BENCHMARK(BM_Generated3D_CdBasic);
+BENCHMARK(BM_Generic3D_CdBasic);
+BENCHMARK(BM_GeneratedFormula_DcmElevator);
+BENCHMARK(BM_GeneratedFormula_AtmospherePressure);
+BENCHMARK(BM_Derivative)->Arg(0)->Arg(1);
+BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_CsvRowFormatting);
+BENCHMARK(BM_ApproachRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  utsname u{};
+  uname(&u);
+  std::printf("machine: %s %s %s, %u hardware threads\n", u.sysname, u.release, u.machine, std::thread::hardware_concurrency());
+  std::printf("compiler: %s %s, flags: %s\n", "g++", __VERSION__, B720_BENCH_FLAGS);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  std::printf("peak resident memory of the benchmark process: %ld KiB\n", ru.ru_maxrss);
+  return 0;
+}
