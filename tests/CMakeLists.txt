@@ -11,7 +11,8 @@ add_executable(tables_test
   tables/report_tables_test.cc
   tables/report_formulas_test.cc
   tables/linkages_test.cc
-  tables/interpolation_test.cc)
+  tables/interpolation_test.cc
+  tables/zero_increment_test.cc)
 target_link_libraries(tables_test PRIVATE b720_tables GTest::gtest_main)
 gtest_discover_tests(tables_test DISCOVERY_MODE PRE_TEST)
 

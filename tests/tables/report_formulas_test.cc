@@ -95,6 +95,8 @@ TEST(WheelForceTest, BothFlapLaws) {
   EXPECT_NEAR(controls::WheelAeroForceFlapsUp(100.0, 90.0, 81.5, 100.0), 15.0265, 1e-12);
   // flaps 50, q 60, dw 80 (dw1 73.5, dw2 93): 60 (.0023 x 73.5 + .00708 x 6.5) = 12.9042
   EXPECT_NEAR(controls::WheelAeroForceFlapsDown(60.0, 80.0, 73.5, 93.0), 12.9042, 1e-12);
+  // flaps 30, q 80, dw 95 (dw1 82, dw2 97.5): 80 (.0023 x 82 + .00708 x 13) = 22.4512
+  EXPECT_NEAR(controls::WheelAeroForceFlapsDown(80.0, 95.0, 82.0, 97.5), 22.4512, 1e-12);
   EXPECT_NEAR(controls::WheelStopAngle(50.0), 73.5, kTol);
   EXPECT_NEAR(controls::WheelTabStopAngle(30.0), 97.5, kTol);
 }

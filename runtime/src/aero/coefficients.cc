@@ -94,8 +94,9 @@ MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, double c_l, do
   const double c_m = t::CmBasic(in.alpha_deg, in.flap_deg, in.le_flap) + t::Dcm0MachAltitude(in.mach, in.h_ft) +
                      t::DcmAlpha(in.mach, in.h_ft) * in.alpha_deg +
                      t::CmStabilizer(in.mach) * (in.stabilizer_deg - t::kStabilizerReferenceDeg) +
-                     t::DcmElevator(in.elevator_deg, in.ve_kt) + t::DcmCgShift(in.mach, in.h_ft, in.flap_deg) * a_c +
-                     t::DcmAlphaCgShift(in.mach, in.h_ft) * a_c * in.alpha_deg +
+                     t::DcmElevator(in.elevator_deg, in.ve_kt) +
+                     // The cg-shift terms vanish with the cg at the data's .25 MAC reference.
+                     (a_c != 0.0 ? t::DcmCgShift(in.mach, in.h_ft, in.flap_deg) * a_c + t::DcmAlphaCgShift(in.mach, in.h_ft) * a_c * in.alpha_deg : 0.0) +
                      // The report gives dCm_GE for the flaps-down condition only.
                      w_down * t::DcmGroundEffect(in.k_ground, c_l) + (1.0 - w_down) * dcm_ab_up + w_down * dcm_ab_down +
                      in.gear * t::DcmGear(in.flap_deg) + in.c_over_2v_s * t::CmAlphaDot(in.mach, in.h_ft) * alpha_dot_degps +
@@ -110,7 +111,8 @@ MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, double c_l, do
       t::ClSideslip(in.beta_deg, c_l, in.flap_deg) +
       in.b_over_2v_s * t::ClRollRate(in.ve_kt) * in.p_degps +
       in.b_over_2v_s * t::ClYawRate(c_l, in.flap_deg) * in.r_degps +
-      spoiler_sign * t::SpoilerAeroelasticRatio(in.ve_kt, in.h_ft) * t::DclSpoilerBar(spoiler_mag, in.flap_deg) +
+      // Zero at zero spoiler (the table's first row), so looked up only when a spoiler is up.
+      (spoiler_mag > 0.0 ? spoiler_sign * t::SpoilerAeroelasticRatio(in.ve_kt, in.h_ft) * t::DclSpoilerBar(spoiler_mag, in.flap_deg) : 0.0) +
       t::AileronAeroelasticInboard(in.ve_kt) * t::ClAileronInboard(c_l, in.flap_deg) * in.aileron_inboard_deg +
       t::AileronAeroelasticOutboard(in.ve_kt) * t::ClAileronOutboard(c_l) * in.aileron_outboard_deg +
       t::ClRudder(in.flap_deg, c_l) * in.rudder_deg;

@@ -127,18 +127,20 @@ void ControlForces(const StateVector& x, const Controls& u, const FlightConditio
   y->aileron_tab_deg = tab_a;
   y->rudder_tab_deg = std::fabs(s.rudder_deg) <= tc::kRudderProgrammedBoostLimitDeg ? tc::kRudderTabRatioDegPerDeg * s.rudder_deg : 0.0;
 
-  // Stick (LONGITUDINAL CONTROL SYSTEM): F = F_spring + C_Ht q G S c + F_friction. The
-  // friction sign follows the column's motion, which a control loader supplies; at rest it is 0.
+  // Stick (LONGITUDINAL CONTROL SYSTEM): F = F_spring + C_Ht q G S c + F_friction. Friction
+  // signs follow the controls' motion, which a control loader supplies; at rest they are 0.
   const bool flaps_down = x[kFlap] > 0.0;
   const double c_ht = flaps_down ? tc::ElevatorTabHingeFlapsDown(tab_e, s.elevator_deg) : tc::ElevatorTabHingeFlapsUp(tab_e, s.elevator_deg);
-  y->stick_force_lbf = tc::ColumnCenteringForce(u.column_in) + c_ht * q * tc::kStickForceGscFt2;
+  y->stick_force_lbf = tc::ColumnCenteringForce(u.column_in) + c_ht * q * tc::kStickForceGscFt2 + Sign(u.column_rate_inps) * tc::kStickFrictionLbf;
 
   // Wheel (WHEEL FORCE CHARACTERISTICS): spring + aero by flap law + cable stretch beyond dw2.
   const double w = std::fabs(u.wheel_deg);
   const double dw1 = tc::WheelStopAngle(x[kFlap]), dw2 = tc::WheelTabStopAngle(x[kFlap]);
   double f_aero = flaps_down ? tc::WheelAeroForceFlapsDown(q, w, dw1, dw2) : tc::WheelAeroForceFlapsUp(q, w, dw1, dw2);
   if (w > dw2) f_aero += tc::kCableStretchBaseLbfPerDeg * dw2 + tc::kCableStretchGradientLbfPerDeg * (w - dw2);
-  y->wheel_force_lbf = tc::WheelSpringForce(u.wheel_deg) + Sign(u.wheel_deg) * f_aero;
+  y->wheel_force_lbf = tc::WheelSpringForce(u.wheel_deg) + Sign(u.wheel_deg) * f_aero + Sign(u.wheel_rate_degps) * tc::kWheelFrictionLbf +
+                       tc::kWheelInertiaLbfS2PerDeg * u.wheel_accel_degps2;
+  y->wheel_corrected_deg = u.wheel_deg + tc::kCableStretchCorrectionDegPerLbf * y->wheel_force_lbf;
 
   // Pedal (DIRECTIONAL CONTROL FORCES): programmed boost below 17 deg, full-time boost above.
   const double dr = s.rudder_deg;
@@ -146,9 +148,11 @@ void ControlForces(const StateVector& x, const Controls& u, const FlightConditio
   double f_p;
   if (std::fabs(dr) <= tc::kRudderProgrammedBoostLimitDeg) {
     const double f_a = tc::kPedalForcePerTabHingeLbfPerPsf * q * tc::RudderTabHinge(dr, fc.beta_deg);
-    f_p = f_a + tc::PedalCenteringForce(u.pedal_in) + tc::kPedalInertiaAccelLbfS2PerDeg * dr_ddot + tc::kPedalInertiaDeflectionLbfPerDeg * dr;
+    f_p = f_a + tc::PedalCenteringForce(u.pedal_in) + tc::kPedalInertiaAccelLbfS2PerDeg * dr_ddot + tc::kPedalInertiaDeflectionLbfPerDeg * dr +
+          Sign(u.pedal_rate_inps) * tc::kPedalFrictionLbf;
   } else {
-    f_p = tc::kQBellowsGradientLbfPerPsfDeg * q * dr + tc::kQSpringGradientLbfPerIn * u.pedal_in + tc::PedalCenteringForce(u.pedal_in);
+    f_p = tc::kQBellowsGradientLbfPerPsfDeg * q * dr + tc::kQSpringGradientLbfPerIn * u.pedal_in + tc::PedalCenteringForce(u.pedal_in) +
+          Sign(u.pedal_rate_inps) * tc::kPedalFrictionLbf;
   }
   y->pedal_force_lbf = f_p;
 }

@@ -12,6 +12,7 @@
 #include "b720/eom/aircraft_model.h"
 #include "b720/sim/integrator.h"
 #include "b720/sim/trim.h"
+#include "b720/tables/controls/aileron.h"
 #include "b720/tables/controls/elevator.h"
 #include "b720/units.h"
 
@@ -66,6 +67,14 @@ TEST(FlightControlsTest, CockpitTrimHoldsTheDirectTrim) {
   EXPECT_GT(d[kAileronRate], 0.0);  // right wheel drives the aileron right-roll
   EXPECT_GT(y.wheel_force_lbf, 0.0);
   EXPECT_NEAR(y.airbrake_outboard_deg, 7.0, 1e-9);
+  // Friction opposes motion, inertia follows acceleration, cable stretch adds .187 deg per lb.
+  Controls moving = u;
+  moving.wheel_rate_degps = 10.0;
+  moving.wheel_accel_degps2 = 100.0;
+  Outputs ym;
+  Derivatives(x, moving, r.env, ModelOptions{}, &d, &ym);
+  EXPECT_NEAR(ym.wheel_force_lbf - y.wheel_force_lbf, tc::kWheelFrictionLbf + tc::kWheelInertiaLbfS2PerDeg * 100.0, 1e-9);
+  EXPECT_NEAR(ym.wheel_corrected_deg, 30.0 + 0.187 * ym.wheel_force_lbf, 1e-12);
   u.column_in = 1.0;  // forward column: nose-down elevator, push force
   Derivatives(x, u, r.env, ModelOptions{}, &d, &y);
   EXPECT_GT(d[kElevatorRate], 0.0);

@@ -63,6 +63,9 @@ struct Controls {
   double servo_elevator_cmd_deg = 0.0;
   double servo_aileron_cmd_deg = 0.0;
   double servo_rudder_cmd_deg = 0.0;
+  /// Motion of the cockpit controls as a control loader measures it: sets the sign of the
+  /// friction forces and the inertia terms (zero when nobody moves them).
+  double column_rate_inps = 0.0, wheel_rate_degps = 0.0, wheel_accel_degps2 = 0.0, pedal_rate_inps = 0.0;
   double elevator_deg = 0.0;        ///< + trailing edge down, relative to the stabilizer
   double stabilizer_cmd_deg = -4.0; ///< commanded incidence; the stabilizer moves at its trim rate
   double aileron_deg = 0.0;         ///< inboard aileron; + rolls right
@@ -108,6 +111,7 @@ struct Outputs {
   double spoiler_left_deg, spoiler_right_deg, airbrake_inboard_deg, airbrake_outboard_deg;
   double elevator_tab_deg, aileron_tab_deg, rudder_tab_deg;  ///< tab relative to its surface
   double stick_force_lbf, wheel_force_lbf, pedal_force_lbf;  ///< control-loader forces
+  double wheel_corrected_deg;  ///< wheel angle with cable stretch: dw' = dw + .187 sum(forces)
   double q_dot_radps2;
   std::array<double, 4> thrust_cmd_lbf;
 };
