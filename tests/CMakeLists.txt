@@ -73,3 +73,9 @@ target_compile_definitions(b720_bench PRIVATE B720_TABLES_DIR="${PROJECT_SOURCE_
                                               B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
                                               B720_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
 add_custom_target(bench COMMAND $<TARGET_FILE:b720_bench> DEPENDS b720_bench USES_TERMINAL)
+
+# Heap allocations per step (its own executable: it replaces the global operator new).
+add_executable(allocation_test runtime/sim/allocation_test.cc)
+target_link_libraries(allocation_test PRIVATE b720_sim GTest::gtest_main)
+target_compile_definitions(allocation_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+gtest_discover_tests(allocation_test DISCOVERY_MODE PRE_TEST)

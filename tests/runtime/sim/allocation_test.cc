@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+// No heap allocation per step: a counting global operator new around RK4 steps of the full
+// model, and around whole runs of different lengths (the per-step count must be zero).
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "b720/eom/aircraft_model.h"
+#include "b720/sim/integrator.h"
+#include "b720/sim/runner.h"
+#include "b720/sim/scenario.h"
+#include "b720/sim/trim.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using namespace b720;
+
+TEST(AllocationTest, Rk4StepOfTheFullModelAllocatesNothing) {
+  sim::TrimRequest r;
+  r.altitude_ft = 1500.0;
+  r.keas = 140.0;
+  r.flaps_deg = 50.0;
+  r.gear_down = true;
+  r.gamma_deg = -3.0;
+  const auto t = sim::Trim(r);
+  ASSERT_TRUE(t.converged);
+  eom::StateVector x = t.x;
+  auto f = [&](double, const eom::StateVector& s, eom::StateVector* d) { eom::Derivatives(s, t.u, r.env, eom::ModelOptions{}, d, nullptr); };
+  const long before = g_allocations.load();
+  for (int k = 0; k < 1000; ++k) sim::Step(sim::Method::kRk4, f, k * 0.01, 0.01, &x);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+long AllocationsOfRun(double duration_s) {
+  sim::ScenarioError err;
+  auto sc = sim::LoadScenario(std::string(B720_SCENARIO_DIR) + "/approach.yaml", &err);
+  EXPECT_TRUE(sc.has_value());
+  sc->duration_s = duration_s;
+  std::string csv = sim::CsvHeader();
+  csv.reserve(1 << 24);
+  const long before = g_allocations.load();
+  sim::Simulate(*sc, [&](double tt, const auto& x, const auto& u, const auto& y, const auto& e) { sim::AppendCsvRow(&csv, tt, x, u, y, e); });
+  return g_allocations.load() - before;
+}
+
+TEST(AllocationTest, AutopilotRunAllocatesNothingPerStep) {
+  // Both runs pass the same events (all fire in the first 30 s: engage, select, brakes);
+  // any per-step allocation would make the longer run allocate more.
+  AllocationsOfRun(40.0);  // first use pays one-time static initialisation
+  const long short_run = AllocationsOfRun(40.0);
+  const long long_run = AllocationsOfRun(120.0);
+  EXPECT_EQ(long_run, short_run) << "allocations grew with the number of steps";
+}
+
+}  // namespace
