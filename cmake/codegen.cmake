@@ -5,7 +5,17 @@ file(GLOB_RECURSE B720_TABLE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/table
 file(GLOB_RECURSE B720_CODEGEN_FILES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/codegen/b720gen/*.py
      ${PROJECT_SOURCE_DIR}/codegen/b720gen/templates/*.jinja)
+# Generate once at configure time too, so the per-concern source lists below are complete
+# even when a new table file was just added.
+execute_process(COMMAND ${B720_PYTHON} -B -m b720gen --write --root ${PROJECT_SOURCE_DIR}
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/codegen
+                RESULT_VARIABLE _b720_gen_rc OUTPUT_QUIET ERROR_VARIABLE _b720_gen_err)
+if(NOT _b720_gen_rc EQUAL 0)
+  message(FATAL_ERROR "b720gen failed; generated/ was left untouched:\n${_b720_gen_err}")
+endif()
 file(GLOB_RECURSE B720_GENERATED_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generated/*)
+file(GLOB B720_REGISTRY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generated/src/*/*_registry.cc)
+file(GLOB B720_CHECK_POINT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generated/tests/*/*_check_points_test.cc)
 
 set(B720_CODEGEN_STAMP ${PROJECT_BINARY_DIR}/codegen.stamp)
 add_custom_command(
@@ -20,7 +30,7 @@ add_custom_command(
 add_custom_target(b720_codegen DEPENDS ${B720_CODEGEN_STAMP})
 
 # The generated data layer: header-only typed functions plus the id registry for tools.
-add_library(b720_tables STATIC ${PROJECT_SOURCE_DIR}/generated/src/registry.cc)
+add_library(b720_tables STATIC ${PROJECT_SOURCE_DIR}/generated/src/registry.cc ${B720_REGISTRY_SOURCES})
 add_dependencies(b720_tables b720_codegen)
 target_include_directories(b720_tables PUBLIC ${PROJECT_SOURCE_DIR}/generated/include)
 target_compile_features(b720_tables PUBLIC cxx_std_20)

@@ -2,7 +2,7 @@
 include(GoogleTest)
 
 # Generated check points (expected values from the Python reference evaluator).
-add_executable(check_points_test ${PROJECT_SOURCE_DIR}/generated/tests/check_points_test.cc)
+add_executable(check_points_test ${B720_CHECK_POINT_SOURCES})
 target_link_libraries(check_points_test PRIVATE b720_tables GTest::gtest_main)
 gtest_discover_tests(check_points_test DISCOVERY_MODE PRE_TEST)
 
@@ -67,7 +67,7 @@ gtest_discover_tests(autopilot_test DISCOVERY_MODE PRE_TEST)
 
 # Benchmarks (not a test): cmake --build build --target bench runs them; docs/performance.md.
 find_package(benchmark REQUIRED)
-add_executable(b720_bench bench/bench_main.cc)
+add_executable(b720_bench EXCLUDE_FROM_ALL bench/bench_main.cc)
 target_link_libraries(b720_bench PRIVATE b720_sim benchmark::benchmark yaml-cpp)
 target_compile_definitions(b720_bench PRIVATE B720_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
                                               B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"

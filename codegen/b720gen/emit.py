@@ -159,10 +159,15 @@ def render_all(ds, root):
     files["generated/include/b720/tables/all.h"] = env.get_template("cpp/all.h.jinja").render(ds=ds, **common)
     files["generated/include/b720/tables/registry.h"] = env.get_template("cpp/registry.h.jinja").render(**common)
     counts = provenance_counts(ds)
+    # One registry and one check-point file per concern: a one-file data edit recompiles only its own.
+    concerns = [tf for tf in ds.files if any(e.kind != "axis" for e in tf.entries)]
+    for tf in concerns:
+        files[f"generated/src/{tf.area}/{tf.concern}_registry.cc"] = env.get_template("cpp/concern_registry.cc.jinja").render(
+            tf=tf, entries=[e for e in tf.entries if e.kind != "axis"], **common)
+        files[f"generated/tests/{tf.area}/{tf.concern}_check_points_test.cc"] = env.get_template("cpp/check_points_test.cc.jinja").render(
+            tf=tf, cases=_check_cases(ds, tf), **common)
     files["generated/src/registry.cc"] = env.get_template("cpp/registry.cc.jinja").render(
-        ds=ds, entries=list(ds.entries()), counts=counts, **common)
-    files["generated/tests/check_points_test.cc"] = env.get_template("cpp/check_points_test.cc.jinja").render(
-        ds=ds, cases=_check_cases(ds), **common)
+        ds=ds, concerns=concerns, counts=counts, **common)
     files["docs/data-sheet.md"] = env.get_template("md/data-sheet.md.jinja").render(
         ds=ds, counts=counts, md=_md, **common)
     manifest = [f"# b720gen {GENERATOR_VERSION} / schema {SCHEMA_VERSION}: sha256 of every generated file, sorted by path"]
@@ -185,9 +190,9 @@ def _md(s):
     return " ".join(str(s).split()).replace("|", "\\|")
 
 
-def _check_cases(ds):
+def _check_cases(ds, tf):
     cases = []
-    for e in ds.entries():
+    for e in tf.entries:
         if e.kind in ("axis",):
             continue
         pts = []

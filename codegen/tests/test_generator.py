@@ -101,7 +101,7 @@ def test_one_value_edit_changes_only_matching_lines(tmp_path):
     after = snapshot(root)
     changed = sorted(p for p in after if after[p] != before.get(p))
     assert changed == ["docs/data-sheet.md", "generated/MANIFEST.txt", "generated/include/b720/tables/aero/lift.h",
-                       "generated/tests/check_points_test.cc"]
+                       "generated/tests/aero/lift_check_points_test.cc"]
     import difflib
     old = before["generated/include/b720/tables/aero/lift.h"].decode().splitlines()
     new = after["generated/include/b720/tables/aero/lift.h"].decode().splitlines()

@@ -1,0 +1,361 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/aero/lift.yaml   Template: check_points_test.cc.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+// Check points: every table at its breakpoints, cell midpoints and outside its
+// range, every formula across its domain and branches, every constant. Expected
+// values come from the independent Python reference evaluator (b720gen/interp.py).
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "b720/tables/aero/lift.h"
+
+namespace {
+
+void ExpectClose(double got, double want) { EXPECT_NEAR(got, want, 1e-12 * (1.0 + std::fabs(want))); }
+
+}  // namespace
+
+TEST(LiftCheckPoints, ClBasic) {
+  using namespace b720::tables::aero;
+  ExpectClose(ClBasic(0.0, 0.0), 0.12);
+  ExpectClose(ClBasic(0.0, 30.0), 0.575);
+  ExpectClose(ClBasic(0.0, 50.0), 0.755);
+  ExpectClose(ClBasic(4.0, 0.0), 0.475);
+  ExpectClose(ClBasic(4.0, 30.0), 0.93);
+  ExpectClose(ClBasic(4.0, 50.0), 1.115);
+  ExpectClose(ClBasic(8.0, 0.0), 0.825);
+  ExpectClose(ClBasic(8.0, 30.0), 1.29);
+  ExpectClose(ClBasic(8.0, 50.0), 1.465);
+  ExpectClose(ClBasic(10.0, 0.0), 1.0);
+  ExpectClose(ClBasic(10.0, 30.0), 1.45);
+  ExpectClose(ClBasic(10.0, 50.0), 1.6);
+  ExpectClose(ClBasic(12.0, 0.0), 1.155);
+  ExpectClose(ClBasic(12.0, 30.0), 1.57);
+  ExpectClose(ClBasic(12.0, 50.0), 1.7);
+  ExpectClose(ClBasic(14.0, 0.0), 1.245);
+  ExpectClose(ClBasic(14.0, 30.0), 1.635);
+  ExpectClose(ClBasic(14.0, 50.0), 1.75);
+  ExpectClose(ClBasic(16.0, 0.0), 1.27);
+  ExpectClose(ClBasic(16.0, 30.0), 1.645);
+  ExpectClose(ClBasic(16.0, 50.0), 1.75);
+  ExpectClose(ClBasic(2.0, 15.0), 0.525);
+  ExpectClose(ClBasic(2.0, 40.0), 0.84375);
+  ExpectClose(ClBasic(6.0, 15.0), 0.8800000000000001);
+  ExpectClose(ClBasic(6.0, 40.0), 1.2);
+  ExpectClose(ClBasic(9.0, 15.0), 1.14125);
+  ExpectClose(ClBasic(9.0, 40.0), 1.45125);
+  ExpectClose(ClBasic(11.0, 15.0), 1.2937500000000002);
+  ExpectClose(ClBasic(11.0, 40.0), 1.58);
+  ExpectClose(ClBasic(13.0, 15.0), 1.40125);
+  ExpectClose(ClBasic(13.0, 40.0), 1.6637499999999998);
+  ExpectClose(ClBasic(15.0, 15.0), 1.44875);
+  ExpectClose(ClBasic(15.0, 40.0), 1.6949999999999998);
+  ExpectClose(ClBasic(-4.0, 40.0), 0.3075000000000001);
+  ExpectClose(ClBasic(20.0, 40.0), 1.7075000000000005);
+  ExpectClose(ClBasic(11.0, -12.5), 1.0775000000000001);
+  ExpectClose(ClBasic(11.0, 62.5), 1.65);
+}
+
+TEST(LiftCheckPoints, Dcl0MachAltitude) {
+  using namespace b720::tables::aero;
+  ExpectClose(Dcl0MachAltitude(0.0, 0.0), 0.0);
+  ExpectClose(Dcl0MachAltitude(0.0, 10000.0), 0.0);
+  ExpectClose(Dcl0MachAltitude(0.0, 20000.0), 0.0);
+  ExpectClose(Dcl0MachAltitude(0.2, 0.0), -0.005);
+  ExpectClose(Dcl0MachAltitude(0.2, 10000.0), 0.0);
+  ExpectClose(Dcl0MachAltitude(0.2, 20000.0), 0.0);
+  ExpectClose(Dcl0MachAltitude(0.4, 0.0), -0.02);
+  ExpectClose(Dcl0MachAltitude(0.4, 10000.0), -0.015);
+  ExpectClose(Dcl0MachAltitude(0.4, 20000.0), -0.005);
+  ExpectClose(Dcl0MachAltitude(0.1, 5000.0), -0.00125);
+  ExpectClose(Dcl0MachAltitude(0.1, 15000.0), 0.0);
+  ExpectClose(Dcl0MachAltitude(0.30000000000000004, 5000.0), -0.010000000000000002);
+  ExpectClose(Dcl0MachAltitude(0.30000000000000004, 15000.0), -0.005000000000000001);
+  ExpectClose(Dcl0MachAltitude(-0.1, 15000.0), 0.0);
+  ExpectClose(Dcl0MachAltitude(0.5, 15000.0), -0.01);
+  ExpectClose(Dcl0MachAltitude(0.30000000000000004, -5000.0), -0.0125);
+  ExpectClose(Dcl0MachAltitude(0.30000000000000004, 25000.0), -0.0025000000000000005);
+}
+
+TEST(LiftCheckPoints, DclaMachAltitude) {
+  using namespace b720::tables::aero;
+  ExpectClose(DclaMachAltitude(0.0, 0.0), 0.0);
+  ExpectClose(DclaMachAltitude(0.0, 10000.0), 0.0);
+  ExpectClose(DclaMachAltitude(0.0, 20000.0), 0.0);
+  ExpectClose(DclaMachAltitude(0.2, 0.0), -0.004);
+  ExpectClose(DclaMachAltitude(0.2, 10000.0), -0.00225);
+  ExpectClose(DclaMachAltitude(0.2, 20000.0), -0.001);
+  ExpectClose(DclaMachAltitude(0.4, 0.0), -0.0135);
+  ExpectClose(DclaMachAltitude(0.4, 10000.0), -0.009);
+  ExpectClose(DclaMachAltitude(0.4, 20000.0), -0.005);
+  ExpectClose(DclaMachAltitude(0.1, 5000.0), -0.0015625);
+  ExpectClose(DclaMachAltitude(0.1, 15000.0), -0.0008125);
+  ExpectClose(DclaMachAltitude(0.30000000000000004, 5000.0), -0.0071875);
+  ExpectClose(DclaMachAltitude(0.30000000000000004, 15000.0), -0.0043125);
+  ExpectClose(DclaMachAltitude(-0.1, 15000.0), 0.0);
+  ExpectClose(DclaMachAltitude(0.5, 15000.0), -0.006999999999999999);
+  ExpectClose(DclaMachAltitude(0.30000000000000004, -5000.0), -0.00875);
+  ExpectClose(DclaMachAltitude(0.30000000000000004, 25000.0), -0.0030000000000000005);
+}
+
+TEST(LiftCheckPoints, ClStabilizer) {
+  using namespace b720::tables::aero;
+  ExpectClose(kClStabilizerPerDeg, 0.01);
+}
+
+TEST(LiftCheckPoints, StabilizerReference) {
+  using namespace b720::tables::aero;
+  ExpectClose(kStabilizerReferenceDeg, -4.0);
+}
+
+TEST(LiftCheckPoints, ClElevator) {
+  using namespace b720::tables::aero;
+  ExpectClose(kClElevatorPerDeg, 0.0042);
+}
+
+TEST(LiftCheckPoints, DclGroundEffect) {
+  using namespace b720::tables::aero;
+  ExpectClose(DclGroundEffect(0.0, 0.0, -5.0), -0.0);
+  ExpectClose(DclGroundEffect(1.0, 50.0, 16.0), 0.5265);
+  ExpectClose(DclGroundEffect(0.5, 25.0, 5.5), 0.12975);
+  ExpectClose(DclGroundEffect(0.3, 15.0, 1.2999999999999998), 0.04581);
+}
+
+TEST(LiftCheckPoints, DclAirbrakeInboardFlapsUp) {
+  using namespace b720::tables::aero;
+  ExpectClose(DclAirbrakeInboardFlapsUp(0.0, 0.2, 0.0), -0.0);
+  ExpectClose(DclAirbrakeInboardFlapsUp(0.0, 0.2, 10000.0), -0.0);
+  ExpectClose(DclAirbrakeInboardFlapsUp(0.0, 0.2, 20000.0), -0.0);
+  ExpectClose(DclAirbrakeInboardFlapsUp(0.0, 0.3, 0.0), -0.0);
+  ExpectClose(DclAirbrakeInboardFlapsUp(0.0, 0.3, 10000.0), -0.0);
+  ExpectClose(DclAirbrakeInboardFlapsUp(0.0, 0.3, 20000.0), -0.0);
+  ExpectClose(DclAirbrakeInboardFlapsUp(0.0, 0.4, 0.0), -0.0);
+  ExpectClose(DclAirbrakeInboardFlapsUp(0.0, 0.4, 10000.0), -0.0);
+  ExpectClose(DclAirbrakeInboardFlapsUp(0.0, 0.4, 20000.0), -0.0);
+  ExpectClose(DclAirbrakeInboardFlapsUp(10.0, 0.2, 0.0), -0.006131);
+  ExpectClose(DclAirbrakeInboardFlapsUp(10.0, 0.2, 10000.0), -0.006277);
+  ExpectClose(DclAirbrakeInboardFlapsUp(10.0, 0.2, 20000.0), -0.006384);
+  ExpectClose(DclAirbrakeInboardFlapsUp(10.0, 0.3, 0.0), -0.005544);
+  ExpectClose(DclAirbrakeInboardFlapsUp(10.0, 0.3, 10000.0), -0.005874);
+  ExpectClose(DclAirbrakeInboardFlapsUp(10.0, 0.3, 20000.0), -0.006115);
+  ExpectClose(DclAirbrakeInboardFlapsUp(10.0, 0.4, 0.0), -0.004723);
+  ExpectClose(DclAirbrakeInboardFlapsUp(10.0, 0.4, 10000.0), -0.005309);
+  ExpectClose(DclAirbrakeInboardFlapsUp(10.0, 0.4, 20000.0), -0.005737);
+  ExpectClose(DclAirbrakeInboardFlapsUp(20.0, 0.2, 0.0), -0.017881);
+  ExpectClose(DclAirbrakeInboardFlapsUp(20.0, 0.2, 10000.0), -0.018309);
+  ExpectClose(DclAirbrakeInboardFlapsUp(20.0, 0.2, 20000.0), -0.018621);
+  ExpectClose(DclAirbrakeInboardFlapsUp(20.0, 0.3, 0.0), -0.01617);
+  ExpectClose(DclAirbrakeInboardFlapsUp(20.0, 0.3, 10000.0), -0.017132);
+  ExpectClose(DclAirbrakeInboardFlapsUp(20.0, 0.3, 20000.0), -0.017835);
+  ExpectClose(DclAirbrakeInboardFlapsUp(20.0, 0.4, 0.0), -0.013775);
+  ExpectClose(DclAirbrakeInboardFlapsUp(20.0, 0.4, 10000.0), -0.015485);
+  ExpectClose(DclAirbrakeInboardFlapsUp(20.0, 0.4, 20000.0), -0.016734);
+  ExpectClose(DclAirbrakeInboardFlapsUp(30.0, 0.2, 0.0), -0.029632);
+  ExpectClose(DclAirbrakeInboardFlapsUp(30.0, 0.2, 10000.0), -0.03034);
+  ExpectClose(DclAirbrakeInboardFlapsUp(30.0, 0.2, 20000.0), -0.030858);
+  ExpectClose(DclAirbrakeInboardFlapsUp(30.0, 0.3, 0.0), -0.026796);
+  ExpectClose(DclAirbrakeInboardFlapsUp(30.0, 0.3, 10000.0), -0.02839);
+  ExpectClose(DclAirbrakeInboardFlapsUp(30.0, 0.3, 20000.0), -0.029555);
+  ExpectClose(DclAirbrakeInboardFlapsUp(30.0, 0.4, 0.0), -0.022827);
+  ExpectClose(DclAirbrakeInboardFlapsUp(30.0, 0.4, 10000.0), -0.02566);
+  ExpectClose(DclAirbrakeInboardFlapsUp(30.0, 0.4, 20000.0), -0.027731);
+  ExpectClose(DclAirbrakeInboardFlapsUp(40.0, 0.2, 0.0), -0.039339);
+  ExpectClose(DclAirbrakeInboardFlapsUp(40.0, 0.2, 10000.0), -0.040279);
+  ExpectClose(DclAirbrakeInboardFlapsUp(40.0, 0.2, 20000.0), -0.040966);
+  ExpectClose(DclAirbrakeInboardFlapsUp(40.0, 0.3, 0.0), -0.035575);
+  ExpectClose(DclAirbrakeInboardFlapsUp(40.0, 0.3, 10000.0), -0.037691);
+  ExpectClose(DclAirbrakeInboardFlapsUp(40.0, 0.3, 20000.0), -0.039236);
+  ExpectClose(DclAirbrakeInboardFlapsUp(40.0, 0.4, 0.0), -0.030305);
+  ExpectClose(DclAirbrakeInboardFlapsUp(40.0, 0.4, 10000.0), -0.034066);
+  ExpectClose(DclAirbrakeInboardFlapsUp(40.0, 0.4, 20000.0), -0.036815);
+  ExpectClose(DclAirbrakeInboardFlapsUp(50.0, 0.2, 0.0), -0.046491);
+  ExpectClose(DclAirbrakeInboardFlapsUp(50.0, 0.2, 10000.0), -0.047603);
+  ExpectClose(DclAirbrakeInboardFlapsUp(50.0, 0.2, 20000.0), -0.048415);
+  ExpectClose(DclAirbrakeInboardFlapsUp(50.0, 0.3, 0.0), -0.042043);
+  ExpectClose(DclAirbrakeInboardFlapsUp(50.0, 0.3, 10000.0), -0.044543);
+  ExpectClose(DclAirbrakeInboardFlapsUp(50.0, 0.3, 20000.0), -0.04637);
+  ExpectClose(DclAirbrakeInboardFlapsUp(50.0, 0.4, 0.0), -0.035815);
+  ExpectClose(DclAirbrakeInboardFlapsUp(50.0, 0.4, 10000.0), -0.04026);
+  ExpectClose(DclAirbrakeInboardFlapsUp(50.0, 0.4, 20000.0), -0.043508);
+  ExpectClose(DclAirbrakeInboardFlapsUp(60.0, 0.2, 0.0), -0.051089);
+  ExpectClose(DclAirbrakeInboardFlapsUp(60.0, 0.2, 10000.0), -0.052311);
+  ExpectClose(DclAirbrakeInboardFlapsUp(60.0, 0.2, 20000.0), -0.053203);
+  ExpectClose(DclAirbrakeInboardFlapsUp(60.0, 0.3, 0.0), -0.046201);
+  ExpectClose(DclAirbrakeInboardFlapsUp(60.0, 0.3, 10000.0), -0.048949);
+  ExpectClose(DclAirbrakeInboardFlapsUp(60.0, 0.3, 20000.0), -0.050956);
+  ExpectClose(DclAirbrakeInboardFlapsUp(60.0, 0.4, 0.0), -0.039357);
+  ExpectClose(DclAirbrakeInboardFlapsUp(60.0, 0.4, 10000.0), -0.044242);
+  ExpectClose(DclAirbrakeInboardFlapsUp(60.0, 0.4, 20000.0), -0.047811);
+  ExpectClose(DclAirbrakeInboardFlapsUp(5.0, 0.25, 5000.0), -0.00297825);
+  ExpectClose(DclAirbrakeInboardFlapsUp(5.0, 0.25, 15000.0), -0.00308125);
+  ExpectClose(DclAirbrakeInboardFlapsUp(5.0, 0.35, 5000.0), -0.00268125);
+  ExpectClose(DclAirbrakeInboardFlapsUp(5.0, 0.35, 15000.0), -0.002879375);
+  ExpectClose(DclAirbrakeInboardFlapsUp(15.0, 0.25, 5000.0), -0.01166475);
+  ExpectClose(DclAirbrakeInboardFlapsUp(15.0, 0.25, 15000.0), -0.012068375);
+  ExpectClose(DclAirbrakeInboardFlapsUp(15.0, 0.35, 5000.0), -0.010501499999999999);
+  ExpectClose(DclAirbrakeInboardFlapsUp(15.0, 0.35, 15000.0), -0.011277625);
+  ExpectClose(DclAirbrakeInboardFlapsUp(25.0, 0.25, 5000.0), -0.023081249999999998);
+  ExpectClose(DclAirbrakeInboardFlapsUp(25.0, 0.25, 15000.0), -0.02388);
+  ExpectClose(DclAirbrakeInboardFlapsUp(25.0, 0.35, 5000.0), -0.020779375);
+  ExpectClose(DclAirbrakeInboardFlapsUp(25.0, 0.35, 15000.0), -0.02231525);
+  ExpectClose(DclAirbrakeInboardFlapsUp(35.0, 0.25, 5000.0), -0.03350525);
+  ExpectClose(DclAirbrakeInboardFlapsUp(35.0, 0.25, 15000.0), -0.034664375);
+  ExpectClose(DclAirbrakeInboardFlapsUp(35.0, 0.35, 5000.0), -0.030163749999999996);
+  ExpectClose(DclAirbrakeInboardFlapsUp(35.0, 0.35, 15000.0), -0.032393);
+  ExpectClose(DclAirbrakeInboardFlapsUp(45.0, 0.25, 5000.0), -0.041695499999999996);
+  ExpectClose(DclAirbrakeInboardFlapsUp(45.0, 0.25, 15000.0), -0.043137875);
+  ExpectClose(DclAirbrakeInboardFlapsUp(45.0, 0.35, 5000.0), -0.037537249999999994);
+  ExpectClose(DclAirbrakeInboardFlapsUp(45.0, 0.35, 15000.0), -0.040311124999999996);
+  ExpectClose(DclAirbrakeInboardFlapsUp(55.0, 0.25, 5000.0), -0.04740375);
+  ExpectClose(DclAirbrakeInboardFlapsUp(55.0, 0.25, 15000.0), -0.04904375);
+  ExpectClose(DclAirbrakeInboardFlapsUp(55.0, 0.35, 5000.0), -0.04267625);
+  ExpectClose(DclAirbrakeInboardFlapsUp(55.0, 0.35, 15000.0), -0.04582987499999999);
+  ExpectClose(DclAirbrakeInboardFlapsUp(-15.0, 0.35, 15000.0), -0.0);
+  ExpectClose(DclAirbrakeInboardFlapsUp(75.0, 0.35, 15000.0), -0.04798949999999999);
+  ExpectClose(DclAirbrakeInboardFlapsUp(35.0, 0.15000000000000002, 15000.0), -0.035610750000000004);
+  ExpectClose(DclAirbrakeInboardFlapsUp(35.0, 0.45, 15000.0), -0.031068);
+  ExpectClose(DclAirbrakeInboardFlapsUp(35.0, 0.35, -5000.0), -0.02887575);
+  ExpectClose(DclAirbrakeInboardFlapsUp(35.0, 0.35, 25000.0), -0.03333425);
+}
+
+TEST(LiftCheckPoints, DclAirbrakeOutboardFlapsUp) {
+  using namespace b720::tables::aero;
+  ExpectClose(DclAirbrakeOutboardFlapsUp(0.0, 0.2, 0.0), -0.0);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(0.0, 0.2, 10000.0), -0.0);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(0.0, 0.2, 20000.0), -0.0);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(0.0, 0.3, 0.0), -0.0);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(0.0, 0.3, 10000.0), -0.0);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(0.0, 0.3, 20000.0), -0.0);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(0.0, 0.4, 0.0), -0.0);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(0.0, 0.4, 10000.0), -0.0);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(0.0, 0.4, 20000.0), -0.0);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(10.0, 0.2, 0.0), -0.004459);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(10.0, 0.2, 10000.0), -0.004565);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(10.0, 0.2, 20000.0), -0.004643);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(10.0, 0.3, 0.0), -0.004032);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(10.0, 0.3, 10000.0), -0.004272);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(10.0, 0.3, 20000.0), -0.004447);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(10.0, 0.4, 0.0), -0.003435);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(10.0, 0.4, 10000.0), -0.003861);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(10.0, 0.4, 20000.0), -0.004173);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(20.0, 0.2, 0.0), -0.013005);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(20.0, 0.2, 10000.0), -0.013315);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(20.0, 0.2, 20000.0), -0.013543);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(20.0, 0.3, 0.0), -0.01176);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(20.0, 0.3, 10000.0), -0.01246);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(20.0, 0.3, 20000.0), -0.012971);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(20.0, 0.4, 0.0), -0.010018);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(20.0, 0.4, 10000.0), -0.011262);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(20.0, 0.4, 20000.0), -0.01217);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(30.0, 0.2, 0.0), -0.02155);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(30.0, 0.2, 10000.0), -0.022065);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(30.0, 0.2, 20000.0), -0.022442);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(30.0, 0.3, 0.0), -0.019488);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(30.0, 0.3, 10000.0), -0.020647);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(30.0, 0.3, 20000.0), -0.021494);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(30.0, 0.4, 0.0), -0.016602);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(30.0, 0.4, 10000.0), -0.018662);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(30.0, 0.4, 20000.0), -0.020168);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(40.0, 0.2, 0.0), -0.02861);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(40.0, 0.2, 10000.0), -0.029294);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(40.0, 0.2, 20000.0), -0.029794);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(40.0, 0.3, 0.0), -0.025872);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(40.0, 0.3, 10000.0), -0.027411);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(40.0, 0.3, 20000.0), -0.028536);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(40.0, 0.4, 0.0), -0.02204);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(40.0, 0.4, 10000.0), -0.024776);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(40.0, 0.4, 20000.0), -0.026774);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(50.0, 0.2, 0.0), -0.033812);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(50.0, 0.2, 10000.0), -0.03462);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(50.0, 0.2, 20000.0), -0.035211);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(50.0, 0.3, 0.0), -0.030576);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(50.0, 0.3, 10000.0), -0.032395);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(50.0, 0.3, 20000.0), -0.033724);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(50.0, 0.4, 0.0), -0.026047);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(50.0, 0.4, 10000.0), -0.02928);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(50.0, 0.4, 20000.0), -0.031642);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(60.0, 0.2, 0.0), -0.037156);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(60.0, 0.2, 10000.0), -0.038044);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(60.0, 0.2, 20000.0), -0.038693);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(60.0, 0.3, 0.0), -0.033601);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(60.0, 0.3, 10000.0), -0.035599);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(60.0, 0.3, 20000.0), -0.037059);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(60.0, 0.4, 0.0), -0.028623);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(60.0, 0.4, 10000.0), -0.032176);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(60.0, 0.4, 20000.0), -0.034772);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(5.0, 0.25, 5000.0), -0.002166);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(5.0, 0.25, 15000.0), -0.0022408750000000002);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(5.0, 0.35, 5000.0), -0.00195);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(5.0, 0.35, 15000.0), -0.0020941249999999996);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(15.0, 0.25, 5000.0), -0.0084835);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(15.0, 0.25, 15000.0), -0.008777);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(15.0, 0.35, 5000.0), -0.0076375);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(15.0, 0.35, 15000.0), -0.008202000000000001);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(25.0, 0.25, 5000.0), -0.01678625);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(25.0, 0.25, 15000.0), -0.017367125);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(25.0, 0.35, 5000.0), -0.015112374999999999);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(25.0, 0.35, 15000.0), -0.01622925);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(35.0, 0.25, 5000.0), -0.024367124999999996);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(35.0, 0.25, 15000.0), -0.025210375);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(35.0, 0.35, 5000.0), -0.02193725);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(35.0, 0.35, 15000.0), -0.0235585);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(45.0, 0.25, 5000.0), -0.030323749999999997);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(45.0, 0.25, 15000.0), -0.031373125);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(45.0, 0.35, 5000.0), -0.027299625);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(45.0, 0.35, 15000.0), -0.029317249999999996);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(55.0, 0.25, 5000.0), -0.034475375);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(55.0, 0.25, 15000.0), -0.035668125);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(55.0, 0.35, 5000.0), -0.031037125);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(55.0, 0.35, 15000.0), -0.033330874999999996);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(-15.0, 0.35, 15000.0), -0.0);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(75.0, 0.35, 15000.0), -0.0349015);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(35.0, 0.15000000000000002, 15000.0), -0.02589875);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(35.0, 0.45, 15000.0), -0.022595);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(35.0, 0.35, -5000.0), -0.0210005);
+  ExpectClose(DclAirbrakeOutboardFlapsUp(35.0, 0.35, 25000.0), -0.024243);
+}
+
+TEST(LiftCheckPoints, DclAirbrakeFlapsDown) {
+  using namespace b720::tables::aero;
+  ExpectClose(DclAirbrakeFlapsDown(0.0, 30.0), -0.0);
+  ExpectClose(DclAirbrakeFlapsDown(0.0, 40.0), -0.0);
+  ExpectClose(DclAirbrakeFlapsDown(0.0, 50.0), -0.0);
+  ExpectClose(DclAirbrakeFlapsDown(10.0, 30.0), -0.009);
+  ExpectClose(DclAirbrakeFlapsDown(10.0, 40.0), -0.00936);
+  ExpectClose(DclAirbrakeFlapsDown(10.0, 50.0), -0.00972);
+  ExpectClose(DclAirbrakeFlapsDown(20.0, 30.0), -0.02625);
+  ExpectClose(DclAirbrakeFlapsDown(20.0, 40.0), -0.0273);
+  ExpectClose(DclAirbrakeFlapsDown(20.0, 50.0), -0.02835);
+  ExpectClose(DclAirbrakeFlapsDown(30.0, 30.0), -0.0435);
+  ExpectClose(DclAirbrakeFlapsDown(30.0, 40.0), -0.04524);
+  ExpectClose(DclAirbrakeFlapsDown(30.0, 50.0), -0.04698);
+  ExpectClose(DclAirbrakeFlapsDown(40.0, 30.0), -0.05775);
+  ExpectClose(DclAirbrakeFlapsDown(40.0, 40.0), -0.06006);
+  ExpectClose(DclAirbrakeFlapsDown(40.0, 50.0), -0.06237);
+  ExpectClose(DclAirbrakeFlapsDown(50.0, 30.0), -0.06825);
+  ExpectClose(DclAirbrakeFlapsDown(50.0, 40.0), -0.07098);
+  ExpectClose(DclAirbrakeFlapsDown(50.0, 50.0), -0.07371);
+  ExpectClose(DclAirbrakeFlapsDown(60.0, 30.0), -0.075);
+  ExpectClose(DclAirbrakeFlapsDown(60.0, 40.0), -0.078);
+  ExpectClose(DclAirbrakeFlapsDown(60.0, 50.0), -0.081);
+  ExpectClose(DclAirbrakeFlapsDown(5.0, 35.0), -0.00459);
+  ExpectClose(DclAirbrakeFlapsDown(5.0, 45.0), -0.00477);
+  ExpectClose(DclAirbrakeFlapsDown(15.0, 35.0), -0.0179775);
+  ExpectClose(DclAirbrakeFlapsDown(15.0, 45.0), -0.0186825);
+  ExpectClose(DclAirbrakeFlapsDown(25.0, 35.0), -0.0355725);
+  ExpectClose(DclAirbrakeFlapsDown(25.0, 45.0), -0.0369675);
+  ExpectClose(DclAirbrakeFlapsDown(35.0, 35.0), -0.0516375);
+  ExpectClose(DclAirbrakeFlapsDown(35.0, 45.0), -0.0536625);
+  ExpectClose(DclAirbrakeFlapsDown(45.0, 35.0), -0.06426000000000001);
+  ExpectClose(DclAirbrakeFlapsDown(45.0, 45.0), -0.06678);
+  ExpectClose(DclAirbrakeFlapsDown(55.0, 35.0), -0.0730575);
+  ExpectClose(DclAirbrakeFlapsDown(55.0, 45.0), -0.0759225);
+  ExpectClose(DclAirbrakeFlapsDown(-15.0, 45.0), -0.0);
+  ExpectClose(DclAirbrakeFlapsDown(75.0, 45.0), -0.0795);
+  ExpectClose(DclAirbrakeFlapsDown(35.0, 25.0), -0.050625);
+  ExpectClose(DclAirbrakeFlapsDown(35.0, 55.0), -0.054675);
+}
