@@ -22,9 +22,9 @@ entries:
       flaps dCD0 .055-.075, e .70-.75); report Table 5
     output: {name: c_d0, unit: "1"}
     axes:
-      - {name: c_l, unit: "1", breakpoints: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8], extrapolation: linear}
-      - {name: flap, unit: deg, breakpoints: [0.0, 20.0, 30.0, 40.0, 50.0], extrapolation: clamp}
-      - {name: le_flap, unit: "1", breakpoints: [0.0, 1.0], extrapolation: clamp}
+      - {ref: cl_drag, extrapolation: linear}
+      - {ref: flap_five, extrapolation: clamp}
+      - {ref: le_flap_position, extrapolation: clamp}
     data:
       - 
         - [0.017774, 0.022773]
@@ -110,7 +110,7 @@ entries:
       public-facts.md section 4 (McCormick ground-effect factor); report Figure 11 caption
     output: {name: dc_d_ge_bar, unit: "1"}
     axes:
-      - {name: c_l, unit: "1", breakpoints: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8], extrapolation: linear}
+      - {ref: cl_drag, extrapolation: linear}
       - {ref: flap_three, extrapolation: clamp}
     data:
       - [-0.0, -0.0, -0.0]
@@ -180,7 +180,7 @@ entries:
     provenance: report
     output: {name: dc_d_beta, unit: "1"}
     axes:
-      - {name: beta, unit: deg, breakpoints: [-20.0, -15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0], extrapolation: clamp}
+      - {ref: beta_nine, extrapolation: clamp}
       - {name: rudder, unit: deg, breakpoints: [0.0, 15.0, 25.0], extrapolation: clamp}
     data:
       - [.076, .09, .099]

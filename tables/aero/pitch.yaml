@@ -27,8 +27,8 @@ entries:
     output: {name: c_m0, unit: "1"}
     axes:
       - {name: alpha, unit: deg, breakpoints: [-4.0, 0.0, 4.0, 8.0, 10.0, 12.0, 14.0, 16.0], extrapolation: linear}
-      - {name: flap, unit: deg, breakpoints: [0.0, 20.0, 30.0, 40.0, 50.0], extrapolation: clamp}
-      - {name: le_flap, unit: "1", breakpoints: [0.0, 1.0], extrapolation: clamp}
+      - {ref: flap_five, extrapolation: clamp}
+      - {ref: le_flap_position, extrapolation: clamp}
     data:
       - 
         - [0.164, 0.156]

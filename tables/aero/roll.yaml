@@ -23,7 +23,7 @@ entries:
       report Tables 7-9
     output: {name: c_l_beta, unit: "1"}
     axes:
-      - {name: beta, unit: deg, breakpoints: [-20.0, -15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0], extrapolation: linear}
+      - {ref: beta_nine, extrapolation: linear}
       - {ref: cl_lateral, extrapolation: clamp}
       - {ref: flap_three, extrapolation: clamp}
     data:

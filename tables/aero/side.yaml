@@ -50,8 +50,8 @@ entries:
     axes:
       - {ref: cl_lateral, extrapolation: clamp}
       - {ref: flap_three, extrapolation: clamp}
-      - {name: mach, unit: "1", breakpoints: [0.2, 0.4], extrapolation: clamp}
-      - {name: h, unit: ft, breakpoints: [0.0, 20000.0], extrapolation: clamp}
+      - {ref: mach_two, extrapolation: clamp}
+      - {ref: altitude_two, extrapolation: clamp}
     data:
       - 
         - 

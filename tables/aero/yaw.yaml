@@ -24,7 +24,7 @@ entries:
     axes:
       - {ref: cl_lateral, extrapolation: clamp}
       - {ref: flap_three, extrapolation: clamp}
-      - {name: gear, unit: "1", breakpoints: [0.0, 1.0], extrapolation: clamp}
+      - {ref: gear_position, extrapolation: clamp}
     data:
       - 
         - [0.002, 0.0019]

@@ -42,3 +42,74 @@ entries:
     name: c_l
     unit: "1"
     breakpoints: [0.0, 0.4, 0.8, 1.2, 1.6]
+
+  - id: beta_nine
+    kind: axis
+    doc: Sideslip breakpoints of Table 14 (-20 to 20 deg every 5 deg), reused by the Figure 17 estimate.
+    source: {document: b720b-model-report, table: 14}
+    provenance: report
+    name: beta
+    unit: deg
+    breakpoints: [-20.0, -15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0]
+
+  - id: cl_drag
+    kind: axis
+    doc: Lift-coefficient breakpoints of the drag polar estimates (Figures 10 and 11).
+    source: {document: b720b-model-report, figure: "10, 11"}
+    provenance: estimated
+    basis: Every 0.2 in CL from 0 to 1.8, covering clean cruise to the flaps-50 approach and the stall.
+    reference: b720b-model-report Table 5 (variables required for programming)
+    name: c_l
+    unit: "1"
+    breakpoints: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8]
+
+  - id: flap_five
+    kind: axis
+    doc: Flap angles of the basic drag and pitching-moment estimates (Figures 10 and 13).
+    source: {document: b720b-model-report, figure: "10, 13"}
+    provenance: estimated
+    basis: The 720B flap detents 0, 20, 30, 40 and 50 deg (report configurations; Figure 10 and 13 curves lost).
+    reference: b720b-model-report DEFINITION OF FLIGHT REGIME (T.E. flaps 0 to 50 deg)
+    name: flap
+    unit: deg
+    breakpoints: [0.0, 20.0, 30.0, 40.0, 50.0]
+
+  - id: le_flap_position
+    kind: axis
+    doc: Leading-edge flap position, 0 retracted, 1 extended (report L.E. flap configurations).
+    source: {document: b720b-model-report, section: "DEFINITION OF FLIGHT REGIME", text: "L.E. Flaps: Retracted or fully extended"}
+    provenance: report
+    name: le_flap
+    unit: "1"
+    breakpoints: [0.0, 1.0]
+
+  - id: mach_two
+    kind: axis
+    doc: Mach breakpoints of the Figure 23 estimate (the ends of the model's range).
+    source: {document: b720b-model-report, figure: 23}
+    provenance: estimated
+    basis: Two breakpoints suffice for the linear Mach dependence of the estimate.
+    reference: b720b-model-report Table 8
+    name: mach
+    unit: "1"
+    breakpoints: [0.2, 0.4]
+
+  - id: altitude_two
+    kind: axis
+    doc: Altitude breakpoints of the Figure 23 estimate (sea level and 20,000 ft).
+    source: {document: b720b-model-report, figure: 23}
+    provenance: estimated
+    basis: Two breakpoints suffice for the estimate's dependence on altitude through dynamic pressure at a given Mach.
+    reference: b720b-model-report Table 8
+    name: h
+    unit: ft
+    breakpoints: [0.0, 20000.0]
+
+  - id: gear_position
+    kind: axis
+    doc: Landing-gear position, 0 retracted, 1 extended (Figure 26 variable).
+    source: {document: b720b-model-report, table: 9, text: "gear position"}
+    provenance: report
+    name: gear
+    unit: "1"
+    breakpoints: [0.0, 1.0]

@@ -62,8 +62,9 @@ ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept {
   const double dcd_ab_down = down ? t::DcdAirbrakeFlapsDown(in.airbrake_inboard_deg, in.flap_deg) +
                                         t::DcdAirbrakeFlapsDown(in.airbrake_outboard_deg, in.flap_deg)
                                   : 0.0;
-  const double c_d = t::CdBasic(c_l, in.flap_deg, in.le_flap) + t::kDcdMach +
-                     in.k_ground * t::DcdGroundEffectBar(c_l, in.flap_deg) +
+  const tables::Index cl_drag = tc::LocateClDrag(c_l);
+  const double c_d = t::CdBasicAt(cl_drag, tc::LocateFlapFive(in.flap_deg), tc::LocateLeFlapPosition(in.le_flap)) + t::kDcdMach +
+                     in.k_ground * t::DcdGroundEffectBarAt(cl_drag, flap3) +
                      (1.0 - w_down) * dcd_ab_up + w_down * dcd_ab_down + in.gear * t::kDcdGear +
                      t::DcdSideslip(beta_for_table, std::fabs(in.rudder_deg));
 
@@ -71,7 +72,7 @@ ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept {
   const tables::Index cl_lat = tc::LocateClLateral(c_l);
   const double wheel_deg = in.wheel_deg;
   const double c_y = t::CySideslipAt(cl_lat, flap3) * in.beta_deg +
-                     in.b_over_2v_s * t::CyRollRate(c_l, in.flap_deg, in.mach, in.h_ft) * in.p_degps +
+                     in.b_over_2v_s * t::CyRollRateAt(cl_lat, flap3, tc::LocateMachTwo(in.mach), tc::LocateAltitudeTwo(in.h_ft)) * in.p_degps +
                      in.b_over_2v_s * t::CyYawRateAt(cl_lat) * in.r_degps + t::CyWheelAt(cl_lat, flap3) * wheel_deg +
                      t::kDcyAileronPerDeg * in.aileron_inboard_deg + t::kCyRudderPerDeg * in.rudder_deg;
   return ForceCoefficients{c_l, c_d, c_y};
@@ -108,7 +109,7 @@ MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, double c_l, do
   const double spoiler_mag = std::fabs(in.spoiler_deg);
   const double spoiler_sign = in.spoiler_deg >= 0.0 ? 1.0 : -1.0;
   const double c_roll =
-      t::ClSideslip(in.beta_deg, c_l, in.flap_deg) +
+      t::ClSideslipAt(tc::LocateBetaNine(in.beta_deg), cl_lat, flap3) +
       in.b_over_2v_s * t::ClRollRate(in.ve_kt) * in.p_degps +
       in.b_over_2v_s * t::ClYawRate(c_l, in.flap_deg) * in.r_degps +
       // Zero at zero spoiler (the table's first row), so looked up only when a spoiler is up.
@@ -119,7 +120,7 @@ MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, double c_l, do
 
   // Yawing moment, Table 9.
   const double wheel_deg = in.wheel_deg;
-  const double c_n = t::CnSideslip(c_l, in.flap_deg, in.gear) * in.beta_deg +
+  const double c_n = t::CnSideslipAt(cl_lat, flap3, tc::LocateGearPosition(in.gear)) * in.beta_deg +
                      in.b_over_2v_s * t::kCnSideslipRatePerDeg * beta_dot_degps +
                      in.b_over_2v_s * t::CnRollRateAt(cl_lat, flap3) * in.p_degps +
                      in.b_over_2v_s * t::CnYawRateAt(cl_lat, flap3) * in.r_degps + t::kCnRudderPerDeg * in.rudder_deg +

@@ -17,9 +17,6 @@ static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 namespace b720::tables::aero {
 
 namespace detail_drag {
-inline constexpr double kCdBasicAxis0[10] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8};
-inline constexpr double kCdBasicAxis1[5] = {0.0, 20.0, 30.0, 40.0, 50.0};
-inline constexpr double kCdBasicAxis2[2] = {0.0, 1.0};
 inline constexpr double kCdBasicData[100] = {
     0.017774, 0.022773,
     0.04515, 0.04815,
@@ -72,7 +69,6 @@ inline constexpr double kCdBasicData[100] = {
     0.21414, 0.17464,
     0.209765, 0.175265,
 };
-inline constexpr double kDcdGroundEffectBarAxis0[10] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8};
 inline constexpr double kDcdGroundEffectBarData[30] = {
     -0.0, -0.0, -0.0,
     -0.000718, -0.000786, -0.000837,
@@ -101,7 +97,6 @@ inline constexpr double kDcdAirbrakeFlapsDownData[12] = {
     0.024, 0.0252, 0.0264,
     0.04, 0.042, 0.044,
 };
-inline constexpr double kDcdSideslipAxis0[9] = {-20.0, -15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0};
 inline constexpr double kDcdSideslipAxis1[3] = {0.0, 15.0, 25.0};
 inline constexpr double kDcdSideslipData[27] = {
     0.076, 0.09, 0.099,
@@ -122,7 +117,7 @@ inline constexpr double kDcdSideslipData[27] = {
 /// @param flap_deg [0.0, 50.0] deg, clamped outside
 /// @param le_flap [0.0, 1.0] 1, clamped outside
 /// @return c_d0 [1]
-/// 10 x 5 x 2 breakpoints, trilinear, linear / clamp / clamp; c_l: uniform search, flap: unrolled search, le_flap: uniform search
+/// 10 x 5 x 2 breakpoints, trilinear, linear / clamp / clamp; c_l: shared prelookup cl_drag, flap: shared prelookup flap_five, le_flap: shared prelookup le_flap_position
 [[nodiscard]] inline double CdBasicAt(Index c_l, Index flap, Index le_flap) noexcept {
   const double f0 = LinearFrac(c_l.f);
   const double f1 = ClampFrac(flap.f);
@@ -133,7 +128,7 @@ inline constexpr double kDcdSideslipData[27] = {
 
 /// CdBasic at raw inputs (locates each axis itself).
 [[nodiscard]] inline double CdBasic(double c_l, double flap_deg, double le_flap) noexcept {
-  return CdBasicAt(LocateUniform<10>(c_l, detail_drag::kCdBasicAxis0, 0.0, 5.0), LocateUnrolled<5>(flap_deg, detail_drag::kCdBasicAxis1), LocateUniform<2>(le_flap, detail_drag::kCdBasicAxis2, 0.0, 1.0));
+  return CdBasicAt(b720::tables::common::LocateClDrag(c_l), b720::tables::common::LocateFlapFive(flap_deg), b720::tables::common::LocateLeFlapPosition(le_flap));
 }
 
 /// Drag increment due to Mach number, dC_DM: negligible over the flight regime. [1]
@@ -145,7 +140,7 @@ inline constexpr double kDcdMach = 0.0;
 /// @param c_l [0.0, 1.8] 1, extrapolated linearly outside
 /// @param flap_deg [0.0, 50.0] deg, clamped outside
 /// @return dc_d_ge_bar [1]
-/// 10 x 3 breakpoints, bilinear, linear / clamp; c_l: uniform search, flap: shared prelookup flap_three
+/// 10 x 3 breakpoints, bilinear, linear / clamp; c_l: shared prelookup cl_drag, flap: shared prelookup flap_three
 [[nodiscard]] inline double DcdGroundEffectBarAt(Index c_l, Index flap) noexcept {
   const double f0 = LinearFrac(c_l.f);
   const double f1 = ClampFrac(flap.f);
@@ -155,7 +150,7 @@ inline constexpr double kDcdMach = 0.0;
 
 /// DcdGroundEffectBar at raw inputs (locates each axis itself).
 [[nodiscard]] inline double DcdGroundEffectBar(double c_l, double flap_deg) noexcept {
-  return DcdGroundEffectBarAt(LocateUniform<10>(c_l, detail_drag::kDcdGroundEffectBarAxis0, 0.0, 5.0), b720::tables::common::LocateFlapThree(flap_deg));
+  return DcdGroundEffectBarAt(b720::tables::common::LocateClDrag(c_l), b720::tables::common::LocateFlapThree(flap_deg));
 }
 
 /// Drag increment of either airbrake, flaps up (double for inboard and outboard at the same angle).
@@ -203,7 +198,7 @@ inline constexpr double kDcdGear = 0.0221;
 /// @param beta_deg [-20.0, 20.0] deg, clamped outside
 /// @param rudder_deg [0.0, 25.0] deg, clamped outside
 /// @return dc_d_beta [1]
-/// 9 x 3 breakpoints, bilinear, clamp / clamp; beta: uniform search, rudder: unrolled search
+/// 9 x 3 breakpoints, bilinear, clamp / clamp; beta: shared prelookup beta_nine, rudder: unrolled search
 [[nodiscard]] inline double DcdSideslipAt(Index beta, Index rudder) noexcept {
   const double f0 = ClampFrac(beta.f);
   const double f1 = ClampFrac(rudder.f);
@@ -213,7 +208,7 @@ inline constexpr double kDcdGear = 0.0221;
 
 /// DcdSideslip at raw inputs (locates each axis itself).
 [[nodiscard]] inline double DcdSideslip(double beta_deg, double rudder_deg) noexcept {
-  return DcdSideslipAt(LocateUniform<9>(beta_deg, detail_drag::kDcdSideslipAxis0, -20.0, 0.2), LocateUnrolled<3>(rudder_deg, detail_drag::kDcdSideslipAxis1));
+  return DcdSideslipAt(b720::tables::common::LocateBetaNine(beta_deg), LocateUnrolled<3>(rudder_deg, detail_drag::kDcdSideslipAxis1));
 }
 
 }  // namespace b720::tables::aero

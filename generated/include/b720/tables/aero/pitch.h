@@ -18,8 +18,6 @@ namespace b720::tables::aero {
 
 namespace detail_pitch {
 inline constexpr double kCmBasicAxis0[8] = {-4.0, 0.0, 4.0, 8.0, 10.0, 12.0, 14.0, 16.0};
-inline constexpr double kCmBasicAxis1[5] = {0.0, 20.0, 30.0, 40.0, 50.0};
-inline constexpr double kCmBasicAxis2[2] = {0.0, 1.0};
 inline constexpr double kCmBasicData[80] = {
     0.164, 0.156,
     0.112, 0.104,
@@ -133,7 +131,7 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 /// @param flap_deg [0.0, 50.0] deg, clamped outside
 /// @param le_flap [0.0, 1.0] 1, clamped outside
 /// @return c_m0 [1]
-/// 8 x 5 x 2 breakpoints, trilinear, linear / clamp / clamp; alpha: unrolled search, flap: unrolled search, le_flap: uniform search
+/// 8 x 5 x 2 breakpoints, trilinear, linear / clamp / clamp; alpha: unrolled search, flap: shared prelookup flap_five, le_flap: shared prelookup le_flap_position
 [[nodiscard]] inline double CmBasicAt(Index alpha, Index flap, Index le_flap) noexcept {
   const double f0 = LinearFrac(alpha.f);
   const double f1 = ClampFrac(flap.f);
@@ -144,7 +142,7 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 
 /// CmBasic at raw inputs (locates each axis itself).
 [[nodiscard]] inline double CmBasic(double alpha_deg, double flap_deg, double le_flap) noexcept {
-  return CmBasicAt(LocateUnrolled<8>(alpha_deg, detail_pitch::kCmBasicAxis0), LocateUnrolled<5>(flap_deg, detail_pitch::kCmBasicAxis1), LocateUniform<2>(le_flap, detail_pitch::kCmBasicAxis2, 0.0, 1.0));
+  return CmBasicAt(LocateUnrolled<8>(alpha_deg, detail_pitch::kCmBasicAxis0), b720::tables::common::LocateFlapFive(flap_deg), b720::tables::common::LocateLeFlapPosition(le_flap));
 }
 
 /// Deviation of the basic moment coefficient due to Mach and altitude, dC_m0 = .015 ((20,000 - h)/20,000) M.

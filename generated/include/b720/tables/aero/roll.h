@@ -17,7 +17,6 @@ static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 namespace b720::tables::aero {
 
 namespace detail_roll {
-inline constexpr double kClSideslipAxis0[9] = {-20.0, -15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0};
 inline constexpr double kClSideslipData[135] = {
     0.017307, 0.015749, 0.014711,
     0.028635, 0.026058, 0.02434,
@@ -93,7 +92,7 @@ inline constexpr double kSpoilerAeroelasticRatioData[21] = {
 /// @param c_l [0.0, 1.6] 1, clamped outside
 /// @param flap_deg [0.0, 50.0] deg, clamped outside
 /// @return c_l_beta [1]
-/// 9 x 5 x 3 breakpoints, trilinear, linear / clamp / clamp; beta: uniform search, c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
+/// 9 x 5 x 3 breakpoints, trilinear, linear / clamp / clamp; beta: shared prelookup beta_nine, c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
 [[nodiscard]] inline double ClSideslipAt(Index beta, Index c_l, Index flap) noexcept {
   const double f0 = LinearFrac(beta.f);
   const double f1 = ClampFrac(c_l.f);
@@ -104,7 +103,7 @@ inline constexpr double kSpoilerAeroelasticRatioData[21] = {
 
 /// ClSideslip at raw inputs (locates each axis itself).
 [[nodiscard]] inline double ClSideslip(double beta_deg, double c_l, double flap_deg) noexcept {
-  return ClSideslipAt(LocateUniform<9>(beta_deg, detail_roll::kClSideslipAxis0, -20.0, 0.2), b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg));
+  return ClSideslipAt(b720::tables::common::LocateBetaNine(beta_deg), b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg));
 }
 
 /// Roll damping C_l_phi-dot = (.000372 Ve - .436)/57.3 per deg (used as (b/2V) C_l_phi-dot phi-dot).

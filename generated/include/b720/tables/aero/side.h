@@ -24,8 +24,6 @@ inline constexpr double kCySideslipData[15] = {
     -0.0137, -0.014111, -0.014385,
     -0.0141, -0.014523, -0.014805,
 };
-inline constexpr double kCyRollRateAxis2[2] = {0.2, 0.4};
-inline constexpr double kCyRollRateAxis3[2] = {0.0, 20000.0};
 inline constexpr double kCyRollRateData[60] = {
     -0.000852, -0.000863,
     -0.00079, -0.000835,
@@ -95,7 +93,7 @@ inline constexpr double kCyWheelData[15] = {
 /// @param mach [0.2, 0.4] 1, clamped outside
 /// @param h_ft [0.0, 20000.0] ft, clamped outside
 /// @return c_y_p_per_deg [1/deg]
-/// 5 x 3 x 2 x 2 breakpoints, 4-linear, clamp / clamp / clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three, mach: uniform search, h: uniform search
+/// 5 x 3 x 2 x 2 breakpoints, 4-linear, clamp / clamp / clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three, mach: shared prelookup mach_two, h: shared prelookup altitude_two
 [[nodiscard]] inline double CyRollRateAt(Index c_l, Index flap, Index mach, Index h) noexcept {
   const double f0 = ClampFrac(c_l.f);
   const double f1 = ClampFrac(flap.f);
@@ -107,7 +105,7 @@ inline constexpr double kCyWheelData[15] = {
 
 /// CyRollRate at raw inputs (locates each axis itself).
 [[nodiscard]] inline double CyRollRate(double c_l, double flap_deg, double mach, double h_ft) noexcept {
-  return CyRollRateAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg), LocateUniform<2>(mach, detail_side::kCyRollRateAxis2, 0.2, 5.0), LocateUniform<2>(h_ft, detail_side::kCyRollRateAxis3, 0.0, 5e-05));
+  return CyRollRateAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg), b720::tables::common::LocateMachTwo(mach), b720::tables::common::LocateAltitudeTwo(h_ft));
 }
 
 /// Side force due to yaw rate C_Y_psi-dot, per deg (used as (b/2V) C_Y_psi-dot psi-dot), versus CL.

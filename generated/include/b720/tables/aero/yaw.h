@@ -17,7 +17,6 @@ static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 namespace b720::tables::aero {
 
 namespace detail_yaw {
-inline constexpr double kCnSideslipAxis2[2] = {0.0, 1.0};
 inline constexpr double kCnSideslipData[30] = {
     0.002, 0.0019,
     0.00188, 0.00178,
@@ -64,7 +63,7 @@ inline constexpr double kCnWheelData[15] = {
 /// @param flap_deg [0.0, 50.0] deg, clamped outside
 /// @param gear [0.0, 1.0] 1, clamped outside
 /// @return c_n_beta_per_deg [1/deg]
-/// 5 x 3 x 2 breakpoints, trilinear, clamp / clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three, gear: uniform search
+/// 5 x 3 x 2 breakpoints, trilinear, clamp / clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three, gear: shared prelookup gear_position
 [[nodiscard]] inline double CnSideslipAt(Index c_l, Index flap, Index gear) noexcept {
   const double f0 = ClampFrac(c_l.f);
   const double f1 = ClampFrac(flap.f);
@@ -75,7 +74,7 @@ inline constexpr double kCnWheelData[15] = {
 
 /// CnSideslip at raw inputs (locates each axis itself).
 [[nodiscard]] inline double CnSideslip(double c_l, double flap_deg, double gear) noexcept {
-  return CnSideslipAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg), LocateUniform<2>(gear, detail_yaw::kCnSideslipAxis2, 0.0, 1.0));
+  return CnSideslipAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg), b720::tables::common::LocateGearPosition(gear));
 }
 
 /// Yaw due to sideslip rate C_n_beta-dot, per deg (used as (b/2V) C_n_beta-dot beta-dot). [1/deg]

@@ -20,6 +20,13 @@ inline constexpr double kLocateMachTable11[3] = {0.0, 0.2, 0.4};
 inline constexpr double kLocateAltitudeTable11[3] = {0.0, 10000.0, 20000.0};
 inline constexpr double kLocateFlapThree[3] = {0.0, 30.0, 50.0};
 inline constexpr double kLocateClLateral[5] = {0.0, 0.4, 0.8, 1.2, 1.6};
+inline constexpr double kLocateBetaNine[9] = {-20.0, -15.0, -10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0};
+inline constexpr double kLocateClDrag[10] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8};
+inline constexpr double kLocateFlapFive[5] = {0.0, 20.0, 30.0, 40.0, 50.0};
+inline constexpr double kLocateLeFlapPosition[2] = {0.0, 1.0};
+inline constexpr double kLocateMachTwo[2] = {0.2, 0.4};
+inline constexpr double kLocateAltitudeTwo[2] = {0.0, 20000.0};
+inline constexpr double kLocateGearPosition[2] = {0.0, 1.0};
 }  // namespace detail_axes
 
 /// Prelookup of shared axis 'mach_table11': Mach number breakpoints of Tables 11 and 12.
@@ -44,6 +51,48 @@ inline constexpr double kLocateClLateral[5] = {0.0, 0.4, 0.8, 1.2, 1.6};
 /// Figure 17, 22-29 (estimated); 5 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
 [[nodiscard]] inline Index LocateClLateral(double c_l) noexcept {
   return LocateUniform<5>(c_l, detail_axes::kLocateClLateral, 0.0, 2.5);
+}
+
+/// Prelookup of shared axis 'beta_nine': Sideslip breakpoints of Table 14 (-20 to 20 deg every 5 deg), reused by the Figure 17 estimate.
+/// Table 14 (report); 9 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateBetaNine(double beta_deg) noexcept {
+  return LocateUniform<9>(beta_deg, detail_axes::kLocateBetaNine, -20.0, 0.2);
+}
+
+/// Prelookup of shared axis 'cl_drag': Lift-coefficient breakpoints of the drag polar estimates (Figures 10 and 11).
+/// Figure 10, 11 (estimated); 10 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateClDrag(double c_l) noexcept {
+  return LocateUniform<10>(c_l, detail_axes::kLocateClDrag, 0.0, 5.0);
+}
+
+/// Prelookup of shared axis 'flap_five': Flap angles of the basic drag and pitching-moment estimates (Figures 10 and 13).
+/// Figure 10, 13 (estimated); 5 breakpoints, unrolled search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateFlapFive(double flap_deg) noexcept {
+  return LocateUnrolled<5>(flap_deg, detail_axes::kLocateFlapFive);
+}
+
+/// Prelookup of shared axis 'le_flap_position': Leading-edge flap position, 0 retracted, 1 extended (report L.E. flap configurations).
+/// Section DEFINITION OF FLIGHT REGIME; Text L.E. Flaps: Retracted or fully extended (report); 2 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateLeFlapPosition(double le_flap) noexcept {
+  return LocateUniform<2>(le_flap, detail_axes::kLocateLeFlapPosition, 0.0, 1.0);
+}
+
+/// Prelookup of shared axis 'mach_two': Mach breakpoints of the Figure 23 estimate (the ends of the model's range).
+/// Figure 23 (estimated); 2 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateMachTwo(double mach) noexcept {
+  return LocateUniform<2>(mach, detail_axes::kLocateMachTwo, 0.2, 5.0);
+}
+
+/// Prelookup of shared axis 'altitude_two': Altitude breakpoints of the Figure 23 estimate (sea level and 20,000 ft).
+/// Figure 23 (estimated); 2 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateAltitudeTwo(double h_ft) noexcept {
+  return LocateUniform<2>(h_ft, detail_axes::kLocateAltitudeTwo, 0.0, 5e-05);
+}
+
+/// Prelookup of shared axis 'gear_position': Landing-gear position, 0 retracted, 1 extended (Figure 26 variable).
+/// Table 9; Text gear position (report); 2 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateGearPosition(double gear) noexcept {
+  return LocateUniform<2>(gear, detail_axes::kLocateGearPosition, 0.0, 1.0);
 }
 
 }  // namespace b720::tables::common
