@@ -1,8 +1,11 @@
 """One-time authoring aid: wrote the first version of tables/ (report values typed from
 the report; estimate grids computed from the closed forms quoted in each entry's basis).
 
-tables/ is the source of truth from then on. Re-running writes into --out only, so it
-can never overwrite hand edits: use it to reproduce or audit an estimate grid.
+tables/ is the source of truth from then on, and has been edited by hand since (shared
+axes, autopilot gains and their measured margins, the elevator tab-hinge sign, new ILS and
+pilot-aid files). This script therefore reproduces the original estimate grids, not the
+current files; it writes into --out only, so it can never overwrite hand edits. Use it to
+audit how an estimate grid was made:
     /usr/bin/python3 tools/estimates/initial_transcription.py --out /tmp/tables-check
 """
 import argparse
