@@ -213,6 +213,7 @@ int RunScenario(const RunArgs& a) {
     std::cerr << err.Format() << "\n";
     return 2;
   }
+  InstallStopSignals();
   RunOptions ro;
   ro.csv_path = a.csv;
   ro.summary_path = a.summary;

@@ -2,6 +2,10 @@
 #include "b720/sim/runner.h"
 
 #include <algorithm>
+#include <csignal>
+#include <cerrno>
+#include <cstring>
+#include <unistd.h>
 #include <charconv>
 #include <map>
 #include <cmath>
@@ -205,7 +209,17 @@ class Crew {
 
 }  // namespace
 
-RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void OnStopSignal(int) { g_stop = 1; }
+}  // namespace
+
+void InstallStopSignals() {
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+}
+
+RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int* stop) {
   RunOutcome out;
   const double dt = 1.0 / sc.rate_hz;
   const long n_steps = std::lround(sc.duration_s * sc.rate_hz);
@@ -253,6 +267,11 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink) {
   long k = 0;
   for (; k < n_steps && out.status == RunStatus::kCompleted; ++k) {
     const double t = k * dt;
+    if (stop != nullptr && *stop != 0) {
+      out.status = RunStatus::kInterrupted;
+      out.message = "interrupted by a signal at t = " + FormatNumber(t) + " s";
+      break;
+    }
     if (k > 0) crew.Act(t, dt, x, y, il);
     Step(sc.method, deriv, t, dt, &x);
     const double t1 = (k + 1) * dt;
@@ -308,8 +327,9 @@ std::string SummaryJson(const Scenario& sc, const RunOutcome& o) {
   JsonWriter j;
   j.BeginObject();
   j.Key("scenario").Value(sc.name);
-  static const char* const kStatus[] = {"completed", "touchdown", "diverged", "envelope_error"};
+  static const char* const kStatus[] = {"completed", "touchdown", "diverged", "envelope_error", "interrupted"};
   j.Key("status").Value(kStatus[static_cast<int>(o.status)]);
+  j.Key("interrupted").Value(o.status == RunStatus::kInterrupted);
   j.Key("message").Value(o.message);
   j.Key("integrator").Value(MethodName(sc.method));
   j.Key("rate_hz").Value(sc.rate_hz);
@@ -355,11 +375,16 @@ std::string SummaryJson(const Scenario& sc, const RunOutcome& o) {
 
 RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ostream& err) {
   RunResult res;
+  // Outputs go to a temporary name beside the final one and are renamed when the run ends,
+  // however it ends: a reader never sees half a file under the final name, and after a
+  // failure the file is complete up to the failure point.
+  const std::string tmp_suffix = ".tmp-" + std::to_string(static_cast<long>(::getpid()));
   std::FILE* csv = nullptr;
+  const std::string csv_tmp = opt.csv_path + tmp_suffix;
   if (!opt.csv_path.empty()) {
-    csv = std::fopen(opt.csv_path.c_str(), "wb");
+    csv = std::fopen(csv_tmp.c_str(), "wb");
     if (csv == nullptr) {
-      err << "b720 run: error: cannot open '" << opt.csv_path << "' for writing\n";
+      err << "b720 run: error: cannot open '" << csv_tmp << "' for writing: " << std::strerror(errno) << "\n";
       res.exit_code = 2;
       return res;
     }
@@ -378,23 +403,33 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
       if (buf.size() > (1 << 20)) flush();
     };
   }
-  res.outcome = Simulate(sc, sink);
+  res.outcome = Simulate(sc, sink, &g_stop);
   flush();
-  if (csv != nullptr) std::fclose(csv);
+  bool write_ok = true;
+  if (csv != nullptr) {
+    write_ok = std::fflush(csv) == 0 && std::ferror(csv) == 0;
+    write_ok = (std::fclose(csv) == 0) && write_ok;
+    if (!write_ok || std::rename(csv_tmp.c_str(), opt.csv_path.c_str()) != 0) {
+      err << "b720 run: error: writing '" << opt.csv_path << "' failed: " << std::strerror(errno) << "\n";
+      std::remove(csv_tmp.c_str());
+      res.exit_code = 2;
+    }
+  }
   const RunOutcome& o = res.outcome;
   if (!opt.summary_path.empty()) {
-    std::FILE* f = std::fopen(opt.summary_path.c_str(), "wb");
-    if (f == nullptr) {
-      err << "b720 run: error: cannot open '" << opt.summary_path << "' for writing\n";
+    const std::string tmp = opt.summary_path + tmp_suffix;
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    const std::string js = SummaryJson(sc, o);
+    const bool ok = f != nullptr && std::fwrite(js.data(), 1, js.size(), f) == js.size() && std::fclose(f) == 0 &&
+                    std::rename(tmp.c_str(), opt.summary_path.c_str()) == 0;
+    if (!ok) {
+      err << "b720 run: error: writing '" << opt.summary_path << "' failed: " << std::strerror(errno) << "\n";
+      std::remove(tmp.c_str());
       res.exit_code = 2;
-    } else {
-      const std::string js = SummaryJson(sc, o);
-      std::fwrite(js.data(), 1, js.size(), f);
-      std::fclose(f);
     }
   }
   char line[512];
-  static const char* const kWhat[] = {"completed", "touchdown", "diverged", "left the envelope"};
+  static const char* const kWhat[] = {"completed", "touchdown", "diverged", "left the envelope", "interrupted"};
   std::snprintf(line, sizeof(line), "%s: %s at t = %.2f s (%ld steps, %s at %.0f Hz)\n", sc.name.c_str(), kWhat[static_cast<int>(o.status)],
                 o.touchdown ? o.touchdown->t_s : o.t_end_s, o.steps, MethodName(sc.method), sc.rate_hz);
   res.report = line;
@@ -420,6 +455,9 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
   } else if (o.status == RunStatus::kEnvelopeError) {
     err << "b720 run: error: " << o.message << "\n";
     res.exit_code = 4;
+  } else if (o.status == RunStatus::kInterrupted) {
+    err << "b720 run: " << o.message << "; outputs are complete up to it\n";
+    res.exit_code = 130;
   }
   return res;
 }

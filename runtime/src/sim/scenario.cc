@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "b720/sim/scenario.h"
 
+#include <charconv>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -41,18 +42,24 @@ void Keys(const YAML::Node& n, const std::string& what, const std::set<std::stri
   }
 }
 
+/// Locale-independent number parsing (yaml-cpp's own conversion follows the global C++
+/// locale, so a host program with a decimal-comma locale would misread "0.4").
+bool ParseNumber(const std::string& text, double* v) {
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (first != last && *first == '+') ++first;
+  const auto r = std::from_chars(first, last, *v);
+  return r.ec == std::errc() && r.ptr == last;
+}
+
 double Num(const YAML::Node& parent, const std::string& key, double lo, double hi, std::optional<double> def = std::nullopt) {
   const YAML::Node n = parent[key];
   if (!n) {
     if (def) return *def;
     Throw(parent, key, "missing required key '" + key + "'");
   }
-  double v;
-  try {
-    v = n.as<double>();
-  } catch (const YAML::Exception&) {
-    Throw(n, key, "'" + key + "' must be a number");
-  }
+  double v = 0.0;
+  if (!n.IsScalar() || !ParseNumber(n.Scalar(), &v)) Throw(n, key, "'" + key + "' must be a number");
   if (!std::isfinite(v) || v < lo || v > hi) {
     Throw(n, key, "'" + key + "' = " + n.as<std::string>() + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
@@ -118,7 +125,9 @@ void ParseState(const YAML::Node& n, Scenario* sc) {
   std::array<double, 4> thr{};
   if (t.IsSequence()) {
     if (t.size() != 4) Throw(t, "thrust_lbf", "thrust_lbf lists one value per engine (four)");
-    for (int i = 0; i < 4; ++i) thr[i] = t[i].as<double>();
+    for (int i = 0; i < 4; ++i) {
+      if (!t[i].IsScalar() || !ParseNumber(t[i].Scalar(), &thr[i])) Throw(t[i], "thrust_lbf", "thrust_lbf values must be numbers");
+    }
   } else {
     thr.fill(Num(n, "thrust_lbf", 0.0, 25000.0));
   }

@@ -3,7 +3,12 @@
 
 #include "b720/sim/scenario.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <locale>
+#include <sstream>
+#include <vector>
 #include <fstream>
 #include <string>
 
@@ -104,6 +109,89 @@ TEST(RunnerTest, CsvIsCompleteAndSummaryHasTheInterfaceKeys) {
   for (const char* k : {"\"end_state\"", "\"envelope_events\"", "\"touchdown\":null", "\"status\":\"completed\""}) {
     EXPECT_NE(js.find(k), std::string::npos) << k;
   }
+}
+
+}  // namespace
+
+namespace {
+
+using namespace b720::sim;
+
+TEST(RunnerGuardTest, StopFlagEndsTheRunAfterTheCurrentStep) {
+  ScenarioError err;
+  const auto sc = LoadScenario(Write("stop.yaml", kOk), &err);
+  ASSERT_TRUE(sc.has_value());
+  volatile int stop = 0;
+  int rows = 0;
+  const RunOutcome o = Simulate(*sc, [&](double t, const auto&, const auto&, const auto&, const auto&) {
+    ++rows;
+    if (t >= 0.5) stop = 1;
+  }, &stop);
+  EXPECT_EQ(o.status, RunStatus::kInterrupted);
+  EXPECT_NEAR(o.t_end_s, 0.5, 0.011);
+  EXPECT_EQ(rows, 6);  // 0.0 .. 0.5 at 10 Hz
+  EXPECT_NE(SummaryJson(*sc, o).find("\"interrupted\":true"), std::string::npos);
+}
+
+TEST(RunnerGuardTest, OutputsAppearOnlyUnderTheirFinalNames) {
+  ScenarioError err;
+  const auto sc = LoadScenario(Write("names.yaml", kOk), &err);
+  ASSERT_TRUE(sc.has_value());
+  const std::string dir = ::testing::TempDir() + "names_out/";
+  std::filesystem::create_directories(dir);
+  RunOptions o;
+  o.csv_path = dir + "a.csv";
+  o.summary_path = dir + "a.json";
+  std::ostringstream e;
+  EXPECT_EQ(RunScenarioToFiles(*sc, o, e).exit_code, 0);
+  std::vector<std::string> names;
+  for (const auto& f : std::filesystem::directory_iterator(dir)) names.push_back(f.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"a.csv", "a.json"}));
+  // An unwritable destination fails cleanly and leaves nothing behind.
+  o.csv_path = dir + "no_such_dir/b.csv";
+  o.summary_path.clear();
+  EXPECT_EQ(RunScenarioToFiles(*sc, o, e).exit_code, 2);
+}
+
+// A decimal-comma C++ global locale (as a de_DE host program might install) must change
+// neither what a scenario parses to nor a single byte of the CSV.
+struct CommaDecimal : std::numpunct<char> {
+  char do_decimal_point() const override { return ','; }
+  char do_thousands_sep() const override { return '.'; }
+  std::string do_grouping() const override { return "\3"; }
+};
+
+std::string FlyToString(const Scenario& sc) {
+  std::string csv = CsvHeader();
+  Simulate(sc, [&](double t, const auto& x, const auto& u, const auto& y, const auto& ex) { AppendCsvRow(&csv, t, x, u, y, ex); });
+  return csv;
+}
+
+TEST(DeterminismTest, CsvDoesNotDependOnTheLocaleOrTheOutputPath) {
+  ScenarioError err;
+  const std::string path = Write("loc.yaml", std::string(kOk) + "inputs:\n  - {channel: elevator_deg, shape: doublet, start_s: 0.2, duration_s: 1, amplitude: 1.5}\n");
+  const auto plain = LoadScenario(path, &err);
+  ASSERT_TRUE(plain.has_value());
+  const std::string ref = FlyToString(*plain);
+  const std::locale old = std::locale::global(std::locale(std::locale::classic(), new CommaDecimal));
+  const auto comma = LoadScenario(path, &err);
+  std::string got;
+  if (comma) got = FlyToString(*comma);
+  std::locale::global(old);
+  ASSERT_TRUE(comma.has_value()) << err.Format();
+  EXPECT_EQ(got, ref);
+  // Same bytes whatever the output file is called.
+  RunOptions a, b;
+  a.csv_path = ::testing::TempDir() + "det_a.csv";
+  b.csv_path = ::testing::TempDir() + "sub_det_b.csv";
+  std::ostringstream e;
+  RunScenarioToFiles(*plain, a, e);
+  RunScenarioToFiles(*plain, b, e);
+  std::ifstream fa(a.csv_path, std::ios::binary), fb(b.csv_path, std::ios::binary);
+  const std::string sa((std::istreambuf_iterator<char>(fa)), {}), sb((std::istreambuf_iterator<char>(fb)), {});
+  EXPECT_EQ(sa, sb);
+  EXPECT_EQ(sa, ref);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ struct Touchdown {
   double north_ft, east_ft;
 };
 
-enum class RunStatus { kCompleted, kTouchdown, kDiverged, kEnvelopeError };
+enum class RunStatus { kCompleted, kTouchdown, kDiverged, kEnvelopeError, kInterrupted };
 
 struct RunOutcome {
   RunStatus status = RunStatus::kCompleted;
@@ -54,8 +54,12 @@ struct RowExtras {
 using RowSink = std::function<void(double t_s, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y,
                                    const RowExtras& e)>;
 
-/// Integrates the scenario, calling `sink` at the output rate (first row at t = 0).
-RunOutcome Simulate(const Scenario& sc, const RowSink& sink);
+/// Integrates the scenario, calling `sink` at the output rate (first row at t = 0). When
+/// `stop` becomes non-zero (a signal handler sets it) the run ends after the current step.
+RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int* stop = nullptr);
+
+/// Installs SIGINT/SIGTERM handlers that set the flag RunScenarioToFiles watches.
+void InstallStopSignals();
 
 /// CSV header (names carry units) and one row, fixed column order.
 std::string CsvHeader();
