@@ -10,6 +10,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 add_compile_options(-Wall -Wextra -Werror)
 
+# Sanitizer builds (presets `asan`, `fuzz`): ASan + UBSan on everything, UB is fatal.
+option(B720_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(B720_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
+if(B720_SANITIZE OR B720_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(B720_FUZZ)
+  # The harnesses link with -fsanitize=fuzzer; everything else needs only the coverage hooks.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # The generator runs under Debian's Python with Debian's jinja2 and PyYAML only
 # (other interpreters on PATH may lack them or carry different versions).
 find_program(B720_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
@@ -29,6 +41,9 @@ include(cmake/codegen.cmake)
 add_subdirectory(runtime)
 
 include(CTest)
-if(BUILD_TESTING)
+if(BUILD_TESTING AND NOT B720_FUZZ)
   add_subdirectory(tests)
+endif()
+if(B720_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -29,6 +29,11 @@ add_test(NAME codegen_pytest
          COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/codegen/tests
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/codegen)
 
+# Hostile scenarios through the real binary: exact located errors, no output created or altered.
+add_test(NAME bad_input_scenarios
+         COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/bad_input)
+set_tests_properties(bad_input_scenarios PROPERTIES ENVIRONMENT "B720_BIN=$<TARGET_FILE:b720>")
+
 add_test(NAME cli_coeff_runs COMMAND b720 coeff cl_basic alpha=4 flap=30)
 set_tests_properties(cli_coeff_runs PROPERTIES PASS_REGULAR_EXPRESSION "^cl_basic = 0.93 \\[1\\]")
 add_test(NAME cli_data_runs COMMAND b720 data)

@@ -124,6 +124,9 @@ def _num(ctx, node, what):
     if node.style is not None:
         ctx.err(node, f"{what} must be a number, not a quoted string ({v!r})")
         return None
+    if v.strip().lower() in (".inf", "+.inf", "-.inf", ".nan"):
+        ctx.err(node, f"{what} must be finite, not {v!r}", "NaN, inf and values beyond the double range are refused")
+        return None
     try:
         x = float(v.replace("_", ""))
     except ValueError:

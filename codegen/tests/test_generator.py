@@ -9,7 +9,7 @@ import pytest
 HERE = os.path.dirname(os.path.abspath(__file__))
 CODEGEN = os.path.dirname(HERE)
 REPO = os.path.dirname(CODEGEN)
-BAD = os.path.join(HERE, "bad")
+BAD = os.path.join(REPO, "tests", "bad_input", "tables")
 CASES = sorted(f[:-5] for f in os.listdir(BAD) if f.endswith(".yaml"))
 
 
@@ -117,3 +117,14 @@ def test_every_error_is_collected_before_exit(tmp_path):
     r = run(root, "--write")
     assert r.returncode == 1
     assert r.stderr.count(": error: ") >= 3
+
+
+def test_ten_megabyte_table_file_is_refused(tmp_path):
+    root = tmp_path / "repo"
+    (root / "tables" / "aero").mkdir(parents=True)
+    (root / "tables" / "aero" / "huge.yaml").write_text("concern: huge\ndoc: x\nentries: []\n" + "# pad\n" * 2_000_000)
+    (root / "generated").mkdir()
+    r = run(root, "--write")
+    assert r.returncode == 1
+    assert "tables/aero/huge.yaml:1:1: error: file is" in r.stderr and "limited to" in r.stderr
+    assert os.listdir(root / "generated") == []

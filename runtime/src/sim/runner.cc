@@ -375,6 +375,21 @@ std::string SummaryJson(const Scenario& sc, const RunOutcome& o) {
 
 RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ostream& err) {
   RunResult res;
+  if (sc.envelope_is_error) {
+    // Refuse before any output exists: the data are not valid at the initial state.
+    StateVector d;
+    Outputs y;
+    const Controls u = ControlsAt(sc, sc.u0, 0.0);
+    Derivatives(sc.x0, u, sc.env, sc.options, &d, &y);
+    EnvelopeMonitor m;
+    if (m.Check(0.0, sc.x0, u, y)) {
+      const auto& e = m.events().front();
+      err << "b720 run: error: initial state is outside the model envelope: " << e.variable << " = " << FormatNumber(e.value)
+          << " (limit " << FormatNumber(e.limit) << "); nothing was written\n";
+      res.exit_code = 2;
+      return res;
+    }
+  }
   // Outputs go to a temporary name beside the final one and are renamed when the run ends,
   // however it ends: a reader never sees half a file under the final name, and after a
   // failure the file is complete up to the failure point.

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "b720/sim/scenario.h"
 
+#include <algorithm>
 #include <charconv>
+#include <fstream>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -52,6 +54,12 @@ bool ParseNumber(const std::string& text, double* v) {
   return r.ec == std::errc() && r.ptr == last;
 }
 
+std::string Fmt(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, r.ptr);
+}
+
 double Num(const YAML::Node& parent, const std::string& key, double lo, double hi, std::optional<double> def = std::nullopt) {
   const YAML::Node n = parent[key];
   if (!n) {
@@ -59,9 +67,11 @@ double Num(const YAML::Node& parent, const std::string& key, double lo, double h
     Throw(parent, key, "missing required key '" + key + "'");
   }
   double v = 0.0;
-  if (!n.IsScalar() || !ParseNumber(n.Scalar(), &v)) Throw(n, key, "'" + key + "' must be a number");
+  if (!n.IsScalar() || !ParseNumber(n.Scalar(), &v) || !std::isfinite(v)) {
+    Throw(n, key, "'" + key + "' must be a finite number" + (n.IsScalar() ? " (got '" + n.Scalar() + "')" : ""));
+  }
   if (!std::isfinite(v) || v < lo || v > hi) {
-    Throw(n, key, "'" + key + "' = " + n.as<std::string>() + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    Throw(n, key, "'" + key + "' = " + n.as<std::string>() + " is outside [" + Fmt(lo) + ", " + Fmt(hi) + "]");
   }
   return v;
 }
@@ -273,10 +283,59 @@ std::string ScenarioError::Format() const {
   return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message + (key.empty() ? "" : " [key: " + key + "]");
 }
 
+namespace {
+
+constexpr std::size_t kMaxScenarioBytes = 4u << 20;
+
+/// Offset of the first byte that is not valid UTF-8, or npos.
+std::size_t BadUtf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const int n = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+    if (n < 0 || i + n >= s.size() + (n == 0 ? 1 : 0)) return i;
+    for (int k = 1; k <= n; ++k) {
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return i;
+    }
+    i += n + 1;
+  }
+  return std::string::npos;
+}
+
+}  // namespace
+
 std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err) {
   err->file = path;
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    err->message = "cannot read the file";
+    return std::nullopt;
+  }
+  std::string text;
+  char buf[65536];
+  while (f.read(buf, sizeof(buf)) || f.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(f.gcount()));
+    if (text.size() > kMaxScenarioBytes) break;
+  }
+  return LoadScenarioText(text, path, err);
+}
+
+std::optional<Scenario> LoadScenarioText(const std::string& text, const std::string& path, ScenarioError* err) {
+  err->file = path;
+  if (text.size() > kMaxScenarioBytes) {
+    err->line = err->column = 1;
+    err->message = "scenario is larger than 4 MiB";
+    return std::nullopt;
+  }
+  if (const std::size_t bad = BadUtf8(text); bad != std::string::npos) {
+    err->line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n'));
+    const std::size_t nl = text.rfind('\n', bad == 0 ? 0 : bad - 1);
+    err->column = static_cast<int>(bad - (nl == std::string::npos || bad == 0 ? 0 : nl + 1)) + 1;
+    err->message = "scenario is not valid UTF-8 (byte " + std::to_string(static_cast<unsigned char>(text[bad])) + ")";
+    return std::nullopt;
+  }
   try {
-    const YAML::Node root = YAML::LoadFile(path);
+    const YAML::Node root = YAML::Load(text);
     Scenario sc;
     sc.path = path;
     Keys(root, "the scenario", {"name", "description", "initial", "environment", "simulation", "inputs", "golden", "model", "pilot", "events"});
@@ -371,15 +430,14 @@ std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err
     sc.x0[kEast] = east;
     return sc;
   } catch (const Fail& f) {
-    err->line = f.mark.line + 1;
-    err->column = f.mark.column + 1;
+    // yaml-cpp marks an empty document at -1; report such errors at 1:1.
+    err->line = std::max(1, f.mark.line + 1);
+    err->column = std::max(1, f.mark.column + 1);
     err->key = f.key;
     err->message = f.message;
-  } catch (const YAML::BadFile&) {
-    err->message = "cannot read the file";
   } catch (const YAML::Exception& e) {
-    err->line = e.mark.line + 1;
-    err->column = e.mark.column + 1;
+    err->line = std::max(1, e.mark.line + 1);
+    err->column = std::max(1, e.mark.column + 1);
     err->message = "YAML: " + e.msg;
   }
   return std::nullopt;

@@ -97,8 +97,12 @@ struct ScenarioError {
   std::string Format() const;
 };
 
-/// Parses and checks a scenario. On error returns nullopt and fills `err`.
+/// Parses and checks a scenario file. On error returns nullopt and fills `err`.
 [[nodiscard]] std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err);
+
+/// The same from text; `name` stands for the file in messages. Refuses text that is not
+/// UTF-8 or larger than 4 MiB before parsing.
+[[nodiscard]] std::optional<Scenario> LoadScenarioText(const std::string& text, const std::string& name, ScenarioError* err);
 
 /// Control positions at time t: `base` (the initial settings as events have changed them)
 /// plus every scheduled input.

@@ -1,0 +1,1 @@
+simulation: {duration_s: 10}

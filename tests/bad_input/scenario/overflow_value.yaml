@@ -1,0 +1,2 @@
+initial:
+  trim: {altitude_ft: 1e400, mach: 0.4}

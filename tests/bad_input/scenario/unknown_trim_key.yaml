@@ -1,0 +1,2 @@
+initial:
+  trim: {altitude_ft: 20000, mach: 0.4, flap_deg: 0}

@@ -1,0 +1,2 @@
+initial:
+  trim: {altitude_m: 6000, mach: 0.4}
