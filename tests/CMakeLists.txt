@@ -79,8 +79,11 @@ target_compile_definitions(b720_bench PRIVATE B720_TABLES_DIR="${PROJECT_SOURCE_
                                               B720_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
 add_custom_target(bench COMMAND $<TARGET_FILE:b720_bench> DEPENDS b720_bench USES_TERMINAL)
 
-# Heap allocations per step (its own executable: it replaces the global operator new).
-add_executable(allocation_test runtime/sim/allocation_test.cc)
-target_link_libraries(allocation_test PRIVATE b720_sim GTest::gtest_main)
-target_compile_definitions(allocation_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-gtest_discover_tests(allocation_test DISCOVERY_MODE PRE_TEST)
+# Heap allocations per step (its own executable: it replaces the global operator new, which
+# the sanitizer builds leave to ASan, so it runs in the normal build only).
+if(NOT B720_SANITIZE)
+  add_executable(allocation_test runtime/sim/allocation_test.cc)
+  target_link_libraries(allocation_test PRIVATE b720_sim GTest::gtest_main)
+  target_compile_definitions(allocation_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+  gtest_discover_tests(allocation_test DISCOVERY_MODE PRE_TEST)
+endif()

@@ -67,3 +67,17 @@ def test_deeply_nested_scenario_is_refused(tmp_path):
     assert r.returncode == 2, r.stderr[-500:]
     assert "deep.yaml:" in r.stderr and "error" in r.stderr
     assert_nothing_written(tmp_path, "deep")
+
+
+def test_output_does_not_depend_on_locale_environment_or_path(tmp_path):
+    (tmp_path / "s.yaml").write_text(
+        "initial:\n  trim: {altitude_ft: 20000, mach: 0.4}\nsimulation: {duration_s: 3, output_rate_hz: 100}\n"
+        "inputs:\n  - {channel: rudder_deg, shape: doublet, start_s: 0.5, duration_s: 1, amplitude: 2}\n")
+    outs = []
+    for env_locale, out in (("C", "a.csv"), ("de_DE.UTF-8", "sub_b.csv"), ("fr_FR.UTF-8", "c.csv")):
+        env = dict(os.environ, LC_ALL=env_locale, LANG=env_locale, LC_NUMERIC=env_locale)
+        r = subprocess.run([B720, "run", "s.yaml", "-o", out], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=60)
+        assert r.returncode == 0, r.stderr
+        outs.append((tmp_path / out).read_bytes())
+    assert outs[0] == outs[1] == outs[2]
+    assert b"," in outs[0].splitlines()[1] and b"0.4" in outs[0]  # '.' decimals, ',' separators
