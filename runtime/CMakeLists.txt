@@ -8,6 +8,9 @@ add_library(b720_model STATIC
   src/eom/aircraft_model.cc)
 target_include_directories(b720_model PUBLIC include)
 target_link_libraries(b720_model PUBLIC b720_tables)
+# One translation unit for the per-derivative code, so the aero, engine, flight-control and
+# EOM files inline into each other (IEEE semantics unchanged: no fast-math, no reassociation).
+set_target_properties(b720_model PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
 add_library(b720_sim STATIC
   src/sim/integrator.cc
