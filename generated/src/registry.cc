@@ -56,7 +56,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{145, 20, 128};
+  return ProvenanceCounts{145, 20, 130};
 }
 
 }  // namespace b720::tables

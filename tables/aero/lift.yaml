@@ -222,3 +222,15 @@ entries:
       - [-0.05775, -0.06006, -0.06237]
       - [-0.06825, -0.07098, -0.07371]
       - [-0.075, -0.078, -0.081]
+
+  - id: airbrake_flaps_down_start
+    kind: constant
+    doc: >-
+      Flap angle at which the flaps-down airbrake data (Figures 9, 12, 16) begin. Between flaps up
+      and this angle the airbrake increments blend linearly from the flaps-up data.
+    source: {document: b720b-model-report, figure: "9, 12, 16", text: "Linear interpolation may be assumed between the flaps up and the flaps down conditions"}
+    provenance: estimated
+    basis: The flaps-down figures are lost; their estimates are drawn for flaps 30, 40 and 50 deg (the report's flap settings), so the blend ends at 30 deg.
+    reference: report PITCHING MOMENT CHARACTERISTICS (dCm_A/B text)
+    value: 30.0
+    unit: deg

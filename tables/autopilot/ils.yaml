@@ -78,3 +78,12 @@ entries:
     reference: "public-facts.md section 5 (AIM 1-1-9: inner marker at the Cat II decision height)"
     value: 1000.0
     unit: ft
+  - id: receiver_full_scale_dots
+    kind: constant
+    doc: Receiver output at full-scale deviation (the indicator's dots); outputs are clipped there.
+    source: {document: b720b-model-report, figure: 68}
+    provenance: estimated
+    basis: Two dots each side of centre on ILS indicators; the localizer and glide-slope full scales above are given at two dots.
+    reference: public-facts.md section 5 (+/-2 dots = +/-700 ft at the threshold; 0.35 deg per dot on the glide slope)
+    value: 2.0
+    unit: "1"

@@ -84,6 +84,10 @@ constexpr RegistryEntry kEntries[] = {
      "Figure 9", "tables/aero/lift.yaml", "Lift increment of either airbrake with flaps down (double for both at the same angle).",
      std::span<const RegistryInput>(kDclAirbrakeFlapsDownIn),
      [](const double* a) { return aero::DclAirbrakeFlapsDown(a[0], a[1]); }},
+    {"airbrake_flaps_down_start", "constant", "b720::tables::aero::kAirbrakeFlapsDownStartDeg", "deg", "estimated",
+     "Figure 9, 12, 16; Text Linear interpolation may be assumed between the flaps up and the flaps down conditions", "tables/aero/lift.yaml", "Flap angle at which the flaps-down airbrake data (Figures 9, 12, 16) begin. Between flaps up and this angle the airbrake increments blend linearly from the flaps-up data.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return aero::kAirbrakeFlapsDownStartDeg; }},
 };
 
 }  // namespace

@@ -45,6 +45,10 @@ constexpr RegistryEntry kEntries[] = {
      "Section FLARE MODE; Text upon crossing the inner marker", "tables/autopilot/ils.yaml", "Inner marker distance from the threshold (flare initiation, report FLARE MODE).",
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kInnerMarkerDistanceFt; }},
+    {"receiver_full_scale_dots", "constant", "b720::tables::autopilot::kReceiverFullScaleDots", "1", "estimated",
+     "Figure 68", "tables/autopilot/ils.yaml", "Receiver output at full-scale deviation (the indicator's dots); outputs are clipped there.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kReceiverFullScaleDots; }},
 };
 
 }  // namespace

@@ -359,3 +359,8 @@ TEST(LiftCheckPoints, DclAirbrakeFlapsDown) {
   ExpectClose(DclAirbrakeFlapsDown(35.0, 25.0), -0.050625);
   ExpectClose(DclAirbrakeFlapsDown(35.0, 55.0), -0.054675);
 }
+
+TEST(LiftCheckPoints, AirbrakeFlapsDownStart) {
+  using namespace b720::tables::aero;
+  ExpectClose(kAirbrakeFlapsDownStartDeg, 30.0);
+}

@@ -58,3 +58,8 @@ TEST(IlsCheckPoints, InnerMarkerDistance) {
   using namespace b720::tables::autopilot;
   ExpectClose(kInnerMarkerDistanceFt, 1000.0);
 }
+
+TEST(IlsCheckPoints, ReceiverFullScaleDots) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kReceiverFullScaleDots, 2.0);
+}

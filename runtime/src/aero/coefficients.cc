@@ -18,12 +18,9 @@ namespace {
 namespace t = b720::tables::aero;
 namespace tc = b720::tables::common;
 
-// Figures 9, 12 and 16 (flaps down) start at flaps 30; the report allows linear
-// interpolation between the flaps-up and flaps-down airbrake data.
-constexpr double kFlapsDownDataStartDeg = 30.0;
-
+// The report allows linear interpolation between the flaps-up and flaps-down airbrake data.
 double FlapsDownWeight(double flap_deg) noexcept {
-  const double w = flap_deg / kFlapsDownDataStartDeg;
+  const double w = flap_deg / t::kAirbrakeFlapsDownStartDeg;
   return w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);
 }
 

@@ -26,8 +26,9 @@ IlsSignals Compute(const Runway& rwy, double north_ft, double east_ft, double h_
   s.range_to_gs_ft = std::hypot(ti::kGlideslopeAntennaPastThresholdFt - s.along_ft, s.cross_ft);
   s.gs_error_deg = RadToDeg(std::atan2(s.height_ft, s.range_to_gs_ft)) - ti::kGlideslopeAngleDeg;
   auto dots = [](double err, double fs) {
-    const double d = 2.0 * err / fs;
-    return d > 2.0 ? 2.0 : (d < -2.0 ? -2.0 : d);
+    const double full = ti::kReceiverFullScaleDots;
+    const double d = full * err / fs;
+    return d > full ? full : (d < -full ? -full : d);
   };
   s.loc_dots = dots(s.loc_error_deg, s.loc_full_scale_deg);
   s.gs_dots = dots(s.gs_error_deg, ti::kGlideslopeFullScaleDeg);

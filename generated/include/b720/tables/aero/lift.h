@@ -237,4 +237,8 @@ inline constexpr double kClElevatorPerDeg = 0.0042;
   return DclAirbrakeFlapsDownAt(LocateUniform<7>(airbrake_deg, detail_lift::kDclAirbrakeFlapsDownAxis0, 0.0, 0.1), LocateUniform<3>(flap_deg, detail_lift::kDclAirbrakeFlapsDownAxis1, 30.0, 0.1));
 }
 
+/// Flap angle at which the flaps-down airbrake data (Figures 9, 12, 16) begin. Between flaps up and this angle the airbrake increments blend linearly from the flaps-up data. [deg]
+/// Figure 9, 12, 16; Text Linear interpolation may be assumed between the flaps up and the flaps down conditions (estimated)
+inline constexpr double kAirbrakeFlapsDownStartDeg = 30.0;
+
 }  // namespace b720::tables::aero

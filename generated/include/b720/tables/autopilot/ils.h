@@ -50,4 +50,8 @@ inline constexpr double kMiddleMarkerDistanceFt = 3500.0;
 /// Section FLARE MODE; Text upon crossing the inner marker (estimated)
 inline constexpr double kInnerMarkerDistanceFt = 1000.0;
 
+/// Receiver output at full-scale deviation (the indicator's dots); outputs are clipped there. [1]
+/// Figure 68 (estimated)
+inline constexpr double kReceiverFullScaleDots = 2.0;
+
 }  // namespace b720::tables::autopilot
