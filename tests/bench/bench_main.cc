@@ -28,6 +28,7 @@
 #include "b720/tables/aero/lift.h"
 #include "b720/tables/aero/pitch.h"
 #include "b720/tables/atmosphere/atmosphere.h"
+#include "../common/reference_conditions.h"
 #include "generic_table.h"
 
 namespace {
@@ -123,18 +124,7 @@ void BM_GeneratedFormula_AtmospherePressure(benchmark::State& st) {
 }
 
 sim::TrimResult TrimAt(bool approach) {
-  sim::TrimRequest r;
-  if (approach) {
-    r.altitude_ft = 1500.0;
-    r.keas = 140.0;
-    r.flaps_deg = 50.0;
-    r.gear_down = true;
-    r.gamma_deg = -3.0;
-  } else {
-    r.altitude_ft = 20000.0;
-    r.mach = 0.4;
-  }
-  return sim::Trim(r);
+  return sim::Trim(approach ? b720::testing::ApproachTrim() : b720::testing::CruiseTrim());
 }
 
 void BM_Derivative(benchmark::State& st) {

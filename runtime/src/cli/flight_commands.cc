@@ -181,7 +181,7 @@ int RunMargins(TrimArgs& a) {
     return 1;
   }
   const Linearization lin = Linearize(r.x, r.u, a.req.env);
-  const auto ms = AutopilotMargins(lin, r.x[kV]);
+  const auto ms = AutopilotMargins(lin);
   if (a.json) {
     JsonWriter j;
     j.BeginObject().Key("loops").BeginArray();

@@ -18,13 +18,4 @@ double ThrustRate(double thrust_lbf, double commanded_lbf, double full_lbf) noex
   return (commanded_lbf - thrust_lbf) / tau_s;
 }
 
-double ThrottleForThrust(double thrust_lbf, double mach, double h_ft) noexcept {
-  double lo = 0.0, hi = 1.0;
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (CommandedThrust(mid, mach, h_ft) < thrust_lbf ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 }  // namespace b720::engine

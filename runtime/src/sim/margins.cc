@@ -138,9 +138,8 @@ LoopMargins Analyse(const Loop& l) {
 
 }  // namespace
 
-std::vector<LoopMargins> AutopilotMargins(const Linearization& lin, double v_fps) {
+std::vector<LoopMargins> AutopilotMargins(const Linearization& lin) {
   namespace tc = b720::tables::controls;
-  (void)v_fps;
   const double ge = tc::kElevatorPerServoDegPerDeg, ga = tc::kAileronPerServoDegPerDeg, gr = tc::kRudderPerServoDegPerDeg;
   std::vector<LoopMargins> out;
   const std::vector<int> kLon = {kV, kAlpha, kQ, kTheta, kH, kThrust1, kThrust2, kThrust3, kThrust4};

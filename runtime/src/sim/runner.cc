@@ -115,7 +115,7 @@ class Crew {
     for (std::size_t i = 0; i < sc_.events.size(); ++i) {
       if (fired_[i] || !Holds(sc_.events[i].when, t, x, il)) continue;
       fired_[i] = true;
-      for (const auto& a : sc_.events[i].actions) Apply(a, s, x, y);
+      for (const auto& a : sc_.events[i].actions) Apply(a, s);
     }
     if (ap_.pitch_engaged() || ap_.roll_engaged() || ap_.yaw_engaged()) {
       const autopilot::ServoCommands c = ap_.Update(s, dt);
@@ -150,7 +150,7 @@ class Crew {
     return false;
   }
 
-  void Apply(const EventAction& a, const autopilot::Sensors& s, const StateVector& x, const Outputs& y) {
+  void Apply(const EventAction& a, const autopilot::Sensors& s) {
     using K = EventAction;
     std::string what;
     switch (a.kind) {
@@ -192,8 +192,6 @@ class Crew {
       case K::kPedal: base_.pedal_in = a.value; what = "pedal " + FormatNumber(a.value) + " in"; break;
       case K::kStabilizer: base_.stabilizer_cmd_deg = a.value; what = "stabilizer trim to " + FormatNumber(a.value); break;
     }
-    (void)x;
-    (void)y;
     log_.push_back(autopilot::ModeEvent{s.t_s, what});
   }
 

@@ -12,6 +12,7 @@
 #include "b720/sim/trim.h"
 #include "b720/tables/aircraft/aircraft.h"
 #include "b720/units.h"
+#include "../../common/reference_conditions.h"
 
 namespace {
 
@@ -41,9 +42,7 @@ TEST(PhysicsTest, BallisticWithAeroAndThrustOff) {
 }
 
 TEST(PhysicsTest, PositiveAileronRollsRight) {
-  TrimRequest r;
-  r.altitude_ft = 20000.0;
-  r.mach = 0.4;
+  const TrimRequest r = b720::testing::CruiseTrim();
   const TrimResult t = Trim(r);
   ASSERT_TRUE(t.converged);
   Controls u = t.u;
@@ -62,12 +61,7 @@ TEST(PhysicsTest, PositiveAileronRollsRight) {
 }
 
 TEST(PhysicsTest, SymmetricInputsExciteNoLateralMotion) {
-  TrimRequest r;
-  r.altitude_ft = 1500.0;
-  r.keas = 140.0;
-  r.flaps_deg = 50.0;
-  r.gear_down = true;
-  r.gamma_deg = -3.0;
+  const TrimRequest r = b720::testing::ApproachTrim();
   const TrimResult t = Trim(r);
   ASSERT_TRUE(t.converged);
   StateVector x = t.x;

@@ -15,6 +15,7 @@
 #include "b720/tables/controls/aileron.h"
 #include "b720/tables/controls/elevator.h"
 #include "b720/units.h"
+#include "../../common/reference_conditions.h"
 
 namespace {
 
@@ -43,12 +44,7 @@ TEST(FlightControlsTest, ElevatorFloatsToTheSpringTabEquilibrium) {
 }
 
 TEST(FlightControlsTest, CockpitTrimHoldsTheDirectTrim) {
-  b720::sim::TrimRequest r;
-  r.altitude_ft = 1500.0;
-  r.keas = 140.0;
-  r.flaps_deg = 50.0;
-  r.gear_down = true;
-  r.gamma_deg = -3.0;
+  const b720::sim::TrimRequest r = b720::testing::ApproachTrim();
   const auto t = b720::sim::Trim(r);
   ASSERT_TRUE(t.converged);
   StateVector x = t.x;

@@ -14,6 +14,7 @@
 #include "b720/sim/runner.h"
 #include "b720/sim/scenario.h"
 #include "b720/sim/trim.h"
+#include "../../common/reference_conditions.h"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -32,12 +33,7 @@ namespace {
 using namespace b720;
 
 TEST(AllocationTest, Rk4StepOfTheFullModelAllocatesNothing) {
-  sim::TrimRequest r;
-  r.altitude_ft = 1500.0;
-  r.keas = 140.0;
-  r.flaps_deg = 50.0;
-  r.gear_down = true;
-  r.gamma_deg = -3.0;
+  const sim::TrimRequest r = b720::testing::ApproachTrim();
   const auto t = sim::Trim(r);
   ASSERT_TRUE(t.converged);
   eom::StateVector x = t.x;

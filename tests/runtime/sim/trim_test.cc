@@ -13,6 +13,7 @@
 #include "b720/sim/integrator.h"
 #include "b720/tables/aircraft/aircraft.h"
 #include "b720/units.h"
+#include "../../common/reference_conditions.h"
 
 namespace {
 
@@ -21,22 +22,8 @@ using namespace b720::eom;
 using b720::units::DegToRad;
 using b720::units::RadToDeg;
 
-TrimRequest Cruise() {
-  TrimRequest r;
-  r.altitude_ft = 20000.0;
-  r.mach = 0.4;
-  return r;
-}
-
-TrimRequest Approach() {
-  TrimRequest r;
-  r.altitude_ft = 1500.0;
-  r.keas = 140.0;
-  r.flaps_deg = 50.0;
-  r.gear_down = true;
-  r.gamma_deg = -3.0;
-  return r;
-}
+TrimRequest Cruise() { return b720::testing::CruiseTrim(); }
+TrimRequest Approach() { return b720::testing::ApproachTrim(); }
 
 TEST(TrimTest, CruiseConverges) {
   const TrimResult t = Trim(Cruise());

@@ -12,7 +12,4 @@ namespace b720::engine {
 /// d(thrust)/dt [lbf/s] toward the commanded thrust; `full_lbf` is CommandedThrust(1, M, h).
 [[nodiscard]] double ThrustRate(double thrust_lbf, double commanded_lbf, double full_lbf) noexcept;
 
-/// Throttle that gives `thrust_lbf` in steady state (inverse of CommandedThrust, bisection).
-[[nodiscard]] double ThrottleForThrust(double thrust_lbf, double mach, double h_ft) noexcept;
-
 }  // namespace b720::engine

@@ -26,6 +26,6 @@ struct LoopMargins {
 };
 
 /// Margins of pitch attitude, ALT HOLD (outer), roll attitude, heading hold (outer) and the yaw damper.
-[[nodiscard]] std::vector<LoopMargins> AutopilotMargins(const Linearization& lin, double v_fps);
+[[nodiscard]] std::vector<LoopMargins> AutopilotMargins(const Linearization& lin);
 
 }  // namespace b720::sim
