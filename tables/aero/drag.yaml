@@ -136,7 +136,7 @@ entries:
       breaks the column's trend (.0165 at CL .6, .0415 at 60 deg); it is kept as printed.
     output: {name: dc_d_ab, unit: "1"}
     axes:
-      - {name: airbrake, unit: deg, breakpoints: [0.0, 20.0, 40.0, 60.0], extrapolation: clamp}
+      - {ref: airbrake_four, extrapolation: clamp}
       - {name: c_l, unit: "1", breakpoints: [0.0, 0.2, 0.4, 0.6, 0.8], extrapolation: clamp}
     data:
       - [0, 0, 0, 0, 0]
@@ -157,8 +157,8 @@ entries:
     reference: report Table 13; public-facts.md section 4
     output: {name: dc_d_ab, unit: "1"}
     axes:
-      - {name: airbrake, unit: deg, breakpoints: [0.0, 20.0, 40.0, 60.0], extrapolation: clamp}
-      - {name: flap, unit: deg, breakpoints: [30.0, 40.0, 50.0], extrapolation: clamp}
+      - {ref: airbrake_four, extrapolation: clamp}
+      - {ref: flap_down_three, extrapolation: clamp}
     data:
       - [0.0, 0.0, 0.0]
       - [0.01, 0.0105, 0.011]

@@ -216,9 +216,9 @@ entries:
       Figures 7-9, 14-16 captions
     output: {name: dc_m_ab, unit: "1"}
     axes:
-      - {name: airbrake, unit: deg, breakpoints: [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0], extrapolation: clamp}
-      - {name: mach, unit: "1", breakpoints: [0.2, 0.3, 0.4], extrapolation: clamp}
-      - {name: h, unit: ft, breakpoints: [0.0, 10000.0, 20000.0], extrapolation: clamp}
+      - {ref: airbrake_seven, extrapolation: clamp}
+      - {ref: mach_airbrake, extrapolation: clamp}
+      - {ref: altitude_table11, extrapolation: clamp}
     data:
       - 
         - [-0.0, -0.0, -0.0]
@@ -266,9 +266,9 @@ entries:
       Figures 7-9, 14-16 captions
     output: {name: dc_m_ab, unit: "1"}
     axes:
-      - {name: airbrake, unit: deg, breakpoints: [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0], extrapolation: clamp}
-      - {name: mach, unit: "1", breakpoints: [0.2, 0.3, 0.4], extrapolation: clamp}
-      - {name: h, unit: ft, breakpoints: [0.0, 10000.0, 20000.0], extrapolation: clamp}
+      - {ref: airbrake_seven, extrapolation: clamp}
+      - {ref: mach_airbrake, extrapolation: clamp}
+      - {ref: altitude_table11, extrapolation: clamp}
     data:
       - 
         - [0.0, 0.0, 0.0]
@@ -314,7 +314,7 @@ entries:
       Figures 7-9, 14-16 captions
     output: {name: dc_m_ab, unit: "1"}
     axes:
-      - {name: airbrake, unit: deg, breakpoints: [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0], extrapolation: clamp}
+      - {ref: airbrake_seven, extrapolation: clamp}
     data: [-0.0, -0.0024, -0.007, -0.0116, -0.0154, -0.0182, -0.02]
 
   - id: dcm_gear

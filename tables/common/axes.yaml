@@ -113,3 +113,67 @@ entries:
     name: gear
     unit: "1"
     breakpoints: [0.0, 1.0]
+
+  - id: airbrake_seven
+    kind: axis
+    doc: Airbrake angles of the lift and pitching-moment increment estimates (Figures 7-9, 14-16), every 10 deg to the 60 deg stop.
+    source: {document: b720b-model-report, figure: "7, 8, 9, 14, 15, 16"}
+    provenance: estimated
+    basis: Every 10 deg from stowed to the 60 deg stop; the charts themselves are lost.
+    reference: b720b-model-report Tables 4 and 6 (variables required for programming)
+    name: airbrake
+    unit: deg
+    breakpoints: [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0]
+
+  - id: mach_airbrake
+    kind: axis
+    doc: Mach breakpoints of the flaps-up airbrake lift and pitching-moment estimates (Figures 7, 8, 14, 15).
+    source: {document: b720b-model-report, figure: "7, 8, 14, 15"}
+    provenance: estimated
+    basis: The speed-brake speed range of the model (Mach .2 to its .4 limit) in two steps.
+    reference: b720b-model-report DEFINITION OF FLIGHT REGIME
+    name: mach
+    unit: "1"
+    breakpoints: [0.2, 0.3, 0.4]
+
+  - id: airbrake_four
+    kind: axis
+    doc: Airbrake angles of Table 13 (with the stowed row) and of the spoiler-mixing estimates (Figures 12, 49).
+    source: {document: b720b-model-report, table: 13, figure: "12, 49"}
+    provenance: report
+    name: airbrake
+    unit: deg
+    breakpoints: [0.0, 20.0, 40.0, 60.0]
+
+  - id: spoiler_wheel
+    kind: axis
+    doc: Wheel-magnitude breakpoints of the spoiler estimates (Figures 48 and 49), the 10 deg dead band and then the ramp to 100 deg.
+    source: {document: b720b-model-report, figure: "48, 49"}
+    provenance: estimated
+    basis: Dead band to 10 deg wheel, a knee at 50 deg, full wheel at 100 deg (Figure 48 caption).
+    reference: report Figure 48 caption
+    name: wheel
+    unit: deg
+    breakpoints: [0.0, 10.0, 50.0, 100.0]
+
+  - id: throttle_six
+    kind: axis
+    doc: Throttle breakpoints of the net-thrust estimate (Figure 31), 0 idle to 1 take-off every .2.
+    source: {document: b720b-model-report, figure: 31}
+    provenance: estimated
+    basis: Every .2 of throttle travel; enough to follow the throttle^1.4 shape of the estimate.
+    reference: public-facts.md section 3
+    name: throttle
+    unit: "1"
+    breakpoints: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0]
+
+  - id: flap_down_three
+    kind: axis
+    doc: Flap angles of the flaps-down airbrake lift and drag estimates (Figures 9 and 12), 30 to 50 deg.
+    source: {document: b720b-model-report, figure: "9, 12"}
+    provenance: estimated
+    basis: The flaps-down detents 30, 40 and 50 deg, where the report gives flaps-down airbrake data.
+    reference: b720b-model-report Tables 4 and 5 (flaps-down airbrake increments)
+    name: flap
+    unit: deg
+    breakpoints: [30.0, 40.0, 50.0]

@@ -37,7 +37,7 @@ entries:
     reference: report Figure 48 caption
     output: {name: spoiler, unit: deg}
     axes:
-      - {name: wheel, unit: deg, breakpoints: [0.0, 10.0, 50.0, 100.0], extrapolation: clamp}
+      - {ref: spoiler_wheel, extrapolation: clamp}
     data: [0.0, 0.0, 17.7778, 40.0]
 
   - id: spoiler_up_wing_with_airbrake
@@ -52,8 +52,8 @@ entries:
     reference: report LATERAL CONTROL SYSTEM text
     output: {name: spoiler, unit: deg}
     axes:
-      - {name: wheel, unit: deg, breakpoints: [0.0, 10.0, 50.0, 100.0], extrapolation: clamp}
-      - {name: airbrake, unit: deg, breakpoints: [0.0, 20.0, 40.0, 60.0], extrapolation: clamp}
+      - {ref: spoiler_wheel, extrapolation: clamp}
+      - {ref: airbrake_four, extrapolation: clamp}
     data:
       - [0.0, 20.0, 40.0, 60.0]
       - [0.0, 20.0, 40.0, 60.0]
@@ -72,8 +72,8 @@ entries:
     reference: report LATERAL CONTROL SYSTEM text
     output: {name: spoiler, unit: deg}
     axes:
-      - {name: wheel, unit: deg, breakpoints: [0.0, 10.0, 50.0, 100.0], extrapolation: clamp}
-      - {name: airbrake, unit: deg, breakpoints: [0.0, 20.0, 40.0, 60.0], extrapolation: clamp}
+      - {ref: spoiler_wheel, extrapolation: clamp}
+      - {ref: airbrake_four, extrapolation: clamp}
     data:
       - [0.0, 20.0, 40.0, 60.0]
       - [0.0, 20.0, 40.0, 60.0]

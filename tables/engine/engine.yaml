@@ -20,9 +20,9 @@ entries:
       continuous; Aeromatic JT3D-3 lapse table, idle N1 30 / N2 60 percent; JT8D data table format)
     output: {name: thrust, unit: lbf}
     axes:
-      - {name: throttle, unit: "1", breakpoints: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0], extrapolation: clamp}
-      - {name: mach, unit: "1", breakpoints: [0.0, 0.2, 0.4], extrapolation: clamp}
-      - {name: h, unit: ft, breakpoints: [0.0, 10000.0, 20000.0], extrapolation: clamp}
+      - {ref: throttle_six, extrapolation: clamp}
+      - {ref: mach_table11, extrapolation: clamp}
+      - {ref: altitude_table11, extrapolation: clamp}
     data:
       - 
         - [900.0, 664.65, 479.52]
@@ -126,7 +126,7 @@ entries:
     output: {name: fuel_flow, unit: lbph}
     axes:
       - {name: thrust, unit: lbf, breakpoints: [0.0, 4000.0, 8000.0, 12000.0, 17000.0], extrapolation: linear}
-      - {name: mach, unit: "1", breakpoints: [0.0, 0.2, 0.4], extrapolation: clamp}
+      - {ref: mach_table11, extrapolation: clamp}
     data:
       - [600.0, 600.0, 600.0]
       - [2800.0, 3080.0, 3360.0]

@@ -19,6 +19,7 @@
 #include <benchmark/benchmark.h>
 
 #include "b720/eom/aircraft_model.h"
+#include "b720/fcs/flight_controls.h"
 #include "b720/sim/integrator.h"
 #include "b720/sim/runner.h"
 #include "b720/sim/scenario.h"
@@ -28,6 +29,7 @@
 #include "b720/tables/aero/lift.h"
 #include "b720/tables/aero/pitch.h"
 #include "b720/tables/atmosphere/atmosphere.h"
+#include "b720/units.h"
 #include "../common/reference_conditions.h"
 #include "generic_table.h"
 
@@ -127,34 +129,49 @@ sim::TrimResult TrimAt(bool approach) {
   return sim::Trim(approach ? b720::testing::ApproachTrim() : b720::testing::CruiseTrim());
 }
 
+/// The full model as a run flies it: cockpit controls, so the spring-tab surfaces, the rudder
+/// PCU and the three autopilot servos are states with their own dynamics (the direct-surface
+/// mode a trim uses skips all of that and would flatter the figures).
+struct FullModel {
+  eom::StateVector x;
+  eom::Controls u;
+};
+FullModel FullModelAt(bool approach) {
+  const sim::TrimResult t = TrimAt(approach);
+  FullModel m{t.x, t.u};
+  const fcs::FlightCondition fc{t.y.qbar_psf, t.y.ve_kt, units::RadToDeg(t.x[eom::kAlpha]), units::RadToDeg(t.x[eom::kBeta]),
+                                units::RadToDeg(t.x[eom::kP]), units::RadToDeg(t.x[eom::kR])};
+  fcs::CockpitFromSurfaces(fc, &m.x, &m.u);
+  return m;
+}
+
 void BM_Derivative(benchmark::State& st) {
-  const auto t = TrimAt(st.range(0) == 1);
+  const FullModel m = FullModelAt(st.range(0) == 1);
   eom::StateVector d;
-  eom::Controls u = t.u;
   const eom::Environment env{};
   for (auto _ : st) {
-    eom::Derivatives(t.x, u, env, eom::ModelOptions{}, &d, nullptr);
+    eom::Derivatives(m.x, m.u, env, eom::ModelOptions{}, &d, nullptr);
     benchmark::DoNotOptimize(d);
   }
-  st.SetLabel(st.range(0) == 1 ? "approach" : "cruise");
+  st.SetLabel(st.range(0) == 1 ? "approach, cockpit controls" : "cruise, cockpit controls");
 }
 
 void BM_Rk4Step(benchmark::State& st) {
-  const auto t = TrimAt(st.range(0) == 1);
-  eom::StateVector x = t.x;
+  const FullModel m = FullModelAt(st.range(0) == 1);
+  eom::StateVector x = m.x;
   const eom::Environment env{};
-  auto f = [&](double, const eom::StateVector& s, eom::StateVector* d) { eom::Derivatives(s, t.u, env, eom::ModelOptions{}, d, nullptr); };
+  auto f = [&](double, const eom::StateVector& s, eom::StateVector* d) { eom::Derivatives(s, m.u, env, eom::ModelOptions{}, d, nullptr); };
   double time = 0.0;
   for (auto _ : st) {
     sim::Step(sim::Method::kRk4, f, time, 0.01, &x);
     time += 0.01;
     benchmark::DoNotOptimize(x);
     if (time > 100.0) {  // stay near the trim point
-      x = t.x;
+      x = m.x;
       time = 0.0;
     }
   }
-  st.SetLabel(st.range(0) == 1 ? "approach" : "cruise");
+  st.SetLabel(st.range(0) == 1 ? "approach, cockpit controls" : "cruise, cockpit controls");
 }
 
 sim::Scenario ApproachScenario(double output_rate_hz) {

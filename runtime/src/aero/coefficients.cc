@@ -29,44 +29,60 @@ constexpr double kCgShiftOverChord = 0.25 - tables::aircraft::kCgPosition;
 
 }  // namespace
 
-ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept {
-  // Shared axes are located once and reused by every table on them (prelookup).
-  const tables::Index mach_t11 = tc::LocateMachTable11(in.mach);
-  const tables::Index h_t11 = tc::LocateAltitudeTable11(in.h_ft);
-  const tables::Index flap3 = tc::LocateFlapThree(in.flap_deg);
+AxisPositions LocateAxes(const AeroInput& in) noexcept {
+  AxisPositions ax{};
+  ax.mach_t11 = tc::LocateMachTable11(in.mach);
+  ax.h_t11 = tc::LocateAltitudeTable11(in.h_ft);
+  ax.flap3 = tc::LocateFlapThree(in.flap_deg);
+  ax.flap5 = tc::LocateFlapFive(in.flap_deg);
+  ax.flap_down3 = tc::LocateFlapDownThree(in.flap_deg);
+  ax.le_flap = tc::LocateLeFlapPosition(in.le_flap);
+  ax.airbrake_in = tc::LocateAirbrakeSeven(in.airbrake_inboard_deg);
+  ax.airbrake_out = tc::LocateAirbrakeSeven(in.airbrake_outboard_deg);
+  return ax;
+}
+
+ForceCoefficients ComputeForceCoefficients(const AeroInput& in, AxisPositions* axp) noexcept {
+  AxisPositions& ax = *axp;
   const double w_down = FlapsDownWeight(in.flap_deg);
 
   // Lift, Table 4.
-  double c_l = t::ClBasic(in.alpha_deg, in.flap_deg) + t::Dcl0MachAltitudeAt(mach_t11, h_t11) +
-               t::DclaMachAltitudeAt(mach_t11, h_t11) * in.alpha_deg +
+  double c_l = t::ClBasic(in.alpha_deg, in.flap_deg) + t::Dcl0MachAltitudeAt(ax.mach_t11, ax.h_t11) +
+               t::DclaMachAltitudeAt(ax.mach_t11, ax.h_t11) * in.alpha_deg +
                t::kClStabilizerPerDeg * (in.stabilizer_deg - t::kStabilizerReferenceDeg) +
                t::kClElevatorPerDeg * in.elevator_deg + t::DclGroundEffect(in.k_ground, in.flap_deg, in.alpha_deg);
-  // Airbrake increments are zero at zero deflection (AirbrakeTablesTest checks it), so they
-  // are only looked up when a brake is out, and each flap condition only when it has weight.
-  const bool brakes = in.airbrake_inboard_deg > 0.0 || in.airbrake_outboard_deg > 0.0;
-  const bool up = brakes && w_down < 1.0, down = brakes && w_down > 0.0;
+  // Airbrake increments are zero at zero deflection (ZeroIncrementTest checks it), so each
+  // brake's tables are looked up only when it is out, and each flap condition only when it
+  // has weight.
+  const bool ab_in = in.airbrake_inboard_deg > 0.0, ab_out = in.airbrake_outboard_deg > 0.0;
+  const bool up = (ab_in || ab_out) && w_down < 1.0, down = (ab_in || ab_out) && w_down > 0.0;
+  const tables::Index mach_ab = up ? tc::LocateMachAirbrake(in.mach) : tables::Index{};
   if (up) {
-    c_l += (1.0 - w_down) * (t::DclAirbrakeInboardFlapsUp(in.airbrake_inboard_deg, in.mach, in.h_ft) +
-                             t::DclAirbrakeOutboardFlapsUp(in.airbrake_outboard_deg, in.mach, in.h_ft));
+    c_l += (1.0 - w_down) * ((ab_in ? t::DclAirbrakeInboardFlapsUpAt(ax.airbrake_in, mach_ab, ax.h_t11) : 0.0) +
+                             (ab_out ? t::DclAirbrakeOutboardFlapsUpAt(ax.airbrake_out, mach_ab, ax.h_t11) : 0.0));
   }
   if (down) {
-    c_l += w_down * (t::DclAirbrakeFlapsDown(in.airbrake_inboard_deg, in.flap_deg) + t::DclAirbrakeFlapsDown(in.airbrake_outboard_deg, in.flap_deg));
+    c_l += w_down * ((ab_in ? t::DclAirbrakeFlapsDownAt(ax.airbrake_in, ax.flap_down3) : 0.0) +
+                     (ab_out ? t::DclAirbrakeFlapsDownAt(ax.airbrake_out, ax.flap_down3) : 0.0));
   }
 
   // Drag, Table 5. Table 14 is given for right rudder only; mirror it for left rudder.
   const double beta_for_table = in.rudder_deg >= 0.0 ? in.beta_deg : -in.beta_deg;
-  const double dcd_ab_up = up ? t::DcdAirbrakeFlapsUp(in.airbrake_inboard_deg, c_l) + t::DcdAirbrakeFlapsUp(in.airbrake_outboard_deg, c_l) : 0.0;
-  const double dcd_ab_down = down ? t::DcdAirbrakeFlapsDown(in.airbrake_inboard_deg, in.flap_deg) +
-                                        t::DcdAirbrakeFlapsDown(in.airbrake_outboard_deg, in.flap_deg)
-                                  : 0.0;
+  const double dcd_ab_up = up ? (ab_in ? t::DcdAirbrakeFlapsUp(in.airbrake_inboard_deg, c_l) : 0.0) +
+                                     (ab_out ? t::DcdAirbrakeFlapsUp(in.airbrake_outboard_deg, c_l) : 0.0)
+                                : 0.0;
+  const double dcd_ab_down =
+      down ? (ab_in ? t::DcdAirbrakeFlapsDownAt(tc::LocateAirbrakeFour(in.airbrake_inboard_deg), ax.flap_down3) : 0.0) +
+                 (ab_out ? t::DcdAirbrakeFlapsDownAt(tc::LocateAirbrakeFour(in.airbrake_outboard_deg), ax.flap_down3) : 0.0)
+           : 0.0;
   const tables::Index cl_drag = tc::LocateClDrag(c_l);
-  const double c_d = t::CdBasicAt(cl_drag, tc::LocateFlapFive(in.flap_deg), tc::LocateLeFlapPosition(in.le_flap)) + t::kDcdMach +
-                     in.k_ground * t::DcdGroundEffectBarAt(cl_drag, flap3) +
+  const double c_d = t::CdBasicAt(cl_drag, ax.flap5, ax.le_flap) + t::kDcdMach + in.k_ground * t::DcdGroundEffectBarAt(cl_drag, ax.flap3) +
                      (1.0 - w_down) * dcd_ab_up + w_down * dcd_ab_down + in.gear * t::kDcdGear +
                      t::DcdSideslip(beta_for_table, std::fabs(in.rudder_deg));
 
   // Side force (text of SIDE FORCE CHARACTERISTICS).
-  const tables::Index cl_lat = tc::LocateClLateral(c_l);
+  ax.cl_lat = tc::LocateClLateral(c_l);
+  const tables::Index cl_lat = ax.cl_lat, flap3 = ax.flap3;
   const double wheel_deg = in.wheel_deg;
   const double c_y = t::CySideslipAt(cl_lat, flap3) * in.beta_deg +
                      in.b_over_2v_s * t::CyRollRateAt(cl_lat, flap3, tc::LocateMachTwo(in.mach), tc::LocateAltitudeTwo(in.h_ft)) * in.p_degps +
@@ -75,20 +91,23 @@ ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept {
   return ForceCoefficients{c_l, c_d, c_y};
 }
 
-MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, double c_l, double alpha_dot_degps,
+MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, const AxisPositions& ax, double c_l, double alpha_dot_degps,
                                              double beta_dot_degps) noexcept {
-  const tables::Index flap3 = tc::LocateFlapThree(in.flap_deg);
-  const tables::Index cl_lat = tc::LocateClLateral(c_l);
+  const tables::Index flap3 = ax.flap3, cl_lat = ax.cl_lat;
   const double w_down = FlapsDownWeight(in.flap_deg);
   const double a_c = kCgShiftOverChord;
 
   // Pitching moment, Table 6.
-  const bool brakes = in.airbrake_inboard_deg > 0.0 || in.airbrake_outboard_deg > 0.0;
-  const double dcm_ab_up = brakes && w_down < 1.0 ? t::DcmAirbrakeInboardFlapsUp(in.airbrake_inboard_deg, in.mach, in.h_ft) +
-                                                        t::DcmAirbrakeOutboardFlapsUp(in.airbrake_outboard_deg, in.mach, in.h_ft)
-                                                  : 0.0;
-  const double dcm_ab_down =
-      brakes && w_down > 0.0 ? t::DcmAirbrakeFlapsDown(in.airbrake_inboard_deg) + t::DcmAirbrakeFlapsDown(in.airbrake_outboard_deg) : 0.0;
+  const bool ab_in = in.airbrake_inboard_deg > 0.0, ab_out = in.airbrake_outboard_deg > 0.0;
+  double dcm_ab_up = 0.0;
+  if ((ab_in || ab_out) && w_down < 1.0) {
+    const tables::Index mach_ab = tc::LocateMachAirbrake(in.mach);
+    dcm_ab_up = (ab_in ? t::DcmAirbrakeInboardFlapsUpAt(ax.airbrake_in, mach_ab, ax.h_t11) : 0.0) +
+                (ab_out ? t::DcmAirbrakeOutboardFlapsUpAt(ax.airbrake_out, mach_ab, ax.h_t11) : 0.0);
+  }
+  const double dcm_ab_down = (ab_in || ab_out) && w_down > 0.0
+                                 ? (ab_in ? t::DcmAirbrakeFlapsDownAt(ax.airbrake_in) : 0.0) + (ab_out ? t::DcmAirbrakeFlapsDownAt(ax.airbrake_out) : 0.0)
+                                 : 0.0;
   const double c_m = t::CmBasic(in.alpha_deg, in.flap_deg, in.le_flap) + t::Dcm0MachAltitude(in.mach, in.h_ft) +
                      t::DcmAlpha(in.mach, in.h_ft) * in.alpha_deg +
                      t::CmStabilizer(in.mach) * (in.stabilizer_deg - t::kStabilizerReferenceDeg) +

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "b720/engine/engines.h"
 
+#include "b720/tables/common/axes.h"
 #include "b720/tables/engine/engine.h"
 
 namespace b720::engine {
@@ -9,6 +10,10 @@ namespace t = b720::tables::engine;
 
 double CommandedThrust(double throttle, double mach, double h_ft) noexcept {
   return t::EngineThrust(throttle, mach, h_ft);
+}
+
+double CommandedThrust(double throttle, tables::Index mach, tables::Index h) noexcept {
+  return t::EngineThrustAt(tables::common::LocateThrottleSix(throttle), mach, h);
 }
 
 double ThrustRate(double thrust_lbf, double commanded_lbf, double full_lbf) noexcept {

@@ -80,7 +80,8 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   in.wheel_deg = surf.wheel_equivalent_deg;
   in.airbrake_inboard_deg = x[kAirbrake];
   // The flap cam forces the outboard airbrakes up to 7 deg as the flaps go 40 -> 50.
-  in.airbrake_outboard_deg = std::fmax(x[kAirbrake], tables::controls::OutboardAirbrakeFlapSchedule(x[kFlap]));
+  const double cam_deg = tables::controls::OutboardAirbrakeFlapSchedule(x[kFlap]);
+  in.airbrake_outboard_deg = cam_deg > x[kAirbrake] ? cam_deg : x[kAirbrake];
   in.k_ground = k_ground;
   in.p_degps = p_s * kDegPerRad;
   in.q_degps = w_b.y * kDegPerRad;
@@ -93,8 +94,9 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   const double m = ta::kMassSlug, g = ta::kGravityFps2;
 
   // Forces: aerodynamic (stability -> body), thrust along the FRL (i_pr = 0), gravity.
+  aero::AxisPositions ax = aero::LocateAxes(in);
   aero::ForceCoefficients fc{0.0, 0.0, 0.0};
-  if (opt.aerodynamics) fc = aero::ComputeForceCoefficients(in);
+  if (opt.aerodynamics) fc = aero::ComputeForceCoefficients(in, &ax);
   const double xs = -qs * fc.c_d, zs = -qs * fc.c_l, ys = qs * fc.c_y;
   const double thrust = in.thrust_lbf[0] + in.thrust_lbf[1] + in.thrust_lbf[2] + in.thrust_lbf[3];
   const double fx = xs * ca - zs * sa + thrust;
@@ -111,7 +113,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
 
   // Moments (stability -> body), now that alpha-dot and beta-dot are known.
   aero::MomentCoefficients mc{0.0, 0.0, 0.0};
-  if (opt.aerodynamics) mc = aero::ComputeMomentCoefficients(in, fc.c_l, alpha_dot * kDegPerRad, beta_dot * kDegPerRad);
+  if (opt.aerodynamics) mc = aero::ComputeMomentCoefficients(in, ax, fc.c_l, alpha_dot * kDegPerRad, beta_dot * kDegPerRad);
   const double ls = qs * ta::kWingSpanFt * mc.c_roll, ms = qs * ta::kMeanChordFt * mc.c_m, ns = qs * ta::kWingSpanFt * mc.c_n;
   const Vec3 m_b{ls * ca - ns * sa, ms, ls * sa + ns * ca};
   const Vec3 wdot_b = BodyRateDerivatives(kInertia, w_b, m_b);
@@ -133,11 +135,11 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   d[kH] = -(v_ned.z + env.wind_down_fps);
 
   // Engine tables once per evaluation: full thrust is shared, and the commanded thrust is
-  // shared while the four throttles agree (the usual case).
-  const double full_lbf = engine::CommandedThrust(1.0, air.mach, h);
-  double cmd_lbf = engine::CommandedThrust(u.throttle[0], air.mach, h);
+  // shared while the four throttles agree (the usual case); Mach and altitude are located once.
+  const double full_lbf = engine::CommandedThrust(1.0, ax.mach_t11, ax.h_t11);
+  double cmd_lbf = engine::CommandedThrust(u.throttle[0], ax.mach_t11, ax.h_t11);
   for (int i = 0; i < 4; ++i) {
-    if (i > 0 && u.throttle[i] != u.throttle[i - 1]) cmd_lbf = engine::CommandedThrust(u.throttle[i], air.mach, h);
+    if (i > 0 && u.throttle[i] != u.throttle[i - 1]) cmd_lbf = engine::CommandedThrust(u.throttle[i], ax.mach_t11, ax.h_t11);
     d[kThrust1 + i] = engine::ThrustRate(x[kThrust1 + i], cmd_lbf, full_lbf);
     if (y != nullptr) y->thrust_cmd_lbf[i] = cmd_lbf;
   }

@@ -8,6 +8,7 @@
 #include "b720/tables/aircraft/aircraft.h"
 #include "b720/tables/aircraft/envelope.h"
 #include "b720/tables/autopilot/autopilot.h"
+#include "b720/tables/common/axes.h"
 #include "b720/tables/controls/aileron.h"
 #include "b720/tables/controls/elevator.h"
 #include "b720/tables/controls/rudder.h"
@@ -25,6 +26,9 @@ namespace tp = b720::tables::autopilot;
 using units::kDegPerRad;
 
 double Clamp(double v, double lo, double hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
+// Comparisons, not std::fmin/fmax: those are out-of-line calls for their NaN rules.
+double Min(double a, double b) noexcept { return b < a ? b : a; }
+double Max(double a, double b) noexcept { return b > a ? b : a; }
 double Sign(double v) noexcept { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
 // Commanded tab angles at the quadrants (Tables 16/19 and 17/20).
@@ -34,7 +38,7 @@ double ElevatorTabCommand(const StateVector& x, const Controls& u) noexcept {
 double AileronTabCommand(const StateVector& x, const Controls& u) noexcept {
   return tc::kAilTabPerWheelDegPerDeg * u.wheel_deg + tc::kAilTabPerServoDegPerDeg * x[kServoAileron];
 }
-double RudderLimit(double ve_kt) noexcept { return std::fmin(tc::kRudderLimitDeg, tc::RudderBoostLimit(ve_kt)); }
+double RudderLimit(double ve_kt) noexcept { return Min(tc::kRudderLimitDeg, tc::RudderBoostLimit(ve_kt)); }
 
 /// Surface acceleration from a mechanical stop, beyond it only.
 double StopAccel(double pos, double rate, double lo, double hi) noexcept {
@@ -57,8 +61,8 @@ Surfaces SurfacePositions(const StateVector& x, const Controls& u, double ve_kt)
     s.aileron_inboard_deg = u.aileron_deg;
     s.rudder_deg = u.rudder_deg;
     s.spoiler_lateral_deg = u.spoiler_deg;
-    s.spoiler_right_deg = x[kAirbrake] + std::fmax(0.0, u.spoiler_deg);
-    s.spoiler_left_deg = x[kAirbrake] + std::fmax(0.0, -u.spoiler_deg);
+    s.spoiler_right_deg = x[kAirbrake] + Max(0.0, u.spoiler_deg);
+    s.spoiler_left_deg = x[kAirbrake] + Max(0.0, -u.spoiler_deg);
     s.wheel_equivalent_deg = u.aileron_deg / (tc::kAilTabPerWheelDegPerDeg * tc::kAileronPerTabDegPerDeg);
   } else {
     s.elevator_deg = Clamp(x[kElevator], tc::kElevatorUpLimitDeg, tc::kElevatorDownLimitDeg);
@@ -66,10 +70,11 @@ Surfaces SurfacePositions(const StateVector& x, const Controls& u, double ve_kt)
     s.rudder_deg = x[kRudder];
     // The spoiler valve follows the inboard aileron quadrant (wheel and servo both drive it).
     s.wheel_equivalent_deg = u.wheel_deg + x[kServoAileron] * tc::kAilQuadrantPerServoDegPerDeg / tc::kAilQuadrantPerWheelDegPerDeg;
-    const double w = std::fabs(s.wheel_equivalent_deg);
+    const tables::Index w = tables::common::LocateSpoilerWheel(std::fabs(s.wheel_equivalent_deg));
+    const tables::Index ab = tables::common::LocateAirbrakeFour(x[kAirbrake]);
     const double max_dev = tc::AirbrakeMaxDeflection(ve_kt);
-    const double up = std::fmin(max_dev, tc::SpoilerUpWingWithAirbrake(w, x[kAirbrake]));
-    const double down = std::fmin(max_dev, tc::SpoilerDownWingWithAirbrake(w, x[kAirbrake]));
+    const double up = Min(max_dev, tc::SpoilerUpWingWithAirbrakeAt(w, ab));
+    const double down = Min(max_dev, tc::SpoilerDownWingWithAirbrakeAt(w, ab));
     const bool right = s.wheel_equivalent_deg >= 0.0;
     s.spoiler_right_deg = right ? up : down;
     s.spoiler_left_deg = right ? down : up;

@@ -32,6 +32,11 @@ struct Index {
   return f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
 }
 [[nodiscard]] constexpr double LinearFrac(double f) noexcept { return f; }
+/// A piecewise formula's clamp. Comparisons rather than std::fmin/fmax, which the compiler
+/// must call out of line (their NaN rules); NaN passes through, as in the Python reference.
+[[nodiscard]] constexpr double ClampTo(double x, double lo, double hi) noexcept {
+  return x < lo ? lo : (x > hi ? hi : x);
+}
 [[nodiscard]] constexpr double ErrorFrac(double f) noexcept {
   return (f < 0.0 || f > 1.0) ? std::numeric_limits<double>::quiet_NaN() : f;
 }

@@ -5,6 +5,8 @@
 // Forces first (CL, CD, CY), then moments (Cl, Cm, Cn): the moments need alpha-dot and
 // beta-dot, which the force equations give, so there is no algebraic loop.
 
+#include "b720/tables/support.h"
+
 namespace b720::aero {
 
 /// Flight condition and surface positions, in the report's units.
@@ -30,9 +32,21 @@ struct MomentCoefficients {
   double c_roll, c_m, c_n;
 };
 
-[[nodiscard]] ForceCoefficients ComputeForceCoefficients(const AeroInput& in) noexcept;
+/// Positions on the shared axes (tables/common/axes.yaml), located once per evaluation and
+/// passed to every table on them (prelookup): forces, moments and the engines share them.
+struct AxisPositions {
+  tables::Index mach_t11, h_t11, flap3, flap5, flap_down3, le_flap;
+  tables::Index airbrake_in, airbrake_out;  ///< on airbrake_seven
+  tables::Index cl_lat;                     ///< set by ComputeForceCoefficients once CL is known
+};
 
-[[nodiscard]] MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, double c_l, double alpha_dot_degps,
-                                                           double beta_dot_degps) noexcept;
+/// Locates everything but the CL axes (CL is not known before the lift build-up).
+[[nodiscard]] AxisPositions LocateAxes(const AeroInput& in) noexcept;
+
+/// Forces; also locates the lateral CL axis in `ax` for the moments.
+[[nodiscard]] ForceCoefficients ComputeForceCoefficients(const AeroInput& in, AxisPositions* ax) noexcept;
+
+[[nodiscard]] MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, const AxisPositions& ax, double c_l,
+                                                           double alpha_dot_degps, double beta_dot_degps) noexcept;
 
 }  // namespace b720::aero

@@ -81,7 +81,6 @@ inline constexpr double kDcdGroundEffectBarData[30] = {
     -0.045945, -0.050328, -0.053575,
     -0.058149, -0.063696, -0.067806,
 };
-inline constexpr double kDcdAirbrakeFlapsUpAxis0[4] = {0.0, 20.0, 40.0, 60.0};
 inline constexpr double kDcdAirbrakeFlapsUpAxis1[5] = {0.0, 0.2, 0.4, 0.6, 0.8};
 inline constexpr double kDcdAirbrakeFlapsUpData[20] = {
     0.0, 0.0, 0.0, 0.0, 0.0,
@@ -89,8 +88,6 @@ inline constexpr double kDcdAirbrakeFlapsUpData[20] = {
     0.0116, 0.0131, 0.0144, 0.0165, 0.03,
     0.02, 0.022, 0.0245, 0.031, 0.0415,
 };
-inline constexpr double kDcdAirbrakeFlapsDownAxis0[4] = {0.0, 20.0, 40.0, 60.0};
-inline constexpr double kDcdAirbrakeFlapsDownAxis1[3] = {30.0, 40.0, 50.0};
 inline constexpr double kDcdAirbrakeFlapsDownData[12] = {
     0.0, 0.0, 0.0,
     0.01, 0.0105, 0.011,
@@ -158,7 +155,7 @@ inline constexpr double kDcdMach = 0.0;
 /// @param airbrake_deg [0.0, 60.0] deg, clamped outside
 /// @param c_l [0.0, 0.8] 1, clamped outside
 /// @return dc_d_ab [1]
-/// 4 x 5 breakpoints, bilinear, clamp / clamp; airbrake: uniform search, c_l: uniform search
+/// 4 x 5 breakpoints, bilinear, clamp / clamp; airbrake: shared prelookup airbrake_four, c_l: uniform search
 [[nodiscard]] inline double DcdAirbrakeFlapsUpAt(Index airbrake, Index c_l) noexcept {
   const double f0 = ClampFrac(airbrake.f);
   const double f1 = ClampFrac(c_l.f);
@@ -168,7 +165,7 @@ inline constexpr double kDcdMach = 0.0;
 
 /// DcdAirbrakeFlapsUp at raw inputs (locates each axis itself).
 [[nodiscard]] inline double DcdAirbrakeFlapsUp(double airbrake_deg, double c_l) noexcept {
-  return DcdAirbrakeFlapsUpAt(LocateUniform<4>(airbrake_deg, detail_drag::kDcdAirbrakeFlapsUpAxis0, 0.0, 0.05), LocateUniform<5>(c_l, detail_drag::kDcdAirbrakeFlapsUpAxis1, 0.0, 5.0));
+  return DcdAirbrakeFlapsUpAt(b720::tables::common::LocateAirbrakeFour(airbrake_deg), LocateUniform<5>(c_l, detail_drag::kDcdAirbrakeFlapsUpAxis1, 0.0, 5.0));
 }
 
 /// Drag increment of either airbrake with flaps down (double for both at the same angle).
@@ -176,7 +173,7 @@ inline constexpr double kDcdMach = 0.0;
 /// @param airbrake_deg [0.0, 60.0] deg, clamped outside
 /// @param flap_deg [30.0, 50.0] deg, clamped outside
 /// @return dc_d_ab [1]
-/// 4 x 3 breakpoints, bilinear, clamp / clamp; airbrake: uniform search, flap: uniform search
+/// 4 x 3 breakpoints, bilinear, clamp / clamp; airbrake: shared prelookup airbrake_four, flap: shared prelookup flap_down_three
 [[nodiscard]] inline double DcdAirbrakeFlapsDownAt(Index airbrake, Index flap) noexcept {
   const double f0 = ClampFrac(airbrake.f);
   const double f1 = ClampFrac(flap.f);
@@ -186,7 +183,7 @@ inline constexpr double kDcdMach = 0.0;
 
 /// DcdAirbrakeFlapsDown at raw inputs (locates each axis itself).
 [[nodiscard]] inline double DcdAirbrakeFlapsDown(double airbrake_deg, double flap_deg) noexcept {
-  return DcdAirbrakeFlapsDownAt(LocateUniform<4>(airbrake_deg, detail_drag::kDcdAirbrakeFlapsDownAxis0, 0.0, 0.05), LocateUniform<3>(flap_deg, detail_drag::kDcdAirbrakeFlapsDownAxis1, 30.0, 0.1));
+  return DcdAirbrakeFlapsDownAt(b720::tables::common::LocateAirbrakeFour(airbrake_deg), b720::tables::common::LocateFlapDownThree(flap_deg));
 }
 
 /// Drag increment of the extended landing gear, dC_DG. [1]

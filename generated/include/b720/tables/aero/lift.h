@@ -37,9 +37,6 @@ inline constexpr double kDclaMachAltitudeData[9] = {
     -0.004, -0.00225, -0.001,
     -0.0135, -0.009, -0.005,
 };
-inline constexpr double kDclAirbrakeInboardFlapsUpAxis0[7] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
-inline constexpr double kDclAirbrakeInboardFlapsUpAxis1[3] = {0.2, 0.3, 0.4};
-inline constexpr double kDclAirbrakeInboardFlapsUpAxis2[3] = {0.0, 10000.0, 20000.0};
 inline constexpr double kDclAirbrakeInboardFlapsUpData[63] = {
     -0.0, -0.0, -0.0,
     -0.0, -0.0, -0.0,
@@ -63,9 +60,6 @@ inline constexpr double kDclAirbrakeInboardFlapsUpData[63] = {
     -0.046201, -0.048949, -0.050956,
     -0.039357, -0.044242, -0.047811,
 };
-inline constexpr double kDclAirbrakeOutboardFlapsUpAxis0[7] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
-inline constexpr double kDclAirbrakeOutboardFlapsUpAxis1[3] = {0.2, 0.3, 0.4};
-inline constexpr double kDclAirbrakeOutboardFlapsUpAxis2[3] = {0.0, 10000.0, 20000.0};
 inline constexpr double kDclAirbrakeOutboardFlapsUpData[63] = {
     -0.0, -0.0, -0.0,
     -0.0, -0.0, -0.0,
@@ -89,8 +83,6 @@ inline constexpr double kDclAirbrakeOutboardFlapsUpData[63] = {
     -0.033601, -0.035599, -0.037059,
     -0.028623, -0.032176, -0.034772,
 };
-inline constexpr double kDclAirbrakeFlapsDownAxis0[7] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
-inline constexpr double kDclAirbrakeFlapsDownAxis1[3] = {30.0, 40.0, 50.0};
 inline constexpr double kDclAirbrakeFlapsDownData[21] = {
     -0.0, -0.0, -0.0,
     -0.009, -0.00936, -0.00972,
@@ -185,7 +177,7 @@ inline constexpr double kClElevatorPerDeg = 0.0042;
 /// @param mach [0.2, 0.4] 1, clamped outside
 /// @param h_ft [0.0, 20000.0] ft, clamped outside
 /// @return dc_l_ab [1]
-/// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: uniform search, mach: uniform search, h: uniform search
+/// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: shared prelookup airbrake_seven, mach: shared prelookup mach_airbrake, h: shared prelookup altitude_table11
 [[nodiscard]] inline double DclAirbrakeInboardFlapsUpAt(Index airbrake, Index mach, Index h) noexcept {
   const double f0 = ClampFrac(airbrake.f);
   const double f1 = ClampFrac(mach.f);
@@ -196,7 +188,7 @@ inline constexpr double kClElevatorPerDeg = 0.0042;
 
 /// DclAirbrakeInboardFlapsUp at raw inputs (locates each axis itself).
 [[nodiscard]] inline double DclAirbrakeInboardFlapsUp(double airbrake_deg, double mach, double h_ft) noexcept {
-  return DclAirbrakeInboardFlapsUpAt(LocateUniform<7>(airbrake_deg, detail_lift::kDclAirbrakeInboardFlapsUpAxis0, 0.0, 0.1), LocateUniform<3>(mach, detail_lift::kDclAirbrakeInboardFlapsUpAxis1, 0.2, 10.000000000000002), LocateUniform<3>(h_ft, detail_lift::kDclAirbrakeInboardFlapsUpAxis2, 0.0, 0.0001));
+  return DclAirbrakeInboardFlapsUpAt(b720::tables::common::LocateAirbrakeSeven(airbrake_deg), b720::tables::common::LocateMachAirbrake(mach), b720::tables::common::LocateAltitudeTable11(h_ft));
 }
 
 /// Lift increment of the outboard airbrake, flaps up, alpha 2.5 deg, for either airbrake (double for both at the same angle).
@@ -205,7 +197,7 @@ inline constexpr double kClElevatorPerDeg = 0.0042;
 /// @param mach [0.2, 0.4] 1, clamped outside
 /// @param h_ft [0.0, 20000.0] ft, clamped outside
 /// @return dc_l_ab [1]
-/// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: uniform search, mach: uniform search, h: uniform search
+/// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: shared prelookup airbrake_seven, mach: shared prelookup mach_airbrake, h: shared prelookup altitude_table11
 [[nodiscard]] inline double DclAirbrakeOutboardFlapsUpAt(Index airbrake, Index mach, Index h) noexcept {
   const double f0 = ClampFrac(airbrake.f);
   const double f1 = ClampFrac(mach.f);
@@ -216,7 +208,7 @@ inline constexpr double kClElevatorPerDeg = 0.0042;
 
 /// DclAirbrakeOutboardFlapsUp at raw inputs (locates each axis itself).
 [[nodiscard]] inline double DclAirbrakeOutboardFlapsUp(double airbrake_deg, double mach, double h_ft) noexcept {
-  return DclAirbrakeOutboardFlapsUpAt(LocateUniform<7>(airbrake_deg, detail_lift::kDclAirbrakeOutboardFlapsUpAxis0, 0.0, 0.1), LocateUniform<3>(mach, detail_lift::kDclAirbrakeOutboardFlapsUpAxis1, 0.2, 10.000000000000002), LocateUniform<3>(h_ft, detail_lift::kDclAirbrakeOutboardFlapsUpAxis2, 0.0, 0.0001));
+  return DclAirbrakeOutboardFlapsUpAt(b720::tables::common::LocateAirbrakeSeven(airbrake_deg), b720::tables::common::LocateMachAirbrake(mach), b720::tables::common::LocateAltitudeTable11(h_ft));
 }
 
 /// Lift increment of either airbrake with flaps down (double for both at the same angle).
@@ -224,7 +216,7 @@ inline constexpr double kClElevatorPerDeg = 0.0042;
 /// @param airbrake_deg [0.0, 60.0] deg, clamped outside
 /// @param flap_deg [30.0, 50.0] deg, clamped outside
 /// @return dc_l_ab [1]
-/// 7 x 3 breakpoints, bilinear, clamp / clamp; airbrake: uniform search, flap: uniform search
+/// 7 x 3 breakpoints, bilinear, clamp / clamp; airbrake: shared prelookup airbrake_seven, flap: shared prelookup flap_down_three
 [[nodiscard]] inline double DclAirbrakeFlapsDownAt(Index airbrake, Index flap) noexcept {
   const double f0 = ClampFrac(airbrake.f);
   const double f1 = ClampFrac(flap.f);
@@ -234,7 +226,7 @@ inline constexpr double kClElevatorPerDeg = 0.0042;
 
 /// DclAirbrakeFlapsDown at raw inputs (locates each axis itself).
 [[nodiscard]] inline double DclAirbrakeFlapsDown(double airbrake_deg, double flap_deg) noexcept {
-  return DclAirbrakeFlapsDownAt(LocateUniform<7>(airbrake_deg, detail_lift::kDclAirbrakeFlapsDownAxis0, 0.0, 0.1), LocateUniform<3>(flap_deg, detail_lift::kDclAirbrakeFlapsDownAxis1, 30.0, 0.1));
+  return DclAirbrakeFlapsDownAt(b720::tables::common::LocateAirbrakeSeven(airbrake_deg), b720::tables::common::LocateFlapDownThree(flap_deg));
 }
 
 /// Flap angle at which the flaps-down airbrake data (Figures 9, 12, 16) begin. Between flaps up and this angle the airbrake increments blend linearly from the flaps-up data. [deg]

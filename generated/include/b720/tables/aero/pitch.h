@@ -67,9 +67,6 @@ inline constexpr double kDcmAlphaCgShiftData[12] = {
     -0.0805, -0.0835, -0.086,
     -0.0756, -0.08, -0.084,
 };
-inline constexpr double kDcmAirbrakeInboardFlapsUpAxis0[7] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
-inline constexpr double kDcmAirbrakeInboardFlapsUpAxis1[3] = {0.2, 0.3, 0.4};
-inline constexpr double kDcmAirbrakeInboardFlapsUpAxis2[3] = {0.0, 10000.0, 20000.0};
 inline constexpr double kDcmAirbrakeInboardFlapsUpData[63] = {
     -0.0, -0.0, -0.0,
     -0.0, -0.0, -0.0,
@@ -93,9 +90,6 @@ inline constexpr double kDcmAirbrakeInboardFlapsUpData[63] = {
     -0.0252, -0.026699, -0.027794,
     -0.021467, -0.024132, -0.026079,
 };
-inline constexpr double kDcmAirbrakeOutboardFlapsUpAxis0[7] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
-inline constexpr double kDcmAirbrakeOutboardFlapsUpAxis1[3] = {0.2, 0.3, 0.4};
-inline constexpr double kDcmAirbrakeOutboardFlapsUpAxis2[3] = {0.0, 10000.0, 20000.0};
 inline constexpr double kDcmAirbrakeOutboardFlapsUpData[63] = {
     0.0, 0.0, 0.0,
     0.0, 0.0, 0.0,
@@ -119,7 +113,6 @@ inline constexpr double kDcmAirbrakeOutboardFlapsUpData[63] = {
     0.01008, 0.01068, 0.011118,
     0.008587, 0.009653, 0.010432,
 };
-inline constexpr double kDcmAirbrakeFlapsDownAxis0[7] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
 inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
     -0.0, -0.0024, -0.007, -0.0116, -0.0154, -0.0182, -0.02,
 };
@@ -229,7 +222,7 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 /// @param mach [0.2, 0.4] 1, clamped outside
 /// @param h_ft [0.0, 20000.0] ft, clamped outside
 /// @return dc_m_ab [1]
-/// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: uniform search, mach: uniform search, h: uniform search
+/// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: shared prelookup airbrake_seven, mach: shared prelookup mach_airbrake, h: shared prelookup altitude_table11
 [[nodiscard]] inline double DcmAirbrakeInboardFlapsUpAt(Index airbrake, Index mach, Index h) noexcept {
   const double f0 = ClampFrac(airbrake.f);
   const double f1 = ClampFrac(mach.f);
@@ -240,7 +233,7 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 
 /// DcmAirbrakeInboardFlapsUp at raw inputs (locates each axis itself).
 [[nodiscard]] inline double DcmAirbrakeInboardFlapsUp(double airbrake_deg, double mach, double h_ft) noexcept {
-  return DcmAirbrakeInboardFlapsUpAt(LocateUniform<7>(airbrake_deg, detail_pitch::kDcmAirbrakeInboardFlapsUpAxis0, 0.0, 0.1), LocateUniform<3>(mach, detail_pitch::kDcmAirbrakeInboardFlapsUpAxis1, 0.2, 10.000000000000002), LocateUniform<3>(h_ft, detail_pitch::kDcmAirbrakeInboardFlapsUpAxis2, 0.0, 0.0001));
+  return DcmAirbrakeInboardFlapsUpAt(b720::tables::common::LocateAirbrakeSeven(airbrake_deg), b720::tables::common::LocateMachAirbrake(mach), b720::tables::common::LocateAltitudeTable11(h_ft));
 }
 
 /// Pitching-moment increment of the outboard airbrake, flaps up (either airbrake; double for both).
@@ -249,7 +242,7 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 /// @param mach [0.2, 0.4] 1, clamped outside
 /// @param h_ft [0.0, 20000.0] ft, clamped outside
 /// @return dc_m_ab [1]
-/// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: uniform search, mach: uniform search, h: uniform search
+/// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: shared prelookup airbrake_seven, mach: shared prelookup mach_airbrake, h: shared prelookup altitude_table11
 [[nodiscard]] inline double DcmAirbrakeOutboardFlapsUpAt(Index airbrake, Index mach, Index h) noexcept {
   const double f0 = ClampFrac(airbrake.f);
   const double f1 = ClampFrac(mach.f);
@@ -260,14 +253,14 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 
 /// DcmAirbrakeOutboardFlapsUp at raw inputs (locates each axis itself).
 [[nodiscard]] inline double DcmAirbrakeOutboardFlapsUp(double airbrake_deg, double mach, double h_ft) noexcept {
-  return DcmAirbrakeOutboardFlapsUpAt(LocateUniform<7>(airbrake_deg, detail_pitch::kDcmAirbrakeOutboardFlapsUpAxis0, 0.0, 0.1), LocateUniform<3>(mach, detail_pitch::kDcmAirbrakeOutboardFlapsUpAxis1, 0.2, 10.000000000000002), LocateUniform<3>(h_ft, detail_pitch::kDcmAirbrakeOutboardFlapsUpAxis2, 0.0, 0.0001));
+  return DcmAirbrakeOutboardFlapsUpAt(b720::tables::common::LocateAirbrakeSeven(airbrake_deg), b720::tables::common::LocateMachAirbrake(mach), b720::tables::common::LocateAltitudeTable11(h_ft));
 }
 
 /// Pitching-moment increment of the airbrakes, flaps down, versus airbrake angle (linear interpolation to the flaps-up data is allowed by the report).
 /// Figure 16 (estimated)
 /// @param airbrake_deg [0.0, 60.0] deg, clamped outside
 /// @return dc_m_ab [1]
-/// 7 breakpoints, linear, clamp; airbrake: uniform search
+/// 7 breakpoints, linear, clamp; airbrake: shared prelookup airbrake_seven
 [[nodiscard]] inline double DcmAirbrakeFlapsDownAt(Index airbrake) noexcept {
   const double f0 = ClampFrac(airbrake.f);
   const double* d = detail_pitch::kDcmAirbrakeFlapsDownData + airbrake.i;
@@ -276,7 +269,7 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 
 /// DcmAirbrakeFlapsDown at raw inputs (locates each axis itself).
 [[nodiscard]] inline double DcmAirbrakeFlapsDown(double airbrake_deg) noexcept {
-  return DcmAirbrakeFlapsDownAt(LocateUniform<7>(airbrake_deg, detail_pitch::kDcmAirbrakeFlapsDownAxis0, 0.0, 0.1));
+  return DcmAirbrakeFlapsDownAt(b720::tables::common::LocateAirbrakeSeven(airbrake_deg));
 }
 
 /// Moment increment due to landing gear, dC_mG = .014 - .0003 dF.

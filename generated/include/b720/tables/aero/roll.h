@@ -168,7 +168,7 @@ inline constexpr double kSpoilerAeroelasticRatioData[21] = {
 /// @return c_l_dai_per_deg [1/deg]
 /// Piecewise in c_l on [0.0, 1.2], clamp outside.
 [[nodiscard]] inline double ClAileronInboard(double c_l, double flap_deg) noexcept {
-  c_l = std::fmin(std::fmax(c_l, 0.0), 1.2);
+  c_l = ClampTo(c_l, 0.0, 1.2);
   if (c_l < 0.92) return ((0.00058 + (1.08e-05 * flap_deg)) * (1.0 - (0.1087 * c_l)));  // (0.00058 + 0.0000108 * flap) * (1.0 - 0.1087 * c_l)
   return ((0.00058 + (1.08e-05 * flap_deg)) * (0.9 - (2.5 * (c_l - 0.92))));  // (0.00058 + 0.0000108 * flap) * (0.9 - 2.5 * (c_l - 0.92))
 }
@@ -188,7 +188,7 @@ inline constexpr double kSpoilerAeroelasticRatioData[21] = {
 /// @return c_l_dao_per_deg [1/deg]
 /// Piecewise in c_l on [0.0, 1.75], clamp outside.
 [[nodiscard]] inline double ClAileronOutboard(double c_l) noexcept {
-  c_l = std::fmin(std::fmax(c_l, 0.0), 1.75);
+  c_l = ClampTo(c_l, 0.0, 1.75);
   if (c_l < 1.05) return 0.00145;  // 0.00145
   return (0.00145 * (1.0 - (0.878 * (c_l - 1.05))));  // 0.00145 * (1.0 - 0.878 * (c_l - 1.05))
 }
@@ -208,7 +208,7 @@ inline constexpr double kSpoilerAeroelasticRatioData[21] = {
 /// @return dao_per_dai [1]
 /// Piecewise in flap_deg on [0.0, 50.0], clamp outside.
 [[nodiscard]] inline double AileronOutboardRatio(double flap_deg) noexcept {
-  flap_deg = std::fmin(std::fmax(flap_deg, 0.0), 50.0);
+  flap_deg = ClampTo(flap_deg, 0.0, 50.0);
   if (flap_deg < 20.0) return (0.05 * flap_deg);  // 0.05 * flap
   return (1.0 + (0.011 * (flap_deg - 20.0)));  // 1.0 + 0.011 * (flap - 20.0)
 }

@@ -65,7 +65,7 @@ inline constexpr double kTropopausePressurePsf = 472.6799;
 /// @return temperature_degR [degR]
 /// Piecewise in h_ft on [-2000.0, 65617.0], clamp outside.
 [[nodiscard]] inline double AtmosphereTemperature(double h_ft, double delta_t_degR) noexcept {
-  h_ft = std::fmin(std::fmax(h_ft, -2000.0), 65617.0);
+  h_ft = ClampTo(h_ft, -2000.0, 65617.0);
   if (h_ft < 36089.24) return ((b720::tables::atmosphere::kSeaLevelTemperatureDegR - (b720::tables::atmosphere::kLapseRateDegRPerFt * h_ft)) + delta_t_degR);  // sea_level_temperature - lapse_rate * h + delta_t
   return (b720::tables::atmosphere::kTropopauseTemperatureDegR + delta_t_degR);  // tropopause_temperature + delta_t
 }
@@ -76,7 +76,7 @@ inline constexpr double kTropopausePressurePsf = 472.6799;
 /// @return pressure_psf [psf]
 /// Piecewise in h_ft on [-2000.0, 65617.0], clamp outside.
 [[nodiscard]] inline double AtmospherePressure(double h_ft) noexcept {
-  h_ft = std::fmin(std::fmax(h_ft, -2000.0), 65617.0);
+  h_ft = ClampTo(h_ft, -2000.0, 65617.0);
   if (h_ft < 36089.24) return (b720::tables::atmosphere::kSeaLevelPressurePsf * std::pow((1.0 - ((b720::tables::atmosphere::kLapseRateDegRPerFt * h_ft) / b720::tables::atmosphere::kSeaLevelTemperatureDegR)), (b720::tables::atmosphere::kStandardGravityFps2 / (b720::tables::atmosphere::kGasConstantFt2PerS2DegR * b720::tables::atmosphere::kLapseRateDegRPerFt))));  // sea_level_pressure * (1.0 - lapse_rate * h / sea_level_temperature) ** (standard_gravity / (gas_constant * lapse_rate))
   return (b720::tables::atmosphere::kTropopausePressurePsf * std::exp((((-b720::tables::atmosphere::kStandardGravityFps2) * (h_ft - b720::tables::atmosphere::kTropopauseAltitudeFt)) / (b720::tables::atmosphere::kGasConstantFt2PerS2DegR * b720::tables::atmosphere::kTropopauseTemperatureDegR))));  // tropopause_pressure * exp(-standard_gravity * (h - tropopause_altitude) / (gas_constant * tropopause_temperature))
 }
@@ -88,7 +88,7 @@ inline constexpr double kTropopausePressurePsf = 472.6799;
 /// @return density_slugpft3 [slugpft3]
 /// Piecewise in h_ft on [-2000.0, 65617.0], clamp outside.
 [[nodiscard]] inline double AtmosphereDensity(double h_ft, double delta_t_degR) noexcept {
-  h_ft = std::fmin(std::fmax(h_ft, -2000.0), 65617.0);
+  h_ft = ClampTo(h_ft, -2000.0, 65617.0);
   if (h_ft < 36089.24) return ((b720::tables::atmosphere::kSeaLevelPressurePsf * std::pow((1.0 - ((b720::tables::atmosphere::kLapseRateDegRPerFt * h_ft) / b720::tables::atmosphere::kSeaLevelTemperatureDegR)), (b720::tables::atmosphere::kStandardGravityFps2 / (b720::tables::atmosphere::kGasConstantFt2PerS2DegR * b720::tables::atmosphere::kLapseRateDegRPerFt)))) / (b720::tables::atmosphere::kGasConstantFt2PerS2DegR * ((b720::tables::atmosphere::kSeaLevelTemperatureDegR - (b720::tables::atmosphere::kLapseRateDegRPerFt * h_ft)) + delta_t_degR)));  // sea_level_pressure * (1.0 - lapse_rate * h / sea_level_temperature) ** (standard_gravity / (gas_constant * lapse_rate)) / (gas_constant * (sea_level_temperature - lapse_rate * h + delta_t))
   return ((b720::tables::atmosphere::kTropopausePressurePsf * std::exp((((-b720::tables::atmosphere::kStandardGravityFps2) * (h_ft - b720::tables::atmosphere::kTropopauseAltitudeFt)) / (b720::tables::atmosphere::kGasConstantFt2PerS2DegR * b720::tables::atmosphere::kTropopauseTemperatureDegR)))) / (b720::tables::atmosphere::kGasConstantFt2PerS2DegR * (b720::tables::atmosphere::kTropopauseTemperatureDegR + delta_t_degR)));  // tropopause_pressure * exp(-standard_gravity * (h - tropopause_altitude) / (gas_constant * tropopause_temperature)) / (gas_constant * (tropopause_temperature + delta_t))
 }
@@ -100,7 +100,7 @@ inline constexpr double kTropopausePressurePsf = 472.6799;
 /// @return sound_speed_fps [fps]
 /// Piecewise in h_ft on [-2000.0, 65617.0], clamp outside.
 [[nodiscard]] inline double AtmosphereSoundSpeed(double h_ft, double delta_t_degR) noexcept {
-  h_ft = std::fmin(std::fmax(h_ft, -2000.0), 65617.0);
+  h_ft = ClampTo(h_ft, -2000.0, 65617.0);
   if (h_ft < 36089.24) return std::sqrt(((b720::tables::atmosphere::kHeatCapacityRatio * b720::tables::atmosphere::kGasConstantFt2PerS2DegR) * ((b720::tables::atmosphere::kSeaLevelTemperatureDegR - (b720::tables::atmosphere::kLapseRateDegRPerFt * h_ft)) + delta_t_degR)));  // sqrt(heat_capacity_ratio * gas_constant * (sea_level_temperature - lapse_rate * h + delta_t))
   return std::sqrt(((b720::tables::atmosphere::kHeatCapacityRatio * b720::tables::atmosphere::kGasConstantFt2PerS2DegR) * (b720::tables::atmosphere::kTropopauseTemperatureDegR + delta_t_degR)));  // sqrt(heat_capacity_ratio * gas_constant * (tropopause_temperature + delta_t))
 }

@@ -27,6 +27,12 @@ inline constexpr double kLocateLeFlapPosition[2] = {0.0, 1.0};
 inline constexpr double kLocateMachTwo[2] = {0.2, 0.4};
 inline constexpr double kLocateAltitudeTwo[2] = {0.0, 20000.0};
 inline constexpr double kLocateGearPosition[2] = {0.0, 1.0};
+inline constexpr double kLocateAirbrakeSeven[7] = {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0};
+inline constexpr double kLocateMachAirbrake[3] = {0.2, 0.3, 0.4};
+inline constexpr double kLocateAirbrakeFour[4] = {0.0, 20.0, 40.0, 60.0};
+inline constexpr double kLocateSpoilerWheel[4] = {0.0, 10.0, 50.0, 100.0};
+inline constexpr double kLocateThrottleSix[6] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+inline constexpr double kLocateFlapDownThree[3] = {30.0, 40.0, 50.0};
 }  // namespace detail_axes
 
 /// Prelookup of shared axis 'mach_table11': Mach number breakpoints of Tables 11 and 12.
@@ -93,6 +99,42 @@ inline constexpr double kLocateGearPosition[2] = {0.0, 1.0};
 /// Table 9; Text gear position (report); 2 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
 [[nodiscard]] inline Index LocateGearPosition(double gear) noexcept {
   return LocateUniform<2>(gear, detail_axes::kLocateGearPosition, 0.0, 1.0);
+}
+
+/// Prelookup of shared axis 'airbrake_seven': Airbrake angles of the lift and pitching-moment increment estimates (Figures 7-9, 14-16), every 10 deg to the 60 deg stop.
+/// Figure 7, 8, 9, 14, 15, 16 (estimated); 7 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateAirbrakeSeven(double airbrake_deg) noexcept {
+  return LocateUniform<7>(airbrake_deg, detail_axes::kLocateAirbrakeSeven, 0.0, 0.1);
+}
+
+/// Prelookup of shared axis 'mach_airbrake': Mach breakpoints of the flaps-up airbrake lift and pitching-moment estimates (Figures 7, 8, 14, 15).
+/// Figure 7, 8, 14, 15 (estimated); 3 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateMachAirbrake(double mach) noexcept {
+  return LocateUniform<3>(mach, detail_axes::kLocateMachAirbrake, 0.2, 10.000000000000002);
+}
+
+/// Prelookup of shared axis 'airbrake_four': Airbrake angles of Table 13 (with the stowed row) and of the spoiler-mixing estimates (Figures 12, 49).
+/// Table 13; Figure 12, 49 (report); 4 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateAirbrakeFour(double airbrake_deg) noexcept {
+  return LocateUniform<4>(airbrake_deg, detail_axes::kLocateAirbrakeFour, 0.0, 0.05);
+}
+
+/// Prelookup of shared axis 'spoiler_wheel': Wheel-magnitude breakpoints of the spoiler estimates (Figures 48 and 49), the 10 deg dead band and then the ramp to 100 deg.
+/// Figure 48, 49 (estimated); 4 breakpoints, unrolled search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateSpoilerWheel(double wheel_deg) noexcept {
+  return LocateUnrolled<4>(wheel_deg, detail_axes::kLocateSpoilerWheel);
+}
+
+/// Prelookup of shared axis 'throttle_six': Throttle breakpoints of the net-thrust estimate (Figure 31), 0 idle to 1 take-off every .2.
+/// Figure 31 (estimated); 6 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateThrottleSix(double throttle) noexcept {
+  return LocateUniform<6>(throttle, detail_axes::kLocateThrottleSix, 0.0, 5.0);
+}
+
+/// Prelookup of shared axis 'flap_down_three': Flap angles of the flaps-down airbrake lift and drag estimates (Figures 9 and 12), 30 to 50 deg.
+/// Figure 9, 12 (estimated); 3 breakpoints, uniform search. Locate once, pass the Index to every *At() table on this axis.
+[[nodiscard]] inline Index LocateFlapDownThree(double flap_deg) noexcept {
+  return LocateUniform<3>(flap_deg, detail_axes::kLocateFlapDownThree, 30.0, 0.1);
 }
 
 }  // namespace b720::tables::common

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "b720/tables/support.h"
+#include "b720/tables/common/axes.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 
@@ -20,20 +21,15 @@ inline constexpr double kAirbrakeMaxDeflectionAxis0[6] = {0.0, 200.0, 250.0, 300
 inline constexpr double kAirbrakeMaxDeflectionData[6] = {
     60.0, 60.0, 38.4, 26.6667, 19.5918, 15.0,
 };
-inline constexpr double kSpoilerPerWheelAxis0[4] = {0.0, 10.0, 50.0, 100.0};
 inline constexpr double kSpoilerPerWheelData[4] = {
     0.0, 0.0, 17.7778, 40.0,
 };
-inline constexpr double kSpoilerUpWingWithAirbrakeAxis0[4] = {0.0, 10.0, 50.0, 100.0};
-inline constexpr double kSpoilerUpWingWithAirbrakeAxis1[4] = {0.0, 20.0, 40.0, 60.0};
 inline constexpr double kSpoilerUpWingWithAirbrakeData[16] = {
     0.0, 20.0, 40.0, 60.0,
     0.0, 20.0, 40.0, 60.0,
     17.7778, 37.7778, 57.7778, 60.0,
     40.0, 60.0, 60.0, 60.0,
 };
-inline constexpr double kSpoilerDownWingWithAirbrakeAxis0[4] = {0.0, 10.0, 50.0, 100.0};
-inline constexpr double kSpoilerDownWingWithAirbrakeAxis1[4] = {0.0, 20.0, 40.0, 60.0};
 inline constexpr double kSpoilerDownWingWithAirbrakeData[16] = {
     0.0, 20.0, 40.0, 60.0,
     0.0, 20.0, 40.0, 60.0,
@@ -70,7 +66,7 @@ inline constexpr double kSpoilerFullDeflectionSpeedKt = 200.0;
 /// Figure 48 (estimated)
 /// @param wheel_deg [0.0, 100.0] deg, clamped outside
 /// @return spoiler_deg [deg]
-/// 4 breakpoints, linear, clamp; wheel: unrolled search
+/// 4 breakpoints, linear, clamp; wheel: shared prelookup spoiler_wheel
 [[nodiscard]] inline double SpoilerPerWheelAt(Index wheel) noexcept {
   const double f0 = ClampFrac(wheel.f);
   const double* d = detail_spoiler::kSpoilerPerWheelData + wheel.i;
@@ -79,7 +75,7 @@ inline constexpr double kSpoilerFullDeflectionSpeedKt = 200.0;
 
 /// SpoilerPerWheel at raw inputs (locates each axis itself).
 [[nodiscard]] inline double SpoilerPerWheel(double wheel_deg) noexcept {
-  return SpoilerPerWheelAt(LocateUnrolled<4>(wheel_deg, detail_spoiler::kSpoilerPerWheelAxis0));
+  return SpoilerPerWheelAt(b720::tables::common::LocateSpoilerWheel(wheel_deg));
 }
 
 /// Spoiler deflection on the up-going wing versus wheel magnitude and speed-brake angle.
@@ -87,7 +83,7 @@ inline constexpr double kSpoilerFullDeflectionSpeedKt = 200.0;
 /// @param wheel_deg [0.0, 100.0] deg, clamped outside
 /// @param airbrake_deg [0.0, 60.0] deg, clamped outside
 /// @return spoiler_deg [deg]
-/// 4 x 4 breakpoints, bilinear, clamp / clamp; wheel: unrolled search, airbrake: uniform search
+/// 4 x 4 breakpoints, bilinear, clamp / clamp; wheel: shared prelookup spoiler_wheel, airbrake: shared prelookup airbrake_four
 [[nodiscard]] inline double SpoilerUpWingWithAirbrakeAt(Index wheel, Index airbrake) noexcept {
   const double f0 = ClampFrac(wheel.f);
   const double f1 = ClampFrac(airbrake.f);
@@ -97,7 +93,7 @@ inline constexpr double kSpoilerFullDeflectionSpeedKt = 200.0;
 
 /// SpoilerUpWingWithAirbrake at raw inputs (locates each axis itself).
 [[nodiscard]] inline double SpoilerUpWingWithAirbrake(double wheel_deg, double airbrake_deg) noexcept {
-  return SpoilerUpWingWithAirbrakeAt(LocateUnrolled<4>(wheel_deg, detail_spoiler::kSpoilerUpWingWithAirbrakeAxis0), LocateUniform<4>(airbrake_deg, detail_spoiler::kSpoilerUpWingWithAirbrakeAxis1, 0.0, 0.05));
+  return SpoilerUpWingWithAirbrakeAt(b720::tables::common::LocateSpoilerWheel(wheel_deg), b720::tables::common::LocateAirbrakeFour(airbrake_deg));
 }
 
 /// Spoiler deflection on the down-going wing versus wheel magnitude and speed-brake angle.
@@ -105,7 +101,7 @@ inline constexpr double kSpoilerFullDeflectionSpeedKt = 200.0;
 /// @param wheel_deg [0.0, 100.0] deg, clamped outside
 /// @param airbrake_deg [0.0, 60.0] deg, clamped outside
 /// @return spoiler_deg [deg]
-/// 4 x 4 breakpoints, bilinear, clamp / clamp; wheel: unrolled search, airbrake: uniform search
+/// 4 x 4 breakpoints, bilinear, clamp / clamp; wheel: shared prelookup spoiler_wheel, airbrake: shared prelookup airbrake_four
 [[nodiscard]] inline double SpoilerDownWingWithAirbrakeAt(Index wheel, Index airbrake) noexcept {
   const double f0 = ClampFrac(wheel.f);
   const double f1 = ClampFrac(airbrake.f);
@@ -115,7 +111,7 @@ inline constexpr double kSpoilerFullDeflectionSpeedKt = 200.0;
 
 /// SpoilerDownWingWithAirbrake at raw inputs (locates each axis itself).
 [[nodiscard]] inline double SpoilerDownWingWithAirbrake(double wheel_deg, double airbrake_deg) noexcept {
-  return SpoilerDownWingWithAirbrakeAt(LocateUnrolled<4>(wheel_deg, detail_spoiler::kSpoilerDownWingWithAirbrakeAxis0), LocateUniform<4>(airbrake_deg, detail_spoiler::kSpoilerDownWingWithAirbrakeAxis1, 0.0, 0.05));
+  return SpoilerDownWingWithAirbrakeAt(b720::tables::common::LocateSpoilerWheel(wheel_deg), b720::tables::common::LocateAirbrakeFour(airbrake_deg));
 }
 
 /// Outboard airbrake deflection forced by the flap cam as flaps move from 40 to 50 deg.

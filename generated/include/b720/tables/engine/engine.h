@@ -10,15 +10,13 @@
 #include <cmath>
 
 #include "b720/tables/support.h"
+#include "b720/tables/common/axes.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 
 namespace b720::tables::engine {
 
 namespace detail_engine {
-inline constexpr double kEngineThrustAxis0[6] = {0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
-inline constexpr double kEngineThrustAxis1[3] = {0.0, 0.2, 0.4};
-inline constexpr double kEngineThrustAxis2[3] = {0.0, 10000.0, 20000.0};
 inline constexpr double kEngineThrustData[54] = {
     900.0, 664.65, 479.52,
     630.0, 465.255, 335.664,
@@ -56,7 +54,6 @@ inline constexpr double kEngineEgtData[6] = {
     810.0, 882.0, 954.0, 1026.0, 1098.0, 1170.0,
 };
 inline constexpr double kEngineFuelFlowAxis0[5] = {0.0, 4000.0, 8000.0, 12000.0, 17000.0};
-inline constexpr double kEngineFuelFlowAxis1[3] = {0.0, 0.2, 0.4};
 inline constexpr double kEngineFuelFlowData[15] = {
     600.0, 600.0, 600.0,
     2800.0, 3080.0, 3360.0,
@@ -76,7 +73,7 @@ inline constexpr double kEngineSpoolTimeConstantData[4] = {
 /// @param mach [0.0, 0.4] 1, clamped outside
 /// @param h_ft [0.0, 20000.0] ft, clamped outside
 /// @return thrust_lbf [lbf]
-/// 6 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; throttle: uniform search, mach: uniform search, h: uniform search
+/// 6 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; throttle: shared prelookup throttle_six, mach: shared prelookup mach_table11, h: shared prelookup altitude_table11
 [[nodiscard]] inline double EngineThrustAt(Index throttle, Index mach, Index h) noexcept {
   const double f0 = ClampFrac(throttle.f);
   const double f1 = ClampFrac(mach.f);
@@ -87,7 +84,7 @@ inline constexpr double kEngineSpoolTimeConstantData[4] = {
 
 /// EngineThrust at raw inputs (locates each axis itself).
 [[nodiscard]] inline double EngineThrust(double throttle, double mach, double h_ft) noexcept {
-  return EngineThrustAt(LocateUniform<6>(throttle, detail_engine::kEngineThrustAxis0, 0.0, 5.0), LocateUniform<3>(mach, detail_engine::kEngineThrustAxis1, 0.0, 5.0), LocateUniform<3>(h_ft, detail_engine::kEngineThrustAxis2, 0.0, 0.0001));
+  return EngineThrustAt(b720::tables::common::LocateThrottleSix(throttle), b720::tables::common::LocateMachTable11(mach), b720::tables::common::LocateAltitudeTable11(h_ft));
 }
 
 /// Engine pressure ratio versus thrust fraction of the take-off thrust available at the flight condition.
@@ -159,7 +156,7 @@ inline constexpr double kEngineSpoolTimeConstantData[4] = {
 /// @param thrust_lbf [0.0, 17000.0] lbf, extrapolated linearly outside
 /// @param mach [0.0, 0.4] 1, clamped outside
 /// @return fuel_flow_lbph [lbph]
-/// 5 x 3 breakpoints, bilinear, linear / clamp; thrust: unrolled search, mach: uniform search
+/// 5 x 3 breakpoints, bilinear, linear / clamp; thrust: unrolled search, mach: shared prelookup mach_table11
 [[nodiscard]] inline double EngineFuelFlowAt(Index thrust, Index mach) noexcept {
   const double f0 = LinearFrac(thrust.f);
   const double f1 = ClampFrac(mach.f);
@@ -169,7 +166,7 @@ inline constexpr double kEngineSpoolTimeConstantData[4] = {
 
 /// EngineFuelFlow at raw inputs (locates each axis itself).
 [[nodiscard]] inline double EngineFuelFlow(double thrust_lbf, double mach) noexcept {
-  return EngineFuelFlowAt(LocateUnrolled<5>(thrust_lbf, detail_engine::kEngineFuelFlowAxis0), LocateUniform<3>(mach, detail_engine::kEngineFuelFlowAxis1, 0.0, 5.0));
+  return EngineFuelFlowAt(LocateUnrolled<5>(thrust_lbf, detail_engine::kEngineFuelFlowAxis0), b720::tables::common::LocateMachTable11(mach));
 }
 
 /// First-order thrust time constant versus thrust fraction (spool-up is slow from idle).
