@@ -43,6 +43,7 @@ set_tests_properties(cli_data_runs PROPERTIES PASS_REGULAR_EXPRESSION "estimated
 add_executable(runtime_test
   runtime/eom/rigid_body_test.cc
   runtime/eom/physics_test.cc
+  runtime/eom/sensor_outputs_test.cc
   runtime/sim/trim_test.cc
   runtime/sim/scenario_test.cc
   runtime/fcs/flight_controls_test.cc)

@@ -37,7 +37,83 @@ double Slew(double pos, double cmd, double rate) noexcept {
   return v > rate ? rate : (v < -rate ? -rate : v);
 }
 
+/// What follows from the state alone, before any aerodynamics: trig, body velocities, air
+/// data, gear height. Derivatives and SensorOutputs both use it, so the values the
+/// autopilot senses are bit for bit the ones the full outputs report.
+struct Kinematics {
+  double ca, sa, cb, sb;
+  EulerTrig e;
+  double ub, vb, wb;
+  atmosphere::AirData air;
+  double h_gear, k_ground;
+  Vec3 euler, v_ned;
+};
+
+Kinematics ComputeKinematics(const StateVector& x, const Environment& env) noexcept {
+  Kinematics k{};
+  const double v = x[kV], alpha = x[kAlpha], beta = x[kBeta];
+  k.ca = std::cos(alpha);
+  k.sa = std::sin(alpha);
+  k.cb = std::cos(beta);
+  k.sb = std::sin(beta);
+  k.e = MakeEulerTrig(x[kPhi], x[kTheta], x[kPsi]);
+  k.ub = v * k.ca * k.cb;
+  k.vb = v * k.sb;
+  k.wb = v * k.sa * k.cb;
+  k.air = atmosphere::ComputeAirData(x[kH], env.delta_t_degR, v);
+  // Gear contact point height (body offsets from aircraft.yaml) and ground-effect factor.
+  const double gear_down_ft = -k.e.st * (-ta::kMainGearAftOfCgFt) + k.e.cf * k.e.ct * ta::kMainGearBelowCgFt;
+  k.h_gear = x[kH] - env.runway_elevation_ft - gear_down_ft;
+  k.k_ground = tables::aero::GroundEffectFactor(k.h_gear);
+  k.euler = EulerRates(k.e, Vec3{x[kP], x[kQ], x[kR]});
+  k.v_ned = BodyToNed(k.e, Vec3{k.ub, k.vb, k.wb});
+  return k;
+}
+
+/// The outputs that need no aerodynamics: air data, velocities, heights, surfaces.
+void FillKinematicOutputs(const Kinematics& k, const Environment& env, const fcs::Surfaces& surf, double airbrake_inboard_deg,
+                          double airbrake_outboard_deg, Outputs* y) noexcept {
+  Outputs& o = *y;
+  o.elevator_deg = surf.elevator_deg;
+  o.aileron_deg = surf.aileron_inboard_deg;
+  o.aileron_outboard_deg = surf.aileron_outboard_deg;
+  o.rudder_deg = surf.rudder_deg;
+  o.spoiler_left_deg = surf.spoiler_left_deg;
+  o.spoiler_right_deg = surf.spoiler_right_deg;
+  o.airbrake_inboard_deg = airbrake_inboard_deg;
+  o.airbrake_outboard_deg = airbrake_outboard_deg;
+  o.qbar_psf = k.air.qbar_psf;
+  o.mach = k.air.mach;
+  o.ve_kt = k.air.ve_kt;
+  o.density_slugpft3 = k.air.density_slugpft3;
+  o.sound_speed_fps = k.air.sound_speed_fps;
+  o.u_fps = k.ub;
+  o.v_fps = k.vb;
+  o.w_fps = k.wb;
+  const double north_dot = k.v_ned.x + env.wind_north_fps, east_dot = k.v_ned.y + env.wind_east_fps;
+  o.h_dot_fps = -(k.v_ned.z + env.wind_down_fps);
+  o.ground_speed_fps = std::hypot(north_dot, east_dot);
+  o.gamma_rad = std::atan2(o.h_dot_fps, o.ground_speed_fps);
+  o.h_gear_ft = k.h_gear;
+  const EulerTrig& e = k.e;
+  const double gear_down_rate = -e.ct * k.euler.y * (-ta::kMainGearAftOfCgFt) -
+                                ta::kMainGearBelowCgFt * (e.sf * e.ct * k.euler.x + e.cf * e.st * k.euler.y);
+  o.h_dot_gear_fps = o.h_dot_fps - gear_down_rate;
+  o.k_ground = k.k_ground;
+}
+
+/// Outboard airbrake angle: the flap cam forces the outboard airbrakes up to 7 deg as the flaps go 40 -> 50.
+double OutboardAirbrake(const StateVector& x) noexcept {
+  const double cam_deg = tables::controls::OutboardAirbrakeFlapSchedule(x[kFlap]);
+  return cam_deg > x[kAirbrake] ? cam_deg : x[kAirbrake];
+}
+
 }  // namespace
+
+void SensorOutputs(const StateVector& x, const Controls& u, const Environment& env, Outputs* y) noexcept {
+  const Kinematics k = ComputeKinematics(x, env);
+  FillKinematicOutputs(k, env, fcs::SurfacePositions(x, u, k.air.ve_kt), x[kAirbrake], OutboardAirbrake(x), y);
+}
 
 double ScheduledLeFlap(double flap_cmd_deg) noexcept { return flap_cmd_deg > 0.0 ? 1.0 : 0.0; }
 
@@ -45,18 +121,13 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
                  StateVector* xdot, Outputs* y) noexcept {
   const double v = x[kV], alpha = x[kAlpha], beta = x[kBeta];
   const Vec3 w_b{x[kP], x[kQ], x[kR]};
-  const double phi = x[kPhi], theta = x[kTheta], psi = x[kPsi];
   const double h = x[kH];
-
-  const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
-  const EulerTrig e = MakeEulerTrig(phi, theta, psi);
-  const double ub = v * ca * cb, vb = v * sb, wb = v * sa * cb;
-  const auto air = atmosphere::ComputeAirData(h, env.delta_t_degR, v);
-
-  // Gear contact point height (body offsets from aircraft.yaml) and ground-effect factor.
-  const double gear_down_ft = -e.st * (-ta::kMainGearAftOfCgFt) + e.cf * e.ct * ta::kMainGearBelowCgFt;
-  const double h_gear = h - env.runway_elevation_ft - gear_down_ft;
-  const double k_ground = tables::aero::GroundEffectFactor(h_gear);
+  const Kinematics k = ComputeKinematics(x, env);
+  const double ca = k.ca, sa = k.sa, cb = k.cb;
+  const EulerTrig& e = k.e;
+  const double ub = k.ub, vb = k.vb, wb = k.wb;
+  const atmosphere::AirData& air = k.air;
+  const double k_ground = k.k_ground;
 
   // Stability-axis rates, deg/s (the report's p_s, q_s, r_s).
   const double p_s = w_b.x * ca + w_b.z * sa, r_s = -w_b.x * sa + w_b.z * ca;
@@ -79,9 +150,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   in.spoiler_deg = surf.spoiler_lateral_deg;
   in.wheel_deg = surf.wheel_equivalent_deg;
   in.airbrake_inboard_deg = x[kAirbrake];
-  // The flap cam forces the outboard airbrakes up to 7 deg as the flaps go 40 -> 50.
-  const double cam_deg = tables::controls::OutboardAirbrakeFlapSchedule(x[kFlap]);
-  in.airbrake_outboard_deg = cam_deg > x[kAirbrake] ? cam_deg : x[kAirbrake];
+  in.airbrake_outboard_deg = OutboardAirbrake(x);
   in.k_ground = k_ground;
   in.p_degps = p_s * kDegPerRad;
   in.q_degps = w_b.y * kDegPerRad;
@@ -117,8 +186,8 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   const double ls = qs * ta::kWingSpanFt * mc.c_roll, ms = qs * ta::kMeanChordFt * mc.c_m, ns = qs * ta::kWingSpanFt * mc.c_n;
   const Vec3 m_b{ls * ca - ns * sa, ms, ls * sa + ns * ca};
   const Vec3 wdot_b = BodyRateDerivatives(kInertia, w_b, m_b);
-  const Vec3 euler = EulerRates(e, w_b);
-  const Vec3 v_ned = BodyToNed(e, Vec3{ub, vb, wb});
+  const Vec3& euler = k.euler;
+  const Vec3& v_ned = k.v_ned;
 
   StateVector& d = *xdot;
   d[kV] = vdot_air;
@@ -155,22 +224,10 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   fcs::SurfaceDerivatives(x, u, fcond, wdot_b.y * kDegPerRad, xdot);
 
   if (y == nullptr) return;
+  FillKinematicOutputs(k, env, surf, in.airbrake_inboard_deg, in.airbrake_outboard_deg, y);
   Outputs& o = *y;
-  o.elevator_deg = surf.elevator_deg;
-  o.aileron_deg = surf.aileron_inboard_deg;
-  o.rudder_deg = surf.rudder_deg;
-  o.spoiler_left_deg = surf.spoiler_left_deg;
-  o.spoiler_right_deg = surf.spoiler_right_deg;
   o.q_dot_radps2 = wdot_b.y;
   fcs::ControlForces(x, u, fcond, d, y);
-  o.qbar_psf = air.qbar_psf;
-  o.mach = air.mach;
-  o.ve_kt = air.ve_kt;
-  o.density_slugpft3 = air.density_slugpft3;
-  o.sound_speed_fps = air.sound_speed_fps;
-  o.u_fps = ub;
-  o.v_fps = vb;
-  o.w_fps = wb;
   o.c_l = fc.c_l;
   o.c_d = fc.c_d;
   o.c_y = fc.c_y;
@@ -186,17 +243,6 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   o.a_n_fps2 = o.w_dot_accel_fps2 + w_b.x * vb - w_b.y * ub;
   o.n_y = fy / (m * g);
   o.n_z = -fz / (m * g);
-  o.h_dot_fps = d[kH];
-  o.ground_speed_fps = std::hypot(d[kNorth], d[kEast]);
-  o.gamma_rad = std::atan2(d[kH], o.ground_speed_fps);
-  o.h_gear_ft = h_gear;
-  const double gear_down_rate = -e.ct * euler.y * (-ta::kMainGearAftOfCgFt) -
-                                ta::kMainGearBelowCgFt * (e.sf * e.ct * euler.x + e.cf * e.st * euler.y);
-  o.h_dot_gear_fps = d[kH] - gear_down_rate;
-  o.k_ground = k_ground;
-  o.aileron_outboard_deg = in.aileron_outboard_deg;
-  o.airbrake_inboard_deg = in.airbrake_inboard_deg;
-  o.airbrake_outboard_deg = in.airbrake_outboard_deg;
 }
 
 }  // namespace b720::eom

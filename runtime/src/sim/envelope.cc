@@ -8,7 +8,7 @@
 
 namespace b720::sim {
 
-bool EnvelopeMonitor::Check(double t_s, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y) {
+bool EnvelopeMonitor::Check(double t_s, const eom::StateVector& x, const eom::Outputs& y) {
   namespace te = b720::tables::aircraft;
   using namespace b720::eom;
   using units::RadToDeg;
@@ -21,10 +21,10 @@ bool EnvelopeMonitor::Check(double t_s, const eom::StateVector& x, const eom::Co
       {"mach", y.mach, te::kEnvelopeMachMin, te::kEnvelopeMachMax},
       {"alpha_deg", RadToDeg(x[kAlpha]), te::kEnvelopeAlphaMinDeg, te::kEnvelopeAlphaMaxDeg},
       {"beta_deg", RadToDeg(x[kBeta]), te::kEnvelopeBetaMinDeg, te::kEnvelopeBetaMaxDeg},
-      {"aileron_deg", u.aileron_deg, te::kEnvelopeAileronMinDeg, te::kEnvelopeAileronMaxDeg},
+      {"aileron_deg", y.aileron_deg, te::kEnvelopeAileronMinDeg, te::kEnvelopeAileronMaxDeg},
       {"airbrake_deg", x[kAirbrake], te::kEnvelopeSpeedBrakeMinDeg, te::kEnvelopeSpeedBrakeMaxDeg},
-      {"rudder_deg", u.rudder_deg, te::kEnvelopeRudderMinDeg, te::kEnvelopeRudderMaxDeg},
-      {"elevator_deg", u.elevator_deg, te::kEnvelopeElevatorMinDeg, te::kEnvelopeElevatorMaxDeg},
+      {"rudder_deg", y.rudder_deg, te::kEnvelopeRudderMinDeg, te::kEnvelopeRudderMaxDeg},
+      {"elevator_deg", y.elevator_deg, te::kEnvelopeElevatorMinDeg, te::kEnvelopeElevatorMaxDeg},
       {"stabilizer_deg", x[kStabilizer], te::kEnvelopeStabilizerMinDeg, te::kEnvelopeStabilizerMaxDeg},
       {"phi_deg", RadToDeg(x[kPhi]), te::kEnvelopeRollMinDeg, te::kEnvelopeRollMaxDeg},
       {"theta_deg", RadToDeg(x[kTheta]), te::kEnvelopePitchMinDeg, te::kEnvelopePitchMaxDeg},

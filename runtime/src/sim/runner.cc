@@ -231,11 +231,17 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
   Controls u;
   Outputs y;
   ils::IlsSignals il{};
+  // Every step the crew, the envelope monitor and the touchdown detector read only the
+  // outputs that need no aerodynamics (SensorOutputs, bit for bit the same values); the full
+  // set, a fifth evaluation of the model, is made only for a CSV row and for the summary.
   auto sample = [&](double t, const StateVector& xs) {
     u = ControlsAt(sc, crew.base(), t);
+    SensorOutputs(xs, u, sc.env, &y);
+    il = ils::Compute(sc.runway, xs[kNorth], xs[kEast], xs[kH], RadToDeg(xs[kPsi]));
+  };
+  auto full_outputs = [&](const StateVector& xs) {
     StateVector d;
     Derivatives(xs, u, sc.env, sc.options, &d, &y);
-    il = ils::Compute(sc.runway, xs[kNorth], xs[kEast], xs[kH], RadToDeg(xs[kPsi]));
   };
   auto extras = [&] {
     const auto& ap = crew.ap();
@@ -252,8 +258,9 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
   x[kEast] += sc.disturbance.east_ft;
   x[kNorth] += sc.disturbance.north_ft;
   sample(0.0, x);
+  full_outputs(x);
   if (sink) sink(0.0, x, u, y, extras());
-  const bool out_at_start = env_mon.Check(0.0, x, u, y);
+  const bool out_at_start = env_mon.Check(0.0, x, y);
   double h_gear_prev = y.h_gear_ft;
   StateVector x_prev = x;
   Outputs y_prev = y;
@@ -285,7 +292,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
     }
     if (out.status == RunStatus::kDiverged) break;
     sample(t1, x);
-    if (env_mon.Check(t1, x, u, y) && sc.envelope_is_error) {
+    if (env_mon.Check(t1, x, y) && sc.envelope_is_error) {
       out.status = RunStatus::kEnvelopeError;
       out.message = "left the model envelope (" + env_mon.events().back().variable + ") at t = " + FormatNumber(t1) + " s";
     }
@@ -300,7 +307,10 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
       out.status = RunStatus::kTouchdown;
       out.message = "touchdown";
     }
-    if (sink && (((k + 1) % out_every) == 0 || out.status != RunStatus::kCompleted)) sink(t1, x, u, y, extras());
+    if (sink && (((k + 1) % out_every) == 0 || out.status != RunStatus::kCompleted)) {
+      full_outputs(x);
+      sink(t1, x, u, y, extras());
+    }
     h_gear_prev = y.h_gear_ft;
     x_prev = x;
     y_prev = y;
@@ -309,6 +319,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
   out.steps = k;
   out.x_end = x;
   out.u_end = u;
+  full_outputs(x);
   out.y_end = y;
   out.envelope_events = env_mon.events();
   // One log, in time order: scenario actions and the autopilot's own events.
@@ -380,7 +391,7 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     const Controls u = ControlsAt(sc, sc.u0, 0.0);
     Derivatives(sc.x0, u, sc.env, sc.options, &d, &y);
     EnvelopeMonitor m;
-    if (m.Check(0.0, sc.x0, u, y)) {
+    if (m.Check(0.0, sc.x0, y)) {
       const auto& e = m.events().front();
       err << "b720 run: error: initial state is outside the model envelope: " << e.variable << " = " << FormatNumber(e.value)
           << " (limit " << FormatNumber(e.limit) << "); nothing was written\n";

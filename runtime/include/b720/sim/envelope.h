@@ -23,7 +23,7 @@ struct EnvelopeEvent {
 class EnvelopeMonitor {
  public:
   /// Checks one sample; appends an event per boundary crossing. Returns true while outside anywhere.
-  bool Check(double t_s, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y);
+  bool Check(double t_s, const eom::StateVector& x, const eom::Outputs& y);
   const std::vector<EnvelopeEvent>& events() const { return events_; }
 
  private:

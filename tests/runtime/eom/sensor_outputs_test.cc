@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+// SensorOutputs must give exactly (bit for bit) the values Derivatives reports for the same
+// fields: a run's autopilot, envelope monitor and touchdown detector read SensorOutputs every
+// step and the CSV reads Derivatives, and the two must never disagree.
+
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "b720/eom/aircraft_model.h"
+#include "b720/fcs/flight_controls.h"
+#include "b720/sim/envelope.h"
+#include "b720/sim/trim.h"
+#include "b720/units.h"
+#include "../../common/reference_conditions.h"
+
+namespace {
+
+using namespace b720::eom;
+using b720::units::RadToDeg;
+
+bool Same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void ExpectSensorFieldsMatch(const StateVector& x, const Controls& u, const Environment& env) {
+  StateVector d;
+  Outputs full{};
+  Derivatives(x, u, env, ModelOptions{}, &d, &full);
+  Outputs sensed{};
+  SensorOutputs(x, u, env, &sensed);
+  const struct {
+    const char* name;
+    double Outputs::*field;
+  } fields[] = {{"qbar_psf", &Outputs::qbar_psf}, {"mach", &Outputs::mach}, {"ve_kt", &Outputs::ve_kt},
+                {"density", &Outputs::density_slugpft3}, {"sound_speed", &Outputs::sound_speed_fps}, {"u", &Outputs::u_fps},
+                {"v", &Outputs::v_fps}, {"w", &Outputs::w_fps}, {"h_dot", &Outputs::h_dot_fps}, {"gamma", &Outputs::gamma_rad},
+                {"ground_speed", &Outputs::ground_speed_fps}, {"h_gear", &Outputs::h_gear_ft}, {"h_dot_gear", &Outputs::h_dot_gear_fps},
+                {"k_ground", &Outputs::k_ground}, {"elevator", &Outputs::elevator_deg}, {"aileron", &Outputs::aileron_deg},
+                {"aileron_outboard", &Outputs::aileron_outboard_deg}, {"rudder", &Outputs::rudder_deg},
+                {"spoiler_left", &Outputs::spoiler_left_deg}, {"spoiler_right", &Outputs::spoiler_right_deg},
+                {"airbrake_inboard", &Outputs::airbrake_inboard_deg}, {"airbrake_outboard", &Outputs::airbrake_outboard_deg}};
+  for (const auto& f : fields) EXPECT_TRUE(Same(full.*f.field, sensed.*f.field)) << f.name << ": " << full.*f.field << " vs " << sensed.*f.field;
+}
+
+struct Case {
+  StateVector x;
+  Controls u;
+};
+
+Case Cockpit(const b720::sim::TrimRequest& r) {
+  const auto t = b720::sim::Trim(r);
+  Case c{t.x, t.u};
+  const b720::fcs::FlightCondition fc{t.y.qbar_psf, t.y.ve_kt, RadToDeg(t.x[kAlpha]), RadToDeg(t.x[kBeta]), RadToDeg(t.x[kP]), RadToDeg(t.x[kR])};
+  b720::fcs::CockpitFromSurfaces(fc, &c.x, &c.u);
+  return c;
+}
+
+TEST(SensorOutputsTest, MatchesDerivativesBitForBit) {
+  Environment env{};
+  env.wind_north_fps = -12.0;
+  env.wind_east_fps = 7.0;
+  env.runway_elevation_ft = 400.0;
+  for (const auto& r : {b720::testing::CruiseTrim(), b720::testing::ApproachTrim()}) {
+    const auto t = b720::sim::Trim(r);
+    ExpectSensorFieldsMatch(t.x, t.u, env);  // direct surfaces
+    Case c = Cockpit(r);
+    ExpectSensorFieldsMatch(c.x, c.u, env);
+    // Off the trim point: rates, bank, sideslip, a deflected wheel and speed brakes.
+    c.x[kP] = 0.05;
+    c.x[kQ] = -0.02;
+    c.x[kR] = 0.03;
+    c.x[kPhi] = 0.3;
+    c.x[kBeta] = 0.02;
+    c.x[kAirbrake] = 20.0;
+    c.x[kServoAileron] = 4.0;
+    c.u.wheel_deg = 35.0;
+    ExpectSensorFieldsMatch(c.x, c.u, env);
+  }
+}
+
+TEST(EnvelopeTest, ChecksTheSurfacePositionsInEffect) {
+  // In cockpit mode the direct-surface fields of Controls are unused (zero); the monitor must
+  // read the surfaces the model flies, or a cockpit run could never leave the envelope.
+  Case c = Cockpit(b720::testing::CruiseTrim());
+  Outputs y{};
+  SensorOutputs(c.x, c.u, Environment{}, &y);
+  b720::sim::EnvelopeMonitor trimmed;
+  EXPECT_FALSE(trimmed.Check(0.0, c.x, y));
+  c.x[kElevator] = 12.0;  // inside the elevator's travel, outside the data's +-10 deg
+  SensorOutputs(c.x, c.u, Environment{}, &y);
+  ASSERT_EQ(c.u.elevator_deg, 0.0);
+  b720::sim::EnvelopeMonitor deflected;
+  ASSERT_TRUE(deflected.Check(0.0, c.x, y));
+  EXPECT_EQ(deflected.events().front().variable, "elevator_deg");
+  EXPECT_EQ(deflected.events().front().value, 12.0);
+}
+
+}  // namespace
