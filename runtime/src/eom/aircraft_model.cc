@@ -49,14 +49,16 @@ struct Kinematics {
   Vec3 euler, v_ned;
 };
 
-Kinematics ComputeKinematics(const StateVector& x, const Environment& env) noexcept {
+/// `heading` false skips psi's sine and cosine: then only v_ned.z (which does not depend on
+/// psi) is valid, which is all the sensors need.
+Kinematics ComputeKinematics(const StateVector& x, const Environment& env, bool heading) noexcept {
   Kinematics k{};
   const double v = x[kV], alpha = x[kAlpha], beta = x[kBeta];
   k.ca = std::cos(alpha);
   k.sa = std::sin(alpha);
   k.cb = std::cos(beta);
   k.sb = std::sin(beta);
-  k.e = MakeEulerTrig(x[kPhi], x[kTheta], x[kPsi]);
+  k.e = heading ? MakeEulerTrig(x[kPhi], x[kTheta], x[kPsi]) : EulerTrig{std::sin(x[kPhi]), std::cos(x[kPhi]), std::sin(x[kTheta]), std::cos(x[kTheta]), 0.0, 1.0};
   k.ub = v * k.ca * k.cb;
   k.vb = v * k.sb;
   k.wb = v * k.sa * k.cb;
@@ -70,7 +72,7 @@ Kinematics ComputeKinematics(const StateVector& x, const Environment& env) noexc
   return k;
 }
 
-/// The outputs that need no aerodynamics: air data, velocities, heights, surfaces.
+/// The outputs that need no aerodynamics and no heading: air data, velocities, heights, surfaces.
 void FillKinematicOutputs(const Kinematics& k, const Environment& env, const fcs::Surfaces& surf, double airbrake_inboard_deg,
                           double airbrake_outboard_deg, Outputs* y) noexcept {
   Outputs& o = *y;
@@ -90,10 +92,7 @@ void FillKinematicOutputs(const Kinematics& k, const Environment& env, const fcs
   o.u_fps = k.ub;
   o.v_fps = k.vb;
   o.w_fps = k.wb;
-  const double north_dot = k.v_ned.x + env.wind_north_fps, east_dot = k.v_ned.y + env.wind_east_fps;
   o.h_dot_fps = -(k.v_ned.z + env.wind_down_fps);
-  o.ground_speed_fps = std::hypot(north_dot, east_dot);
-  o.gamma_rad = std::atan2(o.h_dot_fps, o.ground_speed_fps);
   o.h_gear_ft = k.h_gear;
   const EulerTrig& e = k.e;
   const double gear_down_rate = -e.ct * k.euler.y * (-ta::kMainGearAftOfCgFt) -
@@ -111,7 +110,7 @@ double OutboardAirbrake(const StateVector& x) noexcept {
 }  // namespace
 
 void SensorOutputs(const StateVector& x, const Controls& u, const Environment& env, Outputs* y) noexcept {
-  const Kinematics k = ComputeKinematics(x, env);
+  const Kinematics k = ComputeKinematics(x, env, false);
   FillKinematicOutputs(k, env, fcs::SurfacePositions(x, u, k.air.ve_kt), x[kAirbrake], OutboardAirbrake(x), y);
 }
 
@@ -122,7 +121,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   const double v = x[kV], alpha = x[kAlpha], beta = x[kBeta];
   const Vec3 w_b{x[kP], x[kQ], x[kR]};
   const double h = x[kH];
-  const Kinematics k = ComputeKinematics(x, env);
+  const Kinematics k = ComputeKinematics(x, env, true);
   const double ca = k.ca, sa = k.sa, cb = k.cb;
   const EulerTrig& e = k.e;
   const double ub = k.ub, vb = k.vb, wb = k.wb;
@@ -226,6 +225,8 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   if (y == nullptr) return;
   FillKinematicOutputs(k, env, surf, in.airbrake_inboard_deg, in.airbrake_outboard_deg, y);
   Outputs& o = *y;
+  o.ground_speed_fps = std::hypot(d[kNorth], d[kEast]);
+  o.gamma_rad = std::atan2(d[kH], o.ground_speed_fps);
   o.q_dot_radps2 = wdot_b.y;
   fcs::ControlForces(x, u, fcond, d, y);
   o.c_l = fc.c_l;

@@ -96,8 +96,13 @@ namespace {
 /// autopilot, the scenario pilot, and the one-shot events.
 class Crew {
  public:
-  explicit Crew(const Scenario& sc) : sc_(sc), base_(sc.u0), fired_(sc.events.size(), false) {
+  explicit Crew(const Scenario& sc) : sc_(sc), base_(sc.u0), fired_(sc.events.size(), false), modes_(sc.events.size(), kFlare) {
     if (sc.speed_hold_keas) pilot_.Engage(*sc.speed_hold_keas, sc.u0.throttle[0]);
+    // Mode names resolved once, not compared as strings every step.
+    for (std::size_t i = 0; i < sc.events.size(); ++i) {
+      const std::string& m = sc.events[i].when.mode;
+      modes_[i] = m == "localizer" ? kLocalizer : m == "altitude_hold" ? kAltitudeHold : m == "glideslope" ? kGlideslope : kFlare;
+    }
   }
   const Controls& base() const { return base_; }
   const autopilot::Autopilot& ap() const { return ap_; }
@@ -113,7 +118,7 @@ class Crew {
   void Act(double t, double dt, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
     const autopilot::Sensors s = Sense(t, x, y, il);
     for (std::size_t i = 0; i < sc_.events.size(); ++i) {
-      if (fired_[i] || !Holds(sc_.events[i].when, t, x, il)) continue;
+      if (fired_[i] || !Holds(sc_.events[i].when, modes_[i], t, x, il)) continue;
       fired_[i] = true;
       for (const auto& a : sc_.events[i].actions) Apply(a, s);
     }
@@ -134,7 +139,9 @@ class Crew {
   }
 
  private:
-  bool Holds(const EventCondition& c, double t, const StateVector& x, const ils::IlsSignals& il) const {
+  enum Mode { kLocalizer, kAltitudeHold, kGlideslope, kFlare };
+
+  bool Holds(const EventCondition& c, Mode mode, double t, const StateVector& x, const ils::IlsSignals& il) const {
     switch (c.kind) {
       case EventCondition::kTime: return t >= c.value - 1e-9;
       case EventCondition::kAltitudeBelow: return x[kH] < c.value;
@@ -142,10 +149,13 @@ class Crew {
       case EventCondition::kRangeBelow: return -il.along_ft < c.value;
       case EventCondition::kMarker: return static_cast<int>(il.last_marker_passed) >= static_cast<int>(c.marker);
       case EventCondition::kModeEngaged:
-        if (c.mode == "localizer") return ap_.roll_mode() == autopilot::RollMode::kLocalizer;
-        if (c.mode == "altitude_hold") return ap_.pitch_mode() == autopilot::PitchMode::kAltitudeHold;
-        if (c.mode == "glideslope") return ap_.pitch_mode() == autopilot::PitchMode::kGlideslope;
-        return ap_.pitch_mode() == autopilot::PitchMode::kFlare;
+        switch (mode) {
+          case kLocalizer: return ap_.roll_mode() == autopilot::RollMode::kLocalizer;
+          case kAltitudeHold: return ap_.pitch_mode() == autopilot::PitchMode::kAltitudeHold;
+          case kGlideslope: return ap_.pitch_mode() == autopilot::PitchMode::kGlideslope;
+          case kFlare: return ap_.pitch_mode() == autopilot::PitchMode::kFlare;
+        }
+        return false;
     }
     return false;
   }
@@ -200,6 +210,7 @@ class Crew {
   autopilot::Autopilot ap_;
   PilotSpeedHold pilot_;
   std::vector<bool> fired_;
+  std::vector<Mode> modes_;
   std::vector<autopilot::ModeEvent> log_;
   double last_ve_ = 0.0;
   bool have_ve_ = false;
@@ -225,8 +236,16 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
   StateVector x = sc.x0;
   EnvelopeMonitor env_mon;
   Crew crew(sc);
+  // Without timed inputs the controls are constant over a step: worked out once per step
+  // rather than at each of the integrator's stages.
+  const bool timed_inputs = !sc.inputs.empty();
+  Controls u_step;
   auto deriv = [&](double t, const StateVector& xs, StateVector* d) {
-    Derivatives(xs, ControlsAt(sc, crew.base(), t), sc.env, sc.options, d, nullptr);
+    if (timed_inputs) {
+      Derivatives(xs, ControlsAt(sc, crew.base(), t), sc.env, sc.options, d, nullptr);
+    } else {
+      Derivatives(xs, u_step, sc.env, sc.options, d, nullptr);
+    }
   };
   Controls u;
   Outputs y;
@@ -278,6 +297,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
       break;
     }
     if (k > 0) crew.Act(t, dt, x, y, il);
+    if (!timed_inputs) u_step = ControlsAt(sc, crew.base(), t);
     Step(sc.method, deriv, t, dt, &x);
     const double t1 = (k + 1) * dt;
     for (std::size_t i = 0; i < kStateCount; ++i) {

@@ -501,11 +501,13 @@ Controls ControlsAt(const Scenario& sc, const Controls& base_u, double t) noexce
         break;
     }
   }
-  // Keep commands inside their physical ranges.
-  for (double& th : u.throttle) th = std::fmin(1.0, std::fmax(0.0, th));
-  u.gear_cmd = std::fmin(1.0, std::fmax(0.0, u.gear_cmd));
+  // Keep commands inside their physical ranges (comparisons, not the out-of-line std::fmin/fmax;
+  // the scenario parser has already refused non-finite numbers).
+  auto clamp = [](double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); };
+  for (double& th : u.throttle) th = clamp(th, 0.0, 1.0);
+  u.gear_cmd = clamp(u.gear_cmd, 0.0, 1.0);
   namespace te = b720::tables::aircraft;
-  u.flap_cmd_deg = std::fmin(te::kEnvelopeFlapMaxDeg, std::fmax(te::kEnvelopeFlapMinDeg, u.flap_cmd_deg));
+  u.flap_cmd_deg = clamp(u.flap_cmd_deg, te::kEnvelopeFlapMinDeg, te::kEnvelopeFlapMaxDeg);
   return u;
 }
 

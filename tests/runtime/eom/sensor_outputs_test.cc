@@ -32,8 +32,7 @@ void ExpectSensorFieldsMatch(const StateVector& x, const Controls& u, const Envi
     double Outputs::*field;
   } fields[] = {{"qbar_psf", &Outputs::qbar_psf}, {"mach", &Outputs::mach}, {"ve_kt", &Outputs::ve_kt},
                 {"density", &Outputs::density_slugpft3}, {"sound_speed", &Outputs::sound_speed_fps}, {"u", &Outputs::u_fps},
-                {"v", &Outputs::v_fps}, {"w", &Outputs::w_fps}, {"h_dot", &Outputs::h_dot_fps}, {"gamma", &Outputs::gamma_rad},
-                {"ground_speed", &Outputs::ground_speed_fps}, {"h_gear", &Outputs::h_gear_ft}, {"h_dot_gear", &Outputs::h_dot_gear_fps},
+                {"v", &Outputs::v_fps}, {"w", &Outputs::w_fps}, {"h_dot", &Outputs::h_dot_fps}, {"h_gear", &Outputs::h_gear_ft}, {"h_dot_gear", &Outputs::h_dot_gear_fps},
                 {"k_ground", &Outputs::k_ground}, {"elevator", &Outputs::elevator_deg}, {"aileron", &Outputs::aileron_deg},
                 {"aileron_outboard", &Outputs::aileron_outboard_deg}, {"rudder", &Outputs::rudder_deg},
                 {"spoiler_left", &Outputs::spoiler_left_deg}, {"spoiler_right", &Outputs::spoiler_right_deg},

@@ -13,8 +13,8 @@ namespace b720::eom {
 void Derivatives(const StateVector& x, const Controls& u, const Environment& env, const ModelOptions& opt,
                  StateVector* xdot, Outputs* y) noexcept;
 
-/// Only the outputs that need no aerodynamics (air data, body velocities, h_dot, gamma,
-/// gear height, ground-effect factor, surface positions), bit for bit as Derivatives gives
+/// Only the outputs that need no aerodynamics and no heading (air data, body velocities,
+/// h_dot, gear height and its rate, ground-effect factor, surface positions), bit for bit as Derivatives gives
 /// them; the other fields of `y` are left as they were. What a run's sensors, envelope
 /// monitor and touchdown detector read every step, at a fraction of a full evaluation.
 void SensorOutputs(const StateVector& x, const Controls& u, const Environment& env, Outputs* y) noexcept;
