@@ -20,6 +20,7 @@ add_library(b720_sim STATIC
   src/sim/scenario.cc
   src/sim/envelope.cc
   src/sim/runner.cc
+  src/sim/csv_row.cc
   src/sim/json.cc
   src/sim/pilot_aid.cc
   src/ils/ils.cc

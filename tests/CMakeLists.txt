@@ -46,6 +46,7 @@ add_executable(runtime_test
   runtime/eom/sensor_outputs_test.cc
   runtime/sim/trim_test.cc
   runtime/sim/scenario_test.cc
+  runtime/sim/csv_row_test.cc
   runtime/fcs/flight_controls_test.cc)
 target_link_libraries(runtime_test PRIVATE b720_sim GTest::gtest_main)
 target_compile_definitions(runtime_test PRIVATE B720_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

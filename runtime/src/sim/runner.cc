@@ -29,12 +29,6 @@ const char* const kStateNames[kStateCount] = {"V", "alpha", "beta", "p", "q", "r
                                               "elevator", "elevator_rate", "aileron", "aileron_rate", "rudder", "servo_elevator",
                                               "servo_aileron", "servo_rudder"};
 
-void Num(std::string* out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  out->append(buf, r.ptr);
-}
-
 Touchdown MakeTouchdown(const Scenario& sc, double t, const StateVector& x, const Outputs& y) {
   const double hdg = units::DegToRad(sc.runway.heading_deg);
   const double dn = x[kNorth] - sc.runway.threshold_north_ft, de = x[kEast] - sc.runway.threshold_east_ft;
@@ -53,42 +47,6 @@ Touchdown MakeTouchdown(const Scenario& sc, double t, const StateVector& x, cons
 }
 
 }  // namespace
-
-std::string CsvHeader() {
-  return "t_s,north_ft,east_ft,h_ft,V_fps,alpha_deg,beta_deg,p_degps,q_degps,r_degps,phi_deg,theta_deg,psi_deg,"
-         "u_fps,v_fps,w_fps,qbar_psf,mach,ve_kt,c_l,c_d,c_y,c_roll,c_m,c_n,"
-         "thrust1_lbf,thrust2_lbf,thrust3_lbf,thrust4_lbf,throttle1,throttle2,throttle3,throttle4,"
-         "elevator_deg,stabilizer_deg,aileron_deg,aileron_outboard_deg,rudder_deg,spoiler_deg,airbrake_deg,flap_deg,le_flap,gear,"
-         "w_dot_fps2,a_n_fps2,n_z,n_y,h_dot_fps,gamma_deg,h_gear_ft,k_ground,"
-         "column_in,wheel_deg,pedal_in,servo_elevator_deg,servo_aileron_deg,servo_rudder_deg,spoiler_left_deg,spoiler_right_deg,"
-         "elevator_tab_deg,aileron_tab_deg,rudder_tab_deg,stick_force_lbf,wheel_force_lbf,pedal_force_lbf,"
-         "along_runway_ft,cross_runway_ft,loc_error_deg,gs_error_deg,loc_dots,gs_dots,marker,"
-         "ap_roll_mode,ap_pitch_mode,ap_theta_cmd_deg,ap_phi_cmd_deg,pilot_speed_cmd_kt\n";
-}
-
-void AppendCsvRow(std::string* o, double t, const StateVector& x, const Controls& u, const Outputs& y, const RowExtras& e) {
-  const double vals[] = {t, x[kNorth], x[kEast], x[kH], x[kV], RadToDeg(x[kAlpha]), RadToDeg(x[kBeta]), RadToDeg(x[kP]),
-                         RadToDeg(x[kQ]), RadToDeg(x[kR]), RadToDeg(x[kPhi]), RadToDeg(x[kTheta]), RadToDeg(x[kPsi]),
-                         y.u_fps, y.v_fps, y.w_fps, y.qbar_psf, y.mach, y.ve_kt, y.c_l, y.c_d, y.c_y, y.c_roll, y.c_m, y.c_n,
-                         x[kThrust1], x[kThrust2], x[kThrust3], x[kThrust4], u.throttle[0], u.throttle[1], u.throttle[2], u.throttle[3],
-                         y.elevator_deg, x[kStabilizer], y.aileron_deg, y.aileron_outboard_deg, y.rudder_deg, u.spoiler_deg,
-                         x[kAirbrake], x[kFlap], x[kLeFlap], x[kGear], y.w_dot_fps2, y.a_n_fps2, y.n_z, y.n_y, y.h_dot_fps,
-                         RadToDeg(y.gamma_rad), y.h_gear_ft, y.k_ground,
-                         u.column_in, u.wheel_deg, u.pedal_in, x[kServoElevator], x[kServoAileron], x[kServoRudder],
-                         y.spoiler_left_deg, y.spoiler_right_deg, y.elevator_tab_deg, y.aileron_tab_deg, y.rudder_tab_deg,
-                         y.stick_force_lbf, y.wheel_force_lbf, y.pedal_force_lbf,
-                         e.ils.along_ft, e.ils.cross_ft, e.ils.loc_error_deg, e.ils.gs_error_deg, e.ils.loc_dots, e.ils.gs_dots,
-                         static_cast<double>(e.ils.last_marker_passed), static_cast<double>(e.roll_mode),
-                         static_cast<double>(e.pitch_mode), e.theta_cmd_deg, e.phi_cmd_deg, e.pilot_speed_cmd_kt};
-  bool first = true;
-  for (double v : vals) {
-    if (!first) o->push_back(',');
-    first = false;
-    // An empty field for "not applicable" (e.g. no speed target), never the text "nan".
-    if (std::isfinite(v)) Num(o, v);
-  }
-  o->push_back('\n');
-}
 
 namespace {
 
@@ -440,9 +398,10 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     buf.clear();
   };
   RowSink sink;
+  CsvRowFormatter csv_rows;
   if (csv != nullptr) {
     sink = [&](double t, const StateVector& x, const Controls& u, const Outputs& y, const RowExtras& e) {
-      AppendCsvRow(&buf, t, x, u, y, e);
+      csv_rows.Append(&buf, t, x, u, y, e);
       // Written as the run goes: whole rows only, so the file is valid up to any failure.
       if (buf.size() > (1 << 20)) flush();
     };

@@ -14,6 +14,7 @@
 #include "b720/autopilot/autopilot.h"
 #include "b720/eom/state.h"
 #include "b720/ils/ils.h"
+#include "b720/sim/csv_row.h"
 #include "b720/sim/envelope.h"
 #include "b720/sim/scenario.h"
 
@@ -42,14 +43,6 @@ struct RunOutcome {
   double t_localizer_s = -1.0, t_glideslope_s = -1.0, t_flare_s = -1.0;
 };
 
-/// Everything beyond the model that a CSV row shows: ILS, autopilot, scenario pilot.
-struct RowExtras {
-  ils::IlsSignals ils;
-  int roll_mode, pitch_mode;  ///< autopilot::RollMode / PitchMode as numbers
-  double theta_cmd_deg, phi_cmd_deg;
-  double pilot_speed_cmd_kt;  ///< scenario pilot's speed target (NaN when not holding)
-};
-
 /// One output sample: the CSV row's content.
 using RowSink = std::function<void(double t_s, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y,
                                    const RowExtras& e)>;
@@ -60,11 +53,6 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
 
 /// Installs SIGINT/SIGTERM handlers that set the flag RunScenarioToFiles watches.
 void InstallStopSignals();
-
-/// CSV header (names carry units) and one row, fixed column order.
-std::string CsvHeader();
-void AppendCsvRow(std::string* out, double t_s, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y,
-                  const RowExtras& e);
 
 struct RunOptions {
   std::string csv_path;      ///< empty: no CSV

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+// The cached row formatter must write exactly the reference text (every value through
+// std::to_chars): over a flown run logged every step, and for the values its shortcuts touch.
+
+#include "b720/sim/csv_row.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "b720/sim/runner.h"
+#include "b720/sim/scenario.h"
+
+namespace {
+
+using namespace b720::sim;
+using namespace b720::eom;
+
+TEST(CsvRowFormatterTest, SameTextAsTheReferenceOverAFlownRun) {
+  // Cockpit controls with the autopilot on and a wheel doublet: every kind of column moves.
+  const char* yaml = R"(name: csv_rows
+initial:
+  trim: {altitude_ft: 3000, keas: 180, flaps_deg: 30, gear: down}
+simulation: {duration_s: 20, rate_hz: 100, output_rate_hz: 100, controls: cockpit}
+pilot: {speed_hold_keas: 180}
+inputs:
+  - {channel: wheel_deg, shape: doublet, start_s: 2, duration_s: 4, amplitude: 30}
+events:
+  - when: {t_s: 10}
+    do: [{engage: [pitch, roll, yaw]}, {airbrake_deg: 20}]
+)";
+  ScenarioError err;
+  const auto sc = LoadScenarioText(yaml, "csv_rows.yaml", &err);
+  ASSERT_TRUE(sc.has_value()) << err.Format();
+  std::string reference, cached;
+  CsvRowFormatter f;
+  long rows = 0;
+  Simulate(*sc, [&](double t, const auto& x, const auto& u, const auto& y, const auto& e) {
+    AppendCsvRow(&reference, t, x, u, y, e);
+    f.Append(&cached, t, x, u, y, e);
+    ++rows;
+  });
+  EXPECT_EQ(rows, 2001);
+  ASSERT_EQ(reference.size(), cached.size());
+  EXPECT_TRUE(reference == cached);
+}
+
+TEST(CsvRowFormatterTest, ShortcutValuesFormatAsToChars) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 9999.0, -9999.0, 10000.0, -10000.0, 1e4 - 0.5, 0.5, 1e-7, 123456.0, 1e6,
+                                2.5e-320, std::numeric_limits<double>::max(), -std::numeric_limits<double>::min(), nan, inf, -inf};
+  for (int i = -10050; i <= 10050; i += 7) values.push_back(i);
+  CsvRowFormatter f;
+  const StateVector x{};
+  const Controls u{};
+  const RowExtras e{};
+  for (double v : values) {
+    Outputs y{};
+    y.c_l = v;  // column 20
+    std::string reference, cached;
+    AppendCsvRow(&reference, v, x, u, y, e);  // and the time column
+    f.Append(&cached, v, x, u, y, e);
+    EXPECT_EQ(reference, cached) << v;
+  }
+}
+
+}  // namespace
