@@ -2,6 +2,8 @@
 #include "b720/aero/coefficients.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "b720/tables/aero/drag.h"
 #include "b720/tables/aero/lift.h"
@@ -29,60 +31,85 @@ constexpr double kCgShiftOverChord = 0.25 - tables::aircraft::kCgPosition;
 
 }  // namespace
 
-AxisPositions LocateAxes(const AeroInput& in) noexcept {
-  AxisPositions ax{};
+ConfigurationTerms ComputeConfigurationTerms(double flap_deg, double le_flap, double airbrake_inboard_deg,
+                                             double airbrake_outboard_deg) noexcept {
+  ConfigurationTerms c;
+  c.flap3 = tc::LocateFlapThree(flap_deg);
+  c.flap5 = tc::LocateFlapFive(flap_deg);
+  c.flap_down3 = tc::LocateFlapDownThree(flap_deg);
+  c.le_flap = tc::LocateLeFlapPosition(le_flap);
+  c.airbrake_in = tc::LocateAirbrakeSeven(airbrake_inboard_deg);
+  c.airbrake_out = tc::LocateAirbrakeSeven(airbrake_outboard_deg);
+  c.w_down = FlapsDownWeight(flap_deg);
+  // Airbrake increments are zero at zero deflection (ZeroIncrementTest checks it), so each
+  // brake's tables are looked up only when it is out.
+  const bool ab_in = airbrake_inboard_deg > 0.0, ab_out = airbrake_outboard_deg > 0.0;
+  c.dcl_ab_down = (ab_in ? t::DclAirbrakeFlapsDownAt(c.airbrake_in, c.flap_down3) : 0.0) +
+                  (ab_out ? t::DclAirbrakeFlapsDownAt(c.airbrake_out, c.flap_down3) : 0.0);
+  c.dcd_ab_down = (ab_in ? t::DcdAirbrakeFlapsDownAt(tc::LocateAirbrakeFour(airbrake_inboard_deg), c.flap_down3) : 0.0) +
+                  (ab_out ? t::DcdAirbrakeFlapsDownAt(tc::LocateAirbrakeFour(airbrake_outboard_deg), c.flap_down3) : 0.0);
+  c.dcm_ab_down = (ab_in ? t::DcmAirbrakeFlapsDownAt(c.airbrake_in) : 0.0) + (ab_out ? t::DcmAirbrakeFlapsDownAt(c.airbrake_out) : 0.0);
+  return c;
+}
+
+AxisPositions LocateAxes(const AeroInput& in, const ConfigurationTerms** cfg) noexcept {
+  struct Memo {
+    std::uint64_t key[4];
+    bool valid = false;
+    ConfigurationTerms terms;
+  };
+  thread_local Memo memo;
+  std::uint64_t key[4];
+  std::memcpy(&key[0], &in.flap_deg, 8);
+  std::memcpy(&key[1], &in.le_flap, 8);
+  std::memcpy(&key[2], &in.airbrake_inboard_deg, 8);
+  std::memcpy(&key[3], &in.airbrake_outboard_deg, 8);
+  if (!memo.valid || std::memcmp(key, memo.key, sizeof key) != 0) {
+    memo.terms = ComputeConfigurationTerms(in.flap_deg, in.le_flap, in.airbrake_inboard_deg, in.airbrake_outboard_deg);
+    std::memcpy(memo.key, key, sizeof key);
+    memo.valid = true;
+  }
+  *cfg = &memo.terms;
+  AxisPositions ax;
   ax.mach_t11 = tc::LocateMachTable11(in.mach);
   ax.h_t11 = tc::LocateAltitudeTable11(in.h_ft);
-  ax.flap3 = tc::LocateFlapThree(in.flap_deg);
-  ax.flap5 = tc::LocateFlapFive(in.flap_deg);
-  ax.flap_down3 = tc::LocateFlapDownThree(in.flap_deg);
-  ax.le_flap = tc::LocateLeFlapPosition(in.le_flap);
-  ax.airbrake_in = tc::LocateAirbrakeSeven(in.airbrake_inboard_deg);
-  ax.airbrake_out = tc::LocateAirbrakeSeven(in.airbrake_outboard_deg);
+  ax.cl_lat = tables::Index{0, 0.0};  // set by ComputeForceCoefficients
   return ax;
 }
 
-ForceCoefficients ComputeForceCoefficients(const AeroInput& in, AxisPositions* axp) noexcept {
+ForceCoefficients ComputeForceCoefficients(const AeroInput& in, const ConfigurationTerms& cfg, AxisPositions* axp) noexcept {
   AxisPositions& ax = *axp;
-  const double w_down = FlapsDownWeight(in.flap_deg);
+  const double w_down = cfg.w_down;
 
   // Lift, Table 4.
   double c_l = t::ClBasic(in.alpha_deg, in.flap_deg) + t::Dcl0MachAltitudeAt(ax.mach_t11, ax.h_t11) +
                t::DclaMachAltitudeAt(ax.mach_t11, ax.h_t11) * in.alpha_deg +
                t::kClStabilizerPerDeg * (in.stabilizer_deg - t::kStabilizerReferenceDeg) +
                t::kClElevatorPerDeg * in.elevator_deg + t::DclGroundEffect(in.k_ground, in.flap_deg, in.alpha_deg);
-  // Airbrake increments are zero at zero deflection (ZeroIncrementTest checks it), so each
-  // brake's tables are looked up only when it is out, and each flap condition only when it
-  // has weight.
+  // Each brake's tables only when it is out, each flap condition only when it has weight.
   const bool ab_in = in.airbrake_inboard_deg > 0.0, ab_out = in.airbrake_outboard_deg > 0.0;
   const bool up = (ab_in || ab_out) && w_down < 1.0, down = (ab_in || ab_out) && w_down > 0.0;
   const tables::Index mach_ab = up ? tc::LocateMachAirbrake(in.mach) : tables::Index{};
   if (up) {
-    c_l += (1.0 - w_down) * ((ab_in ? t::DclAirbrakeInboardFlapsUpAt(ax.airbrake_in, mach_ab, ax.h_t11) : 0.0) +
-                             (ab_out ? t::DclAirbrakeOutboardFlapsUpAt(ax.airbrake_out, mach_ab, ax.h_t11) : 0.0));
+    c_l += (1.0 - w_down) * ((ab_in ? t::DclAirbrakeInboardFlapsUpAt(cfg.airbrake_in, mach_ab, ax.h_t11) : 0.0) +
+                             (ab_out ? t::DclAirbrakeOutboardFlapsUpAt(cfg.airbrake_out, mach_ab, ax.h_t11) : 0.0));
   }
-  if (down) {
-    c_l += w_down * ((ab_in ? t::DclAirbrakeFlapsDownAt(ax.airbrake_in, ax.flap_down3) : 0.0) +
-                     (ab_out ? t::DclAirbrakeFlapsDownAt(ax.airbrake_out, ax.flap_down3) : 0.0));
-  }
+  if (down) c_l += w_down * cfg.dcl_ab_down;
 
   // Drag, Table 5. Table 14 is given for right rudder only; mirror it for left rudder.
   const double beta_for_table = in.rudder_deg >= 0.0 ? in.beta_deg : -in.beta_deg;
   const double dcd_ab_up = up ? (ab_in ? t::DcdAirbrakeFlapsUp(in.airbrake_inboard_deg, c_l) : 0.0) +
                                      (ab_out ? t::DcdAirbrakeFlapsUp(in.airbrake_outboard_deg, c_l) : 0.0)
                                 : 0.0;
-  const double dcd_ab_down =
-      down ? (ab_in ? t::DcdAirbrakeFlapsDownAt(tc::LocateAirbrakeFour(in.airbrake_inboard_deg), ax.flap_down3) : 0.0) +
-                 (ab_out ? t::DcdAirbrakeFlapsDownAt(tc::LocateAirbrakeFour(in.airbrake_outboard_deg), ax.flap_down3) : 0.0)
-           : 0.0;
+  const double dcd_ab_down = down ? cfg.dcd_ab_down : 0.0;
   const tables::Index cl_drag = tc::LocateClDrag(c_l);
-  const double c_d = t::CdBasicAt(cl_drag, ax.flap5, ax.le_flap) + t::kDcdMach + in.k_ground * t::DcdGroundEffectBarAt(cl_drag, ax.flap3) +
+  const double c_d = t::CdBasicAt(cl_drag, cfg.flap5, cfg.le_flap) + t::kDcdMach + in.k_ground * t::DcdGroundEffectBarAt(cl_drag, cfg.flap3) +
                      (1.0 - w_down) * dcd_ab_up + w_down * dcd_ab_down + in.gear * t::kDcdGear +
                      t::DcdSideslip(beta_for_table, std::fabs(in.rudder_deg));
 
   // Side force (text of SIDE FORCE CHARACTERISTICS).
   ax.cl_lat = tc::LocateClLateral(c_l);
-  const tables::Index cl_lat = ax.cl_lat, flap3 = ax.flap3;
+  const tables::Index cl_lat = ax.cl_lat, flap3 = cfg.flap3;
   const double wheel_deg = in.wheel_deg;
   const double c_y = t::CySideslipAt(cl_lat, flap3) * in.beta_deg +
                      in.b_over_2v_s * t::CyRollRateAt(cl_lat, flap3, tc::LocateMachTwo(in.mach), tc::LocateAltitudeTwo(in.h_ft)) * in.p_degps +
@@ -91,10 +118,10 @@ ForceCoefficients ComputeForceCoefficients(const AeroInput& in, AxisPositions* a
   return ForceCoefficients{c_l, c_d, c_y};
 }
 
-MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, const AxisPositions& ax, double c_l, double alpha_dot_degps,
-                                             double beta_dot_degps) noexcept {
-  const tables::Index flap3 = ax.flap3, cl_lat = ax.cl_lat;
-  const double w_down = FlapsDownWeight(in.flap_deg);
+MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, const ConfigurationTerms& cfg, const AxisPositions& ax, double c_l,
+                                             double alpha_dot_degps, double beta_dot_degps) noexcept {
+  const tables::Index flap3 = cfg.flap3, cl_lat = ax.cl_lat;
+  const double w_down = cfg.w_down;
   const double a_c = kCgShiftOverChord;
 
   // Pitching moment, Table 6.
@@ -102,12 +129,10 @@ MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, const AxisPosi
   double dcm_ab_up = 0.0;
   if ((ab_in || ab_out) && w_down < 1.0) {
     const tables::Index mach_ab = tc::LocateMachAirbrake(in.mach);
-    dcm_ab_up = (ab_in ? t::DcmAirbrakeInboardFlapsUpAt(ax.airbrake_in, mach_ab, ax.h_t11) : 0.0) +
-                (ab_out ? t::DcmAirbrakeOutboardFlapsUpAt(ax.airbrake_out, mach_ab, ax.h_t11) : 0.0);
+    dcm_ab_up = (ab_in ? t::DcmAirbrakeInboardFlapsUpAt(cfg.airbrake_in, mach_ab, ax.h_t11) : 0.0) +
+                (ab_out ? t::DcmAirbrakeOutboardFlapsUpAt(cfg.airbrake_out, mach_ab, ax.h_t11) : 0.0);
   }
-  const double dcm_ab_down = (ab_in || ab_out) && w_down > 0.0
-                                 ? (ab_in ? t::DcmAirbrakeFlapsDownAt(ax.airbrake_in) : 0.0) + (ab_out ? t::DcmAirbrakeFlapsDownAt(ax.airbrake_out) : 0.0)
-                                 : 0.0;
+  const double dcm_ab_down = (ab_in || ab_out) && w_down > 0.0 ? cfg.dcm_ab_down : 0.0;
   const double c_m = t::CmBasic(in.alpha_deg, in.flap_deg, in.le_flap) + t::Dcm0MachAltitude(in.mach, in.h_ft) +
                      t::DcmAlpha(in.mach, in.h_ft) * in.alpha_deg +
                      t::CmStabilizer(in.mach) * (in.stabilizer_deg - t::kStabilizerReferenceDeg) +

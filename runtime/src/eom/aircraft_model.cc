@@ -32,6 +32,7 @@ constexpr InertiaCoefficients kInertia = MakeInertiaCoefficients(ta::kIxxSlugft2
 
 /// Moves `pos` toward `cmd` at `rate` per second: the configuration actuators.
 double Slew(double pos, double cmd, double rate) noexcept {
+  if (pos == cmd) return 0.0;  // at rest (almost always): what the formula gives, without its division
   // A proportional band keeps the derivative continuous for the integrator.
   const double v = (cmd - pos) / tables::aircraft::kActuatorTimeConstantS;
   return v > rate ? rate : (v < -rate ? -rate : v);
@@ -52,7 +53,7 @@ struct Kinematics {
 /// `heading` false skips psi's sine and cosine: then only v_ned.z (which does not depend on
 /// psi) is valid, which is all the sensors need.
 Kinematics ComputeKinematics(const StateVector& x, const Environment& env, bool heading) noexcept {
-  Kinematics k{};
+  Kinematics k;  // every field is set below (no zero-fill: this runs four times a step)
   const double v = x[kV], alpha = x[kAlpha], beta = x[kBeta];
   k.ca = std::cos(alpha);
   k.sa = std::sin(alpha);
@@ -131,7 +132,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   // Stability-axis rates, deg/s (the report's p_s, q_s, r_s).
   const double p_s = w_b.x * ca + w_b.z * sa, r_s = -w_b.x * sa + w_b.z * ca;
 
-  aero::AeroInput in{};
+  aero::AeroInput in;  // every field is set below
   in.alpha_deg = alpha * kDegPerRad;
   in.beta_deg = beta * kDegPerRad;
   in.mach = air.mach;
@@ -162,9 +163,10 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   const double m = ta::kMassSlug, g = ta::kGravityFps2;
 
   // Forces: aerodynamic (stability -> body), thrust along the FRL (i_pr = 0), gravity.
-  aero::AxisPositions ax = aero::LocateAxes(in);
+  const aero::ConfigurationTerms* cfg = nullptr;
+  aero::AxisPositions ax = aero::LocateAxes(in, &cfg);
   aero::ForceCoefficients fc{0.0, 0.0, 0.0};
-  if (opt.aerodynamics) fc = aero::ComputeForceCoefficients(in, &ax);
+  if (opt.aerodynamics) fc = aero::ComputeForceCoefficients(in, *cfg, &ax);
   const double xs = -qs * fc.c_d, zs = -qs * fc.c_l, ys = qs * fc.c_y;
   const double thrust = in.thrust_lbf[0] + in.thrust_lbf[1] + in.thrust_lbf[2] + in.thrust_lbf[3];
   const double fx = xs * ca - zs * sa + thrust;
@@ -181,7 +183,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
 
   // Moments (stability -> body), now that alpha-dot and beta-dot are known.
   aero::MomentCoefficients mc{0.0, 0.0, 0.0};
-  if (opt.aerodynamics) mc = aero::ComputeMomentCoefficients(in, ax, fc.c_l, alpha_dot * kDegPerRad, beta_dot * kDegPerRad);
+  if (opt.aerodynamics) mc = aero::ComputeMomentCoefficients(in, *cfg, ax, fc.c_l, alpha_dot * kDegPerRad, beta_dot * kDegPerRad);
   const double ls = qs * ta::kWingSpanFt * mc.c_roll, ms = qs * ta::kMeanChordFt * mc.c_m, ns = qs * ta::kWingSpanFt * mc.c_n;
   const Vec3 m_b{ls * ca - ns * sa, ms, ls * sa + ns * ca};
   const Vec3 wdot_b = BodyRateDerivatives(kInertia, w_b, m_b);
@@ -207,8 +209,11 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   const double full_lbf = engine::CommandedThrust(1.0, ax.mach_t11, ax.h_t11);
   double cmd_lbf = engine::CommandedThrust(u.throttle[0], ax.mach_t11, ax.h_t11);
   for (int i = 0; i < 4; ++i) {
-    if (i > 0 && u.throttle[i] != u.throttle[i - 1]) cmd_lbf = engine::CommandedThrust(u.throttle[i], ax.mach_t11, ax.h_t11);
-    d[kThrust1 + i] = engine::ThrustRate(x[kThrust1 + i], cmd_lbf, full_lbf);
+    const bool same_throttle = i > 0 && u.throttle[i] == u.throttle[i - 1];
+    if (i > 0 && !same_throttle) cmd_lbf = engine::CommandedThrust(u.throttle[i], ax.mach_t11, ax.h_t11);
+    // Four engines at the same thrust and throttle (the usual case) share one spool lookup.
+    const bool same_engine = same_throttle && x[kThrust1 + i] == x[kThrust1 + i - 1];
+    d[kThrust1 + i] = same_engine ? d[kThrust1 + i - 1] : engine::ThrustRate(x[kThrust1 + i], cmd_lbf, full_lbf);
     if (y != nullptr) y->thrust_cmd_lbf[i] = cmd_lbf;
   }
   namespace te = b720::tables::aircraft;

@@ -35,18 +35,34 @@ struct MomentCoefficients {
 /// Positions on the shared axes (tables/common/axes.yaml), located once per evaluation and
 /// passed to every table on them (prelookup): forces, moments and the engines share them.
 struct AxisPositions {
-  tables::Index mach_t11, h_t11, flap3, flap5, flap_down3, le_flap;
-  tables::Index airbrake_in, airbrake_out;  ///< on airbrake_seven
-  tables::Index cl_lat;                     ///< set by ComputeForceCoefficients once CL is known
+  tables::Index mach_t11, h_t11;
+  tables::Index cl_lat;  ///< set by ComputeForceCoefficients once CL is known
 };
 
-/// Locates everything but the CL axes (CL is not known before the lift build-up).
-[[nodiscard]] AxisPositions LocateAxes(const AeroInput& in) noexcept;
+/// What depends on the configuration alone (flap, LE flap and airbrake angles): axis
+/// positions, the flaps-up/flaps-down airbrake blend weight and the flaps-down airbrake
+/// increments (the two brakes summed). The flight condition changes every evaluation, the
+/// configuration only while an actuator moves, so LocateAxes keeps the last one per thread
+/// and reuses it when the inputs are bit for bit the same: exactly the values it would compute.
+struct ConfigurationTerms {
+  tables::Index flap3, flap5, flap_down3, le_flap;
+  tables::Index airbrake_in, airbrake_out;  ///< on airbrake_seven
+  double w_down;                            ///< weight of the flaps-down airbrake data
+  double dcl_ab_down, dcd_ab_down, dcm_ab_down;
+};
+
+/// The configuration terms, computed (no memo; LocateAxes uses it and the tests compare).
+[[nodiscard]] ConfigurationTerms ComputeConfigurationTerms(double flap_deg, double le_flap, double airbrake_inboard_deg,
+                                                           double airbrake_outboard_deg) noexcept;
+
+/// Locates everything but the CL axes (CL is not known before the lift build-up) and
+/// returns the configuration terms, from the per-thread memo when the configuration is unchanged.
+[[nodiscard]] AxisPositions LocateAxes(const AeroInput& in, const ConfigurationTerms** cfg) noexcept;
 
 /// Forces; also locates the lateral CL axis in `ax` for the moments.
-[[nodiscard]] ForceCoefficients ComputeForceCoefficients(const AeroInput& in, AxisPositions* ax) noexcept;
+[[nodiscard]] ForceCoefficients ComputeForceCoefficients(const AeroInput& in, const ConfigurationTerms& cfg, AxisPositions* ax) noexcept;
 
-[[nodiscard]] MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, const AxisPositions& ax, double c_l,
-                                                           double alpha_dot_degps, double beta_dot_degps) noexcept;
+[[nodiscard]] MomentCoefficients ComputeMomentCoefficients(const AeroInput& in, const ConfigurationTerms& cfg, const AxisPositions& ax,
+                                                           double c_l, double alpha_dot_degps, double beta_dot_degps) noexcept;
 
 }  // namespace b720::aero
