@@ -20,6 +20,7 @@
 
 #include "b720/eom/aircraft_model.h"
 #include "b720/fcs/flight_controls.h"
+#include "b720/sim/float_mode.h"
 #include "b720/sim/integrator.h"
 #include "b720/sim/runner.h"
 #include "b720/sim/scenario.h"
@@ -146,6 +147,7 @@ FullModel FullModelAt(bool approach) {
 }
 
 void BM_Derivative(benchmark::State& st) {
+  const sim::FlushSubnormals ftz;  // as a run integrates (float_mode.h)
   const FullModel m = FullModelAt(st.range(0) == 1);
   eom::StateVector d;
   const eom::Environment env{};
@@ -157,6 +159,7 @@ void BM_Derivative(benchmark::State& st) {
 }
 
 void BM_Rk4Step(benchmark::State& st) {
+  const sim::FlushSubnormals ftz;  // as a run integrates: near the trim some states decay to 1e-320
   const FullModel m = FullModelAt(st.range(0) == 1);
   eom::StateVector x = m.x;
   const eom::Environment env{};

@@ -12,6 +12,7 @@
 #include <cstdio>
 
 #include "b720/eom/aircraft_model.h"
+#include "b720/sim/float_mode.h"
 #include "b720/sim/integrator.h"
 #include "b720/sim/json.h"
 #include "b720/sim/pilot_aid.h"
@@ -187,6 +188,7 @@ void InstallStopSignals() {
 }
 
 RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int* stop) {
+  const FlushSubnormals ftz;  // see float_mode.h
   RunOutcome out;
   const double dt = 1.0 / sc.rate_hz;
   const long n_steps = std::lround(sc.duration_s * sc.rate_hz);
