@@ -55,11 +55,12 @@ struct Kinematics {
 Kinematics ComputeKinematics(const StateVector& x, const Environment& env, bool heading) noexcept {
   Kinematics k;  // every field is set below (no zero-fill: this runs four times a step)
   const double v = x[kV], alpha = x[kAlpha], beta = x[kBeta];
-  k.ca = std::cos(alpha);
-  k.sa = std::sin(alpha);
-  k.cb = std::cos(beta);
-  k.sb = std::sin(beta);
-  k.e = heading ? MakeEulerTrig(x[kPhi], x[kTheta], x[kPsi]) : EulerTrig{std::sin(x[kPhi]), std::cos(x[kPhi]), std::sin(x[kTheta]), std::cos(x[kTheta]), 0.0, 1.0};
+  const SinCos a = SinCosOf(alpha), b = SinCosOf(beta);
+  k.ca = a.c;
+  k.sa = a.s;
+  k.cb = b.c;
+  k.sb = b.s;
+  k.e = MakeEulerTrig(x[kPhi], x[kTheta], heading ? x[kPsi] : 0.0);
   k.ub = v * k.ca * k.cb;
   k.vb = v * k.sb;
   k.wb = v * k.sa * k.cb;

@@ -11,6 +11,8 @@
 
 #include <cmath>
 
+#include "b720/eom/sincos.h"
+
 namespace b720::eom {
 
 struct Vec3 {
@@ -42,7 +44,8 @@ struct EulerTrig {
 };
 
 [[nodiscard]] inline EulerTrig MakeEulerTrig(double phi, double theta, double psi) noexcept {
-  return EulerTrig{std::sin(phi), std::cos(phi), std::sin(theta), std::cos(theta), std::sin(psi), std::cos(psi)};
+  const SinCos f = SinCosOf(phi), t = SinCosOf(theta), s = SinCosOf(psi);
+  return EulerTrig{f.s, f.c, t.s, t.c, s.s, s.c};
 }
 
 /// Euler-angle rates [rad/s] (phi, theta, psi) from body rates. Singular at theta = +-90 deg.
