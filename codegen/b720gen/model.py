@@ -89,7 +89,7 @@ class Axis:
         """How the generated code finds the segment: the generator picks and says so."""
         if self.uniform:
             return "uniform"
-        if self.n <= 16:
+        if self.n <= 8:
             # A branch-free count: n - 2 compares cost less than a binary search's
             # mispredicted branches when the input sits near a breakpoint (beta at 0).
             return "unrolled"

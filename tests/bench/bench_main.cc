@@ -237,7 +237,7 @@ BENCHMARK(BM_Generic3D_CdBasic);
 BENCHMARK(BM_GeneratedFormula_DcmElevator);
 BENCHMARK(BM_GeneratedFormula_AtmospherePressure);
 BENCHMARK(BM_Derivative)->Arg(0)->Arg(1);
-BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1)->Repetitions(9)->ReportAggregatesOnly(true);
 BENCHMARK(BM_CsvRowFormatting);
 BENCHMARK(BM_ApproachRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 

@@ -12,10 +12,6 @@
 // NaN inputs give NaN outputs and never an out-of-bounds index.
 
 #include <limits>
-#include <type_traits>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #define B720_TABLES_ABI 1
 
@@ -32,36 +28,15 @@ struct Index {
   return a * (1.0 - f) + b * f;
 }
 
-/// x < lo ? lo : x and x > hi ? hi : x, NaN passing through, but branch-free (MAXSD/MINSD
-/// with the operands in the order that gives exactly those results). Compilers emit the
-/// ternaries as branches, and a state that sits on a breakpoint (cruise at 20,000 ft and
-/// Mach .4, the end breakpoints) makes them unpredictable.
-[[nodiscard]] constexpr double AtLeast(double x, double lo) noexcept {
-#if defined(__SSE2__)
-  if (!std::is_constant_evaluated()) return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(lo), _mm_set_sd(x)));
-#endif
-  return x < lo ? lo : x;
+[[nodiscard]] constexpr double ClampFrac(double f) noexcept {
+  return f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
 }
-[[nodiscard]] constexpr double AtMost(double x, double hi) noexcept {
-#if defined(__SSE2__)
-  if (!std::is_constant_evaluated()) return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(hi), _mm_set_sd(x)));
-#endif
-  return x > hi ? hi : x;
-}
-
-/// t > 0 ? t : 0, so NaN gives 0.
-[[nodiscard]] constexpr double PositiveOrZero(double t) noexcept {
-#if defined(__SSE2__)
-  if (!std::is_constant_evaluated()) return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(t), _mm_set_sd(0.0)));
-#endif
-  return t > 0.0 ? t : 0.0;
-}
-
-[[nodiscard]] constexpr double ClampFrac(double f) noexcept { return AtMost(AtLeast(f, 0.0), 1.0); }
 [[nodiscard]] constexpr double LinearFrac(double f) noexcept { return f; }
-/// A piecewise formula's clamp (std::fmin/fmax would be out-of-line calls for their NaN
-/// rules); NaN passes through, as in the Python reference.
-[[nodiscard]] constexpr double ClampTo(double x, double lo, double hi) noexcept { return AtMost(AtLeast(x, lo), hi); }
+/// A piecewise formula's clamp. Comparisons rather than std::fmin/fmax, which the compiler
+/// must call out of line (their NaN rules); NaN passes through, as in the Python reference.
+[[nodiscard]] constexpr double ClampTo(double x, double lo, double hi) noexcept {
+  return x < lo ? lo : (x > hi ? hi : x);
+}
 [[nodiscard]] constexpr double ErrorFrac(double f) noexcept {
   return (f < 0.0 || f > 1.0) ? std::numeric_limits<double>::quiet_NaN() : f;
 }
@@ -75,9 +50,9 @@ template <int N>
 template <int N>
 [[nodiscard]] constexpr Index LocateUniform(double x, const double (&bp)[N], double x0, double inv_dx) noexcept {
   double t = (x - x0) * inv_dx;
-  // NaN lands on segment 0 instead of an undefined int conversion.
-  t = PositiveOrZero(t);
-  t = AtMost(t, N - 2);
+  // Written so that NaN lands on segment 0 instead of an undefined int conversion.
+  if (!(t >= 0.0)) t = 0.0;
+  if (t > N - 2) t = N - 2;
   return MakeIndex<N>(static_cast<int>(t), x, bp);
 }
 

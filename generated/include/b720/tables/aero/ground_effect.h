@@ -26,7 +26,7 @@ inline constexpr double kGroundEffectFactorData[11] = {
 /// Figure 6 (estimated)
 /// @param h_gear_ft [0.0, 200.0] ft, clamped outside
 /// @return k_ge [1]
-/// 11 breakpoints, linear, clamp; h_gear: unrolled search
+/// 11 breakpoints, linear, clamp; h_gear: binary search
 [[nodiscard]] inline double GroundEffectFactorAt(Index h_gear) noexcept {
   const double f0 = ClampFrac(h_gear.f);
   const double* d = detail_ground_effect::kGroundEffectFactorData + h_gear.i;
@@ -35,7 +35,7 @@ inline constexpr double kGroundEffectFactorData[11] = {
 
 /// GroundEffectFactor at raw inputs (locates each axis itself).
 [[nodiscard]] inline double GroundEffectFactor(double h_gear_ft) noexcept {
-  return GroundEffectFactorAt(LocateUnrolled<11>(h_gear_ft, detail_ground_effect::kGroundEffectFactorAxis0));
+  return GroundEffectFactorAt(LocateBinary<11>(h_gear_ft, detail_ground_effect::kGroundEffectFactorAxis0));
 }
 
 /// Height of the wing quarter-chord above the runway with the main gear on the ground (used to build K). [ft]
