@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 #include <sys/utsname.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -237,7 +238,10 @@ BENCHMARK(BM_Generic3D_CdBasic);
 BENCHMARK(BM_GeneratedFormula_DcmElevator);
 BENCHMARK(BM_GeneratedFormula_AtmospherePressure);
 BENCHMARK(BM_Derivative)->Arg(0)->Arg(1);
-BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1)->Repetitions(9)->ReportAggregatesOnly(true);
+// Median for the target; the minimum as well, the repetition least disturbed by the host.
+BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1)->Repetitions(9)->ReportAggregatesOnly(true)->ComputeStatistics("min", [](const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+});
 BENCHMARK(BM_CsvRowFormatting);
 BENCHMARK(BM_ApproachRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 

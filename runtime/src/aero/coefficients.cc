@@ -53,9 +53,11 @@ ConfigurationTerms ComputeConfigurationTerms(double flap_deg, double le_flap, do
 }
 
 AxisPositions LocateAxes(const AeroInput& in, const ConfigurationTerms** cfg) noexcept {
+  // Trivially constructible, so the thread_local is zero-initialized (valid == false) with no
+  // per-access initialization guard.
   struct Memo {
     std::uint64_t key[4];
-    bool valid = false;
+    bool valid;
     ConfigurationTerms terms;
   };
   thread_local Memo memo;
