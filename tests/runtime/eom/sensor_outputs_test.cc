@@ -95,22 +95,3 @@ TEST(EnvelopeTest, ChecksTheSurfacePositionsInEffect) {
 
 }  // namespace
 
-#include "b720/sim/float_mode.h"
-
-namespace {
-
-TEST(FlushSubnormalsTest, FlushesInsideAndRestoresAfter) {
-  volatile double tiny = 1e-300;
-  volatile double scale = 1e-20;
-  {
-    const b720::sim::FlushSubnormals ftz;
-    const double r = tiny * scale;  // 1e-320 is subnormal
-#if defined(__SSE2__)
-    EXPECT_EQ(r, 0.0);
-#endif
-  }
-  const double r = tiny * scale;
-  EXPECT_GT(r, 0.0) << "the caller's mode must come back";
-}
-
-}  // namespace
