@@ -243,7 +243,8 @@ BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1)->Repetitions(9)->ReportAggregatesOnly(true
   return *std::min_element(v.begin(), v.end());
 });
 BENCHMARK(BM_CsvRowFormatting);
-BENCHMARK(BM_ApproachRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+// Rates per wall second (UseRealTime): a real-time factor counts the time spent waiting on writes too.
+BENCHMARK(BM_ApproachRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 }  // namespace
 
