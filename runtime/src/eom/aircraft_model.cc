@@ -50,8 +50,8 @@ struct Kinematics {
   Vec3 euler, v_ned;
 };
 
-/// `heading` false skips psi's sine and cosine: then only v_ned.z (which does not depend on
-/// psi) is valid, which is all the sensors need.
+/// `heading` false takes psi as 0 (its sine and cosine then cost nothing): v_ned.x and .y
+/// are then not the aircraft's, v_ned.z (independent of psi) is, and it is all the sensors need.
 Kinematics ComputeKinematics(const StateVector& x, const Environment& env, bool heading) noexcept {
   Kinematics k;  // every field is set below (no zero-fill: this runs four times a step)
   const double v = x[kV], alpha = x[kAlpha], beta = x[kBeta];
