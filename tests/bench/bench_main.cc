@@ -20,7 +20,6 @@
 #include <benchmark/benchmark.h>
 
 #include "b720/eom/aircraft_model.h"
-#include "b720/fcs/flight_controls.h"
 #include "b720/sim/float_mode.h"
 #include "b720/sim/integrator.h"
 #include "b720/sim/runner.h"
@@ -31,7 +30,6 @@
 #include "b720/tables/aero/lift.h"
 #include "b720/tables/aero/pitch.h"
 #include "b720/tables/atmosphere/atmosphere.h"
-#include "b720/units.h"
 #include "../common/reference_conditions.h"
 #include "generic_table.h"
 
@@ -139,11 +137,8 @@ struct FullModel {
   eom::Controls u;
 };
 FullModel FullModelAt(bool approach) {
-  const sim::TrimResult t = TrimAt(approach);
-  FullModel m{t.x, t.u};
-  const fcs::FlightCondition fc{t.y.qbar_psf, t.y.ve_kt, units::RadToDeg(t.x[eom::kAlpha]), units::RadToDeg(t.x[eom::kBeta]),
-                                units::RadToDeg(t.x[eom::kP]), units::RadToDeg(t.x[eom::kR])};
-  fcs::CockpitFromSurfaces(fc, &m.x, &m.u);
+  FullModel m;
+  sim::ToCockpitControls(TrimAt(approach), &m.x, &m.u);
   return m;
 }
 

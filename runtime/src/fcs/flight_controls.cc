@@ -13,6 +13,7 @@
 #include "b720/tables/controls/elevator.h"
 #include "b720/tables/controls/rudder.h"
 #include "b720/tables/controls/spoiler.h"
+#include "b720/tables/support.h"
 #include "b720/units.h"
 
 namespace b720::fcs {
@@ -25,7 +26,7 @@ namespace tc = b720::tables::controls;
 namespace tp = b720::tables::autopilot;
 using units::kDegPerRad;
 
-double Clamp(double v, double lo, double hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
+using tables::ClampTo;
 // Comparisons, not std::fmin/fmax: those are out-of-line calls for their NaN rules.
 double Min(double a, double b) noexcept { return b < a ? b : a; }
 double Max(double a, double b) noexcept { return b > a ? b : a; }
@@ -47,8 +48,8 @@ double StopAccel(double pos, double rate, double lo, double hi) noexcept {
 }
 
 double ServoRate(double pos, double cmd) noexcept {
-  const double c = Clamp(cmd, -tp::kServoLimitDeg, tp::kServoLimitDeg);
-  return Clamp((c - pos) / tp::kServoTimeConstantS, -tp::kServoRateLimitDegps, tp::kServoRateLimitDegps);
+  const double c = ClampTo(cmd, -tp::kServoLimitDeg, tp::kServoLimitDeg);
+  return ClampTo((c - pos) / tp::kServoTimeConstantS, -tp::kServoRateLimitDegps, tp::kServoRateLimitDegps);
 }
 
 }  // namespace
@@ -65,8 +66,8 @@ Surfaces SurfacePositions(const StateVector& x, const Controls& u, double ve_kt)
     s.spoiler_left_deg = x[kAirbrake] + Max(0.0, -u.spoiler_deg);
     s.wheel_equivalent_deg = u.aileron_deg / (tc::kAilTabPerWheelDegPerDeg * tc::kAileronPerTabDegPerDeg);
   } else {
-    s.elevator_deg = Clamp(x[kElevator], tc::kElevatorUpLimitDeg, tc::kElevatorDownLimitDeg);
-    s.aileron_inboard_deg = Clamp(x[kAileron], -tc::kAileronInboardStopDeg, tc::kAileronInboardStopDeg);
+    s.elevator_deg = ClampTo(x[kElevator], tc::kElevatorUpLimitDeg, tc::kElevatorDownLimitDeg);
+    s.aileron_inboard_deg = ClampTo(x[kAileron], -tc::kAileronInboardStopDeg, tc::kAileronInboardStopDeg);
     s.rudder_deg = x[kRudder];
     // The spoiler valve follows the inboard aileron quadrant (wheel and servo both drive it).
     s.wheel_equivalent_deg = u.wheel_deg + x[kServoAileron] * tc::kAilQuadrantPerServoDegPerDeg / tc::kAilQuadrantPerWheelDegPerDeg;
@@ -80,7 +81,7 @@ Surfaces SurfacePositions(const StateVector& x, const Controls& u, double ve_kt)
     s.spoiler_left_deg = right ? down : up;
     s.spoiler_lateral_deg = s.spoiler_right_deg - s.spoiler_left_deg;
   }
-  s.aileron_outboard_deg = Clamp(ratio_o * s.aileron_inboard_deg, -tc::kAileronOutboardStopDeg, tc::kAileronOutboardStopDeg);
+  s.aileron_outboard_deg = ClampTo(ratio_o * s.aileron_inboard_deg, -tc::kAileronOutboardStopDeg, tc::kAileronOutboardStopDeg);
   return s;
 }
 
@@ -113,7 +114,7 @@ void SurfaceDerivatives(const StateVector& x, const Controls& u, const FlightCon
   // Rudder: operated directly from the quadrant through the programmed-boost PCU (the report
   // leaves its hinge equation out), inside the boost limit line.
   const double lim = RudderLimit(fc.ve_kt);
-  const double dr_cmd = Clamp(tc::kRudderPerPedalDegPerIn * u.pedal_in + tc::kRudderPerServoDegPerDeg * x[kServoRudder], -lim, lim);
+  const double dr_cmd = ClampTo(tc::kRudderPerPedalDegPerIn * u.pedal_in + tc::kRudderPerServoDegPerDeg * x[kServoRudder], -lim, lim);
   d[kRudder] = (dr_cmd - x[kRudder]) / tc::kRudderPcuTimeConstantS;
 
   d[kServoElevator] = ServoRate(x[kServoElevator], u.servo_elevator_cmd_deg);

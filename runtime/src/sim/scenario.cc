@@ -12,11 +12,11 @@
 
 #include "b720/engine/engines.h"
 #include "b720/eom/aircraft_model.h"
-#include "b720/fcs/flight_controls.h"
 #include "b720/tables/aircraft/envelope.h"
 #include "b720/tables/controls/aileron.h"
 #include "b720/tables/controls/elevator.h"
 #include "b720/tables/controls/rudder.h"
+#include "b720/tables/support.h"
 #include "b720/units.h"
 
 namespace b720::sim {
@@ -411,11 +411,7 @@ std::optional<Scenario> LoadScenarioText(const std::string& text, const std::str
       if (!tr.converged) Throw(ini["trim"], "initial.trim", "no trim: " + tr.message);
       sc.x0 = tr.x;
       sc.u0 = tr.u;
-      if (sc.cockpit) {
-        const fcs::FlightCondition fc{tr.y.qbar_psf, tr.y.ve_kt, units::RadToDeg(tr.x[kAlpha]), units::RadToDeg(tr.x[kBeta]),
-                                      units::RadToDeg(tr.x[kP]), units::RadToDeg(tr.x[kR])};
-        fcs::CockpitFromSurfaces(fc, &sc.x0, &sc.u0);
-      }
+      if (sc.cockpit) ToCockpitControls(tr, &sc.x0, &sc.u0);
     } else if (sc.cockpit) {
       Throw(ini, "initial", "simulation.controls: cockpit needs initial.trim (the surfaces start at their hinge equilibrium)");
     }
@@ -503,11 +499,11 @@ Controls ControlsAt(const Scenario& sc, const Controls& base_u, double t) noexce
   }
   // Keep commands inside their physical ranges (comparisons, not the out-of-line std::fmin/fmax;
   // the scenario parser has already refused non-finite numbers).
-  auto clamp = [](double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); };
-  for (double& th : u.throttle) th = clamp(th, 0.0, 1.0);
-  u.gear_cmd = clamp(u.gear_cmd, 0.0, 1.0);
+  using tables::ClampTo;
+  for (double& th : u.throttle) th = ClampTo(th, 0.0, 1.0);
+  u.gear_cmd = ClampTo(u.gear_cmd, 0.0, 1.0);
   namespace te = b720::tables::aircraft;
-  u.flap_cmd_deg = clamp(u.flap_cmd_deg, te::kEnvelopeFlapMinDeg, te::kEnvelopeFlapMaxDeg);
+  u.flap_cmd_deg = ClampTo(u.flap_cmd_deg, te::kEnvelopeFlapMinDeg, te::kEnvelopeFlapMaxDeg);
   return u;
 }
 

@@ -9,6 +9,7 @@
 #include "b720/atmosphere/air_data.h"
 #include "b720/engine/engines.h"
 #include "b720/eom/aircraft_model.h"
+#include "b720/fcs/flight_controls.h"
 #include "b720/tables/atmosphere/atmosphere.h"
 #include "b720/tables/aircraft/aircraft.h"
 #include "b720/tables/controls/aileron.h"
@@ -173,6 +174,14 @@ TrimResult Trim(const TrimRequest& r, const ModelOptions& opt) {
     out.converged = true;
   }
   return out;
+}
+
+void ToCockpitControls(const TrimResult& t, StateVector* x, Controls* u) noexcept {
+  *x = t.x;
+  *u = t.u;
+  const fcs::FlightCondition fc{t.y.qbar_psf, t.y.ve_kt, units::RadToDeg(t.x[kAlpha]), units::RadToDeg(t.x[kBeta]),
+                                units::RadToDeg(t.x[kP]), units::RadToDeg(t.x[kR])};
+  fcs::CockpitFromSurfaces(fc, x, u);
 }
 
 }  // namespace b720::sim

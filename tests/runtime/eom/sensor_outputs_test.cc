@@ -8,16 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "b720/eom/aircraft_model.h"
-#include "b720/fcs/flight_controls.h"
 #include "b720/sim/envelope.h"
 #include "b720/sim/trim.h"
-#include "b720/units.h"
 #include "../../common/reference_conditions.h"
 
 namespace {
 
 using namespace b720::eom;
-using b720::units::RadToDeg;
 
 bool Same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -46,10 +43,8 @@ struct Case {
 };
 
 Case Cockpit(const b720::sim::TrimRequest& r) {
-  const auto t = b720::sim::Trim(r);
-  Case c{t.x, t.u};
-  const b720::fcs::FlightCondition fc{t.y.qbar_psf, t.y.ve_kt, RadToDeg(t.x[kAlpha]), RadToDeg(t.x[kBeta]), RadToDeg(t.x[kP]), RadToDeg(t.x[kR])};
-  b720::fcs::CockpitFromSurfaces(fc, &c.x, &c.u);
+  Case c;
+  b720::sim::ToCockpitControls(b720::sim::Trim(r), &c.x, &c.u);
   return c;
 }
 

@@ -42,6 +42,11 @@ struct TrimResult {
 
 [[nodiscard]] TrimResult Trim(const TrimRequest& req, const eom::ModelOptions& opt = {});
 
+/// The trim as flown with cockpit controls (a run's `simulation.controls: cockpit`): the
+/// column, wheel and pedal that hold its surfaces with the servos at zero, and the surface
+/// states at their hinge equilibrium (fcs::CockpitFromSurfaces at the trim's flight condition).
+void ToCockpitControls(const TrimResult& t, eom::StateVector* x, eom::Controls* u) noexcept;
+
 /// Largest |derivative| among V, alpha, beta, p, q, r, phi, theta, thrusts, configuration.
 [[nodiscard]] double SteadyResidual(const eom::StateVector& xdot) noexcept;
 
