@@ -29,6 +29,11 @@ target_link_libraries(b720_model PUBLIC b720_tables b720_aircraft b720_environme
 # What the EOM calls on every evaluation from the other concerns is inline in their headers.
 set_target_properties(b720_model PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
+# How a landing is judged (tables/ground/landing.yaml).
+add_library(b720_landing STATIC src/landing/criteria.cc)
+target_include_directories(b720_landing PUBLIC include)
+target_link_libraries(b720_landing PUBLIC b720_tables)
+
 # Outputs that cannot be hijacked or half-written (POSIX files).
 add_library(b720_output STATIC src/output/output_file.cc)
 target_include_directories(b720_output PUBLIC include)
@@ -40,6 +45,8 @@ add_library(b720_sim STATIC
   src/sim/margins.cc
   src/sim/scenario.cc
   src/sim/envelope.cc
+  src/sim/model_domain.cc
+  src/sim/outcome.cc
   src/sim/runner.cc
   src/sim/csv_row.cc
   src/sim/json.cc
@@ -47,7 +54,7 @@ add_library(b720_sim STATIC
   src/ils/ils.cc
   src/autopilot/mode_logic.cc
   src/autopilot/autopilot.cc)
-target_link_libraries(b720_sim PUBLIC b720_model b720_output Eigen3::Eigen yaml-cpp)
+target_link_libraries(b720_sim PUBLIC b720_model b720_output b720_landing Eigen3::Eigen yaml-cpp)
 
 add_library(b720_cli STATIC src/cli/coeff_command.cc src/cli/flight_commands.cc)
 target_include_directories(b720_cli PUBLIC include)

@@ -2,8 +2,8 @@ name: approach
 description: >-
   The report's typical approach (APPROACH AND LANDING MODE DESCRIPTION, Figure 68), flown by the
   autopilot with the scenario pilot on the throttles and configuration. Cruise at 20,000 ft,
-  Mach 0.4, 50 nmi from touchdown on the extended centreline; descent with speed brakes; level at
-  3,000 ft in ALT HOLD at 180 KEAS; flaps 30, gear; GS AUTO captures the glide slope at its
+  Mach 0.4, 50 nmi from touchdown on the extended centreline; descent with speed brakes on a
+  planned path to 3,000 ft at 95,000 ft (15.6 nmi) from the threshold; level in ALT HOLD at 180 KEAS; flaps 30, gear; GS AUTO captures the glide slope at its
   centreline; flaps 50 and 140 KEAS at the outer marker; flare at the inner marker; touchdown.
   Speeds: the report's 340 KIAS cruise is Mach 0.77 at 20,000 ft, outside the model's Mach 0.4
   limit, so cruise is Mach 0.4 (179 KEAS). Its 200 KIAS with flaps 30 and 190 KIAS with flaps 50
@@ -21,14 +21,13 @@ pilot: {speed_hold_keas: 179}
 events:
   - when: {t_s: 0}
     do: [{engage: [pitch, roll, yaw]}, {select: localizer}]
+  # The pilot flies a planned path (through the autopilot's pitch command) to 3,000 ft at
+  # 95,000 ft from the threshold, so the descent ends where it should in any wind; speed brakes
+  # 40 hold the speed near 180 KEAS at idle on the 4.8 deg path. Level, the pilot selects ALT HOLD.
   - when: {t_s: 20}
-    do: [{airbrake_deg: 30}, {pitch_switch: -1}]
-  - when: {t_s: 25}
-    do: [{pitch_switch: 0}]
-  - when: {altitude_below_ft: 3600}
-    do: [{select: alt_hold}, {airbrake_deg: 0}, {speed_keas: 180}]
+    do: [{airbrake_deg: 40}, {descent: {to_altitude_ft: 3000, at_range_ft: 95000}}]
   - when: {mode_engaged: altitude_hold}
-    do: [{select: gs_auto}]
+    do: [{airbrake_deg: 0}, {speed_keas: 180}, {select: gs_auto}]
   - when: {range_to_threshold_below_ft: 85000}
     do: [{flaps_deg: 30}]
   - when: {range_to_threshold_below_ft: 72000}

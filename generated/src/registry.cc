@@ -20,6 +20,7 @@ std::span<const RegistryEntry> AeroRollEntries() noexcept;
 std::span<const RegistryEntry> AeroSideEntries() noexcept;
 std::span<const RegistryEntry> AeroYawEntries() noexcept;
 std::span<const RegistryEntry> AircraftAircraftEntries() noexcept;
+std::span<const RegistryEntry> AircraftDomainEntries() noexcept;
 std::span<const RegistryEntry> AircraftEnvelopeEntries() noexcept;
 std::span<const RegistryEntry> AircraftMassEntries() noexcept;
 std::span<const RegistryEntry> AtmosphereAtmosphereEntries() noexcept;
@@ -36,6 +37,7 @@ std::span<const RegistryEntry> EnvironmentTurbulenceEntries() noexcept;
 std::span<const RegistryEntry> EnvironmentWindEntries() noexcept;
 std::span<const RegistryEntry> GroundAirframeEntries() noexcept;
 std::span<const RegistryEntry> GroundGearEntries() noexcept;
+std::span<const RegistryEntry> GroundLandingEntries() noexcept;
 std::span<const RegistryEntry> GroundRolloutEntries() noexcept;
 
 namespace {
@@ -43,7 +45,7 @@ namespace {
 const std::vector<RegistryEntry>& All() {
   static const std::vector<RegistryEntry> all = [] {
     std::vector<RegistryEntry> v;
-    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAutopilotEntries(), AutopilotIlsEntries(), AutopilotPilotAidEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundRolloutEntries()}) {
+    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAutopilotEntries(), AutopilotIlsEntries(), AutopilotPilotAidEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
       v.insert(v.end(), part.begin(), part.end());
     }
     return v;
@@ -63,7 +65,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{145, 20, 217};
+  return ProvenanceCounts{145, 20, 254};
 }
 
 }  // namespace b720::tables

@@ -70,12 +70,17 @@ entries:
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
     basis: >-
-      About 0.4 of full-scale deflection for a 2.5 deg full-scale localizer: the pilot captures, then
-      engages.
+      1.75 deg, just inside the 1.82 deg full scale (two dots) of the 10,000 ft runway's localizer:
+      the beam captures as soon as the receiver shows a usable deviation. The first value, 1.0 deg
+      (0.4 of a 2.5 deg full scale), captured a 45 deg intercept from 2 dots too late to turn
+      (a 30 deg bank turn through 45 deg at 180 KEAS needs about 1,600 ft, 1.1 deg at 12 nmi, plus
+      the roll-in) and the overshoot then went beyond the threshold and deactivated the mode. The
+      same value is the deactivation threshold (report: beyond it the mode deactivates itself).
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
-      AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 1.0
+      AVAILABLE'); tables/autopilot/ils.yaml localizer_width_at_threshold; autoland issue (45 deg
+      intercept case of the off-nominal matrix)
+    value: 1.75
     unit: deg
     min: 0.1
     max: 5.0
@@ -197,12 +202,17 @@ entries:
   - id: loc_path_damping_gain
     kind: constant
     doc: >-
-      Bank command per degree of heading error from the runway course (path damping the report
-      assumes).
+      Bank command per degree of ground-track error from the runway course (the localizer's path
+      damping).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
     basis: >-
-      The report assumes heading error provides path damping; equal to the heading-hold gain.
+      Equal to the heading-hold gain. The report assumes heading error provides the path damping; in
+      a steady crosswind the heading differs from the track by the crab angle, so a heading term
+      is balanced only by a standing beam error (measured: 0.8 dot at 15 kt, the mode deactivating
+      at 766 s; no capture at 20 kt). The ground track's error is zero on the centreline whatever
+      the wind, so the aircraft tracks it and the crab is what it ends with. In calm air track and
+      heading differ only by the sideslip, and the loop is the one tuned before.
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -527,4 +537,30 @@ entries:
     value: 0.15
     min: 0.0
     max: 0.5
+    unit: deg/s
+  - id: go_around_pitch
+    kind: constant
+    doc: Pitch attitude the go-around mode rotates to and holds.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: >-
+      The report's autopilot has no go-around mode; airline jets of the period rotate to about
+      12-15 deg with go-around thrust. 12 deg at 140 KEAS with flaps 50 and gear down and
+      go-around thrust climbs with the speed rising (autoland issue's go-around case), so the
+      aircraft cannot stall with the gear and flaps left as they are.
+    reference: autoland issue design value; docs/autopilot.md (go-around)
+    value: 12.0
+    min: 0.0
+    max: 20.0
+    unit: deg
+  - id: go_around_pitch_rate
+    kind: constant
+    doc: Rate at which the go-around mode rotates the pitch-attitude reference.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: 2 deg/s, a brisk airline rotation (the pitch command switch's 1 deg/s would lose 150 ft more).
+    reference: autoland issue design value
+    value: 2.0
+    min: 0.1
+    max: 5.0
     unit: deg/s

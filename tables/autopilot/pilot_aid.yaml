@@ -46,3 +46,187 @@ entries:
     reference: scenario-pilot design value
     value: 0.25
     unit: 1/s
+  - id: go_around_throttle
+    kind: constant
+    doc: Throttle the scenario pilot sets when the go-around mode engages (go-around thrust).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: Full throttle; the report's autopilot has no autothrottle, so the pilot pushes the throttles up as the autopilot pitches up.
+    reference: scenario-pilot design value
+    value: 1.0
+    min: 0.0
+    max: 1.0
+    unit: "1"
+  - id: decision_localizer_limit_dots
+    kind: constant
+    doc: Localizer deviation beyond which the pilot goes around at the decision height (default of pilot.decision_height.localizer_dots).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: >-
+      The excess-deviation alert of Category II operations, about 1/3 dot on the localizer (FAA AC
+      120-29A, cited from memory, not read first-hand).
+    reference: FAA AC 120-29A (Criteria for Approval of Category I and Category II Weather Minima), excess-deviation alerting
+    value: 0.33
+    min: 0.0
+    max: 2.0
+    unit: "1"
+  - id: decision_glideslope_limit_dots
+    kind: constant
+    doc: Glide-slope deviation beyond which the pilot goes around at the decision height (default of pilot.decision_height.glideslope_dots).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: About 1 dot on the glide slope, the Category II excess-deviation alert (FAA AC 120-29A, cited from memory).
+    reference: FAA AC 120-29A excess-deviation alerting
+    value: 1.0
+    min: 0.0
+    max: 2.0
+    unit: "1"
+  - id: descent_height_gain
+    kind: constant
+    doc: Vertical speed the pilot adds per foot of height error from the planned descent path.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "descent with speed brakes"}
+    provenance: estimated
+    basis: A 25 s time constant on the path (100 ft off asks for 4 ft/s, about 240 ft/min), slow against the pitch loop and the rate loop below.
+    reference: scenario-pilot design value (autoland issue, descent that survives the wind)
+    value: 0.04
+    min: 0.0
+    max: 1.0
+    unit: 1/s
+  - id: descent_rate_gain
+    kind: constant
+    doc: Pitch command rate (through the autopilot's pitch command, in pitch attitude hold) per ft/s of vertical-speed error.
+    source: {document: b720b-model-report, section: "AUTOPILOT OPERATION", text: "pitch attitude command"}
+    provenance: estimated
+    basis: >-
+      About 6 ft/s of vertical speed per degree of pitch at 340 ft/s, so 0.05 deg/s per ft/s closes
+      the rate loop with a 3.3 s time constant; with the 0.07 1/s capture the level-off is damped
+      about 0.9 (0.03 deg/s per ft/s left a 64 ft undershoot and a 60 ft overshoot). The command
+      rate is held to the pitch switch's 1 deg/s.
+    reference: scenario-pilot design value; tables/autopilot/autopilot.yaml pitch_command_rate
+    value: 0.05
+    min: 0.0
+    max: 1.0
+    unit: deg/ft
+  - id: descent_level_band
+    kind: constant
+    doc: Height above the descent's end altitude, and vertical speed, within which the pilot selects ALT HOLD.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "level at 3,000 ft in ALT HOLD"}
+    provenance: estimated
+    basis: Within 20 ft and 3 ft/s the altitude hold takes over without a visible bump (its 0.03 deg/ft gain asks for less than 1 deg).
+    reference: scenario-pilot design value
+    value: 20.0
+    min: 0.0
+    max: 500.0
+    unit: ft
+  - id: decrab_height
+    kind: constant
+    doc: Main-gear height below which the pilot decrabs (default of pilot.decrab.height_ft).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: >-
+      Airline crosswind technique: the crab is held to the flare and taken out with rudder in the
+      last seconds, wing down into the wind to hold the track; 50 ft is about 4 s before touchdown.
+    reference: scenario-pilot design value (FAA-H-8083-3 crosswind landing, crab-then-decrab)
+    value: 50.0
+    min: 0.0
+    max: 500.0
+    unit: ft
+  - id: decrab_heading_gain
+    kind: constant
+    doc: Rudder per degree of heading error from the runway course during the decrab (+ rudder yaws the nose left).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: "2 deg of rudder per deg: a 10 deg crab asks for 20 deg, near the 25 deg of throw the approach speed allows, and aligns in about 3 s."
+    reference: scenario-pilot design value
+    value: 2.0
+    min: 0.0
+    max: 10.0
+    unit: deg/deg
+  - id: decrab_yaw_rate_gain
+    kind: constant
+    doc: Rudder per deg/s of yaw rate during the decrab (damps the alignment).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: 3 deg per deg/s keeps the alignment from overshooting (a pilot leads the pedal by the yaw rate).
+    reference: scenario-pilot design value
+    value: 3.0
+    min: 0.0
+    max: 20.0
+    unit: deg/degps
+  - id: decrab_track_gain
+    kind: constant
+    doc: Bank the pilot holds per degree of ground-track error from the runway course during the decrab (wing down into the wind).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: 2 deg of bank per deg of track error; a sideslipping aircraft drifts about 1 deg of track per 1 deg of bank short of the balance.
+    reference: scenario-pilot design value
+    value: 2.0
+    min: 0.0
+    max: 10.0
+    unit: deg/deg
+  - id: decrab_bank_limit
+    kind: constant
+    doc: Most bank the pilot uses to hold the track while decrabbed.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: 5 deg, the touchdown bank criterion (tables/ground/touchdown.yaml); more would put the outboard pod near the runway.
+    reference: scenario-pilot design value
+    value: 5.0
+    min: 0.0
+    max: 15.0
+    unit: deg
+  - id: decrab_roll_gain
+    kind: constant
+    doc: Wheel per degree of bank error during the decrab.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: 6 deg of wheel per deg, about the autopilot's roll loop (5 deg of servo per deg) seen at the wheel.
+    reference: scenario-pilot design value; tables/autopilot/autopilot.yaml roll_attitude_gain
+    value: 6.0
+    min: 0.0
+    max: 30.0
+    unit: deg/deg
+  - id: decrab_roll_rate_gain
+    kind: constant
+    doc: Wheel per deg/s of roll rate during the decrab.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: 4 deg of wheel per deg/s damps the roll loop as the autopilot's 3 deg of servo per deg/s does.
+    reference: scenario-pilot design value; tables/autopilot/autopilot.yaml roll_rate_gain
+    value: 4.0
+    min: 0.0
+    max: 30.0
+    unit: deg/degps
+  - id: decrab_wheel_limit
+    kind: constant
+    doc: Most wheel the pilot uses in the decrab.
+    source: {document: b720b-model-report, section: "LATERAL CONTROL SYSTEM"}
+    provenance: estimated
+    basis: 60 deg, about half the wheel's throw; holding 5 deg of bank in a 25 kt crosswind needs far less.
+    reference: scenario-pilot design value
+    value: 60.0
+    min: 0.0
+    max: 120.0
+    unit: deg
+  - id: descent_capture_gain
+    kind: constant
+    doc: Sink the pilot allows per foot above the descent's end altitude (the level-off's anticipation).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: "0.07 1/s: a 14 s exponential capture; from a 35 ft/s descent the level-off starts 500 ft above the altitude and needs about 0.4 deg/s of pitch, inside the 1 deg/s pitch command rate. Without it the path's corner left a 136 ft undershoot."
+    reference: scenario-pilot design value
+    value: 0.07
+    min: 0.0
+    max: 1.0
+    unit: 1/s
+  - id: descent_level_rate
+    kind: constant
+    doc: Vertical speed within which (together with descent_level_band) the pilot selects ALT HOLD.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: 3 ft/s (180 ft/min), a level-off a pilot would hand to the altitude hold.
+    reference: scenario-pilot design value
+    value: 3.0
+    min: 0.0
+    max: 50.0
+    unit: fps

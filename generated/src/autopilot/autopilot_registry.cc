@@ -81,7 +81,7 @@ constexpr RegistryEntry kEntries[] = {
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kLocIntegratorGainDegPerDegS; }},
     {"loc_path_damping_gain", "constant", "b720::tables::autopilot::kLocPathDampingGainDegPerDeg", "deg/deg", "estimated",
-     "Figure 65", "tables/autopilot/autopilot.yaml", "Bank command per degree of heading error from the runway course (path damping the report assumes).",
+     "Figure 65", "tables/autopilot/autopilot.yaml", "Bank command per degree of ground-track error from the runway course (the localizer's path damping).",
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kLocPathDampingGainDegPerDeg; }},
     {"loc_course_preset_gain", "constant", "b720::tables::autopilot::kLocCoursePresetGainDegPerDeg", "deg/deg", "estimated",
@@ -172,6 +172,14 @@ constexpr RegistryEntry kEntries[] = {
      "Section LONGITUDINAL CONTROL SYSTEM", "tables/autopilot/autopilot.yaml", "Stabilizer rate when the autopilot trims.",
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kAutotrimRateDegps; }},
+    {"go_around_pitch", "constant", "b720::tables::autopilot::kGoAroundPitchDeg", "deg", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION", "tables/autopilot/autopilot.yaml", "Pitch attitude the go-around mode rotates to and holds.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kGoAroundPitchDeg; }},
+    {"go_around_pitch_rate", "constant", "b720::tables::autopilot::kGoAroundPitchRateDegps", "deg/s", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION", "tables/autopilot/autopilot.yaml", "Rate at which the go-around mode rotates the pitch-attitude reference.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kGoAroundPitchRateDegps; }},
 };
 
 }  // namespace

@@ -56,7 +56,7 @@ TEST(AutopilotCheckPoints, LocIntegratorWindow) {
 
 TEST(AutopilotCheckPoints, LocCaptureThreshold) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kLocCaptureThresholdDeg, 1.0);
+  ExpectClose(kLocCaptureThresholdDeg, 1.75);
 }
 
 TEST(AutopilotCheckPoints, RollCommandRate) {
@@ -224,4 +224,14 @@ TEST(AutopilotCheckPoints, AutotrimBand) {
 TEST(AutopilotCheckPoints, AutotrimRate) {
   using namespace b720::tables::autopilot;
   ExpectClose(kAutotrimRateDegps, 0.15);
+}
+
+TEST(AutopilotCheckPoints, GoAroundPitch) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kGoAroundPitchDeg, 12.0);
+}
+
+TEST(AutopilotCheckPoints, GoAroundPitchRate) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kGoAroundPitchRateDegps, 2.0);
 }

@@ -38,3 +38,83 @@ TEST(PilotAidCheckPoints, ThrottleRateLimit) {
   using namespace b720::tables::autopilot;
   ExpectClose(kThrottleRateLimitPerS, 0.25);
 }
+
+TEST(PilotAidCheckPoints, GoAroundThrottle) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kGoAroundThrottle, 1.0);
+}
+
+TEST(PilotAidCheckPoints, DecisionLocalizerLimitDots) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDecisionLocalizerLimitDots, 0.33);
+}
+
+TEST(PilotAidCheckPoints, DecisionGlideslopeLimitDots) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDecisionGlideslopeLimitDots, 1.0);
+}
+
+TEST(PilotAidCheckPoints, DescentHeightGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDescentHeightGainPerS, 0.04);
+}
+
+TEST(PilotAidCheckPoints, DescentRateGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDescentRateGainDegPerFt, 0.05);
+}
+
+TEST(PilotAidCheckPoints, DescentLevelBand) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDescentLevelBandFt, 20.0);
+}
+
+TEST(PilotAidCheckPoints, DecrabHeight) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDecrabHeightFt, 50.0);
+}
+
+TEST(PilotAidCheckPoints, DecrabHeadingGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDecrabHeadingGainDegPerDeg, 2.0);
+}
+
+TEST(PilotAidCheckPoints, DecrabYawRateGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDecrabYawRateGainDegPerDegps, 3.0);
+}
+
+TEST(PilotAidCheckPoints, DecrabTrackGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDecrabTrackGainDegPerDeg, 2.0);
+}
+
+TEST(PilotAidCheckPoints, DecrabBankLimit) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDecrabBankLimitDeg, 5.0);
+}
+
+TEST(PilotAidCheckPoints, DecrabRollGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDecrabRollGainDegPerDeg, 6.0);
+}
+
+TEST(PilotAidCheckPoints, DecrabRollRateGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDecrabRollRateGainDegPerDegps, 4.0);
+}
+
+TEST(PilotAidCheckPoints, DecrabWheelLimit) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDecrabWheelLimitDeg, 60.0);
+}
+
+TEST(PilotAidCheckPoints, DescentCaptureGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDescentCaptureGainPerS, 0.07);
+}
+
+TEST(PilotAidCheckPoints, DescentLevelRate) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kDescentLevelRateFps, 3.0);
+}

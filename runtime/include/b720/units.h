@@ -19,5 +19,6 @@ inline constexpr double kFpsPerKt = 1852.0 / 3600.0 / 0.3048;
 [[nodiscard]] constexpr double FpsToKt(double fps) noexcept { return fps / kFpsPerKt; }
 /// A temperature difference: one kelvin (degree Celsius) is 1.8 degrees Rankine.
 [[nodiscard]] constexpr double DegCToDegR(double delta_degC) noexcept { return delta_degC * 1.8; }
+[[nodiscard]] constexpr double DegRToDegC(double delta_degR) noexcept { return delta_degR / 1.8; }
 
 }  // namespace b720::units

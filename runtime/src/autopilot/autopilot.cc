@@ -5,6 +5,7 @@
 #include "b720/autopilot/autopilot.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "b720/tables/autopilot/autopilot.h"
 #include "b720/tables/autopilot/ils.h"
@@ -20,6 +21,40 @@ double Clamp(double v, double lim) noexcept { return v > lim ? lim : (v < -lim ?
 }  // namespace
 
 void Autopilot::Log(double time, std::string what) { events_.push_back(ModeEvent{time, std::move(what)}); }
+
+std::string Autopilot::Deg(double v) {
+  char b[32];
+  std::snprintf(b, sizeof(b), "%.1f deg", v);
+  return b;
+}
+
+void Autopilot::EnterFailsafeHeading(const Sensors& s) {
+  failsafe_heading_ = true;
+  roll_mode_ = RollMode::kHeading;
+  psi_ref_ = s.psi_deg;
+  heading_integrator_deg_ = 0.0;
+  roll_switch_ = 0;
+}
+
+std::string Autopilot::GoAround(const Sensors& s) {
+  if (!pitch_on_ || !roll_on_) {
+    std::string why = "go-around refused: the pitch and roll channels must be engaged";
+    Log(s.t_s, why);
+    return why;
+  }
+  if (pitch_mode_ == PitchMode::kGoAround) return "";
+  // Every approach selector off, nothing may capture a beam during the climb; MANUAL on, the
+  // report's heading hold (and the row that lets the pilot add ALT HOLD to level off).
+  sel_ = Selection{};
+  sel_.manual = true;
+  pitch_switch_ = 0;
+  pitch_wheel_ = 0.0;
+  EnterFailsafeHeading(s);
+  EnterPitch(PitchMode::kGoAround, s);
+  Log(s.t_s, "go-around: pitch to " + Deg(t::kGoAroundPitchDeg) + ", wings level, heading hold " + Deg(s.psi_deg) +
+                   "; approach selectors off, MANUAL on");
+  return "";
+}
 
 double Autopilot::bank_limit_deg() const {
   if (roll_mode_ == RollMode::kLocalizer) return bank_limit_reduced_ ? t::kBankLimitGlideslopeDeg : t::kBankLimitLocalizerDeg;
@@ -68,6 +103,10 @@ void Autopilot::EnterPitch(PitchMode m, const Sensors& s) {
       theta_base_ = s.theta_deg;
       t_flare_ = s.t_s;
       break;
+    case PitchMode::kGoAround:
+      theta_ref_ = s.theta_deg;  // rotates from here to the go-around attitude at its rate
+      t_ga_ = s.t_s;
+      break;
   }
   if (m != pitch_mode_) Log(s.t_s, std::string(PitchModeName(m)) + " engaged");
   pitch_mode_ = m;
@@ -85,8 +124,18 @@ std::string Autopilot::Select(Selector which, bool on, const Sensors& s) {
   if (on && which == Selector::kGsMan) EnterPitch(PitchMode::kGlideslope, s);
   if (on && which == Selector::kAltHold) EnterPitch(PitchMode::kAltitudeHold, s);
   if (!on && which == Selector::kAltHold && pitch_mode_ == PitchMode::kAltitudeHold) EnterPitch(PitchMode::kAttitude, s);
-  if (!on && which == Selector::kGsMan && gs_track) EnterPitch(PitchMode::kAttitude, s);
-  if (on && which == Selector::kManual) psi_ref_ = s.psi_deg;  // heading hold at the engagement value
+  // Deselecting the selector that holds glide-slope track (or the flare) leaves it for pitch
+  // attitude hold at the present attitude: nothing tracks a beam the pilot has turned off.
+  if (!on && (which == Selector::kGsMan || which == Selector::kGsAuto) && gs_track) {
+    EnterPitch(PitchMode::kAttitude, s);
+    Log(s.t_s, "glide-slope track left: pitch attitude hold");
+  }
+  if (on && which == Selector::kManual) {
+    psi_ref_ = s.psi_deg;  // heading hold at the engagement value
+    failsafe_heading_ = false;
+  }
+  if (on && which == Selector::kLocalizer) failsafe_heading_ = false;
+  // Leaving go-around: ALT HOLD (above) or GS MAN take over; LOCALIZER re-arms the roll channel.
   return "";
 }
 
@@ -102,15 +151,25 @@ void Autopilot::UpdateModes(const Sensors& s) {
       if (t_loc_ < 0.0) t_loc_ = s.t_s;
       Log(s.t_s, "localizer track engaged");
     } else if (roll_mode_ == RollMode::kLocalizer && !within) {
-      // Beyond the capture threshold the LOCALIZER mode deactivates itself.
-      roll_mode_ = RollMode::kAttitude;
-      phi_ref_ = s.phi_deg;
-      Log(s.t_s, "localizer deactivated: error beyond the capture threshold");
-      if (sel_.gs_auto && pitch_mode_ == PitchMode::kAltitudeHold) sel_.gs_auto = false;
+      // Beyond the capture threshold the LOCALIZER mode deactivates itself. Fail safe: wings
+      // level and hold the present heading, never the last bank command; GS AUTO, which
+      // depends on LOCALIZER, goes with it, and glide-slope track with GS AUTO.
+      EnterFailsafeHeading(s);
+      Log(s.t_s, "localizer deactivated: error beyond the capture threshold; wings level, heading hold " + Deg(s.psi_deg));
       sel_.localizer = false;
+      if (sel_.gs_auto) {
+        sel_.gs_auto = false;
+        Log(s.t_s, "GS AUTO deselected: it depends on LOCALIZER");
+        if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) {
+          EnterPitch(PitchMode::kAttitude, s);
+          Log(s.t_s, "glide-slope track left: pitch attitude hold");
+        }
+      }
     } else if (roll_mode_ != RollMode::kLocalizer) {
       roll_mode_ = RollMode::kLocalizerArmed;
     }
+  } else if (failsafe_heading_) {
+    roll_mode_ = RollMode::kHeading;
   } else if (roll_mode_ != RollMode::kAttitude) {
     roll_mode_ = RollMode::kAttitude;
     phi_ref_ = s.phi_deg;
@@ -129,7 +188,8 @@ void Autopilot::UpdateModes(const Sensors& s) {
   last_gs_error_ = e;
   have_last_gs_ = true;
   // Flare at the inner marker.
-  if (pitch_mode_ == PitchMode::kGlideslope && s.ils.last_marker_passed == ils::Marker::kInner) EnterPitch(PitchMode::kFlare, s);
+  // Flare at the inner marker: only from glide-slope track with the pitch channel engaged.
+  if (pitch_on_ && pitch_mode_ == PitchMode::kGlideslope && s.ils.last_marker_passed == ils::Marker::kInner) EnterPitch(PitchMode::kFlare, s);
   if (t_gs_ >= 0.0 && !bank_limit_reduced_ && s.t_s - t_gs_ >= t::kBankLimitReductionDelayS) {
     bank_limit_reduced_ = true;
     Log(s.t_s, "localizer bank limit reduced to 17 deg (60 s after GS track)");
@@ -142,10 +202,19 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
   // Pitch channel (Figure 66).
   if (pitch_on_) {
     switch (pitch_mode_) {
-      case PitchMode::kAttitude:
-        theta_ref_ = Clamp(theta_ref_ + pitch_switch_ * t::kPitchCommandRateDegps * dt, t::kPitchLimitDeg);
+      case PitchMode::kAttitude: {
+        const double rate = pitch_switch_ != 0 ? pitch_switch_ : pitch_wheel_;
+        theta_ref_ = Clamp(theta_ref_ + rate * t::kPitchCommandRateDegps * dt, t::kPitchLimitDeg);
         theta_cmd_ = theta_ref_;
         break;
+      }
+      case PitchMode::kGoAround: {
+        // Rotate at the go-around pitch rate to the go-around attitude and hold it.
+        const double step = t::kGoAroundPitchRateDegps * dt;
+        theta_ref_ += Clamp(t::kGoAroundPitchDeg - theta_ref_, step);
+        theta_cmd_ = theta_ref_;
+        break;
+      }
       case PitchMode::kAltitudeHold: {
         const double err_ft = h_ref_ - s.h_ft;
         alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * err_ft * dt;
@@ -197,9 +266,11 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         const double e = s.ils.loc_error_deg * tables::autopilot::LocDesensitization(s.h_radio_ft);
         // The integrator runs only while |error| < Gamma_R (report LOCALIZER).
         if (std::fabs(s.ils.loc_error_deg) < t::kLocIntegratorWindowDeg) loc_integrator_deg_ += t::kLocIntegratorGainDegPerDegS * e * dt;
-        // Path damping from the heading error to the runway course (the report's assumption);
-        // the preset course signal is the selected course's offset from the runway (zero here).
-        phi_cmd = -t::kLocGainDegPerDeg * e - loc_integrator_deg_ - t::kLocPathDampingGainDegPerDeg * s.ils.course_error_deg;
+        // Path damping from the ground track's error to the runway course. The report assumes
+        // heading error; in a crosswind the heading differs from the track by the crab, and a
+        // heading term then balances a standing beam error (0.8 dot at 15 kt). On the track the
+        // balance is at the centreline whatever the wind (tables/autopilot/autopilot.yaml).
+        phi_cmd = -t::kLocGainDegPerDeg * e - loc_integrator_deg_ - t::kLocPathDampingGainDegPerDeg * s.track_error_deg;
         break;
       }
     }

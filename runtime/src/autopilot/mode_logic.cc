@@ -30,6 +30,7 @@ const char* PitchModeName(PitchMode m) noexcept {
     case PitchMode::kAltitudeHold: return "altitude hold";
     case PitchMode::kGlideslope: return "glide-slope track";
     case PitchMode::kFlare: return "flare";
+    case PitchMode::kGoAround: return "go-around";
   }
   return "?";
 }

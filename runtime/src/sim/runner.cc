@@ -17,11 +17,14 @@
 #include "b720/tables/ground/gear.h"
 #include "b720/environment/turbulence.h"
 #include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/autopilot/pilot_aid.h"
 #include "b720/eom/aircraft_model.h"
+#include "b720/eom/rigid_body.h"
 #include "b720/sim/float_mode.h"
 #include "b720/sim/integrator.h"
 #include "b720/output/output_file.h"
 #include "b720/sim/json.h"
+#include "b720/sim/model_domain.h"
 #include "b720/sim/pilot_aid.h"
 #include "b720/tables/controls/elevator.h"
 #include "b720/tables/controls/rudder.h"
@@ -69,12 +72,16 @@ namespace {
 /// autopilot, the scenario pilot, and the one-shot events.
 class Crew {
  public:
-  explicit Crew(const Scenario& sc) : sc_(sc), base_(sc.u0), fired_(sc.events.size(), false), modes_(sc.events.size(), kFlare) {
+  explicit Crew(const Scenario& sc)
+      : sc_(sc), base_(sc.u0), fired_(sc.events.size(), false), armed_(sc.events.size(), false), t_armed_(sc.events.size(), 0.0),
+        was_(sc.events.size(), -1), modes_(sc.events.size(), kFlare) {
     if (sc.speed_hold_keas) pilot_.Engage(*sc.speed_hold_keas, sc.u0.throttle[0]);
     // Mode names resolved once, not compared as strings every step.
     for (std::size_t i = 0; i < sc.events.size(); ++i) {
       const std::string& m = sc.events[i].when.mode;
-      modes_[i] = m == "localizer" ? kLocalizer : m == "altitude_hold" ? kAltitudeHold : m == "glideslope" ? kGlideslope : kFlare;
+      modes_[i] = m == "localizer" ? kLocalizer : m == "altitude_hold" ? kAltitudeHold : m == "glideslope" ? kGlideslope
+                : m == "go_around" ? kGoAround : kFlare;
+      armed_[i] = sc.events[i].after < 0;
     }
   }
   const Controls& base() const { return base_; }
@@ -84,6 +91,9 @@ class Crew {
   void BeginRollout(double t, const autopilot::Sensors& s) {
     namespace tg = b720::tables::ground;
     rollout_ = true;
+    descent_.Stop();
+    if (decrabbing_) base_.wheel_deg = 0.0;
+    decrabbing_ = false;
     if (ap_.pitch_engaged() || ap_.roll_engaged() || ap_.yaw_engaged()) ap_.Engage(false, false, false, s);
     base_.servo_elevator_cmd_deg = base_.servo_aileron_cmd_deg = base_.servo_rudder_cmd_deg = 0.0;
     pilot_.Disengage();
@@ -125,19 +135,46 @@ class Crew {
   const PilotSpeedHold& pilot() const { return pilot_; }
   std::vector<autopilot::ModeEvent>& log() { return log_; }
 
+  /// Velocity over the ground, north-east-down: the air-relative velocity plus the mean wind.
+  static Vec3 GroundVelocity(const StateVector& x, const Outputs& y) {
+    const Vec3 v = BodyToNed(x[kPhi], x[kTheta], x[kPsi], Vec3{y.u_fps, y.v_fps, y.w_fps});
+    return Vec3{v.x + y.wind_north_fps, v.y + y.wind_east_fps, v.z + y.wind_down_fps};
+  }
+
   autopilot::Sensors Sense(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) const {
+    const Vec3 v_ned = GroundVelocity(x, y);
+    const double track_deg = RadToDeg(std::atan2(v_ned.y, v_ned.x));
     return autopilot::Sensors{t, RadToDeg(x[kTheta]), RadToDeg(x[kPhi]), RadToDeg(x[kPsi]), RadToDeg(x[kP]), RadToDeg(x[kQ]),
-                              RadToDeg(x[kR]), x[kH], y.h_gear_ft, y.h_dot_fps, x[kServoElevator], il};
+                              RadToDeg(x[kR]), x[kH], y.h_gear_ft, y.h_dot_fps, x[kServoElevator], il,
+                              std::remainder(track_deg - sc_.runway.heading_deg, 360.0)};
   }
 
   /// Once per step, before integrating it: events, autopilot, pilot.
   void Act(double t, double dt, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
     const autopilot::Sensors s = Sense(t, x, y, il);
     for (std::size_t i = 0; i < sc_.events.size(); ++i) {
-      if (fired_[i] || !Holds(sc_.events[i].when, modes_[i], t, x, il)) continue;
+      const ScenarioEvent& ev = sc_.events[i];
+      if (fired_[i] || !armed_[i] || t < t_armed_[i] - 1e-9) continue;
+      bool fire;
+      if (!ev.has_when || ev.when.kind == EventCondition::kTime) {
+        fire = !ev.has_when || t >= ev.when.value - 1e-9;
+      } else {
+        // On crossing: true now, and seen false since the event was armed.
+        const bool now = Holds(ev.when, modes_[i], t, x, il);
+        fire = now && was_[i] == 0;
+        was_[i] = now ? 1 : 0;
+      }
+      if (!fire) continue;
       fired_[i] = true;
-      for (const auto& a : sc_.events[i].actions) Apply(a, s);
+      for (const auto& a : ev.actions) Apply(a, s, x, il);
+      for (std::size_t j = i + 1; j < sc_.events.size(); ++j) {
+        if (sc_.events[j].after == static_cast<int>(i)) {
+          armed_[j] = true;
+          t_armed_[j] = t + sc_.events[j].after_delay_s;
+        }
+      }
     }
+    if (!rollout_) Pilot(t, x, y, il, s);
     if (rollout_) {
       Rollout(t, x, y, il);
     } else if (ap_.pitch_engaged() || ap_.roll_engaged() || ap_.yaw_engaged()) {
@@ -157,7 +194,71 @@ class Crew {
   }
 
  private:
-  enum Mode { kLocalizer, kAltitudeHold, kGlideslope, kFlare };
+  enum Mode { kLocalizer, kAltitudeHold, kGlideslope, kFlare, kGoAround };
+
+  /// The pilot's standing orders each step: the planned descent, the decision height, the decrab.
+  void Pilot(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il, const autopilot::Sensors& s) {
+    if (descent_.active()) {
+      if (!ap_.pitch_engaged() || ap_.pitch_mode() != autopilot::PitchMode::kAttitude) {
+        descent_.Stop();
+        ap_.SetPitchCommand(0.0);
+        Note(t, "pilot: planned descent ended (the autopilot left pitch attitude hold)");
+      } else {
+        const Vec3 v = GroundVelocity(x, y);
+        const double hdg = units::DegToRad(sc_.runway.heading_deg);
+        const double closing_fps = v.x * std::cos(hdg) + v.y * std::sin(hdg);
+        const double range_ft = -il.along_ft;
+        ap_.SetPitchCommand(descent_.Update(x[kH], y.h_dot_fps, range_ft, closing_fps));
+        if (descent_.Levelled(x[kH], y.h_dot_fps, range_ft)) {
+          descent_.Stop();
+          ap_.SetPitchCommand(0.0);
+          Note(t, "pilot: descent complete at " + FormatNumber(std::round(x[kH])) + " ft, ALT HOLD selected");
+          ap_.Select(autopilot::Selector::kAltHold, true, s);
+        }
+      }
+    }
+    const PilotOrders& po = sc_.pilot;
+    if (po.decision_height.on && !decided_ && h_gear_prev_ > po.decision_height.height_ft && y.h_gear_ft <= po.decision_height.height_ft) {
+      decided_ = true;
+      const bool tracking = ap_.roll_mode() == autopilot::RollMode::kLocalizer &&
+                            (ap_.pitch_mode() == autopilot::PitchMode::kGlideslope || ap_.pitch_mode() == autopilot::PitchMode::kFlare);
+      const bool within = std::fabs(il.loc_dots) <= po.decision_height.localizer_dots && std::fabs(il.gs_dots) <= po.decision_height.glideslope_dots;
+      char b[200];
+      std::snprintf(b, sizeof(b), "pilot: decision height %.0f ft: localizer %.2f dot, glide slope %.2f dot, %s", po.decision_height.height_ft,
+                    il.loc_dots, il.gs_dots, tracking ? "both beams tracked" : "the autopilot is not tracking both beams");
+      if (tracking && within) {
+        Note(t, std::string(b) + "; continuing");
+      } else {
+        Note(t, std::string(b) + "; go-around");
+        GoAround(t, s);
+      }
+    }
+    h_gear_prev_ = y.h_gear_ft;
+    if (po.decrab.on && !decrabbing_ && !decrabbed_ && y.h_gear_ft < po.decrab.height_ft && ap_.pitch_mode() != autopilot::PitchMode::kGoAround) {
+      decrabbing_ = decrabbed_ = true;
+      ap_.Engage(ap_.pitch_engaged(), false, false, s);
+      base_.servo_aileron_cmd_deg = base_.servo_rudder_cmd_deg = 0.0;
+      Note(t, "pilot: decrab at " + FormatNumber(po.decrab.height_ft) + " ft: roll and yaw channels off, rudder to align, wing down to hold the track");
+    }
+    if (decrabbing_) {
+      const DecrabControls c = Decrab(std::remainder(RadToDeg(x[kPsi]) - sc_.runway.heading_deg, 360.0), RadToDeg(x[kR]), s.track_error_deg,
+                                      RadToDeg(x[kPhi]), RadToDeg(x[kP]));
+      base_.wheel_deg = c.wheel_deg;
+      base_.pedal_in = c.pedal_in;
+    }
+  }
+
+  void GoAround(double t, const autopilot::Sensors& s) {
+    if (!ap_.GoAround(s).empty()) return;
+    descent_.Stop();
+    if (decrabbing_) {
+      decrabbing_ = false;
+      base_.wheel_deg = base_.pedal_in = 0.0;
+    }
+    pilot_.Disengage();
+    base_.throttle.fill(tables::autopilot::kGoAroundThrottle);
+    Note(t, "pilot: go-around thrust, throttles " + FormatNumber(tables::autopilot::kGoAroundThrottle));
+  }
 
   bool Holds(const EventCondition& c, Mode mode, double t, const StateVector& x, const ils::IlsSignals& il) const {
     switch (c.kind) {
@@ -172,13 +273,14 @@ class Crew {
           case kAltitudeHold: return ap_.pitch_mode() == autopilot::PitchMode::kAltitudeHold;
           case kGlideslope: return ap_.pitch_mode() == autopilot::PitchMode::kGlideslope;
           case kFlare: return ap_.pitch_mode() == autopilot::PitchMode::kFlare;
+          case kGoAround: return ap_.pitch_mode() == autopilot::PitchMode::kGoAround;
         }
         return false;
     }
     return false;
   }
 
-  void Apply(const EventAction& a, const autopilot::Sensors& s) {
+  void Apply(const EventAction& a, const autopilot::Sensors& s, const StateVector& x, const ils::IlsSignals& il) {
     using K = EventAction;
     std::string what;
     switch (a.kind) {
@@ -223,6 +325,16 @@ class Crew {
         base_.engine_failed[static_cast<int>(a.value) - 1] = true;
         what = "engine " + FormatNumber(a.value) + " failed";
         break;
+      case K::kGoAround: GoAround(s.t_s, s); return;
+      case K::kDescent:
+        if (!ap_.pitch_engaged()) {
+          what = "pilot: planned descent refused: the pitch channel is not engaged";
+          break;
+        }
+        if (ap_.selection().alt_hold) ap_.Select(autopilot::Selector::kAltHold, false, s);
+        descent_.Start(x[kH], -il.along_ft, a.value, a.value2);
+        what = "pilot: planned descent to " + FormatNumber(a.value) + " ft at " + FormatNumber(a.value2) + " ft from the threshold";
+        break;
     }
     log_.push_back(autopilot::ModeEvent{s.t_s, what});
   }
@@ -231,8 +343,13 @@ class Crew {
   Controls base_;
   autopilot::Autopilot ap_;
   PilotSpeedHold pilot_;
-  std::vector<bool> fired_;
+  std::vector<bool> fired_, armed_;
+  std::vector<double> t_armed_;
+  std::vector<int> was_;  ///< the condition at the last look: -1 not yet looked at, 0 false, 1 true
   std::vector<Mode> modes_;
+  PilotDescent descent_;
+  bool decided_ = false, decrabbing_ = false, decrabbed_ = false;
+  double h_gear_prev_ = INFINITY;
   std::vector<autopilot::ModeEvent> log_;
   double last_ve_ = 0.0;
   bool have_ve_ = false;
@@ -386,10 +503,16 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
     SensorOutputs(xs, u, env, sc.options, &y);
     il = ils::Compute(sc.runway, xs[kNorth], xs[kEast], xs[kH], RadToDeg(xs[kPsi]));
   };
+  long full_at_step = -1;  // the step whose full outputs `y` holds (k + 1 after step k)
+  long step_now = 0;
   auto full_outputs = [&](const StateVector& xs) {
     StateVector d;
     Derivatives(xs, u, env, sc.options, &d, &y);
+    full_at_step = step_now;
   };
+  // The load factor needs the aerodynamic forces: the domain checks it at 10 Hz (and whenever
+  // the full outputs exist anyway), the same steps whether or not a CSV is written.
+  const long load_every = std::max(1L, std::lround(sc.rate_hz / 10.0));
   auto extras = [&] {
     const auto& ap = crew.ap();
     return RowExtras{il, static_cast<int>(ap.roll_mode()), static_cast<int>(ap.pitch_mode()),
@@ -429,6 +552,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
     Step(sc.method, deriv, t, dt, &x);
     air_distance_ft += 0.5 * (x_prev[kV] + x[kV]) * dt;
     const double t1 = (k + 1) * dt;
+    step_now = k + 1;
     // A non-finite state makes the sum non-finite, so a finite sum clears all of them at once;
     // only otherwise is each looked at (a finite overflow of the sum just takes the slow path).
     double state_sum = 0.0;
@@ -559,8 +683,18 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
         }
       }
     }
+    if (out.status == RunStatus::kCompleted && !out.touchdown) {
+      // Airborne, the state must stay where the model makes physical sense (model_domain.h).
+      if (full_at_step != k + 1 && (k + 1) % load_every == 0) full_outputs(x);
+      const bool loads_known = full_at_step == k + 1 && !y.weight_on_wheels && !(y.gear_load_lbf[0] > 0.0);
+      const std::string why = OutsideModelDomain(x, y, loads_known);
+      if (!why.empty()) {
+        out.status = RunStatus::kLeftModel;
+        out.message = "left the model's domain (tables/aircraft/domain.yaml): " + why + " at t = " + FormatNumber(t1) + " s";
+      }
+    }
     if (sink && (((k + 1) % out_every) == 0 || out.status != RunStatus::kCompleted)) {
-      full_outputs(x);
+      if (full_at_step != k + 1) full_outputs(x);
       sink(t1, x, u, y, extras());
     }
     h_gear_prev = y.h_gear_ft;
@@ -581,7 +715,9 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
   out.t_localizer_s = crew.ap().loc_engaged_t();
   out.t_glideslope_s = crew.ap().gs_engaged_t();
   out.t_flare_s = crew.ap().flare_engaged_t();
+  out.t_go_around_s = crew.ap().go_around_t();
   if (out.rollout) out.rollout->t_nose_gear_s = crew.t_nose_gear_s();
+  JudgeOutcome(&out);
   return out;
 }
 
@@ -592,10 +728,17 @@ std::string SummaryJson(const Scenario& sc, const RunOutcome& o, const std::stri
   j.Key("output_error");
   if (output_error.empty()) j.Null();
   else j.Value(output_error);
-  static const char* const kStatus[] = {"completed", "touchdown", "diverged", "envelope_error", "interrupted", "stopped", "crashed", "low_airspeed"};
+  static const char* const kStatus[] = {"completed", "touchdown", "diverged", "envelope_error", "interrupted",
+                                        "stopped",   "crashed",   "low_airspeed", "left_model"};
+  j.Key("outcome").Value(OutcomeName(o.outcome));
+  j.Key("conditions").Value(ConditionsText(sc));
   j.Key("status").Value(kStatus[static_cast<int>(o.status)]);
   j.Key("interrupted").Value(o.status == RunStatus::kInterrupted);
   j.Key("message").Value(o.message);
+  j.Key("runway").BeginObject().Key("threshold_north_ft").Value(sc.runway.threshold_north_ft);
+  j.Key("threshold_east_ft").Value(sc.runway.threshold_east_ft).Key("heading_deg").Value(sc.runway.heading_deg);
+  j.Key("length_ft").Value(sc.runway.length_ft).Key("width_ft").Value(sc.runway.width_ft).Key("elevation_ft").Value(sc.runway.elevation_ft);
+  j.EndObject();
   j.Key("integrator").Value(MethodName(sc.method));
   j.Key("rate_hz").Value(sc.rate_hz);
   j.Key("t_end_s").Value(o.t_end_s);
@@ -623,6 +766,7 @@ std::string SummaryJson(const Scenario& sc, const RunOutcome& o, const std::stri
   j.EndArray();
   j.Key("mode_engaged_t_s").BeginObject().Key("localizer").Value(o.t_localizer_s < 0 ? NAN : o.t_localizer_s);
   j.Key("glideslope").Value(o.t_glideslope_s < 0 ? NAN : o.t_glideslope_s).Key("flare").Value(o.t_flare_s < 0 ? NAN : o.t_flare_s);
+  j.Key("go_around").Value(o.t_go_around_s < 0 ? NAN : o.t_go_around_s);
   j.EndObject();
   j.Key("touchdown");
   if (o.touchdown) {
@@ -634,7 +778,13 @@ std::string SummaryJson(const Scenario& sc, const RunOutcome& o, const std::stri
     j.Key("heading_deg").Value(t.heading_deg).Key("crab_deg").Value(t.crab_deg).Key("ground_speed_kt").Value(t.ground_speed_kt);
     j.Key("vertical_load_factor").Value(t.vertical_load_factor).Key("peak_vertical_load_factor").Value(t.peak_vertical_load_factor);
     j.Key("on_runway").Value(t.on_runway);
-    j.Key("nose_gear_first").Value(t.nose_gear_first).Key("t_first_contact_s").Value(t.t_first_contact_s).EndObject();
+    j.Key("nose_gear_first").Value(t.nose_gear_first).Key("t_first_contact_s").Value(t.t_first_contact_s);
+    j.Key("criteria").BeginObject();
+    for (const landing::Criterion& c : *o.criteria) {
+      j.Key(c.name).BeginObject().Key("value").Value(c.value).Key("min").Value(c.min).Key("max").Value(c.max);
+      j.Key("unit").Value(c.unit).Key("pass").Value(c.pass).EndObject();
+    }
+    j.EndObject().EndObject();
   } else {
     j.Null();
   }
@@ -755,10 +905,18 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
   }
   char line[512];
   static const char* const kWhat[] = {"completed", "touchdown", "diverged", "left the envelope", "interrupted", "stopped", "crashed",
-                                      "ended at the airspeed floor"};
+                                      "ended at the airspeed floor", "left the model"};
   std::snprintf(line, sizeof(line), "%s: %s at t = %.2f s (%ld steps, %s at %.0f Hz)\n", sc.name.c_str(), kWhat[static_cast<int>(o.status)],
                 o.touchdown && o.status == RunStatus::kTouchdown ? o.touchdown->t_s : o.t_end_s, o.steps, MethodName(sc.method), sc.rate_hz);
   res.report = line;
+  res.report += std::string("outcome: ") + OutcomeName(o.outcome) + "\n";
+  if (o.criteria) {
+    std::string failed;
+    for (const landing::Criterion& c : *o.criteria) {
+      if (!c.pass) failed += (failed.empty() ? "" : ", ") + std::string(c.name);
+    }
+    if (!failed.empty()) res.report += "criteria not met: " + failed + "\n";
+  }
   if (o.touchdown) {
     const Touchdown& t = *o.touchdown;
     std::snprintf(line, sizeof(line),
@@ -789,21 +947,28 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     res.report += line;
   }
   const bool output_failed = res.exit_code == 2;
-  if (o.status == RunStatus::kDiverged) {
+  // Exit status (README): 0, 2 usage/input or a lost output, 3 diverged or left the model,
+  // 4 expectation failed (--expect, --envelope-error), 130 interrupted. How the flight went is
+  // the outcome's to say; without --expect a crash is a result, not a failure of the program.
+  if (o.status == RunStatus::kDiverged || o.status == RunStatus::kLeftModel) {
     err << "b720 run: error: " << o.message << "\n";
     res.exit_code = 3;
   } else if (o.status == RunStatus::kEnvelopeError) {
     err << "b720 run: error: " << o.message << "\n";
     res.exit_code = 4;
-  } else if (o.status == RunStatus::kCrashed) {
+  } else if (o.status == RunStatus::kCrashed || o.status == RunStatus::kLowAirspeed) {
     err << "b720 run: " << o.message << "\n";
-    res.exit_code = 5;
-  } else if (o.status == RunStatus::kLowAirspeed) {
-    err << "b720 run: " << o.message << "\n";
-    res.exit_code = 6;
   } else if (o.status == RunStatus::kInterrupted) {
     err << "b720 run: " << o.message << "; outputs are complete up to it\n";
     res.exit_code = 130;
+  }
+  if (opt.expect && o.status != RunStatus::kInterrupted) {
+    if (o.outcome != *opt.expect) {
+      err << "b720 run: expected outcome " << OutcomeName(*opt.expect) << ", got " << OutcomeName(o.outcome) << "\n";
+      res.exit_code = 4;
+    } else {
+      res.exit_code = 0;  // the outcome asked for, even diverged or left_model
+    }
   }
   if (output_failed) res.exit_code = 2;  // a lost output outranks how the flight ended
   return res;

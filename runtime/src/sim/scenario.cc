@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <fstream>
+#include <map>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -15,9 +16,11 @@
 #include "b720/eom/aircraft_model.h"
 #include "b720/eom/rigid_body.h"
 #include "b720/tables/aircraft/envelope.h"
+#include "b720/tables/autopilot/pilot_aid.h"
 #include "b720/tables/controls/aileron.h"
 #include "b720/tables/controls/elevator.h"
 #include "b720/tables/controls/rudder.h"
+#include "b720/tables/controls/spoiler.h"
 #include "b720/ground/airframe.h"
 #include "b720/ground/gear.h"
 #include "b720/tables/ground/gear.h"
@@ -249,7 +252,9 @@ void ParseInputs(const YAML::Node& n, Scenario* sc) {
     if (e["to"]) {
       if (ev.shape == Shape::kDoublet) Throw(e["to"], "to", "a doublet takes 'amplitude', not 'to'");
       if (e["amplitude"]) Throw(e["to"], "to", "give 'amplitude' (change) or 'to' (target), not both");
-      ev.to = Num(e, "to", -1e6, 1e6);
+      // A target beyond the control's travel is a constant the aircraft cannot take: refused.
+      const Travel tr = TravelOf(ev.channel);
+      ev.to = Num(e, "to", tr.lo, tr.hi);
     } else {
       ev.amplitude = Num(e, "amplitude", -1e6, 1e6);
     }
@@ -259,12 +264,40 @@ void ParseInputs(const YAML::Node& n, Scenario* sc) {
 
 void ParseEvents(const YAML::Node& n, Scenario* sc) {
   if (!n.IsSequence()) Throw(n, "events", "events must be a list");
+  std::map<std::string, int> named;
   for (const auto& e : n) {
-    Keys(e, "an event", {"when", "do"});
-    if (!e["when"] || !e["do"]) Throw(e, "when", "an event needs 'when' and 'do'");
+    Keys(e, "an event", {"name", "after", "when", "do"});
+    if (!e["do"]) Throw(e, "do", "an event needs 'do'");
+    if (!e["when"] && !e["after"]) Throw(e, "when", "an event needs 'when', 'after' or both");
     ScenarioEvent ev;
     ev.line = e.Mark().line + 1;
+    if (e["name"]) {
+      ev.name = Str(e, "name", {}, "");
+      if (ev.name.empty()) Throw(e["name"], "name", "an event name must not be empty");
+      if (named.count(ev.name)) Throw(e["name"], "name", "event name '" + ev.name + "' is used twice");
+    }
+    if (e["after"]) {
+      const YAML::Node af = e["after"];
+      std::string target;
+      if (af.IsMap()) {
+        Keys(af, "event.after", {"event", "delay_s"});
+        if (!af["event"]) Throw(af, "event", "event.after needs 'event' (the name of an earlier event)");
+        target = Str(af, "event", {}, "");
+        ev.after_delay_s = Num(af, "delay_s", 0.0, 1e6, 0.0);
+      } else {
+        target = Str(e, "after", {}, "");
+      }
+      const auto it = named.find(target);
+      if (it == named.end()) Throw(af, "after", "'" + target + "' is not the name of an earlier event");
+      ev.after = it->second;
+    }
+    const int index = static_cast<int>(sc->events.size());
+    if (!ev.name.empty()) named[ev.name] = index;
+    ev.has_when = static_cast<bool>(e["when"]);
     const YAML::Node w = e["when"];
+    if (!ev.has_when) {
+      ev.when.kind = EventCondition::kTime;  // unused: fires after_delay_s after the event it follows
+    } else {
     Keys(w, "event.when", {"t_s", "altitude_below_ft", "altitude_above_ft", "range_to_threshold_below_ft", "marker", "mode_engaged"});
     if (w.size() != 1) Throw(w, "when", "event.when takes exactly one condition");
     if (w["t_s"]) ev.when = {EventCondition::kTime, Num(w, "t_s", 0.0, sc->duration_s), ils::Marker::kNone, ""};
@@ -277,14 +310,15 @@ void ParseEvents(const YAML::Node& n, Scenario* sc) {
       ev.when.marker = m == "outer" ? ils::Marker::kOuter : (m == "middle" ? ils::Marker::kMiddle : ils::Marker::kInner);
     } else {
       ev.when.kind = EventCondition::kModeEngaged;
-      ev.when.mode = Str(w, "mode_engaged", {"localizer", "altitude_hold", "glideslope", "flare"}, "");
+      ev.when.mode = Str(w, "mode_engaged", {"localizer", "altitude_hold", "glideslope", "flare", "go_around"}, "");
+    }
     }
     const YAML::Node d = e["do"];
     if (!d.IsSequence()) Throw(d, "do", "event.do is a list of actions");
     for (const auto& a : d) {
       Keys(a, "an event action", {"engage", "disengage", "select", "deselect", "flaps_deg", "gear", "airbrake_deg", "throttle",
                                   "speed_keas", "speed_hold", "pitch_switch", "roll_switch", "column_in", "wheel_deg", "pedal_in",
-                                  "stabilizer_deg", "engine_fail"});
+                                  "stabilizer_deg", "engine_fail", "go_around", "descent"});
       if (a.size() != 1) Throw(a, "do", "each action is one key");
       const std::string k = a.begin()->first.as<std::string>();
       EventAction act{};
@@ -308,7 +342,15 @@ void ParseEvents(const YAML::Node& n, Scenario* sc) {
         }
         continue;
       }
-      if (k == "gear") {
+      if (k == "go_around") {
+        if (!a[k].IsScalar() || a[k].as<std::string>() != "true") Throw(a[k], k, "go_around takes true");
+        act = {EventAction::kGoAround, "", 0.0};
+      } else if (k == "descent") {
+        const YAML::Node dn = a[k];
+        Keys(dn, "descent", {"to_altitude_ft", "at_range_ft"});
+        if (!dn["to_altitude_ft"] || !dn["at_range_ft"]) Throw(dn, k, "descent needs to_altitude_ft and at_range_ft");
+        act = {EventAction::kDescent, "", Num(dn, "to_altitude_ft", -1000.0, 40000.0), Num(dn, "at_range_ft", 0.0, 1e7)};
+      } else if (k == "gear") {
         act = {EventAction::kGear, "", Str(a, "gear", {"up", "down"}, "") == "down" ? 1.0 : 0.0};
       } else if (k == "speed_hold") {
         Str(a, "speed_hold", {"off"}, "");
@@ -568,8 +610,26 @@ std::optional<Scenario> LoadScenarioText(const std::string& text, const std::str
     if (root["inputs"]) ParseInputs(root["inputs"], &sc);
     if (root["pilot"]) {
       const YAML::Node p = root["pilot"];
-      Keys(p, "pilot", {"speed_hold_keas"});
+      Keys(p, "pilot", {"speed_hold_keas", "decision_height", "decrab"});
       if (p["speed_hold_keas"]) sc.speed_hold_keas = Num(p, "speed_hold_keas", 60.0, 400.0);
+      if (p["decision_height"]) {
+        namespace tp = b720::tables::autopilot;
+        const YAML::Node dh = p["decision_height"];
+        Keys(dh, "pilot.decision_height", {"height_ft", "localizer_dots", "glideslope_dots"});
+        if (!dh["height_ft"]) Throw(dh, "height_ft", "pilot.decision_height needs height_ft");
+        PilotOrders::DecisionHeight& o = sc.pilot.decision_height;
+        o.on = true;
+        o.height_ft = Num(dh, "height_ft", 0.0, 5000.0);
+        o.localizer_dots = Num(dh, "localizer_dots", 0.0, 2.0, tp::kDecisionLocalizerLimitDots);
+        o.glideslope_dots = Num(dh, "glideslope_dots", 0.0, 2.0, tp::kDecisionGlideslopeLimitDots);
+      }
+      if (p["decrab"]) {
+        namespace tp = b720::tables::autopilot;
+        const YAML::Node dc = p["decrab"];
+        Keys(dc, "pilot.decrab", {"height_ft"});
+        sc.pilot.decrab.on = true;
+        sc.pilot.decrab.height_ft = Num(dc, "height_ft", 0.0, 500.0, tp::kDecrabHeightFt);
+      }
     }
     if (root["events"]) ParseEvents(root["events"], &sc);
     if (root["golden"]) ParseTolerances(root["golden"], &sc);
@@ -596,10 +656,15 @@ std::optional<Scenario> LoadScenarioText(const std::string& text, const std::str
     }
     for (const auto& ev : sc.events) {
       for (const auto& a : ev.actions) {
-        if (!sc.cockpit && (a.kind == EventAction::kEngage || a.kind == EventAction::kSelect)) {
+        if (!sc.cockpit && (a.kind == EventAction::kEngage || a.kind == EventAction::kSelect || a.kind == EventAction::kGoAround ||
+                            a.kind == EventAction::kDescent)) {
           Throw(root["events"], "events", "the autopilot acts through the servos: it needs simulation.controls: cockpit");
         }
       }
+    }
+    if (!sc.cockpit && (sc.pilot.decrab.on || sc.pilot.decision_height.on)) {
+      Throw(root["pilot"], sc.pilot.decrab.on ? "decrab" : "decision_height",
+            "the pilot's decrab and decision height work with the autopilot and the cockpit controls: they need simulation.controls: cockpit");
     }
     sc.x0[kNorth] = north;
     sc.x0[kEast] = east;
@@ -736,7 +801,40 @@ Controls ControlsAt(const Scenario& sc, const Controls& base_u, double t) noexce
   u.gear_cmd = ClampTo(u.gear_cmd, 0.0, 1.0);
   namespace te = b720::tables::aircraft;
   u.flap_cmd_deg = ClampTo(u.flap_cmd_deg, te::kEnvelopeFlapMinDeg, te::kEnvelopeFlapMaxDeg);
+  // Surfaces, stabilizer and speed brakes inside their travel (tables/controls): an input asking
+  // for more gets the stop, and the CSV shows the stop.
+  auto clamp = [](double* v, Channel c) {
+    const Travel tr = TravelOf(c);
+    *v = ClampTo(*v, tr.lo, tr.hi);
+  };
+  clamp(&u.elevator_deg, Channel::kElevator);
+  clamp(&u.aileron_deg, Channel::kAileron);
+  clamp(&u.rudder_deg, Channel::kRudder);
+  clamp(&u.spoiler_deg, Channel::kSpoiler);
+  clamp(&u.stabilizer_cmd_deg, Channel::kStabilizer);
+  clamp(&u.airbrake_cmd_deg, Channel::kAirbrake);
+  clamp(&u.pedal_in, Channel::kPedal);
   return u;
+}
+
+Travel TravelOf(Channel c) noexcept {
+  namespace tc = b720::tables::controls;
+  namespace te = b720::tables::aircraft;
+  switch (c) {
+    case Channel::kElevator: return {tc::kElevatorUpLimitDeg, tc::kElevatorDownLimitDeg};
+    case Channel::kStabilizer: return {tc::kStabilizerMinDeg, tc::kStabilizerMaxDeg};
+    case Channel::kAileron: return {-tc::kAileronInboardStopDeg, tc::kAileronInboardStopDeg};
+    case Channel::kRudder: return {-tc::kRudderLimitDeg, tc::kRudderLimitDeg};
+    case Channel::kSpoiler: return {-tc::kAirbrakeMaxDeg, tc::kAirbrakeMaxDeg};
+    case Channel::kAirbrake: return {0.0, tc::kAirbrakeMaxDeg};
+    case Channel::kThrottle: return {0.0, 1.0};
+    case Channel::kFlaps: return {te::kEnvelopeFlapMinDeg, te::kEnvelopeFlapMaxDeg};
+    case Channel::kGear: return {0.0, 1.0};
+    case Channel::kColumn: return {-8.0, 8.0};
+    case Channel::kWheel: return {-120.0, 120.0};
+    case Channel::kPedal: return {-tc::kPedalForwardStopIn, tc::kPedalForwardStopIn};
+  }
+  return {0.0, 0.0};
 }
 
 }  // namespace b720::sim

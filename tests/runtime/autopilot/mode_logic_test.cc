@@ -103,8 +103,138 @@ TEST(AutopilotModesTest, LocalizerArmsThenTracksAndDeactivatesBeyondThreshold) {
   s.ils.loc_error_deg = 2.0;
   s.t_s = 2.0;
   ap.Update(s, 0.01);
-  EXPECT_EQ(ap.roll_mode(), RollMode::kAttitude);
+  // Fail safe: wings level and heading hold, not roll attitude hold of the last bank.
+  EXPECT_EQ(ap.roll_mode(), RollMode::kHeading);
   EXPECT_FALSE(ap.selection().localizer);
+}
+
+// The localizer is lost in a steep bank toward it: the roll channel rolls wings level and holds
+// the heading it had then, never the 30 deg it was commanding, and stays there when the error
+// comes back inside the threshold (LOCALIZER is off until the pilot selects it again).
+TEST(AutopilotModesTest, LosingTheLocalizerRollsWingsLevelAndHoldsHeading) {
+  Autopilot ap;
+  Sensors s{};
+  s.psi_deg = 45.0;
+  s.ils.loc_error_deg = -1.5;
+  s.track_error_deg = 45.0;
+  ap.Engage(true, true, true, s);
+  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
+  ap.Update(s, 0.01);
+  ASSERT_EQ(ap.roll_mode(), RollMode::kLocalizer);
+  EXPECT_DOUBLE_EQ(ap.phi_cmd_deg(), -30.0);  // the turn onto the course, at the bank limit
+  s.t_s = 1.0;
+  s.phi_deg = -30.0;
+  s.ils.loc_error_deg = 1.9;  // overshot beyond the threshold
+  ap.Update(s, 0.01);
+  EXPECT_EQ(ap.roll_mode(), RollMode::kHeading);
+  EXPECT_NEAR(ap.phi_cmd_deg(), 0.0, 1e-9);  // heading error zero: wings level
+  const ServoCommands c = ap.Update(s, 0.01);
+  EXPECT_GT(c.aileron_deg, 0.0);  // rolling right, out of the left bank
+  s.psi_deg = 40.0;  // the heading drifts 5 deg left: the hold turns back right
+  s.ils.loc_error_deg = 0.5;
+  s.t_s = 2.0;
+  ap.Update(s, 0.01);
+  EXPECT_EQ(ap.roll_mode(), RollMode::kHeading);
+  EXPECT_GT(ap.phi_cmd_deg(), 0.0);
+  // Selecting LOCALIZER again re-arms it and it captures.
+  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
+  ap.Update(s, 0.01);
+  EXPECT_EQ(ap.roll_mode(), RollMode::kLocalizer);
+}
+
+TEST(AutopilotModesTest, LosingTheLocalizerInGlideslopeTrackLeavesItForPitchAttitude) {
+  Autopilot ap;
+  Sensors s{};
+  s.ils.range_to_gs_ft = 20000.0;
+  s.theta_deg = -1.0;
+  ap.Engage(true, true, true, s);
+  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
+  ASSERT_EQ(ap.Select(Selector::kAltHold, true, s), "");
+  ASSERT_EQ(ap.Select(Selector::kGsAuto, true, s), "");
+  ap.Update(s, 0.01);
+  ap.Update(s, 0.01);  // on the beam's centre: captured once a previous sample exists
+  ASSERT_EQ(ap.pitch_mode(), PitchMode::kGlideslope);
+  s.ils.loc_error_deg = 2.5;
+  s.t_s = 1.0;
+  ap.Update(s, 0.01);
+  EXPECT_EQ(ap.pitch_mode(), PitchMode::kAttitude);
+  EXPECT_FALSE(ap.selection().gs_auto);
+  EXPECT_TRUE(Permitted(ap.selection()));
+}
+
+TEST(AutopilotModesTest, DeselectingGsAutoLeavesGlideslopeTrackAndNoFlareFollows) {
+  Autopilot ap;
+  Sensors s{};
+  s.ils.range_to_gs_ft = 20000.0;
+  s.theta_deg = -0.5;
+  ap.Engage(true, true, true, s);
+  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
+  ASSERT_EQ(ap.Select(Selector::kAltHold, true, s), "");
+  ASSERT_EQ(ap.Select(Selector::kGsAuto, true, s), "");
+  ap.Update(s, 0.01);
+  ap.Update(s, 0.01);  // on the beam's centre: captured once a previous sample exists
+  ASSERT_EQ(ap.pitch_mode(), PitchMode::kGlideslope);
+  s.t_s = 1.0;
+  ASSERT_EQ(ap.Select(Selector::kGsAuto, false, s), "");
+  EXPECT_EQ(ap.pitch_mode(), PitchMode::kAttitude);
+  ap.Update(s, 0.01);
+  EXPECT_DOUBLE_EQ(ap.theta_cmd_deg(), -0.5);  // holds the attitude it had
+  s.ils.last_marker_passed = b720::ils::Marker::kInner;
+  s.t_s = 2.0;
+  ap.Update(s, 0.01);
+  EXPECT_EQ(ap.pitch_mode(), PitchMode::kAttitude);  // no flare without glide-slope track
+}
+
+TEST(AutopilotModesTest, FlareNeedsThePitchChannel) {
+  Autopilot ap;
+  Sensors s{};
+  s.ils.range_to_gs_ft = 20000.0;
+  ap.Engage(true, true, true, s);
+  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
+  ASSERT_EQ(ap.Select(Selector::kGsMan, true, s), "");
+  ap.Update(s, 0.01);
+  ASSERT_EQ(ap.pitch_mode(), PitchMode::kGlideslope);
+  ap.Engage(false, true, true, s);
+  s.ils.last_marker_passed = b720::ils::Marker::kInner;
+  s.t_s = 1.0;
+  ap.Update(s, 0.01);
+  EXPECT_NE(ap.pitch_mode(), PitchMode::kFlare);
+  EXPECT_LT(ap.flare_engaged_t(), 0.0);
+}
+
+TEST(AutopilotModesTest, GoAroundPitchesUpWingsLevelWithEverySelectorOff) {
+  Autopilot ap;
+  Sensors s{};
+  s.ils.range_to_gs_ft = 5000.0;
+  s.theta_deg = 0.0;
+  s.psi_deg = 10.0;
+  s.phi_deg = 3.0;
+  EXPECT_NE(ap.GoAround(s), "");  // refused: channels not engaged
+  ap.Engage(true, true, true, s);
+  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
+  ASSERT_EQ(ap.Select(Selector::kGsMan, true, s), "");
+  ap.Update(s, 0.01);
+  ASSERT_EQ(ap.pitch_mode(), PitchMode::kGlideslope);
+  s.t_s = 1.0;
+  ASSERT_EQ(ap.GoAround(s), "");
+  EXPECT_EQ(ap.pitch_mode(), PitchMode::kGoAround);
+  EXPECT_EQ(ap.roll_mode(), RollMode::kHeading);
+  EXPECT_FALSE(ap.selection().localizer || ap.selection().gs_man || ap.selection().gs_auto || ap.selection().alt_hold);
+  EXPECT_TRUE(ap.selection().manual);  // the report's heading hold
+  EXPECT_DOUBLE_EQ(ap.go_around_t(), 1.0);
+  // 2 deg/s from 0 to 12 deg: 6 s of rotation.
+  for (int i = 0; i < 300; ++i) ap.Update(s, 0.01);
+  EXPECT_NEAR(ap.theta_cmd_deg(), 6.0, 1e-9);
+  for (int i = 0; i < 600; ++i) ap.Update(s, 0.01);
+  EXPECT_NEAR(ap.theta_cmd_deg(), 12.0, 1e-9);
+  EXPECT_NEAR(ap.phi_cmd_deg(), 0.0, 1e-3);  // heading held at 10 deg: wings level
+  // The inner marker during the climb does nothing.
+  s.ils.last_marker_passed = b720::ils::Marker::kInner;
+  ap.Update(s, 0.01);
+  EXPECT_EQ(ap.pitch_mode(), PitchMode::kGoAround);
+  // ALT HOLD ends it.
+  ASSERT_EQ(ap.Select(Selector::kAltHold, true, s), "");
+  EXPECT_EQ(ap.pitch_mode(), PitchMode::kAltitudeHold);
 }
 
 TEST(AutopilotModesTest, GsAutoSwitchesFromAltHoldAtCentrelineThenFlaresAtInnerMarker) {

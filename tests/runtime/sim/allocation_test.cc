@@ -56,11 +56,12 @@ long AllocationsOfRun(double duration_s) {
 }
 
 TEST(AllocationTest, AutopilotRunAllocatesNothingPerStep) {
-  // Both runs pass the same events (all fire in the first 30 s: engage, select, brakes);
-  // any per-step allocation would make the longer run allocate more.
-  AllocationsOfRun(40.0);  // first use pays one-time static initialisation
-  const long short_run = AllocationsOfRun(40.0);
-  const long long_run = AllocationsOfRun(120.0);
+  // Both runs pass the same events (engage, select, brakes and the planned descent at 20 s,
+  // the Mach warning and its return by 70 s; the next, flaps 30, is at 610 s); any per-step
+  // allocation would make the longer run allocate more.
+  AllocationsOfRun(100.0);  // first use pays one-time static initialisation
+  const long short_run = AllocationsOfRun(100.0);
+  const long long_run = AllocationsOfRun(300.0);
   EXPECT_EQ(long_run, short_run) << "allocations grew with the number of steps";
 }
 

@@ -15,6 +15,7 @@
 #include "b720/tables/aero/side.h"
 #include "b720/tables/aero/yaw.h"
 #include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/aircraft/domain.h"
 #include "b720/tables/aircraft/envelope.h"
 #include "b720/tables/aircraft/mass.h"
 #include "b720/tables/atmosphere/atmosphere.h"
@@ -32,4 +33,5 @@
 #include "b720/tables/environment/wind.h"
 #include "b720/tables/ground/airframe.h"
 #include "b720/tables/ground/gear.h"
+#include "b720/tables/ground/landing.h"
 #include "b720/tables/ground/rollout.h"

@@ -24,6 +24,9 @@ struct Sensors {
   double h_dot_fps;
   double servo_elevator_deg;  ///< servo position (auto-trim unloads it)
   ils::IlsSignals ils;
+  /// Ground track minus the runway course, wrapped to +-180 (the localizer's path damping: in a
+  /// crosswind the heading differs from it by the crab, the track does not).
+  double track_error_deg = 0.0;
 };
 
 struct ServoCommands {
@@ -47,6 +50,12 @@ class Autopilot {
   /// Attitude command switches: -1, 0 or +1 (moves the command at the data-defined rate).
   void SetPitchSwitch(int dir) { pitch_switch_ = dir; }
   void SetRollSwitch(int dir) { roll_switch_ = dir; }
+  /// The pilot's pitch command wheel: moves the pitch-attitude reference at `fraction` (-1..1) of
+  /// the pitch command rate, as the switch does at +-1 (pitch attitude hold only).
+  void SetPitchCommand(double fraction) { pitch_wheel_ = fraction > 1.0 ? 1.0 : (fraction < -1.0 ? -1.0 : fraction); }
+  /// Go-around: pitch to the go-around attitude, wings level holding the heading (MANUAL), every
+  /// approach selector off. Returns "" or the refusal reason (also logged).
+  std::string GoAround(const Sensors& s);
 
   /// Advances the mode logic and control laws by dt; returns the servo commands.
   ServoCommands Update(const Sensors& s, double dt);
@@ -66,9 +75,12 @@ class Autopilot {
   double gs_engaged_t() const { return t_gs_; }
   double flare_engaged_t() const { return t_flare_; }
   double loc_engaged_t() const { return t_loc_; }
+  double go_around_t() const { return t_ga_; }
 
  private:
   void Log(double t, std::string what);
+  static std::string Deg(double v);
+  void EnterFailsafeHeading(const Sensors& s);
   void UpdateModes(const Sensors& s);
   void EnterPitch(PitchMode m, const Sensors& s);
 
@@ -77,6 +89,10 @@ class Autopilot {
   RollMode roll_mode_ = RollMode::kAttitude;
   PitchMode pitch_mode_ = PitchMode::kAttitude;
   int pitch_switch_ = 0, roll_switch_ = 0;
+  double pitch_wheel_ = 0.0;
+  /// Heading hold entered because the localizer was lost (or a go-around): kept until the pilot
+  /// selects a lateral mode, so the roll channel never holds a stale bank command.
+  bool failsafe_heading_ = false;
   double theta_ref_ = 0.0, phi_ref_ = 0.0, psi_ref_ = 0.0, h_ref_ = 0.0, theta_base_ = 0.0;
   double theta_cmd_ = 0.0, phi_cmd_ = 0.0;
   double alt_integrator_deg_ = 0.0, heading_integrator_deg_ = 0.0, loc_integrator_deg_ = 0.0;
@@ -85,7 +101,7 @@ class Autopilot {
   bool have_last_gs_ = false;
   bool bank_limit_reduced_ = false;
   double flare_h0_ = 0.0, flare_h_cmd_ = 0.0;
-  double t_gs_ = -1.0, t_flare_ = -1.0, t_loc_ = -1.0;
+  double t_gs_ = -1.0, t_flare_ = -1.0, t_loc_ = -1.0, t_ga_ = -1.0;
   std::vector<ModeEvent> events_;
 };
 

@@ -18,7 +18,7 @@ struct Selection {
 };
 
 enum class RollMode { kAttitude, kHeading, kLocalizerArmed, kLocalizer };
-enum class PitchMode { kAttitude, kAltitudeHold, kGlideslope, kFlare };
+enum class PitchMode { kAttitude, kAltitudeHold, kGlideslope, kFlare, kGoAround };
 
 const char* SelectorName(Selector s) noexcept;
 const char* RollModeName(RollMode m) noexcept;

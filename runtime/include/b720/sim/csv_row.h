@@ -26,7 +26,7 @@ struct RowExtras {
   double weight_lbf, cg_mac;
 };
 
-inline constexpr int kCsvColumns = 100;
+inline constexpr int kCsvColumns = 103;
 
 /// CSV header (names carry units).
 std::string CsvHeader();

@@ -3,7 +3,8 @@
 
 // The scenario's pilot on the throttles: a PI speed hold on equivalent airspeed with rate
 // anticipation (tables/autopilot/pilot_aid.yaml). The report's autopilot has no autothrottle;
-// this stands in for its pilot and is labelled as the pilot in every output.
+// this stands in for its pilot and is labelled as the pilot in every output. Also the pilot's
+// planned descent (through the autopilot's pitch command) and the crosswind decrab.
 
 namespace b720::sim {
 
@@ -24,5 +25,38 @@ class PilotSpeedHold {
   double integral_ = 0.0;
   double throttle_ = 0.0;
 };
+
+/// A planned descent: a straight path in height against the range to the threshold, from where
+/// it starts down to `to_altitude_ft` at `at_range_ft`, then level. The pilot flies it with the
+/// autopilot's pitch command in pitch attitude hold: the path's vertical speed for the present
+/// ground speed, plus a correction for the height error, is the vertical speed wanted; the
+/// pitch command moves at a rate proportional to the vertical-speed error.
+class PilotDescent {
+ public:
+  void Start(double h_ft, double range_ft, double to_altitude_ft, double at_range_ft);
+  bool active() const { return active_; }
+  void Stop() { active_ = false; }
+  double to_altitude_ft() const { return to_ft_; }
+  /// Planned height at this range to the threshold.
+  double PathHeightFt(double range_ft) const;
+  /// Pitch command fraction (-1..1) from the height, vertical speed, range to the threshold and
+  /// the ground speed along the runway (+ toward it).
+  double Update(double h_ft, double h_dot_fps, double range_ft, double closing_speed_fps) const;
+  /// Whether the aircraft is level at the path's end altitude (the pilot then selects ALT HOLD).
+  bool Levelled(double h_ft, double h_dot_fps, double range_ft) const;
+
+ private:
+  bool active_ = false;
+  double h0_ft_ = 0.0, r0_ft_ = 0.0, to_ft_ = 0.0, at_ft_ = 0.0, slope_ = 0.0;
+};
+
+/// Wheel and pedal of the decrab (cockpit controls).
+struct DecrabControls {
+  double wheel_deg, pedal_in;
+};
+
+/// The crosswind decrab: rudder to put the nose on the runway course, wing down into the wind
+/// to hold the ground track on it. Angles in degrees, rates in deg/s.
+DecrabControls Decrab(double heading_error_deg, double r_degps, double track_error_deg, double phi_deg, double p_degps) noexcept;
 
 }  // namespace b720::sim

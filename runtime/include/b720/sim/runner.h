@@ -15,8 +15,10 @@
 #include "b720/autopilot/autopilot.h"
 #include "b720/eom/state.h"
 #include "b720/ils/ils.h"
+#include "b720/landing/criteria.h"
 #include "b720/sim/csv_row.h"
 #include "b720/sim/envelope.h"
+#include "b720/sim/outcome.h"
 #include "b720/sim/scenario.h"
 
 namespace b720::sim {
@@ -60,7 +62,8 @@ struct Rollout {
 /// kStopped: came to rest (simulation.stop: stopped). kCrashed: airframe strike or a strut beyond
 /// its stroke. kLowAirspeed: on the ground the airspeed fell below the model's floor (its
 /// air-relative states are singular at zero airspeed) before the run could end as asked.
-enum class RunStatus { kCompleted, kTouchdown, kDiverged, kEnvelopeError, kInterrupted, kStopped, kCrashed, kLowAirspeed };
+/// kLeftModel: the airborne state left the model's physical domain (model_domain.h).
+enum class RunStatus { kCompleted, kTouchdown, kDiverged, kEnvelopeError, kInterrupted, kStopped, kCrashed, kLowAirspeed, kLeftModel };
 
 struct RunOutcome {
   RunStatus status = RunStatus::kCompleted;
@@ -75,7 +78,9 @@ struct RunOutcome {
   std::optional<Crash> crash;
   long steps = 0;
   std::vector<autopilot::ModeEvent> mode_events;  ///< autopilot and scenario-event log
-  double t_localizer_s = -1.0, t_glideslope_s = -1.0, t_flare_s = -1.0;
+  double t_localizer_s = -1.0, t_glideslope_s = -1.0, t_flare_s = -1.0, t_go_around_s = -1.0;
+  Outcome outcome = Outcome::kNoTouchdown;          ///< the judgement (outcome.h)
+  std::optional<landing::Criteria> criteria;        ///< with a touchdown
 };
 
 /// One output sample: the CSV row's content.
@@ -93,6 +98,7 @@ void InstallStopSignals();
 struct RunOptions {
   std::string csv_path;      ///< empty: no CSV
   std::string summary_path;  ///< empty: no summary file
+  std::optional<Outcome> expect;  ///< --expect: exit 4 unless the outcome is this
 };
 
 struct RunResult {

@@ -36,7 +36,10 @@ struct InputEvent {
   std::optional<double> to;
 };
 
-/// When a scenario event fires (once, the first step its condition holds).
+/// When a scenario event fires: once, on the step its condition becomes true. Times fire when
+/// reached (t_s: 0 at the start); the other conditions fire on crossing: a condition already
+/// true when the event is armed (t = 0, or when the event it follows fired) waits until it has
+/// been false and becomes true again.
 struct EventCondition {
   enum Kind { kTime, kAltitudeBelow, kAltitudeAbove, kRangeBelow, kMarker, kModeEngaged } kind;
   double value = 0.0;  ///< s, ft, or ft to the threshold
@@ -47,16 +50,37 @@ struct EventCondition {
 struct EventAction {
   enum Kind {
     kEngage, kDisengage, kSelect, kDeselect, kFlaps, kGear, kAirbrake, kThrottle, kSpeed, kSpeedHoldOff, kPitchSwitch,
-    kRollSwitch, kColumn, kWheel, kPedal, kStabilizer, kEngineFail
+    kRollSwitch, kColumn, kWheel, kPedal, kStabilizer, kEngineFail, kGoAround, kDescent
   } kind;
   std::string arg;  ///< channel or selector name
   double value = 0.0;
+  double value2 = 0.0;  ///< kDescent: the range to the threshold (ft) where the path ends at `value` ft
 };
 
 struct ScenarioEvent {
+  std::string name;       ///< optional, for `after`
+  int after = -1;         ///< index of the earlier event this one follows, or -1
+  double after_delay_s = 0.0;
+  bool has_when = true;   ///< false: fires after_delay_s after the event it follows
   EventCondition when;
   std::vector<EventAction> actions;
   int line = 0;  ///< YAML line, for the log
+};
+
+/// The scenario pilot's standing orders (pilot:), all labelled as pilot action in the log.
+struct PilotOrders {
+  /// At the decision height (main-gear height above the runway, crossed going down) the pilot
+  /// goes around unless the autopilot tracks both beams within these deviations.
+  struct DecisionHeight {
+    bool on = false;
+    double height_ft = 0.0, localizer_dots = 0.0, glideslope_dots = 0.0;
+  } decision_height;
+  /// Below height_ft the pilot takes the roll and yaw channels off, aligns the nose with the
+  /// runway with the rudder and holds the track with the wing down (tables/autopilot/pilot_aid.yaml).
+  struct Decrab {
+    bool on = false;
+    double height_ft = 0.0;
+  } decrab;
 };
 
 struct ColumnTolerance {
@@ -76,6 +100,7 @@ struct Scenario {
   ils::Runway runway{};
   bool cockpit = false;  ///< simulation.controls: cockpit (column/wheel/pedal + autopilot) or direct surfaces
   std::optional<double> speed_hold_keas;  ///< scenario pilot holds this speed from the start
+  PilotOrders pilot;
   std::vector<ScenarioEvent> events;
   /// Offsets added to the state right after the t = 0 events (so an autopilot engaged at
   /// t = 0 has captured its references): the disturbance of a closed-loop test.
@@ -116,6 +141,14 @@ struct ScenarioError {
 /// The state at t = 0 with initial.disturbance added (what the run flies from, and what the
 /// loader checks against the runway).
 void ApplyDisturbance(const Scenario::Disturbance& d, eom::StateVector* x) noexcept;
+
+/// A control's travel: surface stops, stabilizer range and speed-brake travel from
+/// tables/controls, throttle 0..1, flaps and gear their ranges. Scheduled inputs are clamped to
+/// it, and an input's `to` beyond it is refused at load.
+struct Travel {
+  double lo, hi;
+};
+[[nodiscard]] Travel TravelOf(Channel c) noexcept;
 
 /// Control positions at time t: `base` (the initial settings as events have changed them)
 /// plus every scheduled input.

@@ -52,7 +52,7 @@ inline constexpr double kLocIntegratorWindowDeg = 0.267;
 
 /// Localizer error below which LOCALIZER can activate, and above which it deactivates ('a preset constant whose value was not specified'). [deg]
 /// Figure 65 (estimated)
-inline constexpr double kLocCaptureThresholdDeg = 1.0;
+inline constexpr double kLocCaptureThresholdDeg = 1.75;
 
 /// Rate at which the roll attitude command switch moves the bank command. [deg/s]
 /// Figure 65 (estimated)
@@ -86,7 +86,7 @@ inline constexpr double kLocGainDegPerDeg = 10.0;
 /// Figure 65 (estimated)
 inline constexpr double kLocIntegratorGainDegPerDegS = 0.05;
 
-/// Bank command per degree of heading error from the runway course (path damping the report assumes). [deg/deg]
+/// Bank command per degree of ground-track error from the runway course (the localizer's path damping). [deg/deg]
 /// Figure 65 (estimated)
 inline constexpr double kLocPathDampingGainDegPerDeg = 1.5;
 
@@ -189,5 +189,13 @@ inline constexpr double kAutotrimBandDeg = 2.0;
 /// Stabilizer rate when the autopilot trims. [deg/s]
 /// Section LONGITUDINAL CONTROL SYSTEM (estimated)
 inline constexpr double kAutotrimRateDegps = 0.15;
+
+/// Pitch attitude the go-around mode rotates to and holds. [deg]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kGoAroundPitchDeg = 12.0;
+
+/// Rate at which the go-around mode rotates the pitch-attitude reference. [deg/s]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kGoAroundPitchRateDegps = 2.0;
 
 }  // namespace b720::tables::autopilot

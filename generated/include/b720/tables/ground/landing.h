@@ -1,0 +1,61 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/ground/landing.yaml   Template: concern.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// How a run's landing is judged (summary outcome and touchdown.criteria): the touchdown box, the sink, bank, pitch and speed a landing must stay within to count as `landed`, and the structural limit beyond which a contact is a crash. The report gives none of these; each is the public criterion or the aircraft geometry it comes from, flagged as estimated where it is one.
+
+#include <cmath>
+
+#include "b720/tables/support.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::ground {
+
+namespace detail_landing {
+}  // namespace detail_landing
+
+/// Nearest touchdown to the threshold inside the touchdown box (main-gear contact, along the runway). [ft]
+/// Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown (estimated)
+inline constexpr double kTouchdownDistanceMinFt = 200.0;
+
+/// Farthest touchdown from the threshold inside the touchdown box. [ft]
+/// Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown (estimated)
+inline constexpr double kTouchdownDistanceMaxFt = 2700.0;
+
+/// Largest distance of the main-gear contact from the centreline inside the touchdown box (either side). [ft]
+/// Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown (estimated)
+inline constexpr double kTouchdownLateralMaxFt = 27.0;
+
+/// Largest main-gear sink rate at touchdown that counts as a landing inside the criteria. [fps]
+/// Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown (estimated)
+inline constexpr double kTouchdownSinkMaxFps = 10.0;
+
+/// Main-gear sink rate at touchdown beyond which the contact is a crash (outcome crashed), whatever the struts then do. [fps]
+/// Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown (estimated)
+inline constexpr double kTouchdownSinkStructuralFps = 12.0;
+
+/// Largest bank at touchdown inside the criteria (either side). [deg]
+/// Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown (estimated)
+inline constexpr double kTouchdownBankMaxDeg = 5.0;
+
+/// Least pitch attitude at touchdown inside the criteria (below it the nose gear lands first). [deg]
+/// Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown (estimated)
+inline constexpr double kTouchdownPitchMinDeg = 0.0;
+
+/// Largest pitch attitude at touchdown inside the criteria. [deg]
+/// Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown (estimated)
+inline constexpr double kTouchdownPitchMaxDeg = 8.0;
+
+/// Least equivalent airspeed at touchdown inside the criteria. [kt]
+/// Section APPROACH AND LANDING MODE DESCRIPTION; Text 190 KIAS with flaps 50 (estimated)
+inline constexpr double kTouchdownSpeedMinKt = 110.0;
+
+/// Largest equivalent airspeed at touchdown inside the criteria. [kt]
+/// Section APPROACH AND LANDING MODE DESCRIPTION; Text 190 KIAS with flaps 50 (estimated)
+inline constexpr double kTouchdownSpeedMaxKt = 160.0;
+
+}  // namespace b720::tables::ground

@@ -1,0 +1,62 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/ground/landing.yaml   Template: concern_registry.cc.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+// Registry rows of one concern (b720 coeff); the table of all concerns is registry.cc.
+
+#include "b720/tables/registry.h"
+
+#include "b720/tables/ground/landing.h"
+
+namespace b720::tables {
+namespace {
+
+constexpr RegistryEntry kEntries[] = {
+    {"touchdown_distance_min", "constant", "b720::tables::ground::kTouchdownDistanceMinFt", "ft", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown", "tables/ground/landing.yaml", "Nearest touchdown to the threshold inside the touchdown box (main-gear contact, along the runway).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kTouchdownDistanceMinFt; }},
+    {"touchdown_distance_max", "constant", "b720::tables::ground::kTouchdownDistanceMaxFt", "ft", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown", "tables/ground/landing.yaml", "Farthest touchdown from the threshold inside the touchdown box.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kTouchdownDistanceMaxFt; }},
+    {"touchdown_lateral_max", "constant", "b720::tables::ground::kTouchdownLateralMaxFt", "ft", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown", "tables/ground/landing.yaml", "Largest distance of the main-gear contact from the centreline inside the touchdown box (either side).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kTouchdownLateralMaxFt; }},
+    {"touchdown_sink_max", "constant", "b720::tables::ground::kTouchdownSinkMaxFps", "fps", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown", "tables/ground/landing.yaml", "Largest main-gear sink rate at touchdown that counts as a landing inside the criteria.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kTouchdownSinkMaxFps; }},
+    {"touchdown_sink_structural", "constant", "b720::tables::ground::kTouchdownSinkStructuralFps", "fps", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown", "tables/ground/landing.yaml", "Main-gear sink rate at touchdown beyond which the contact is a crash (outcome crashed), whatever the struts then do.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kTouchdownSinkStructuralFps; }},
+    {"touchdown_bank_max", "constant", "b720::tables::ground::kTouchdownBankMaxDeg", "deg", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown", "tables/ground/landing.yaml", "Largest bank at touchdown inside the criteria (either side).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kTouchdownBankMaxDeg; }},
+    {"touchdown_pitch_min", "constant", "b720::tables::ground::kTouchdownPitchMinDeg", "deg", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown", "tables/ground/landing.yaml", "Least pitch attitude at touchdown inside the criteria (below it the nose gear lands first).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kTouchdownPitchMinDeg; }},
+    {"touchdown_pitch_max", "constant", "b720::tables::ground::kTouchdownPitchMaxDeg", "deg", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown", "tables/ground/landing.yaml", "Largest pitch attitude at touchdown inside the criteria.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kTouchdownPitchMaxDeg; }},
+    {"touchdown_speed_min", "constant", "b720::tables::ground::kTouchdownSpeedMinKt", "kt", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION; Text 190 KIAS with flaps 50", "tables/ground/landing.yaml", "Least equivalent airspeed at touchdown inside the criteria.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kTouchdownSpeedMinKt; }},
+    {"touchdown_speed_max", "constant", "b720::tables::ground::kTouchdownSpeedMaxKt", "kt", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION; Text 190 KIAS with flaps 50", "tables/ground/landing.yaml", "Largest equivalent airspeed at touchdown inside the criteria.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kTouchdownSpeedMaxKt; }},
+};
+
+}  // namespace
+
+std::span<const RegistryEntry> GroundLandingEntries() noexcept { return kEntries; }
+
+}  // namespace b720::tables

@@ -1,0 +1,70 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/ground/landing.yaml   Template: check_points_test.cc.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+// Check points: every table at its breakpoints, cell midpoints and outside its
+// range, every formula across its domain and branches, every constant. Expected
+// values come from the independent Python reference evaluator (b720gen/interp.py).
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "b720/tables/ground/landing.h"
+
+namespace {
+
+void ExpectClose(double got, double want) { EXPECT_NEAR(got, want, 1e-12 * (1.0 + std::fabs(want))); }
+
+}  // namespace
+
+TEST(LandingCheckPoints, TouchdownDistanceMin) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownDistanceMinFt, 200.0);
+}
+
+TEST(LandingCheckPoints, TouchdownDistanceMax) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownDistanceMaxFt, 2700.0);
+}
+
+TEST(LandingCheckPoints, TouchdownLateralMax) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownLateralMaxFt, 27.0);
+}
+
+TEST(LandingCheckPoints, TouchdownSinkMax) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownSinkMaxFps, 10.0);
+}
+
+TEST(LandingCheckPoints, TouchdownSinkStructural) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownSinkStructuralFps, 12.0);
+}
+
+TEST(LandingCheckPoints, TouchdownBankMax) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownBankMaxDeg, 5.0);
+}
+
+TEST(LandingCheckPoints, TouchdownPitchMin) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownPitchMinDeg, 0.0);
+}
+
+TEST(LandingCheckPoints, TouchdownPitchMax) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownPitchMaxDeg, 8.0);
+}
+
+TEST(LandingCheckPoints, TouchdownSpeedMin) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownSpeedMinKt, 110.0);
+}
+
+TEST(LandingCheckPoints, TouchdownSpeedMax) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownSpeedMaxKt, 160.0);
+}
