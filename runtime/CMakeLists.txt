@@ -56,7 +56,7 @@ add_library(b720_sim STATIC
   src/autopilot/autopilot.cc)
 target_link_libraries(b720_sim PUBLIC b720_model b720_output b720_landing Eigen3::Eigen yaml-cpp)
 
-add_library(b720_cli STATIC src/cli/coeff_command.cc src/cli/flight_commands.cc)
+add_library(b720_cli STATIC src/cli/coeff_command.cc src/cli/flight_commands.cc src/cli/terminal_text.cc)
 target_include_directories(b720_cli PUBLIC include)
 target_link_libraries(b720_cli PUBLIC b720_tables b720_sim CLI11::CLI11)
 

@@ -16,7 +16,7 @@ add_executable(tables_test
 target_link_libraries(tables_test PRIVATE b720_tables GTest::gtest_main)
 gtest_discover_tests(tables_test DISCOVERY_MODE PRE_TEST)
 
-add_executable(cli_test cli/coeff_command_test.cc)
+add_executable(cli_test cli/coeff_command_test.cc cli/terminal_text_test.cc)
 target_link_libraries(cli_test PRIVATE b720_cli GTest::gtest_main)
 gtest_discover_tests(cli_test DISCOVERY_MODE PRE_TEST)
 
@@ -34,6 +34,11 @@ add_test(NAME bad_input_scenarios
          COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/bad_input)
 set_tests_properties(bad_input_scenarios PROPERTIES ENVIRONMENT "B720_BIN=$<TARGET_FILE:b720>")
 
+# Every subcommand's exit status through the binary: data checks of trims, usage errors, escaping.
+add_test(NAME cli_exit_status
+         COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/cli/test_exit_status.py)
+set_tests_properties(cli_exit_status PROPERTIES ENVIRONMENT "B720_BIN=$<TARGET_FILE:b720>")
+
 add_test(NAME cli_coeff_runs COMMAND b720 coeff cl_basic alpha=4 flap=30)
 set_tests_properties(cli_coeff_runs PROPERTIES PASS_REGULAR_EXPRESSION "^cl_basic = 0.93 \\[1\\]")
 add_test(NAME cli_data_runs COMMAND b720 data)
@@ -47,6 +52,7 @@ add_executable(runtime_test
   runtime/eom/sincos_test.cc
   runtime/aero/configuration_terms_test.cc
   runtime/sim/trim_test.cc
+  runtime/sim/envelope_test.cc
   runtime/sim/scenario_test.cc
   runtime/sim/csv_row_test.cc
   runtime/sim/float_mode_test.cc

@@ -43,6 +43,37 @@ TEST(CoeffCommandTest, RejectsBadArguments) {
   EXPECT_TRUE(out.str().empty());
 }
 
+TEST(CoeffCommandTest, NonFiniteResultIsAnErrorNamingTheEntryAndItsInputs) {
+  // dC_mT divides by ve^2: ve=0 gives an infinity (thrust) or a NaN (no thrust). Both exit 3.
+  std::ostringstream out, err;
+  EXPECT_EQ(RunCoeff("dcm_thrust", {"t1=4000", "t2=4000", "t3=4000", "t4=4000", "ve=0"}, out, err), 3);
+  EXPECT_TRUE(out.str().empty()) << out.str();
+  EXPECT_NE(err.str().find("b720 coeff: error: dcm_thrust is not finite (inf) at t1=4000 t2=4000 t3=4000 t4=4000 ve=0\n"),
+            std::string::npos)
+      << err.str();
+  err.str("");
+  EXPECT_EQ(RunCoeff("dcm_thrust", {"t1=0", "t2=0", "t3=0", "t4=0", "ve=0"}, out, err), 3);
+  EXPECT_TRUE(out.str().empty()) << out.str();
+  EXPECT_NE(err.str().find("dcm_thrust is not finite (nan) at t1=0 t2=0 t3=0 t4=0 ve=0"), std::string::npos) << err.str();
+}
+
+TEST(CoeffCommandTest, EscapesControlCharactersInEchoedText) {
+  std::ostringstream out, err;
+  EXPECT_EQ(RunCoeff("\x1b[2Jcl_basic", {}, out, err), 2);
+  EXPECT_NE(err.str().find("no entry with id '\\x1b[2Jcl_basic'"), std::string::npos) << err.str();
+  err.str("");
+  EXPECT_EQ(RunCoeff("cl_basic", {"alpha=4", "flap=0", "m\x07" "ach=1"}, out, err), 2);
+  EXPECT_NE(err.str().find("has no input 'm\\x07ach'"), std::string::npos) << err.str();
+  err.str("");
+  EXPECT_EQ(RunCoeff("cl_basic", {"alpha=4", "flap=\x1b[0m"}, out, err), 2);
+  EXPECT_NE(err.str().find("not a finite number: '\\x1b[0m'"), std::string::npos) << err.str();
+  err.str("");
+  EXPECT_EQ(RunCoeff("cl_basic", {"\x9b"}, out, err), 2);
+  EXPECT_NE(err.str().find("'\\x9b' is not NAME=VALUE"), std::string::npos) << err.str();
+  EXPECT_EQ(err.str().find('\x1b'), std::string::npos);
+  EXPECT_TRUE(out.str().empty());
+}
+
 TEST(CoeffCommandTest, EveryIdAnswersAtTheMiddleOfItsRange) {
   for (const auto& e : b720::tables::AllEntries()) {
     std::vector<std::string> args;

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <map>
 
+#include "b720/cli/exit_status.h"
+#include "b720/cli/terminal_text.h"
 #include "b720/tables/registry.h"
 
 namespace b720::cli {
@@ -40,25 +42,25 @@ int RunCoeff(std::string_view id, const std::vector<std::string>& assignments, s
              std::ostream& err) {
   const tables::RegistryEntry* e = tables::FindEntry(id);
   if (e == nullptr) {
-    err << "b720 coeff: error: no entry with id '" << id << "' (b720 coeff --list shows them)\n";
-    return 2;
+    err << "b720 coeff: error: no entry with id '" << EscapeForTerminal(id) << "' (b720 coeff --list shows them)\n";
+    return kExitUsage;
   }
   std::map<std::string, double, std::less<>> given;
   for (const auto& a : assignments) {
     const auto eq = a.find('=');
     double v = 0.0;
     if (eq == std::string::npos || eq == 0) {
-      err << "b720 coeff: error: '" << a << "' is not NAME=VALUE\n";
-      return 2;
+      err << "b720 coeff: error: '" << EscapeForTerminal(a) << "' is not NAME=VALUE\n";
+      return kExitUsage;
     }
     if (!ParseDouble(std::string_view(a).substr(eq + 1), &v)) {
-      err << "b720 coeff: error: value of '" << a.substr(0, eq) << "' is not a finite number: '"
-          << a.substr(eq + 1) << "'\n";
-      return 2;
+      err << "b720 coeff: error: value of '" << EscapeForTerminal(a.substr(0, eq)) << "' is not a finite number: '"
+          << EscapeForTerminal(a.substr(eq + 1)) << "'\n";
+      return kExitUsage;
     }
     if (!given.emplace(a.substr(0, eq), v).second) {
-      err << "b720 coeff: error: '" << a.substr(0, eq) << "' is given twice\n";
-      return 2;
+      err << "b720 coeff: error: '" << EscapeForTerminal(a.substr(0, eq)) << "' is given twice\n";
+      return kExitUsage;
     }
   }
   std::vector<double> args;
@@ -67,7 +69,7 @@ int RunCoeff(std::string_view id, const std::vector<std::string>& assignments, s
     if (it == given.end()) {
       err << "b720 coeff: error: " << e->id << " needs " << InputList(*e) << "; '" << in.name
           << "' is missing\n";
-      return 2;
+      return kExitUsage;
     }
     if (it->second < in.lo || it->second > in.hi) {
       err << "b720 coeff: warning: " << in.name << "=" << FormatDouble(it->second)
@@ -78,13 +80,21 @@ int RunCoeff(std::string_view id, const std::vector<std::string>& assignments, s
     given.erase(it);
   }
   if (!given.empty()) {
-    err << "b720 coeff: error: " << e->id << " has no input '" << given.begin()->first << "' (it takes "
+    err << "b720 coeff: error: " << e->id << " has no input '" << EscapeForTerminal(given.begin()->first) << "' (it takes "
         << InputList(*e) << ")\n";
-    return 2;
+    return kExitUsage;
   }
   const double v = e->eval(args.data());
+  if (!std::isfinite(v)) {
+    // No number to print: an infinity is as much a failure as a NaN (e.g. a division by ve=0).
+    std::string at;
+    for (std::size_t i = 0; i < args.size(); ++i) at += std::string(i ? " " : "") + e->inputs[i].name + "=" + FormatDouble(args[i]);
+    err << "b720 coeff: error: " << e->id << " is not finite (" << (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf") << ") at "
+        << (at.empty() ? "(no inputs)" : at) << "\n";
+    return kExitNotFinite;
+  }
   out << e->id << " = " << FormatDouble(v) << " [" << e->unit << "]\n";
-  return std::isnan(v) ? 3 : 0;
+  return kExitSuccess;
 }
 
 void ListEntries(std::ostream& out) {

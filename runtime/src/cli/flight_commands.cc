@@ -2,19 +2,25 @@
 #include "b720/cli/flight_commands.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "b720/aircraft/mass_properties.h"
+#include "b720/cli/exit_status.h"
+#include "b720/cli/terminal_text.h"
 #include "b720/eom/state.h"
+#include "b720/sim/envelope.h"
 #include "b720/sim/json.h"
 #include "b720/sim/linearize.h"
 #include "b720/sim/margins.h"
 #include "b720/sim/runner.h"
 #include "b720/sim/scenario.h"
 #include "b720/sim/trim.h"
+#include "b720/tables/aircraft/envelope.h"
 #include "b720/units.h"
 
 namespace b720::cli {
@@ -34,6 +40,7 @@ struct TrimArgs {
   std::vector<int> failed_engines;
   ModelOptions opt;
   bool json = false;
+  bool allow_outside_data = false;
 };
 
 struct RunArgs {
@@ -41,12 +48,31 @@ struct RunArgs {
 };
 
 
+// An inclusive range check that names the range as the YAML gives it (CLI::Range prints its
+// ends with six decimals) and refuses NaN (which CLI::Range lets through).
+CLI::Validator InRange(double lo, double hi, const std::string& unit, const std::string& why) {
+  const std::string range = "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0.0;
+        // CLI11's own conversion, so "+60" or "6e1" are judged as they will be read.
+        if (!CLI::detail::lexical_cast(text, v)) return "";  // the conversion reports it
+        if (v >= lo && v <= hi) return "";
+        return "value " + text + " is outside " + range + " " + unit + ", " + why;
+      },
+      range);
+}
+
 void AddTrimOptions(CLI::App* c, TrimArgs* a) {
   c->add_option("--altitude-ft", a->req.altitude_ft, "Altitude [ft]")->required();
   auto* m = c->add_option("--mach", a->mach, "Mach number");
   auto* k = c->add_option("--keas", a->keas, "Equivalent airspeed [kt]");
   m->excludes(k);
-  c->add_option("--flaps", a->req.flaps_deg, "Trailing-edge flaps [deg]")->default_val(0.0);
+  // The flap settings the data cover (envelope.yaml); no other flap setting exists to trim at.
+  c->add_option("--flaps", a->req.flaps_deg, "Trailing-edge flaps [deg]")
+      ->default_val(0.0)
+      ->check(InRange(b720::tables::aircraft::kEnvelopeFlapMinDeg, b720::tables::aircraft::kEnvelopeFlapMaxDeg,
+                      "deg", "the flap settings the data cover (tables/aircraft/envelope.yaml)"));
   c->add_option("--gear", a->gear, "up or down")->check(CLI::IsMember({"up", "down"}))->default_val("up");
   c->add_option("--gamma-deg", a->req.gamma_deg, "Flight-path angle [deg]")->default_val(0.0);
   c->add_option("--bank-deg", a->req.bank_deg, "Bank angle for a steady coordinated turn [deg]")->default_val(0.0);
@@ -59,9 +85,23 @@ void AddTrimOptions(CLI::App* c, TrimArgs* a) {
       ->default_val(0.0)->check(CLI::Range(-50.0, 50.0));
   c->add_option("--failed-engine", a->failed_engines, "Engine failed (windmilling), 1..4; repeatable")->check(CLI::Range(1, 4));
   c->add_flag("--json", a->json, "Print one JSON object");
+  c->add_flag("--allow-outside-data", a->allow_outside_data,
+              "Exit 0 even when the trimmed point lies outside the model's data (tables/aircraft/envelope.yaml)");
 }
 
 bool Finish(TrimArgs* a) {
+  // CLI11 reads "nan" and "inf" as numbers; no flight condition is made of them.
+  const std::pair<const char*, double> numbers[] = {
+      {"--altitude-ft", a->req.altitude_ft}, {"--mach", a->mach},         {"--keas", a->keas},
+      {"--flaps", a->req.flaps_deg},         {"--gamma-deg", a->req.gamma_deg}, {"--bank-deg", a->req.bank_deg},
+      {"--stabilizer-deg", a->req.fixed_stabilizer_deg}, {"--weight-lbf", a->weight_lbf}, {"--cg-mac", a->cg_mac},
+      {"--isa-deviation-degC", a->isa_deviation_degC}};
+  for (const auto& [name, v] : numbers) {
+    if (!std::isfinite(v)) {
+      std::cerr << "b720: error: " << name << " must be a finite number\n";
+      return false;
+    }
+  }
   if ((a->mach > 0.0) == (a->keas > 0.0)) {
     std::cerr << "b720: error: give exactly one of --mach or --keas (positive)\n";
     return false;
@@ -120,13 +160,60 @@ void WriteTrimJson(JsonWriter& j, const TrimResult& r) {
   j.Key("n_z").Value(r.y.n_z);
 }
 
+// Where a converged trim lies outside the report's flight regime: tables/aircraft/envelope.yaml,
+// the limits a run's envelope monitor uses. The data are not valid there (the lift data, for
+// one, are extrapolated beyond their last alpha), so a trim found there is no answer to trust.
+std::vector<EnvelopeViolation> DataViolations(const TrimResult& r) {
+  return r.converged ? EnvelopeViolations(r.x, r.y) : std::vector<EnvelopeViolation>{};
+}
+
+// within_data is null when the trim did not converge: there is no trimmed point to judge.
+void WriteDataJson(JsonWriter& j, const TrimResult& r, const std::vector<EnvelopeViolation>& v) {
+  j.Key("within_data");
+  if (r.converged) j.Value(v.empty());
+  else j.Null();
+  j.Key("envelope_violations").BeginArray();
+  for (const auto& e : v) {
+    j.BeginObject().Key("variable").Value(e.variable).Key("value").Value(e.value).Key("min").Value(e.min);
+    j.Key("max").Value(e.max).Key("limit").Value(e.limit).EndObject();
+  }
+  j.EndArray();
+}
+
+std::string ViolationList(const std::vector<EnvelopeViolation>& v) {
+  std::string s;
+  char buf[160];
+  for (const auto& e : v) {
+    std::snprintf(buf, sizeof(buf), "%s%s = %.6g outside [%s, %s]", s.empty() ? "" : ", ", e.variable.c_str(), e.value,
+                  FormatNumber(e.min).c_str(), FormatNumber(e.max).c_str());
+    s += buf;
+  }
+  return s;
+}
+
+// Says on stderr that the trimmed point lies outside the data; returns the exit status that implies.
+int ReportOutsideData(const char* command, const std::vector<EnvelopeViolation>& v, bool allowed) {
+  if (v.empty()) return kExitSuccess;
+  std::cerr << "b720 " << command << ": " << (allowed ? "warning" : "error")
+            << ": the trimmed point lies outside the model's data (tables/aircraft/envelope.yaml): " << ViolationList(v)
+            << (allowed ? " (accepted: --allow-outside-data)" : "; --allow-outside-data accepts it") << "\n";
+  return allowed ? kExitSuccess : kExitExpectationFailed;
+}
+
+void PrintDataLine(const std::vector<EnvelopeViolation>& v) {
+  if (v.empty()) std::printf("  within the model's data (tables/aircraft/envelope.yaml): yes\n");
+  else std::printf("  within the model's data (tables/aircraft/envelope.yaml): NO: %s\n", ViolationList(v).c_str());
+}
+
 int RunTrim(TrimArgs& a) {
-  if (!Finish(&a)) return 2;
+  if (!Finish(&a)) return kExitUsage;
   const TrimResult r = Trim(a.req, a.opt);
+  const auto outside = DataViolations(r);
   if (a.json) {
     JsonWriter j;
     j.BeginObject();
     WriteTrimJson(j, r);
+    WriteDataJson(j, r, outside);
     j.EndObject();
     std::cout << j.str() << "\n";
   } else {
@@ -141,21 +228,26 @@ int RunTrim(TrimArgs& a) {
                 r.x[kThrust1], r.x[kThrust2], r.x[kThrust3], r.x[kThrust4], r.y.c_l, r.y.c_d, r.y.n_z, RadToDeg(r.turn_rate_radps));
     std::printf("  weight %.0f lbf  cg %.3f MAC\n", a.opt.mass.weight_lbf, a.opt.mass.cg_mac);
     std::printf("  residual (largest steady-state derivative) %.3g after %d Newton iterations\n", r.residual, r.iterations);
+    if (r.converged) PrintDataLine(outside);
   }
-  return r.converged ? 0 : 1;
+  std::fflush(stdout);  // the result first, then what stderr says about it
+  if (!r.converged) return kExitNoTrim;
+  return ReportOutsideData("trim", outside, a.allow_outside_data);
 }
 
 int RunLinearize(TrimArgs& a) {
-  if (!Finish(&a)) return 2;
+  if (!Finish(&a)) return kExitUsage;
   const TrimResult r = Trim(a.req, a.opt);
   if (!r.converged) {
     std::cerr << "b720 linearize: error: trim failed: " << r.message << "\n";
-    return 1;
+    return kExitNoTrim;
   }
+  const auto outside = DataViolations(r);
   const Linearization lin = Linearize(r.x, r.u, a.req.env, a.opt);
   if (a.json) {
     JsonWriter j;
     j.BeginObject();
+    WriteDataJson(j, r, outside);
     j.Key("trim").BeginObject();
     WriteTrimJson(j, r);
     j.EndObject();
@@ -189,31 +281,37 @@ int RunLinearize(TrimArgs& a) {
     names("outputs", lin.outputs);
     j.EndObject();
     std::cout << j.str() << "\n";
-    return 0;
+    std::fflush(stdout);
+    return ReportOutsideData("linearize", outside, a.allow_outside_data);
   }
   std::printf("linearized at %.0f ft, %.1f KEAS, flaps %.0f, gear %s (alpha %.3f deg)\n", r.x[kH], r.y.ve_kt, a.req.flaps_deg,
               a.gear.c_str(), RadToDeg(r.x[kAlpha]));
+  PrintDataLine(outside);
   std::printf("  %-26s %12s %12s %10s %8s %10s\n", "mode", "re [1/s]", "im [rad/s]", "wn [rad/s]", "zeta", "t1/2 [s]");
   for (const auto& m : lin.modes) {
     const double t = std::isnan(m.t_half_s) ? -m.t_double_s : m.t_half_s;
     std::printf("  %-26s %12.5f %12.5f %10.4f %8.4f %10.2f%s\n", m.name.c_str(), m.eigenvalue_re, m.eigenvalue_im, m.wn_radps, m.zeta,
                 std::fabs(t), std::isnan(m.t_half_s) ? " (doubles)" : "");
   }
-  return 0;
+  std::fflush(stdout);  // the result first, then what stderr says about it
+  return ReportOutsideData("linearize", outside, a.allow_outside_data);
 }
 
 int RunMargins(TrimArgs& a) {
-  if (!Finish(&a)) return 2;
+  if (!Finish(&a)) return kExitUsage;
   const TrimResult r = Trim(a.req, a.opt);
   if (!r.converged) {
     std::cerr << "b720 margins: error: trim failed: " << r.message << "\n";
-    return 1;
+    return kExitNoTrim;
   }
+  const auto outside = DataViolations(r);
   const Linearization lin = Linearize(r.x, r.u, a.req.env, a.opt);
   const auto ms = AutopilotMargins(lin);
   if (a.json) {
     JsonWriter j;
-    j.BeginObject().Key("loops").BeginArray();
+    j.BeginObject();
+    WriteDataJson(j, r, outside);
+    j.Key("loops").BeginArray();
     for (const auto& m : ms) {
       j.BeginObject().Key("loop").Value(m.loop).Key("gain_margin_db").Value(m.gain_margin_db);
       j.Key("phase_crossover_rad_s").Value(m.phase_crossover_radps).Key("phase_margin_deg").Value(m.phase_margin_deg);
@@ -222,32 +320,40 @@ int RunMargins(TrimArgs& a) {
     }
     j.EndArray().EndObject();
     std::cout << j.str() << "\n";
-    return 0;
+    std::fflush(stdout);
+    return ReportOutsideData("margins", outside, a.allow_outside_data);
   }
   std::printf("autopilot loop margins at %.0f ft, %.1f KEAS, flaps %.0f, gear %s (linear plant, servo lag, linkage gearing)\n",
               r.x[kH], r.y.ve_kt, a.req.flaps_deg, a.gear.c_str());
+  PrintDataLine(outside);
   std::printf("  %-34s %8s %11s %9s %10s %9s %10s %12s\n", "loop", "GM [dB]", "w180 [r/s]", "PM [deg]", "wc [r/s]", "min zeta",
               "max re", "GM down [dB]");
   for (const auto& m : ms) {
     std::printf("  %-34s %8.1f %11.3f %9.1f %10.3f %9.3f %10.4f %12.1f\n", m.loop.c_str(), m.gain_margin_db, m.phase_crossover_radps,
                 m.phase_margin_deg, m.gain_crossover_radps, m.min_closed_loop_zeta, m.max_closed_loop_re, m.gain_reduction_margin_db);
   }
-  return 0;
+  std::fflush(stdout);  // the result first, then what stderr says about it
+  return ReportOutsideData("margins", outside, a.allow_outside_data);
 }
 
 int RunScenario(const RunArgs& a) {
+  // Paths and scenario strings (a name, an unknown key) reach the terminal in the messages and
+  // the report: their control characters are escaped on the way.
+  TerminalSafeBuf safe_err_buf(std::cerr.rdbuf());
+  std::ostream safe_err(&safe_err_buf);
   ScenarioError err;
   const auto sc = LoadScenario(a.scenario, &err);
   if (!sc) {
-    std::cerr << err.Format() << "\n";
-    return 2;
+    safe_err << err.Format() << "\n";
+    return kExitUsage;
   }
   InstallStopSignals();
   RunOptions ro;
   ro.csv_path = a.csv;
   ro.summary_path = a.summary;
-  const RunResult res = RunScenarioToFiles(*sc, ro, std::cerr);
-  std::cout << res.report;
+  const RunResult res = RunScenarioToFiles(*sc, ro, safe_err);
+  safe_err.flush();
+  std::cout << EscapeForTerminal(res.report, /*keep_newlines=*/true);
   return res.exit_code;
 }
 

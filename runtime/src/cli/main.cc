@@ -8,7 +8,9 @@
 #include <CLI/CLI.hpp>
 
 #include "b720/cli/coeff_command.h"
+#include "b720/cli/exit_status.h"
 #include "b720/cli/flight_commands.h"
+#include "b720/cli/terminal_text.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"b720: Boeing 720B nonlinear simulation (DOT/TSC model)"};
@@ -25,23 +27,31 @@ int main(int argc, char** argv) {
   auto* data = app.add_subcommand("data", "Print the provenance summary of the data set");
   const auto flight = b720::cli::AddFlightCommands(app);
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is a ParseError with status 0: CLI11 prints it. Every other one is a usage error,
+    // exit 2 whatever CLI11's own code (105-114); its message echoes the argument, escaped.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    std::cerr << "b720: error: " << b720::cli::EscapeForTerminal(e.what()) << "\nRun with --help for more information.\n";
+    return b720::cli::kExitUsage;
+  }
 
   if (coeff->parsed()) {
     if (list) {
       b720::cli::ListEntries(std::cout);
-      return 0;
+      return b720::cli::kExitSuccess;
     }
     if (id.empty()) {
       std::cerr << "b720 coeff: error: give an id, or --list\n";
-      return 2;
+      return b720::cli::kExitUsage;
     }
     return b720::cli::RunCoeff(id, assignments, std::cout, std::cerr);
   }
   if (const int rc = b720::cli::RunFlightCommand(flight); rc >= 0) return rc;
   if (data->parsed()) {
     b720::cli::PrintDataSummary(std::cout);
-    return 0;
+    return b720::cli::kExitSuccess;
   }
-  return 0;
+  return b720::cli::kExitSuccess;
 }

@@ -24,22 +24,41 @@ constexpr double kHi[EnvelopeMonitor::kVariables] = {te::kEnvelopeAltitudeMaxFt,
                                                      te::kEnvelopeRudderMaxDeg,   te::kEnvelopeElevatorMaxDeg, te::kEnvelopeStabilizerMaxDeg,
                                                      te::kEnvelopeRollMaxDeg,     te::kEnvelopePitchMaxDeg,    te::kEnvelopeFlapMaxDeg};
 
-}  // namespace
-
-bool EnvelopeMonitor::Check(double t_s, const eom::StateVector& x, const eom::Outputs& y) {
+// The monitored values of one sample, in kNames order.
+void Values(const eom::StateVector& x, const eom::Outputs& y, double (&v)[EnvelopeMonitor::kVariables]) {
   using namespace b720::eom;
   using units::RadToDeg;
-  const double values[kVariables] = {x[kH],          y.mach,           RadToDeg(x[kAlpha]), RadToDeg(x[kBeta]),
-                                     y.aileron_deg,  x[kAirbrake],     y.rudder_deg,        y.elevator_deg,
-                                     x[kStabilizer], RadToDeg(x[kPhi]), RadToDeg(x[kTheta]), x[kFlap]};
+  v[0] = x[kH], v[1] = y.mach, v[2] = RadToDeg(x[kAlpha]), v[3] = RadToDeg(x[kBeta]);
+  v[4] = y.aileron_deg, v[5] = x[kAirbrake], v[6] = y.rudder_deg, v[7] = y.elevator_deg;
+  v[8] = x[kStabilizer], v[9] = RadToDeg(x[kPhi]), v[10] = RadToDeg(x[kTheta]), v[11] = x[kFlap];
+}
+
+bool Outside(int i, double v) { return !(v >= kLo[i] && v <= kHi[i]); }
+
+// The boundary crossed: the nearer end of the range.
+double NearerLimit(int i, double v) { return std::fabs(v - kLo[i]) < std::fabs(v - kHi[i]) ? kLo[i] : kHi[i]; }
+
+}  // namespace
+
+std::vector<EnvelopeViolation> EnvelopeViolations(const eom::StateVector& x, const eom::Outputs& y) {
+  double values[EnvelopeMonitor::kVariables];
+  Values(x, y, values);
+  std::vector<EnvelopeViolation> out;
+  for (int i = 0; i < EnvelopeMonitor::kVariables; ++i) {
+    if (Outside(i, values[i])) out.push_back(EnvelopeViolation{kNames[i], values[i], kLo[i], kHi[i], NearerLimit(i, values[i])});
+  }
+  return out;
+}
+
+bool EnvelopeMonitor::Check(double t_s, const eom::StateVector& x, const eom::Outputs& y) {
+  double values[kVariables];
+  Values(x, y, values);
   bool any = false;
   for (int i = 0; i < kVariables; ++i) {
     const double v = values[i];
-    const bool out = !(v >= kLo[i] && v <= kHi[i]);
+    const bool out = Outside(i, v);
     if (out != outside_[i]) {
-      // The boundary crossed: the nearer end of the range.
-      const double limit = std::fabs(v - kLo[i]) < std::fabs(v - kHi[i]) ? kLo[i] : kHi[i];
-      events_.push_back(EnvelopeEvent{t_s, kNames[i], v, limit, out});
+      events_.push_back(EnvelopeEvent{t_s, kNames[i], v, NearerLimit(i, v), out});
       outside_[i] = out;
     }
     any = any || out;

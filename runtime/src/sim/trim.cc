@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include <Eigen/Dense>
 
@@ -10,6 +11,7 @@
 #include "b720/engine/engines.h"
 #include "b720/eom/aircraft_model.h"
 #include "b720/fcs/flight_controls.h"
+#include "b720/tables/aero/lift.h"
 #include "b720/tables/atmosphere/atmosphere.h"
 #include "b720/tables/aircraft/aircraft.h"
 #include "b720/tables/controls/aileron.h"
@@ -157,9 +159,13 @@ TrimResult Trim(const TrimRequest& r, const ModelOptions& opt) {
     // Say which limit stopped it when the search ran into one (the thrust table clamps
     // the throttle, so Newton stalls there rather than leaving the range).
     const char* why = "no steady flight at this condition";
+    // The last alpha of the lift data (Table 10); beyond it C_L is extrapolated.
+    const double alpha_data_max_deg = std::end(tables::aero::detail_lift::kClBasicAxis0)[-1];
+    char alpha_why[96];
+    std::snprintf(alpha_why, sizeof(alpha_why), "needs an angle of attack beyond the %g deg of the lift data (stall)", alpha_data_max_deg);
     if (finite && opt.propulsion && z[kUThrottle] >= 1.0 - 1e-6) why = "needs more than take-off throttle (1.0)";
     else if (finite && opt.propulsion && z[kUThrottle] <= 1e-6) why = "needs less than idle throttle (0.0)";
-    else if (finite && units::RadToDeg(z[kUAlpha]) > 16.0) why = "needs an angle of attack beyond the 16 deg of the lift data (stall)";
+    else if (finite && units::RadToDeg(z[kUAlpha]) > alpha_data_max_deg) why = alpha_why;
     std::snprintf(buf, sizeof(buf), "Newton did not converge (residual %.3g after %d iterations): %s", res.lpNorm<Eigen::Infinity>(),
                   out.iterations, why);
     out.message = buf;

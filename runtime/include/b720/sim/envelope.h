@@ -20,6 +20,19 @@ struct EnvelopeEvent {
   bool left;  ///< true when leaving the range, false when coming back
 };
 
+/// One model-envelope variable outside its range at a single point (a trim, an initial state).
+/// `min` and `max` are in the unit the variable's name ends with.
+struct EnvelopeViolation {
+  std::string variable;
+  double value;
+  double min, max;
+  double limit;  ///< the end of [min, max] nearer to the value (the one exceeded)
+};
+
+/// Every envelope variable of (x, y) outside its range, in the monitor's order; empty when the
+/// point lies within the data. A non-finite value counts as outside.
+[[nodiscard]] std::vector<EnvelopeViolation> EnvelopeViolations(const eom::StateVector& x, const eom::Outputs& y);
+
 class EnvelopeMonitor {
  public:
   static constexpr int kVariables = 12;  ///< the model-envelope variables (report EQUATIONS list)
