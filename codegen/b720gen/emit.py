@@ -7,6 +7,7 @@ validation failed.
 import hashlib
 import math
 import os
+import stat
 import tempfile
 
 import jinja2
@@ -235,9 +236,29 @@ def diff(root, files):
     return changed, stale
 
 
+def current_umask():
+    """The process umask (reading it means setting it; it is put straight back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def final_mode(full, umask):
+    """The mode a written file ends with: the replaced file's, else what open() would give.
+
+    mkstemp creates its file 0600 whatever the umask, so without this every generated
+    file would come out unreadable to the group and to others.
+    """
+    try:
+        return stat.S_IMODE(os.stat(full).st_mode)
+    except FileNotFoundError:
+        return 0o666 & ~umask
+
+
 def write(root, files):
-    """Atomic per file: write a temp file beside the target, then rename over it."""
+    """Atomic per file: write a temp file beside the target, give it its final mode, rename over it."""
     changed, stale = diff(root, files)
+    umask = current_umask()
     for p in changed:
         full = os.path.join(root, p)
         os.makedirs(os.path.dirname(full), exist_ok=True)
@@ -245,6 +266,7 @@ def write(root, files):
         try:
             with os.fdopen(fd, "wb") as f:
                 f.write(files[p].encode("utf-8"))
+                os.fchmod(f.fileno(), final_mode(full, umask))
             os.replace(tmp, full)
         except BaseException:
             if os.path.exists(tmp):

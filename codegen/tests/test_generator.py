@@ -1,6 +1,7 @@
-"""Generator tests: the bad-input corpus, determinism, --check, and edit-to-diff locality."""
+"""Generator tests: the bad-input corpus, determinism, --check, edit-to-diff locality and file modes."""
 import os
 import shutil
+import stat
 import subprocess
 import sys
 
@@ -128,3 +129,40 @@ def test_ten_megabyte_table_file_is_refused(tmp_path):
     assert r.returncode == 1
     assert "tables/aero/huge.yaml:1:1: error: file is" in r.stderr and "limited to" in r.stderr
     assert os.listdir(root / "generated") == []
+
+
+def modes(root):
+    out = {}
+    for d in ("generated", "docs"):
+        for dp, _dn, fns in os.walk(root / d):
+            for fn in fns:
+                p = os.path.join(dp, fn)
+                out[os.path.relpath(p, root)] = stat.S_IMODE(os.stat(p).st_mode)
+    return out
+
+
+@pytest.mark.parametrize("umask,mode", [(0o022, 0o644), (0o027, 0o640), (0o077, 0o600)], ids=["022", "027", "077"])
+def test_new_files_honour_the_umask(tmp_path, umask, mode):
+    root = tmp_path / "repo"
+    shutil.copytree(os.path.join(REPO, "tables"), root / "tables")
+    old = os.umask(umask)
+    try:
+        assert run(root, "--write").returncode == 0
+    finally:
+        os.umask(old)
+    got = modes(root)
+    assert len(got) > 10
+    assert {p: m for p, m in got.items() if m != mode} == {}, f"expected every file {mode:o} under umask {umask:03o}"
+
+
+def test_a_rewritten_file_keeps_its_mode(tmp_path):
+    root = tmp_path / "repo"
+    shutil.copytree(os.path.join(REPO, "tables"), root / "tables")
+    assert run(root, "--write").returncode == 0
+    h = root / "generated/include/b720/tables/aero/lift.h"
+    h.write_text("// hand edit, to be overwritten\n")
+    os.chmod(h, 0o444)
+    r = run(root, "--write")
+    assert r.returncode == 0, r.stderr
+    assert "hand edit" not in h.read_text()
+    assert stat.S_IMODE(os.stat(h).st_mode) == 0o444
