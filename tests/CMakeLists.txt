@@ -98,14 +98,18 @@ target_compile_definitions(autopilot_test PRIVATE B720_CLOSED_LOOP_DIR="${PROJEC
                                                   B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(autopilot_test DISCOVERY_MODE PRE_TEST)
 
-# Benchmarks (not a test): cmake --build build --target bench runs them; docs/performance.md.
+# Benchmarks: cmake --build build --target bench runs them all; docs/performance.md. Built with
+# everything else so that ctest can check its stdout stays machine-readable (one quick lookup).
 find_package(benchmark REQUIRED)
-add_executable(b720_bench EXCLUDE_FROM_ALL bench/bench_main.cc)
+add_executable(b720_bench bench/bench_main.cc)
 target_link_libraries(b720_bench PRIVATE b720_sim benchmark::benchmark yaml-cpp)
 target_compile_definitions(b720_bench PRIVATE B720_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
                                               B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
                                               B720_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
 add_custom_target(bench COMMAND $<TARGET_FILE:b720_bench> DEPENDS b720_bench USES_TERMINAL)
+add_test(NAME bench_machine_readable_stdout
+         COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/bench/check_machine_readable.py $<TARGET_FILE:b720_bench>)
+set_tests_properties(bench_machine_readable_stdout PROPERTIES TIMEOUT 30)
 
 # Heap allocations per step (its own executable: it replaces the global operator new, which
 # the sanitizer builds leave to ASan, so it runs in the normal build only).

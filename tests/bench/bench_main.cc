@@ -281,16 +281,19 @@ BENCHMARK(BM_ApproachRun)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)
 
 }  // namespace
 
+// The machine header and the memory trailer go to stderr: stdout carries only the
+// reporter's output, so `--benchmark_format=json | python3 -m json.tool` reads it whole.
 int main(int argc, char** argv) {
   utsname u{};
   uname(&u);
-  std::printf("machine: %s %s %s, %u hardware threads\n", u.sysname, u.release, u.machine, std::thread::hardware_concurrency());
-  std::printf("compiler: %s %s, flags: %s\n", "g++", __VERSION__, B720_BENCH_FLAGS);
+  std::fprintf(stderr, "machine: %s %s %s, %u hardware threads\n", u.sysname, u.release, u.machine, std::thread::hardware_concurrency());
+  std::fprintf(stderr, "compiler: %s %s, flags: %s\n", "g++", __VERSION__, B720_BENCH_FLAGS);
   benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  std::printf("peak resident memory of the benchmark process: %ld KiB\n", ru.ru_maxrss);
+  std::fprintf(stderr, "peak resident memory of the benchmark process: %ld KiB\n", ru.ru_maxrss);
   return 0;
 }
