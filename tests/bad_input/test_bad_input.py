@@ -69,15 +69,79 @@ def test_deeply_nested_scenario_is_refused(tmp_path):
     assert_nothing_written(tmp_path, "deep")
 
 
-def test_output_does_not_depend_on_locale_environment_or_path(tmp_path):
-    (tmp_path / "s.yaml").write_text(
-        "initial:\n  trim: {altitude_ft: 20000, mach: 0.4}\nsimulation: {duration_s: 3, output_rate_hz: 100}\n"
-        "inputs:\n  - {channel: rudder_deg, shape: doublet, start_s: 0.5, duration_s: 1, amplitude: 2}\n")
+# Decimal-comma locales the binary is run under; tools/install_deps.sh generates them. A machine
+# without them fails here rather than skipping: with only C/POSIX installed the comparison below
+# would compare C with C and prove nothing. Every stream and file must be byte-identical to C's:
+# this is what catches a setlocale(LC_ALL, "") in main() that leaves CLI11's strtold, the reports'
+# printf or strerror text in the summary following the user's locale.
+COMMA_LOCALES = ("de_DE.UTF-8", "fr_FR.UTF-8")
+LOCALE_SCENARIO = ("initial:\n  trim: {altitude_ft: 20000, mach: 0.4}\nsimulation: {duration_s: 3, output_rate_hz: 100}\n"
+                   "inputs:\n  - {channel: rudder_deg, shape: doublet, start_s: 0.5, duration_s: 1, amplitude: 2}\n")
+# Every front door that parses or prints a number, and a failed write (its strerror text is in
+# the summary). Each runs in its own directory per locale, with the same relative names.
+LOCALE_COMMANDS = (
+    ("run", "s.yaml", "-o", "out.csv", "--summary", "out.json"),
+    ("run", "s.yaml", "-o", "/dev/full", "--summary", "full.json"),
+    ("trim", "--altitude-ft", "20000", "--mach", "0.4", "--cg-mac", "0.3", "--gamma-deg", "-2.5"),
+    ("linearize", "--altitude-ft", "20000", "--keas", "250.5"),
+    ("margins", "--altitude-ft", "20000", "--mach", "0.4"),
+    ("coeff", "cl_basic", "alpha=4.5", "flap=30"),
+    ("trim", "--help"),
+)
+
+
+def locale_env(name):
+    env = dict(os.environ, LC_ALL=name, LANG=name)
+    env.pop("LANGUAGE", None)  # GNU gettext's override of LC_MESSAGES; leave the locale in charge
+    return env
+
+
+def outcomes_under(tmp_path, name):
+    d = tmp_path / name
+    d.mkdir()
+    (d / "s.yaml").write_text(LOCALE_SCENARIO)
+    got = []
+    for cmd in LOCALE_COMMANDS:
+        r = subprocess.run([B720, *cmd], cwd=d, env=locale_env(name), capture_output=True, timeout=120)
+        got.append((cmd, r.returncode, r.stdout, r.stderr))
+    files = {f: (d / f).read_bytes() for f in sorted(os.listdir(d))}
+    return got, files
+
+
+@pytest.mark.parametrize("name", COMMA_LOCALES)
+def test_decimal_comma_locale_is_installed(name):
+    probe = "import locale; locale.setlocale(locale.LC_ALL, ''); print(locale.localeconv()['decimal_point'])"
+    r = subprocess.run(["/usr/bin/python3", "-c", probe], env=locale_env(name), capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.strip() == ",", (
+        f"{name} is not installed, so the locale test would prove nothing: run tools/install_deps.sh "
+        f"(it enables {name} in /etc/locale.gen and runs locale-gen)\n{r.stderr}")
+
+
+def test_outputs_do_not_depend_on_the_locale(tmp_path):
+    c_got, c_files = outcomes_under(tmp_path, "C")
+    by_cmd = {cmd: (rc, out, err) for cmd, rc, out, err in c_got}
+    assert by_cmd[LOCALE_COMMANDS[0]][0] == 0 and by_cmd[LOCALE_COMMANDS[1]][0] == 2  # flown; the write to /dev/full failed
+    assert all(by_cmd[cmd][0] == 0 for cmd in LOCALE_COMMANDS[2:]), [(c, by_cmd[c][2][-300:]) for c in LOCALE_COMMANDS[2:]]
+    assert sorted(c_files) == ["full.json", "out.csv", "out.json", "s.yaml"]
+    assert b"," in c_files["out.csv"].splitlines()[1] and b"0.4" in c_files["out.csv"]  # '.' decimals, ',' separators
+    assert b"No space left on device" in c_files["full.json"]
+    for name in COMMA_LOCALES:
+        got, files = outcomes_under(tmp_path, name)
+        for (cmd, rc, out, err), (_, c_rc, c_out, c_err) in zip(got, c_got):
+            where = f"b720 {' '.join(cmd)} under LC_ALL={name}"
+            assert (rc, err) == (c_rc, c_err), f"{where}: exit {rc} (C: {c_rc}), stderr differs from C's:\n{err[-800:].decode(errors='replace')}"
+            assert out == c_out, f"{where}: stdout differs from C's"
+        assert sorted(files) == sorted(c_files), name
+        for f in sorted(files):
+            assert files[f] == c_files[f], f"{f} under LC_ALL={name} differs from C's"
+
+
+def test_output_does_not_depend_on_the_output_path(tmp_path):
+    (tmp_path / "s.yaml").write_text(LOCALE_SCENARIO)
+    (tmp_path / "sub").mkdir()
     outs = []
-    for env_locale, out in (("C", "a.csv"), ("de_DE.UTF-8", "sub_b.csv"), ("fr_FR.UTF-8", "c.csv")):
-        env = dict(os.environ, LC_ALL=env_locale, LANG=env_locale, LC_NUMERIC=env_locale)
-        r = subprocess.run([B720, "run", "s.yaml", "-o", out], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=60)
+    for out in ("a.csv", "sub/b.csv", str(tmp_path / "c.csv")):
+        r = subprocess.run([B720, "run", "s.yaml", "-o", out], cwd=tmp_path, capture_output=True, text=True, timeout=60)
         assert r.returncode == 0, r.stderr
         outs.append((tmp_path / out).read_bytes())
     assert outs[0] == outs[1] == outs[2]
-    assert b"," in outs[0].splitlines()[1] and b"0.4" in outs[0]  # '.' decimals, ',' separators
