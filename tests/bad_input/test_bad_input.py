@@ -83,7 +83,7 @@ LOCALE_COMMANDS = (
     ("run", "s.yaml", "-o", "out.csv", "--summary", "out.json"),
     ("run", "s.yaml", "-o", "/dev/full", "--summary", "full.json"),
     ("trim", "--altitude-ft", "20000", "--mach", "0.4", "--cg-mac", "0.3", "--gamma-deg", "-2.5"),
-    ("linearize", "--altitude-ft", "20000", "--keas", "250.5"),
+    ("linearize", "--altitude-ft", "20000", "--keas", "170.5"),  # inside the data: Mach 0.38
     ("margins", "--altitude-ft", "20000", "--mach", "0.4"),
     ("coeff", "cl_basic", "alpha=4.5", "flap=30"),
     ("trim", "--help"),

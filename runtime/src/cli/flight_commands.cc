@@ -44,7 +44,7 @@ struct TrimArgs {
 };
 
 struct RunArgs {
-  std::string scenario, csv, summary;
+  std::string scenario, csv, summary, expect;
 };
 
 
@@ -351,6 +351,7 @@ int RunScenario(const RunArgs& a) {
   RunOptions ro;
   ro.csv_path = a.csv;
   ro.summary_path = a.summary;
+  if (!a.expect.empty()) ro.expect = OutcomeFromName(a.expect);  // the option's check has vetted the name
   const RunResult res = RunScenarioToFiles(*sc, ro, safe_err);
   safe_err.flush();
   std::cout << EscapeForTerminal(res.report, /*keep_newlines=*/true);
@@ -380,6 +381,10 @@ FlightCommands AddFlightCommands(CLI::App& app) {
   c.run->add_option("scenario", g_run.scenario, "Scenario YAML")->required()->check(CLI::ExistingFile);
   c.run->add_option("-o,--output", g_run.csv, "CSV output (written as the run goes)");
   c.run->add_option("--summary", g_run.summary, "JSON summary output");
+  {
+    std::vector<std::string> names(std::begin(kOutcomeNames), std::end(kOutcomeNames));
+    c.run->add_option("--expect", g_run.expect, "Exit 4 unless the run's outcome is this one")->check(CLI::IsMember(names));
+  }
   return c;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // b720: the command-line front door. Each subcommand lives in its own file.
 
+#include <clocale>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -13,6 +14,12 @@
 #include "b720/cli/terminal_text.h"
 
 int main(int argc, char** argv) {
+  // The user's locale for everything but numbers and messages: CLI11 parses option values with
+  // strtold and the reports print with printf (LC_NUMERIC), and strerror text reaches the summary
+  // (LC_MESSAGES). tests/bad_input/test_bad_input.py runs every subcommand under de_DE and fr_FR.
+  std::setlocale(LC_ALL, "");
+  std::setlocale(LC_NUMERIC, "C");
+  std::setlocale(LC_MESSAGES, "C");
   CLI::App app{"b720: Boeing 720B nonlinear simulation (DOT/TSC model)"};
   app.require_subcommand(1);
 
