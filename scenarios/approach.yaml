@@ -17,7 +17,7 @@ initial:
 environment:
   runway: {threshold_north_ft: 0, threshold_east_ft: 0, heading_deg: 0, length_ft: 10000, elevation_ft: 0}
 simulation: {duration_s: 1800, rate_hz: 100, output_rate_hz: 10, controls: cockpit}
-pilot: {speed_hold_keas: 179}
+pilot: {speed_hold_keas: 179, speeds_at_weight_lbf: 185000}  # speeds for 185,000 lb: Vref goes with sqrt(weight)
 events:
   - when: {t_s: 0}
     do: [{engage: [pitch, roll, yaw]}, {select: localizer}]

@@ -98,6 +98,12 @@ target_compile_definitions(autopilot_test PRIVATE B720_CLOSED_LOOP_DIR="${PROJEC
                                                   B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(autopilot_test DISCOVERY_MODE PRE_TEST)
 
+# The off-nominal matrix: the default approach with one condition changed per case, judged.
+add_executable(offnominal_test offnominal/offnominal_test.cc)
+target_link_libraries(offnominal_test PRIVATE b720_sim GTest::gtest_main)
+target_compile_definitions(offnominal_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+gtest_discover_tests(offnominal_test DISCOVERY_MODE PRE_TEST)
+
 # Benchmarks: cmake --build build --target bench runs them all; docs/performance.md. Built with
 # everything else so that ctest can check its stdout stays machine-readable (one quick lookup).
 find_package(benchmark REQUIRED)

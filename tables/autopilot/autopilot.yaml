@@ -37,6 +37,16 @@ entries:
     value: 17.0
     unit: deg
 
+  - id: bank_limit_flare
+    kind: constant
+    doc: Bank command limit in LOCALIZER once the flare has engaged.
+    source: {document: b720b-model-report, section: LOCALIZER}
+    provenance: estimated
+    basis: "5 deg, the touchdown bank criterion (tables/ground/landing.yaml): the outboard nacelle touches at 6.7 deg. The report's 17 deg holds to touchdown; with the localizer gains raised for moderate turbulence the track loop asked for up to 17 deg in the last seconds and touched down at 8 deg of bank or struck a nacelle."
+    reference: autoland issue (moderate-turbulence cases of the off-nominal matrix); tables/ground/landing.yaml touchdown_bank_max
+    value: 5.0
+    unit: deg
+
   - id: bank_limit_reduction_delay
     kind: constant
     doc: >-
@@ -142,6 +152,32 @@ entries:
     min: 0.0
     max: 10.0
 
+  - id: roll_integrator_gain
+    kind: constant
+    doc: Aileron servo per degree-second of bank error (the roll loop's integral).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: "0.5 deg of servo per deg-second: an integral time of 10 s against the 5 deg/deg attitude gain, slow against the roll loop (0.15-0.35 rad/s crossover) so its margins hold. Added because with the proportional loop alone a steady rolling moment leaves a standing bank error: after an outboard engine failure at 1,000 ft, with the pilot's rudder centring the slip, the servo needed 25-28 deg for the aileron, so the bank stood 5 deg short of the localizer's 7 deg command and the aircraft drifted 500 ft off the centreline until the localizer deactivated."
+    reference: >-
+      report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
+      AVAILABLE'); autoland issue (engine-out case of the off-nominal matrix)
+    value: 0.5
+    unit: "deg/(deg*s)"
+    min: 0.0
+    max: 5.0
+
+  - id: roll_integrator_limit
+    kind: constant
+    doc: Largest aileron servo the roll integral may hold.
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: 30 deg of the 40 deg servo travel, enough for the engine-out aileron (about 28 deg of servo at 140 KEAS) and leaving the proportional terms 10 deg to manoeuvre.
+    reference: tables/autopilot/autopilot.yaml servo_limit; design value
+    value: 30.0
+    unit: deg
+    min: 0.0
+    max: 40.0
+
   - id: heading_gain
     kind: constant
     doc: Bank command per degree of heading error (MANUAL heading hold).
@@ -179,7 +215,7 @@ entries:
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 10.0
+    value: 25.0
     unit: deg/deg
     min: 0.0
     max: 50.0
@@ -216,7 +252,7 @@ entries:
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 1.5
+    value: 4.0
     unit: deg/deg
     min: 0.0
     max: 5.0
@@ -454,6 +490,18 @@ entries:
     min: 1.0
     max: 90.0
 
+  - id: aileron_servo_limit
+    kind: constant
+    doc: Autopilot aileron servo travel limit (the roll channel; servo_limit holds the other two).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: "80 deg: 12.5 deg of inboard aileron through the tab gearings (.278 x .56) and the spoilers the wheel-equivalent quadrant then opens, most of the 17 deg stop. With 40 deg (6.2 deg of aileron) the roll channel could not hold the bank in moderate low-altitude turbulence (rolling gusts of about 5 deg/s rms at 20 ft need about 10 deg of aileron to counter) and three of five seeds ended off the runway; the elevator and rudder keep 40."
+    reference: autoland issue (moderate-turbulence cases of the off-nominal matrix); tables/controls/aileron.yaml ail_tab_per_servo, aileron_per_tab
+    value: 80.0
+    unit: deg
+    min: 1.0
+    max: 120.0
+
   - id: servo_rate_limit
     kind: constant
     doc: Autopilot servo rate limit.
@@ -545,11 +593,13 @@ entries:
     provenance: estimated
     basis: >-
       The report's autopilot has no go-around mode; airline jets of the period rotate to about
-      12-15 deg with go-around thrust. 12 deg at 140 KEAS with flaps 50 and gear down and
-      go-around thrust climbs with the speed rising (autoland issue's go-around case), so the
-      aircraft cannot stall with the gear and flaps left as they are.
-    reference: autoland issue design value; docs/autopilot.md (go-around)
-    value: 12.0
+      12-15 deg with go-around thrust, but the report's data are valid to 10 deg of pitch
+      (tables/aircraft/envelope.yaml), and at 12 deg the thrust's pitch-up took the attitude to 17
+      deg. 8 deg at 140 KEAS with flaps 50, gear down and go-around thrust climbs at about 2,500
+      ft/min with the speed rising (the off-nominal matrix's go-around case), so the aircraft
+      cannot stall with the gear and flaps left as they are, and the overshoot stays inside the data.
+    reference: autoland issue design value; tables/aircraft/envelope.yaml envelope_theta_max
+    value: 7.0
     min: 0.0
     max: 20.0
     unit: deg
@@ -560,7 +610,29 @@ entries:
     provenance: estimated
     basis: 2 deg/s, a brisk airline rotation (the pitch command switch's 1 deg/s would lose 150 ft more).
     reference: autoland issue design value
-    value: 2.0
+    value: 1.0
     min: 0.1
     max: 5.0
     unit: deg/s
+  - id: go_around_integrator_gain
+    kind: constant
+    doc: Pitch command per degree-second of attitude error in the go-around mode.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: "0.3 1/s, an integral time of about 3 s, slower than the pitch-attitude loop (1-2 rad/s). Without it the go-around thrust's nose-up moment left the attitude 4-5 deg above the 8 deg command (the servo at 27 of 40 deg before the 0.15 deg/s automatic trim caught up) and the pitch went past the data's 10 deg."
+    reference: autoland issue (go-around case of the off-nominal matrix)
+    value: 0.3
+    min: 0.0
+    max: 5.0
+    unit: 1/s
+  - id: go_around_integrator_limit
+    kind: constant
+    doc: Largest correction the go-around integral may make to the pitch command.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: 6 deg, about the standing error it has to take out (4-5 deg) with a margin.
+    reference: autoland issue design value
+    value: 6.0
+    min: 0.0
+    max: 17.0
+    unit: deg

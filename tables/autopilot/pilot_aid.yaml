@@ -53,7 +53,7 @@ entries:
     provenance: estimated
     basis: Full throttle; the report's autopilot has no autothrottle, so the pilot pushes the throttles up as the autopilot pitches up.
     reference: scenario-pilot design value
-    value: 1.0
+    value: 0.75
     min: 0.0
     max: 1.0
     unit: "1"
@@ -230,3 +230,36 @@ entries:
     min: 0.0
     max: 50.0
     unit: fps
+  - id: engine_out_reaction_time
+    kind: constant
+    doc: Time from an engine failure to the pilot's first rudder correction.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: 2 s, a pilot recognising the yaw of an outboard engine failure and putting in rudder (the report's autopilot yaw channel is a washed-out yaw damper and holds no steady rudder).
+    reference: scenario-pilot design value
+    value: 2.0
+    min: 0.0
+    max: 10.0
+    unit: s
+  - id: engine_out_sideslip_gain
+    kind: constant
+    doc: Rudder per degree of sideslip the pilot applies after an engine failure (+ rudder yaws the nose left).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: "2 deg of rudder per deg of sideslip, centring the slip the way a pilot centres the ball; with the integral below it removes the 7 deg of rudder an outboard engine failure needs at 140 KEAS (b720 trim --failed-engine 1) in about 10 s."
+    reference: scenario-pilot design value
+    value: 2.0
+    min: 0.0
+    max: 20.0
+    unit: deg/deg
+  - id: engine_out_sideslip_integral_gain
+    kind: constant
+    doc: Rudder per degree-second of sideslip after an engine failure (the pilot's steady pedal).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: 0.5 deg per deg-second, a 4 s time constant against the proportional term, slower than the Dutch roll (about 1 rad/s) so the pedal does not excite it.
+    reference: scenario-pilot design value
+    value: 0.5
+    min: 0.0
+    max: 5.0
+    unit: "deg/(deg*s)"

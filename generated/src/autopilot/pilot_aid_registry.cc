@@ -93,6 +93,18 @@ constexpr RegistryEntry kEntries[] = {
      "Section APPROACH AND LANDING MODE DESCRIPTION", "tables/autopilot/pilot_aid.yaml", "Vertical speed within which (together with descent_level_band) the pilot selects ALT HOLD.",
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kDescentLevelRateFps; }},
+    {"engine_out_reaction_time", "constant", "b720::tables::autopilot::kEngineOutReactionTimeS", "s", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION", "tables/autopilot/pilot_aid.yaml", "Time from an engine failure to the pilot's first rudder correction.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kEngineOutReactionTimeS; }},
+    {"engine_out_sideslip_gain", "constant", "b720::tables::autopilot::kEngineOutSideslipGainDegPerDeg", "deg/deg", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION", "tables/autopilot/pilot_aid.yaml", "Rudder per degree of sideslip the pilot applies after an engine failure (+ rudder yaws the nose left).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kEngineOutSideslipGainDegPerDeg; }},
+    {"engine_out_sideslip_integral_gain", "constant", "b720::tables::autopilot::kEngineOutSideslipIntegralGainDegPerDegS", "deg/(deg*s)", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION", "tables/autopilot/pilot_aid.yaml", "Rudder per degree-second of sideslip after an engine failure (the pilot's steady pedal).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kEngineOutSideslipIntegralGainDegPerDegS; }},
 };
 
 }  // namespace

@@ -39,6 +39,11 @@ TEST(AutopilotCheckPoints, BankLimitGlideslope) {
   ExpectClose(kBankLimitGlideslopeDeg, 17.0);
 }
 
+TEST(AutopilotCheckPoints, BankLimitFlare) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kBankLimitFlareDeg, 5.0);
+}
+
 TEST(AutopilotCheckPoints, BankLimitReductionDelay) {
   using namespace b720::tables::autopilot;
   ExpectClose(kBankLimitReductionDelayS, 60.0);
@@ -79,6 +84,16 @@ TEST(AutopilotCheckPoints, RollRateGain) {
   ExpectClose(kRollRateGainDegPerDegps, 3.0);
 }
 
+TEST(AutopilotCheckPoints, RollIntegratorGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kRollIntegratorGainDegPerDegS, 0.5);
+}
+
+TEST(AutopilotCheckPoints, RollIntegratorLimit) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kRollIntegratorLimitDeg, 30.0);
+}
+
 TEST(AutopilotCheckPoints, HeadingGain) {
   using namespace b720::tables::autopilot;
   ExpectClose(kHeadingGainDegPerDeg, 1.5);
@@ -91,7 +106,7 @@ TEST(AutopilotCheckPoints, HeadingIntegratorGain) {
 
 TEST(AutopilotCheckPoints, LocGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kLocGainDegPerDeg, 10.0);
+  ExpectClose(kLocGainDegPerDeg, 25.0);
 }
 
 TEST(AutopilotCheckPoints, LocIntegratorGain) {
@@ -101,7 +116,7 @@ TEST(AutopilotCheckPoints, LocIntegratorGain) {
 
 TEST(AutopilotCheckPoints, LocPathDampingGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kLocPathDampingGainDegPerDeg, 1.5);
+  ExpectClose(kLocPathDampingGainDegPerDeg, 4.0);
 }
 
 TEST(AutopilotCheckPoints, LocCoursePresetGain) {
@@ -184,6 +199,11 @@ TEST(AutopilotCheckPoints, ServoLimit) {
   ExpectClose(kServoLimitDeg, 40.0);
 }
 
+TEST(AutopilotCheckPoints, AileronServoLimit) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kAileronServoLimitDeg, 80.0);
+}
+
 TEST(AutopilotCheckPoints, ServoRateLimit) {
   using namespace b720::tables::autopilot;
   ExpectClose(kServoRateLimitDegps, 40.0);
@@ -228,10 +248,20 @@ TEST(AutopilotCheckPoints, AutotrimRate) {
 
 TEST(AutopilotCheckPoints, GoAroundPitch) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kGoAroundPitchDeg, 12.0);
+  ExpectClose(kGoAroundPitchDeg, 7.0);
 }
 
 TEST(AutopilotCheckPoints, GoAroundPitchRate) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kGoAroundPitchRateDegps, 2.0);
+  ExpectClose(kGoAroundPitchRateDegps, 1.0);
+}
+
+TEST(AutopilotCheckPoints, GoAroundIntegratorGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kGoAroundIntegratorGainPerS, 0.3);
+}
+
+TEST(AutopilotCheckPoints, GoAroundIntegratorLimit) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kGoAroundIntegratorLimitDeg, 6.0);
 }

@@ -41,7 +41,7 @@ TEST(PilotAidCheckPoints, ThrottleRateLimit) {
 
 TEST(PilotAidCheckPoints, GoAroundThrottle) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kGoAroundThrottle, 1.0);
+  ExpectClose(kGoAroundThrottle, 0.75);
 }
 
 TEST(PilotAidCheckPoints, DecisionLocalizerLimitDots) {
@@ -117,4 +117,19 @@ TEST(PilotAidCheckPoints, DescentCaptureGain) {
 TEST(PilotAidCheckPoints, DescentLevelRate) {
   using namespace b720::tables::autopilot;
   ExpectClose(kDescentLevelRateFps, 3.0);
+}
+
+TEST(PilotAidCheckPoints, EngineOutReactionTime) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kEngineOutReactionTimeS, 2.0);
+}
+
+TEST(PilotAidCheckPoints, EngineOutSideslipGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kEngineOutSideslipGainDegPerDeg, 2.0);
+}
+
+TEST(PilotAidCheckPoints, EngineOutSideslipIntegralGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kEngineOutSideslipIntegralGainDegPerDegS, 0.5);
 }

@@ -57,7 +57,10 @@ std::string Autopilot::GoAround(const Sensors& s) {
 }
 
 double Autopilot::bank_limit_deg() const {
-  if (roll_mode_ == RollMode::kLocalizer) return bank_limit_reduced_ ? t::kBankLimitGlideslopeDeg : t::kBankLimitLocalizerDeg;
+  if (roll_mode_ == RollMode::kLocalizer) {
+    if (pitch_mode_ == PitchMode::kFlare) return t::kBankLimitFlareDeg;
+    return bank_limit_reduced_ ? t::kBankLimitGlideslopeDeg : t::kBankLimitLocalizerDeg;
+  }
   return t::kBankLimitAttitudeDeg;
 }
 
@@ -71,7 +74,7 @@ void Autopilot::Engage(bool pitch, bool roll, bool yaw, const Sensors& s) {
   if (roll && !roll_on_) {
     phi_ref_ = s.phi_deg;
     psi_ref_ = s.psi_deg;
-    heading_integrator_deg_ = loc_integrator_deg_ = 0.0;
+    heading_integrator_deg_ = loc_integrator_deg_ = roll_integrator_deg_ = 0.0;
   }
   if (yaw && !yaw_on_) r_lowpass_ = s.r_degps;
   if (pitch != pitch_on_) Log(s.t_s, std::string("pitch channel ") + (pitch ? "engaged" : "disengaged"));
@@ -105,6 +108,7 @@ void Autopilot::EnterPitch(PitchMode m, const Sensors& s) {
       break;
     case PitchMode::kGoAround:
       theta_ref_ = s.theta_deg;  // rotates from here to the go-around attitude at its rate
+      ga_integrator_deg_ = 0.0;
       t_ga_ = s.t_s;
       break;
   }
@@ -209,10 +213,13 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         break;
       }
       case PitchMode::kGoAround: {
-        // Rotate at the go-around pitch rate to the go-around attitude and hold it.
+        // Rotate at the go-around pitch rate to the go-around attitude and hold it. Go-around
+        // thrust pitches the nose up faster than the automatic trim unloads the servo: an integral
+        // of the attitude error takes out the standing error the proportional loop would leave.
         const double step = t::kGoAroundPitchRateDegps * dt;
         theta_ref_ += Clamp(t::kGoAroundPitchDeg - theta_ref_, step);
-        theta_cmd_ = theta_ref_;
+        ga_integrator_deg_ = Clamp(ga_integrator_deg_ + t::kGoAroundIntegratorGainPerS * (theta_ref_ - s.theta_deg) * dt, t::kGoAroundIntegratorLimitDeg);
+        theta_cmd_ = theta_ref_ + ga_integrator_deg_;
         break;
       }
       case PitchMode::kAltitudeHold: {
@@ -275,7 +282,11 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       }
     }
     phi_cmd_ = Clamp(phi_cmd, bank_limit_deg());
-    c.aileron_deg = t::kRollAttitudeGainDegPerDeg * (phi_cmd_ - s.phi_deg) - t::kRollRateGainDegPerDegps * s.p_degps;
+    // A low-gain integral of the bank error carries a steady rolling moment (an engine out, a
+    // rudder held against it) so the bank follows its command; held to a share of the servo.
+    const double bank_error_deg = phi_cmd_ - s.phi_deg;
+    roll_integrator_deg_ = Clamp(roll_integrator_deg_ + t::kRollIntegratorGainDegPerDegS * bank_error_deg * dt, t::kRollIntegratorLimitDeg);
+    c.aileron_deg = t::kRollAttitudeGainDegPerDeg * bank_error_deg - t::kRollRateGainDegPerDegps * s.p_degps + roll_integrator_deg_;
   }
   // Yaw channel (Figure 67): washed-out yaw rate; roll command fed across during GS track.
   if (yaw_on_) {

@@ -62,6 +62,28 @@ bool PilotDescent::Levelled(double h_ft, double h_dot_fps, double range_ft) cons
   return std::fabs(h_ft - to_ft_) <= t::kDescentLevelBandFt && std::fabs(h_dot_fps) <= t::kDescentLevelRateFps;
 }
 
+void PilotEngineOut::Start(double t_s, double pedal_in) {
+  if (active_) return;  // a second failure: the pilot is already on the rudder
+  active_ = true;
+  t_fail_s_ = t_s;
+  pedal0_in_ = pedal_in;
+  integral_deg_ = 0.0;
+}
+
+double PilotEngineOut::Update(double t_s, double beta_deg, double dt) {
+  namespace tc = b720::tables::controls;
+  if (t_s < t_fail_s_ + t::kEngineOutReactionTimeS) return pedal0_in_;
+  // + sideslip (nose left of the air path, the dead left engine's yaw) needs nose-right rudder,
+  // trailing edge right: negative.
+  const double p_deg = -t::kEngineOutSideslipGainDegPerDeg * beta_deg;
+  const double pedal_unclamped = pedal0_in_ + (p_deg + integral_deg_) / tc::kRudderPerPedalDegPerIn;
+  // Integrate only while the pedal is inside its travel (anti-windup).
+  if (std::fabs(pedal_unclamped) < tc::kPedalForwardStopIn || (pedal_unclamped > 0.0) == (beta_deg > 0.0)) {
+    integral_deg_ -= t::kEngineOutSideslipIntegralGainDegPerDegS * beta_deg * dt;
+  }
+  return tables::ClampTo(pedal_unclamped, -tc::kPedalForwardStopIn, tc::kPedalForwardStopIn);
+}
+
 DecrabControls Decrab(double heading_error_deg, double r_degps, double track_error_deg, double phi_deg, double p_degps) noexcept {
   namespace tc = b720::tables::controls;
   // + rudder yaws the nose left: a nose right of the course (+ error) needs + rudder.

@@ -75,13 +75,15 @@ class Crew {
   explicit Crew(const Scenario& sc)
       : sc_(sc), base_(sc.u0), fired_(sc.events.size(), false), armed_(sc.events.size(), false), t_armed_(sc.events.size(), 0.0),
         was_(sc.events.size(), -1), modes_(sc.events.size(), kFlare) {
-    if (sc.speed_hold_keas) pilot_.Engage(*sc.speed_hold_keas, sc.u0.throttle[0]);
+    if (sc.speed_hold_keas) pilot_.Engage(SpeedFor(*sc.speed_hold_keas), sc.u0.throttle[0]);
     // Mode names resolved once, not compared as strings every step.
     for (std::size_t i = 0; i < sc.events.size(); ++i) {
       const std::string& m = sc.events[i].when.mode;
       modes_[i] = m == "localizer" ? kLocalizer : m == "altitude_hold" ? kAltitudeHold : m == "glideslope" ? kGlideslope
                 : m == "go_around" ? kGoAround : kFlare;
       armed_[i] = sc.events[i].after < 0;
+      // No mode is engaged before the run starts: one that engages at t = 0 has crossed.
+      if (armed_[i] && sc.events[i].has_when && sc.events[i].when.kind == EventCondition::kModeEngaged) was_[i] = 0;
     }
   }
   const Controls& base() const { return base_; }
@@ -92,6 +94,7 @@ class Crew {
     namespace tg = b720::tables::ground;
     rollout_ = true;
     descent_.Stop();
+    engine_out_.Stop();  // the rollout crew steers with the pedals
     if (decrabbing_) base_.wheel_deg = 0.0;
     decrabbing_ = false;
     if (ap_.pitch_engaged() || ap_.roll_engaged() || ap_.yaw_engaged()) ap_.Engage(false, false, false, s);
@@ -174,7 +177,7 @@ class Crew {
         }
       }
     }
-    if (!rollout_) Pilot(t, x, y, il, s);
+    if (!rollout_) Pilot(t, dt, x, y, il, s);
     if (rollout_) {
       Rollout(t, x, y, il);
     } else if (ap_.pitch_engaged() || ap_.roll_engaged() || ap_.yaw_engaged()) {
@@ -184,6 +187,11 @@ class Crew {
       base_.servo_rudder_cmd_deg = c.rudder_deg;
       namespace tc = b720::tables::controls;
       base_.stabilizer_cmd_deg = std::fmin(tc::kStabilizerMaxDeg, std::fmax(tc::kStabilizerMinDeg, base_.stabilizer_cmd_deg + c.stabilizer_trim_degps * dt));
+    }
+    if (throttle_target_ >= 0.0) {
+      const double step = tables::autopilot::kThrottleRateLimitPerS * dt;
+      for (double& th : base_.throttle) th += std::fmin(step, std::fmax(-step, throttle_target_ - th));
+      if (base_.throttle[0] == throttle_target_) throttle_target_ = -1.0;
     }
     if (pilot_.active()) {
       const double ve_dot = have_ve_ ? (y.ve_kt - last_ve_) / dt : 0.0;
@@ -196,8 +204,15 @@ class Crew {
  private:
   enum Mode { kLocalizer, kAltitudeHold, kGlideslope, kFlare, kGoAround };
 
+  /// A scenario speed as the pilot flies it at the run's weight (pilot.speeds_at_weight_lbf).
+  double SpeedFor(double keas) const {
+    const double w_ref = sc_.pilot.speeds_at_weight_lbf;
+    if (w_ref <= 0.0 || sc_.options.mass.weight_lbf == w_ref) return keas;
+    return keas * std::sqrt(sc_.options.mass.weight_lbf / w_ref);
+  }
+
   /// The pilot's standing orders each step: the planned descent, the decision height, the decrab.
-  void Pilot(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il, const autopilot::Sensors& s) {
+  void Pilot(double t, double dt, const StateVector& x, const Outputs& y, const ils::IlsSignals& il, const autopilot::Sensors& s) {
     if (descent_.active()) {
       if (!ap_.pitch_engaged() || ap_.pitch_mode() != autopilot::PitchMode::kAttitude) {
         descent_.Stop();
@@ -240,6 +255,7 @@ class Crew {
       base_.servo_aileron_cmd_deg = base_.servo_rudder_cmd_deg = 0.0;
       Note(t, "pilot: decrab at " + FormatNumber(po.decrab.height_ft) + " ft: roll and yaw channels off, rudder to align, wing down to hold the track");
     }
+    if (engine_out_.active() && !decrabbing_) base_.pedal_in = engine_out_.Update(t, RadToDeg(x[kBeta]), dt);
     if (decrabbing_) {
       const DecrabControls c = Decrab(std::remainder(RadToDeg(x[kPsi]) - sc_.runway.heading_deg, 360.0), RadToDeg(x[kR]), s.track_error_deg,
                                       RadToDeg(x[kPhi]), RadToDeg(x[kP]));
@@ -256,8 +272,10 @@ class Crew {
       base_.wheel_deg = base_.pedal_in = 0.0;
     }
     pilot_.Disengage();
-    base_.throttle.fill(tables::autopilot::kGoAroundThrottle);
-    Note(t, "pilot: go-around thrust, throttles " + FormatNumber(tables::autopilot::kGoAroundThrottle));
+    // The throttles go up at the pilot's throttle rate, not in one step: the thrust's nose-up
+    // moment then builds no faster than the pitch loop holds the attitude.
+    throttle_target_ = tables::autopilot::kGoAroundThrottle;
+    Note(t, "pilot: go-around thrust, throttles to " + FormatNumber(tables::autopilot::kGoAroundThrottle));
   }
 
   bool Holds(const EventCondition& c, Mode mode, double t, const StateVector& x, const ils::IlsSignals& il) const {
@@ -306,14 +324,19 @@ class Crew {
       case K::kAirbrake: base_.airbrake_cmd_deg = a.value; what = "speed brakes " + FormatNumber(a.value); break;
       case K::kThrottle:
         pilot_.Disengage();
+        throttle_target_ = -1.0;
         base_.throttle.fill(a.value);
         what = "pilot: throttles " + FormatNumber(a.value);
         break;
-      case K::kSpeed:
-        if (!pilot_.active()) pilot_.Engage(a.value, base_.throttle[0]);
-        pilot_.SetSpeed(a.value);
-        what = "pilot: speed " + FormatNumber(a.value) + " KEAS";
+      case K::kSpeed: {
+        throttle_target_ = -1.0;  // the speed hold has the throttles now
+        const double keas = SpeedFor(a.value);
+        if (!pilot_.active()) pilot_.Engage(keas, base_.throttle[0]);
+        pilot_.SetSpeed(keas);
+        what = "pilot: speed " + FormatNumber(std::round(keas * 10.0) / 10.0) + " KEAS";
+        if (keas != a.value) what += " (" + FormatNumber(a.value) + " at " + FormatNumber(sc_.pilot.speeds_at_weight_lbf) + " lbf)";
         break;
+      }
       case K::kSpeedHoldOff: pilot_.Disengage(); what = "pilot: speed hold off"; break;
       case K::kPitchSwitch: ap_.SetPitchSwitch(static_cast<int>(a.value)); what = "pitch command switch " + FormatNumber(a.value); break;
       case K::kRollSwitch: ap_.SetRollSwitch(static_cast<int>(a.value)); what = "roll command switch " + FormatNumber(a.value); break;
@@ -324,6 +347,11 @@ class Crew {
       case K::kEngineFail:
         base_.engine_failed[static_cast<int>(a.value) - 1] = true;
         what = "engine " + FormatNumber(a.value) + " failed";
+        if (base_.cockpit && sc_.pilot.engine_out_rudder && !rollout_ && !engine_out_.active()) {
+          engine_out_.Start(s.t_s, base_.pedal_in);
+          log_.push_back(autopilot::ModeEvent{s.t_s, what});
+          what = "pilot: rudder to centre the slip from " + FormatNumber(s.t_s + tables::autopilot::kEngineOutReactionTimeS) + " s";
+        }
         break;
       case K::kGoAround: GoAround(s.t_s, s); return;
       case K::kDescent:
@@ -348,6 +376,8 @@ class Crew {
   std::vector<int> was_;  ///< the condition at the last look: -1 not yet looked at, 0 false, 1 true
   std::vector<Mode> modes_;
   PilotDescent descent_;
+  PilotEngineOut engine_out_;
+  double throttle_target_ = -1.0;  ///< throttles moving there at the pilot's rate (go-around), or < 0
   bool decided_ = false, decrabbing_ = false, decrabbed_ = false;
   double h_gear_prev_ = INFINITY;
   std::vector<autopilot::ModeEvent> log_;

@@ -16,6 +16,7 @@
 #include "b720/eom/aircraft_model.h"
 #include "b720/eom/rigid_body.h"
 #include "b720/tables/aircraft/envelope.h"
+#include "b720/tables/aircraft/mass.h"
 #include "b720/tables/autopilot/pilot_aid.h"
 #include "b720/tables/controls/aileron.h"
 #include "b720/tables/controls/elevator.h"
@@ -610,7 +611,12 @@ std::optional<Scenario> LoadScenarioText(const std::string& text, const std::str
     if (root["inputs"]) ParseInputs(root["inputs"], &sc);
     if (root["pilot"]) {
       const YAML::Node p = root["pilot"];
-      Keys(p, "pilot", {"speed_hold_keas", "decision_height", "decrab"});
+      Keys(p, "pilot", {"speed_hold_keas", "speeds_at_weight_lbf", "engine_out_rudder", "decision_height", "decrab"});
+      sc.pilot.engine_out_rudder = Str(p, "engine_out_rudder", {"on", "off"}, "on") == "on";
+      if (p["speeds_at_weight_lbf"]) {
+        namespace tm = b720::tables::aircraft;
+        sc.pilot.speeds_at_weight_lbf = Num(p, "speeds_at_weight_lbf", tm::kWeightMinLbf, tm::kWeightMaxLbf);
+      }
       if (p["speed_hold_keas"]) sc.speed_hold_keas = Num(p, "speed_hold_keas", 60.0, 400.0);
       if (p["decision_height"]) {
         namespace tp = b720::tables::autopilot;

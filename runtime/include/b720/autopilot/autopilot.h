@@ -95,7 +95,8 @@ class Autopilot {
   bool failsafe_heading_ = false;
   double theta_ref_ = 0.0, phi_ref_ = 0.0, psi_ref_ = 0.0, h_ref_ = 0.0, theta_base_ = 0.0;
   double theta_cmd_ = 0.0, phi_cmd_ = 0.0;
-  double alt_integrator_deg_ = 0.0, heading_integrator_deg_ = 0.0, loc_integrator_deg_ = 0.0;
+  double alt_integrator_deg_ = 0.0, heading_integrator_deg_ = 0.0, loc_integrator_deg_ = 0.0, roll_integrator_deg_ = 0.0,
+         ga_integrator_deg_ = 0.0;
   double q_lowpass_ = 0.0, r_lowpass_ = 0.0;
   double last_gs_error_ = 0.0;
   bool have_last_gs_ = false;

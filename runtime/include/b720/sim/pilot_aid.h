@@ -50,6 +50,23 @@ class PilotDescent {
   double h0_ft_ = 0.0, r0_ft_ = 0.0, to_ft_ = 0.0, at_ft_ = 0.0, slope_ = 0.0;
 };
 
+/// The pilot's response to an engine failure: after the reaction time, pedal to centre the slip
+/// (proportional and integral on the sideslip), from the pedal held at the failure. The report's
+/// yaw channel is a washed-out damper that holds no steady rudder, so without it an outboard
+/// failure at approach speed rolls the aircraft off the localizer.
+class PilotEngineOut {
+ public:
+  void Start(double t_s, double pedal_in);
+  bool active() const { return active_; }
+  void Stop() { active_ = false; }
+  /// Pedal (in) at time t from the sideslip.
+  double Update(double t_s, double beta_deg, double dt);
+
+ private:
+  bool active_ = false;
+  double t_fail_s_ = 0.0, pedal0_in_ = 0.0, integral_deg_ = 0.0;
+};
+
 /// Wheel and pedal of the decrab (cockpit controls).
 struct DecrabControls {
   double wheel_deg, pedal_in;

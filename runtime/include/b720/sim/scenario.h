@@ -69,6 +69,12 @@ struct ScenarioEvent {
 
 /// The scenario pilot's standing orders (pilot:), all labelled as pilot action in the log.
 struct PilotOrders {
+  /// pilot.speeds_at_weight_lbf: the scenario's speed targets are for this weight; the pilot flies
+  /// each at sqrt(W / this) of it (the same lift coefficient, as Vref goes with the weight). 0: as written.
+  double speeds_at_weight_lbf = 0.0;
+  /// pilot.engine_out_rudder: after an engine failure the pilot centres the slip with the pedals
+  /// (cockpit controls only; pilot_aid.h PilotEngineOut). On unless the scenario turns it off.
+  bool engine_out_rudder = true;
   /// At the decision height (main-gear height above the runway, crossed going down) the pilot
   /// goes around unless the autopilot tracks both beams within these deviations.
   struct DecisionHeight {

@@ -38,6 +38,10 @@ inline constexpr double kBankLimitLocalizerDeg = 30.0;
 /// Section LOCALIZER; Text reduced to +/-17 degrees (report)
 inline constexpr double kBankLimitGlideslopeDeg = 17.0;
 
+/// Bank command limit in LOCALIZER once the flare has engaged. [deg]
+/// Section LOCALIZER (estimated)
+inline constexpr double kBankLimitFlareDeg = 5.0;
+
 /// Time after GS track engagement at which the LOCALIZER bank limit drops to 17 deg. [s]
 /// Section LOCALIZER; Text 60 seconds after glide slope track mode is engaged (report)
 inline constexpr double kBankLimitReductionDelayS = 60.0;
@@ -70,6 +74,14 @@ inline constexpr double kRollAttitudeGainDegPerDeg = 5.0;
 /// Figure 65 (estimated)
 inline constexpr double kRollRateGainDegPerDegps = 3.0;
 
+/// Aileron servo per degree-second of bank error (the roll loop's integral). [deg/(deg*s)]
+/// Figure 65 (estimated)
+inline constexpr double kRollIntegratorGainDegPerDegS = 0.5;
+
+/// Largest aileron servo the roll integral may hold. [deg]
+/// Figure 65 (estimated)
+inline constexpr double kRollIntegratorLimitDeg = 30.0;
+
 /// Bank command per degree of heading error (MANUAL heading hold). [deg/deg]
 /// Figure 65 (estimated)
 inline constexpr double kHeadingGainDegPerDeg = 1.5;
@@ -80,7 +92,7 @@ inline constexpr double kHeadingIntegratorGainDegPerDegS = 0.02;
 
 /// Bank command per degree of localizer error (straight gain). [deg/deg]
 /// Figure 65 (estimated)
-inline constexpr double kLocGainDegPerDeg = 10.0;
+inline constexpr double kLocGainDegPerDeg = 25.0;
 
 /// Bank command per degree-second of localizer error (inside Gamma_R only). [deg/(deg*s)]
 /// Figure 65 (estimated)
@@ -88,7 +100,7 @@ inline constexpr double kLocIntegratorGainDegPerDegS = 0.05;
 
 /// Bank command per degree of ground-track error from the runway course (the localizer's path damping). [deg/deg]
 /// Figure 65 (estimated)
-inline constexpr double kLocPathDampingGainDegPerDeg = 1.5;
+inline constexpr double kLocPathDampingGainDegPerDeg = 4.0;
 
 /// Bank command per degree of the preset course signal. [deg/deg]
 /// Figure 65 (estimated)
@@ -154,6 +166,10 @@ inline constexpr double kRollToYawCrossfeedDegPerDeg = 0.1;
 /// Figure 65 (estimated)
 inline constexpr double kServoLimitDeg = 40.0;
 
+/// Autopilot aileron servo travel limit (the roll channel; servo_limit holds the other two). [deg]
+/// Figure 65 (estimated)
+inline constexpr double kAileronServoLimitDeg = 80.0;
+
 /// Autopilot servo rate limit. [deg/s]
 /// Figure 65 (estimated)
 inline constexpr double kServoRateLimitDegps = 40.0;
@@ -192,10 +208,18 @@ inline constexpr double kAutotrimRateDegps = 0.15;
 
 /// Pitch attitude the go-around mode rotates to and holds. [deg]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
-inline constexpr double kGoAroundPitchDeg = 12.0;
+inline constexpr double kGoAroundPitchDeg = 7.0;
 
 /// Rate at which the go-around mode rotates the pitch-attitude reference. [deg/s]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
-inline constexpr double kGoAroundPitchRateDegps = 2.0;
+inline constexpr double kGoAroundPitchRateDegps = 1.0;
+
+/// Pitch command per degree-second of attitude error in the go-around mode. [1/s]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kGoAroundIntegratorGainPerS = 0.3;
+
+/// Largest correction the go-around integral may make to the pitch command. [deg]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kGoAroundIntegratorLimitDeg = 6.0;
 
 }  // namespace b720::tables::autopilot

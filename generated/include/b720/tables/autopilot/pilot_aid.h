@@ -36,7 +36,7 @@ inline constexpr double kThrottleRateLimitPerS = 0.25;
 
 /// Throttle the scenario pilot sets when the go-around mode engages (go-around thrust). [1]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
-inline constexpr double kGoAroundThrottle = 1.0;
+inline constexpr double kGoAroundThrottle = 0.75;
 
 /// Localizer deviation beyond which the pilot goes around at the decision height (default of pilot.decision_height.localizer_dots). [1]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
@@ -97,5 +97,17 @@ inline constexpr double kDescentCaptureGainPerS = 0.07;
 /// Vertical speed within which (together with descent_level_band) the pilot selects ALT HOLD. [fps]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
 inline constexpr double kDescentLevelRateFps = 3.0;
+
+/// Time from an engine failure to the pilot's first rudder correction. [s]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kEngineOutReactionTimeS = 2.0;
+
+/// Rudder per degree of sideslip the pilot applies after an engine failure (+ rudder yaws the nose left). [deg/deg]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kEngineOutSideslipGainDegPerDeg = 2.0;
+
+/// Rudder per degree-second of sideslip after an engine failure (the pilot's steady pedal). [deg/(deg*s)]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kEngineOutSideslipIntegralGainDegPerDegS = 0.5;
 
 }  // namespace b720::tables::autopilot

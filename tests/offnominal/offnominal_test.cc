@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: MIT
+// The off-nominal matrix (autoland issue): scenarios/approach.yaml with one condition changed
+// per case, each flown to touchdown (or on, for the go-around) and judged by the summary's
+// outcome and touchdown criteria. With B720_MATRIX_OUT set, every case also writes its CSV and
+// summary there (the `matrix` target makes docs/autopilot.md's table from them).
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "b720/sim/runner.h"
+#include "b720/sim/scenario.h"
+
+namespace {
+
+using namespace b720::sim;
+
+struct Case {
+  std::string name;
+  std::string description;
+  std::function<void(YAML::Node&)> change;
+  Outcome expect;
+  double lateral_max_ft;  ///< |lateral| at touchdown, when the outcome is a landing
+};
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+YAML::Node Event(const std::string& flow) { return YAML::Load(flow); }
+
+const std::vector<Case>& Cases() {
+  static const std::vector<Case> cases = [] {
+    std::vector<Case> c;
+    auto wind = [](double speed_kt, double from_deg) {
+      return [=](YAML::Node& s) {
+        s["environment"]["wind_speed_kt"] = speed_kt;
+        s["environment"]["wind_from_deg"] = from_deg;
+      };
+    };
+    c.push_back({"calm", "calm air", [](YAML::Node&) {}, Outcome::kLanded, 27.0});
+    c.push_back({"headwind_25", "wind 360/25 kt", wind(25, 0), Outcome::kLanded, 27.0});
+    c.push_back({"tailwind_10", "wind 180/10 kt", wind(10, 180), Outcome::kLanded, 27.0});
+    c.push_back({"crosswind_15_left", "wind 270/15 kt (from the left)", wind(15, 270), Outcome::kLanded, 27.0});
+    c.push_back({"crosswind_15_right", "wind 090/15 kt (from the right)", wind(15, 90), Outcome::kLanded, 27.0});
+    c.push_back({"crosswind_25", "wind 270/25 kt", wind(25, 270), Outcome::kLanded, 27.0});
+    c.push_back({"isa_plus_25", "ISA +25 degC", [](YAML::Node& s) { s["environment"]["isa_deviation_degC"] = 25; }, Outcome::kLanded, 27.0});
+    c.push_back({"isa_minus_25", "ISA -25 degC", [](YAML::Node& s) { s["environment"]["isa_deviation_degC"] = -25; }, Outcome::kLanded, 27.0});
+    c.push_back({"weight_160000", "160,000 lb", [](YAML::Node& s) { s["initial"]["trim"]["weight_lbf"] = 160000; }, Outcome::kLanded, 27.0});
+    c.push_back({"weight_200000", "200,000 lb", [](YAML::Node& s) { s["initial"]["trim"]["weight_lbf"] = 200000; }, Outcome::kLanded, 27.0});
+    c.push_back({"cg_forward", "cg 0.12 MAC (forward limit)", [](YAML::Node& s) { s["initial"]["trim"]["cg_mac"] = 0.12; }, Outcome::kLanded, 27.0});
+    c.push_back({"cg_aft", "cg 0.32 MAC (aft limit)", [](YAML::Node& s) { s["initial"]["trim"]["cg_mac"] = 0.32; }, Outcome::kLanded, 27.0});
+    for (int seed = 1; seed <= 5; ++seed) {
+      c.push_back({"turbulence_moderate_" + std::to_string(seed), "moderate Dryden turbulence, seed " + std::to_string(seed),
+                   [seed](YAML::Node& s) { s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: " + std::to_string(seed) + "}"); },
+                   Outcome::kLanded, 27.0});
+    }
+    c.push_back({"engine_1_fails_1000ft", "engine 1 fails at 1,000 ft above the runway",
+                 [](YAML::Node& s) { s["events"].push_back(Event("{when: {altitude_below_ft: 1000}, do: [{engine_fail: 1}]}")); }, Outcome::kLanded, 27.0});
+    // 45 deg intercept from 2 dots left of the localizer 12 nmi out, level at 3,000 ft with flaps
+    // 30, ALT HOLD and GS AUTO armed from the start (the planned descent has nothing to do).
+    c.push_back({"intercept_45", "45 deg intercept from 2 dots at 12 nmi, 3,000 ft",
+                 [](YAML::Node& s) {
+                   s["initial"]["trim"] = Event("{altitude_ft: 3000, keas: 180, flaps_deg: 30, gear: up, heading_deg: 45}");
+                   s["initial"]["north_ft"] = -72912.0;
+                   s["initial"]["east_ft"] = -2670.0;  // two dots: the 1.82 deg full scale at 83,912 ft from the antenna
+                   YAML::Node events(YAML::NodeType::Sequence);
+                   events.push_back(Event("{when: {t_s: 0}, do: [{engage: [pitch, roll, yaw]}, {select: [localizer, alt_hold, gs_auto]}, {speed_keas: 180}]}"));
+                   for (const auto& e : s["events"]) {
+                     const YAML::Node w = e["when"];
+                     // The cruise start, the descent, and the hand-over to ALT HOLD it ends with.
+                     if (w["t_s"] || (w["mode_engaged"] && w["mode_engaged"].as<std::string>() == "altitude_hold")) continue;
+                     events.push_back(e);
+                   }
+                   s["events"] = events;
+                 },
+                 Outcome::kLanded, 27.0});
+    // Go-around at 200 ft: climb away, gear up, flaps 30 and the speed hold at 160 KEAS from
+    // 1,000 ft, ALT HOLD selected at 2,500 ft; no touchdown.
+    c.push_back({"go_around_200ft", "go-around commanded at 200 ft",
+                 [](YAML::Node& s) {
+                   s["events"].push_back(Event("{name: ga, when: {altitude_below_ft: 200}, do: [{go_around: true}]}"));
+                   s["events"].push_back(Event("{after: {event: ga, delay_s: 8}, do: [{gear: up}]}"));
+                   s["events"].push_back(Event("{after: ga, when: {altitude_above_ft: 1000}, do: [{flaps_deg: 30}, {speed_keas: 160}]}"));
+                   s["events"].push_back(Event("{after: ga, when: {altitude_above_ft: 2500}, do: [{select: alt_hold}, {speed_keas: 180}]}"));
+                 },
+                 Outcome::kNoTouchdown, 0.0});
+    return c;
+  }();
+  return cases;
+}
+
+struct Row {
+  double t_s, h_ft, alpha_deg, loc_dots;
+  int roll_mode;
+};
+
+struct Flown {
+  Scenario sc;
+  RunOutcome out;
+  std::vector<Row> rows;
+};
+
+Flown Fly(const Case& c) {
+  YAML::Node s = YAML::Load(ReadFile(std::string(B720_SCENARIO_DIR) + "/approach.yaml"));
+  c.change(s);
+  YAML::Emitter em;
+  em << s;
+  ScenarioError err;
+  const auto sc = LoadScenarioText(em.c_str(), "approach.yaml (" + c.name + ")", &err);
+  EXPECT_TRUE(sc.has_value()) << err.Format();
+  Flown f;
+  if (!sc) return f;
+  f.sc = *sc;
+  f.out = Simulate(*sc, [&](double t, const auto& x, const auto&, const auto&, const RowExtras& e) {
+    f.rows.push_back(Row{t, x[b720::eom::kH], x[b720::eom::kAlpha] * 57.29577951308232, e.ils.loc_dots, e.roll_mode});
+  });
+  if (const char* dir = std::getenv("B720_MATRIX_OUT"); dir != nullptr && *dir != '\0') {
+    f.sc.name = c.name;
+    RunOptions ro;
+    ro.csv_path = std::string(dir) + "/" + c.name + ".csv";
+    ro.summary_path = std::string(dir) + "/" + c.name + ".json";
+    std::ostringstream sink;
+    RunScenarioToFiles(f.sc, ro, sink);
+  }
+  return f;
+}
+
+// gtest prints a parameter by its name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class MatrixTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(MatrixTest, LandsInsideTheCriteria) {
+  const Case& c = GetParam();
+  const Flown f = Fly(c);
+  const RunOutcome& o = f.out;
+  std::string log;
+  for (const auto& e : o.mode_events) log += "  " + std::to_string(e.t_s) + " " + e.what + "\n";
+  ASSERT_EQ(OutcomeName(o.outcome), std::string(OutcomeName(c.expect))) << c.description << ": " << o.message << "\n" << log;
+  if (c.expect == Outcome::kLanded) {
+    ASSERT_TRUE(o.touchdown);
+    EXPECT_LE(std::fabs(o.touchdown->lateral_offset_ft), c.lateral_max_ft);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, MatrixTest, ::testing::ValuesIn(Cases()), [](const auto& info) { return info.param.name; });
+
+const Case& Named(const std::string& name) {
+  for (const Case& c : Cases()) {
+    if (c.name == name) return c;
+  }
+  throw std::runtime_error("no case " + name);
+}
+
+TEST(MatrixDetailTest, CrosswindTouchdownReportsTheCrab) {
+  const Flown f = Fly(Named("crosswind_25"));
+  ASSERT_TRUE(f.out.touchdown);
+  // 25 kt across at about 130 kt: a crab of atan(25/130), 11 deg, nose into the wind (left).
+  EXPECT_NEAR(f.out.touchdown->crab_deg, -11.0, 1.0);
+}
+
+TEST(MatrixDetailTest, InterceptCapturesWithOneOvershootOfAtMostOneDot) {
+  const Flown f = Fly(Named("intercept_45"));
+  double t_capture = -1.0, worst_overshoot_dots = 0.0;
+  int crossings = 0;
+  double last = f.rows.empty() ? 0.0 : f.rows.front().loc_dots;
+  for (const Row& r : f.rows) {
+    if (t_capture < 0.0 && r.roll_mode == static_cast<int>(b720::autopilot::RollMode::kLocalizer)) t_capture = r.t_s;
+    if (r.h_ft < 1500.0) break;  // the capture, not the final approach
+    if ((r.loc_dots > 0.0) != (last > 0.0)) ++crossings;
+    last = r.loc_dots;
+    if (r.loc_dots > 0.0) worst_overshoot_dots = std::fmax(worst_overshoot_dots, r.loc_dots);  // started left, at -2 dots
+  }
+  EXPECT_GE(t_capture, 0.0);
+  EXPECT_LT(t_capture, 5.0);  // inside the capture threshold from the start
+  EXPECT_GT(worst_overshoot_dots, 0.0);
+  EXPECT_LE(worst_overshoot_dots, 1.0);
+  EXPECT_LE(crossings, 2);  // one overshoot and back
+}
+
+TEST(MatrixDetailTest, GoAroundClimbsWithoutStallOrEnvelopeEvent) {
+  const Flown f = Fly(Named("go_around_200ft"));
+  const double t_ga = f.out.t_go_around_s;
+  ASSERT_GT(t_ga, 0.0);
+  double h_min_ft = 1e9, alpha_max_deg = -1e9;
+  for (const Row& r : f.rows) {
+    if (r.t_s < t_ga) continue;
+    h_min_ft = std::fmin(h_min_ft, r.h_ft);
+    alpha_max_deg = std::fmax(alpha_max_deg, r.alpha_deg);
+  }
+  EXPECT_GT(h_min_ft, 100.0);             // the sink is arrested well above the runway
+  EXPECT_LT(alpha_max_deg, 10.0);         // inside the data, far from the stall
+  EXPECT_NEAR(f.rows.back().h_ft, 2600.0, 200.0);  // levelled in ALT HOLD
+  for (const auto& e : f.out.envelope_events) EXPECT_LT(e.t_s, t_ga) << e.variable << " at " << e.t_s;
+}
+
+// A 10,000 deg elevator step in direct mode: the elevator stops at its travel (the CSV shows
+// the stop) and the dive ends the run as left_model, never a "touchdown" at 1e71 ft/s.
+TEST(MatrixDetailTest, RunawayElevatorEndsLeftModel) {
+  ScenarioError err;
+  const auto sc = LoadScenarioText(R"(name: elevator_runaway
+initial:
+  trim: {altitude_ft: 10000, keas: 250, flaps_deg: 0, gear: up}
+simulation: {duration_s: 120, rate_hz: 100, output_rate_hz: 10}
+inputs:
+  - {channel: elevator_deg, shape: step, start_s: 1.0, amplitude: -10000}
+)", "elevator_runaway.yaml", &err);
+  ASSERT_TRUE(sc) << err.Format();
+  double elevator_min_deg = 0.0;
+  const RunOutcome o = Simulate(*sc, [&](double, const auto&, const auto&, const auto& y, const RowExtras&) {
+    elevator_min_deg = std::fmin(elevator_min_deg, y.elevator_deg);
+  });
+  EXPECT_EQ(o.outcome, Outcome::kLeftModel) << o.message;
+  EXPECT_NE(o.message.find("domain"), std::string::npos) << o.message;
+  EXPECT_DOUBLE_EQ(elevator_min_deg, -23.5);  // the up stop, tables/controls/elevator.yaml
+  EXPECT_LT(o.t_end_s, 60.0);
+}
+
+}  // namespace
