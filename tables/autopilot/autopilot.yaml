@@ -47,6 +47,25 @@ entries:
     value: 5.0
     unit: deg
 
+  - id: flare_bank_fade_height
+    kind: constant
+    doc: Main-gear height below which the flare's bank limit closes in proportion to the height.
+    source: {document: b720b-model-report, section: LOCALIZER}
+    provenance: estimated
+    basis: "25 ft, the last 2-3 s before the contact: the roll loop lags its command by about 1.5 s, and in moderate turbulence a 4 deg correction asked for 3 s out arrived as 5.4 deg of bank at the contact (seed 5 of the matrix)."
+    reference: autoland issue (moderate-turbulence cases of the off-nominal matrix)
+    value: 25.0
+    unit: ft
+  - id: flare_bank_floor
+    kind: constant
+    doc: Least bank limit at the contact (the fade stops here).
+    source: {document: b720b-model-report, section: LOCALIZER}
+    provenance: estimated
+    basis: 1 deg, so the localizer keeps a little authority against a drift in the last feet.
+    reference: autoland issue design value
+    value: 1.0
+    unit: deg
+
   - id: bank_limit_reduction_delay
     kind: constant
     doc: >-
@@ -129,11 +148,11 @@ entries:
     doc: Aileron servo per degree of bank error.
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: "5 deg servo (0.78 deg inboard aileron through .156) per deg of bank error, raised from 1.5: the inboard aileron alone rolls only about 0.3 deg/s per deg at cruise (report C_l_dai with its aeroelastic ratio), so 1.5 left a 14 s bank loop and a heading loop with 50 percent overshoot. Measured with b720 margins at cruise (20,000 ft M .4), flaps 30 (3,000 ft 180 KEAS) and approach (1,500 ft 140 KEAS flaps 50 gear down): phase margin 89/93/102 deg at 0.15/0.35/0.18 rad/s, no phase crossover."
+    basis: "10 deg servo (1.56 deg inboard aileron through .156) per deg of bank error. 1.5 left a 14 s bank loop; 5 (the first tuned value) could not hold the bank in moderate low-altitude turbulence, where rolling gusts of about 5 deg/s rms and side gusts of 9 ft/s rms at 20-50 ft gave 5-8 deg of bank at the contact (off-nominal matrix, seeds 2 and 5); 10 with the 80 deg aileron servo (aileron_servo_limit, aileron_servo_rate_limit) lands seeds 1-5 inside 5 deg. Measured with b720 margins (linear, without the integral and the servo limits) at cruise (20,000 ft M .4), flaps 30 (3,000 ft 180 KEAS) and approach (1,500 ft 140 KEAS flaps 50 gear down): phase margin 85/101/106 deg at 0.28/0.63/0.34 rad/s, no phase crossover, least closed-loop damping 0.12/0.27/0.28."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 5.0
+    value: 10.0
     unit: deg/deg
     min: 0.0
     max: 10.0
@@ -143,11 +162,11 @@ entries:
     doc: Aileron servo per deg/s of roll rate (roll damping).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: "3 deg servo per deg/s of roll rate: lateral closed-loop damping at least 0.10/0.19/0.20 with the roll loop closed; see roll_attitude_gain."
+    basis: "5 deg servo per deg/s of roll rate, raised from 3 with the attitude gain (10) to keep the roll loop's damping; see roll_attitude_gain for the margins."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 3.0
+    value: 5.0
     unit: deg/degps
     min: 0.0
     max: 10.0
@@ -211,7 +230,7 @@ entries:
     doc: Bank command per degree of localizer error (straight gain).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: "10 deg of bank per deg of localizer error (times the altitude desensitization). With the 1.5 deg/deg path damping the linear track loop at 12 nmi from the antenna has wn 0.067 rad/s and damping 1.2. Closed-loop test: from one dot (1,141 ft) 10 nmi out, one 15 ft overshoot, within 10 ft after 140 s."
+    basis: "25 deg of bank per deg of localizer error (times the altitude desensitization), raised from 10: at 10 the track loop had about 0.085 rad/s (0.013 deg of bank per ft off the centreline near the runway), too slow for moderate turbulence, where seeds of the off-nominal matrix touched down 50-170 ft off. With the track damping (4 deg/deg) the linear track loop near the threshold has wn about 0.19 rad/s and damping about 1.5; 12 nmi out (desensitization 1) wn 0.1 rad/s. Closed-loop: the 45 deg intercept from 2 dots at 12 nmi overshoots 0.15 dot; the steady 25 kt crosswind lands 6 ft off."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -242,13 +261,7 @@ entries:
       damping).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: >-
-      Equal to the heading-hold gain. The report assumes heading error provides the path damping; in
-      a steady crosswind the heading differs from the track by the crab angle, so a heading term
-      is balanced only by a standing beam error (measured: 0.8 dot at 15 kt, the mode deactivating
-      at 766 s; no capture at 20 kt). The ground track's error is zero on the centreline whatever
-      the wind, so the aircraft tracks it and the crab is what it ends with. In calm air track and
-      heading differ only by the sideslip, and the loop is the one tuned before.
+    basis: "4 deg of bank per deg of ground-track error from the runway course. Track, not heading: the report assumes heading error provides the path damping, but in a steady crosswind the heading differs from the track by the crab, so a heading term is balanced only by a standing beam error (measured with heading: 0.8 dot at 15 kt and the mode deactivating at 766 s; no capture at 20 kt). The track's error is zero on the centreline whatever the wind, and the crab is what the aircraft ends with. 4 (raised from the heading-hold gain's 1.5 with loc_gain) damps the faster track loop (damping about 1.5 near the runway)."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -502,6 +515,18 @@ entries:
     min: 1.0
     max: 120.0
 
+  - id: aileron_servo_rate_limit
+    kind: constant
+    doc: Autopilot aileron servo rate limit (the roll channel; servo_rate_limit holds the other two).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: "80 deg/s, about 12.5 deg/s of inboard aileron through the tab gearings. At 40 deg/s (6 deg/s of aileron) the roll loop in moderate low-altitude turbulence was rate-limited: the servo swung +35 to -46 deg in 2 s and the bank oscillated +-7 deg at touchdown."
+    reference: autoland issue (moderate-turbulence cases of the off-nominal matrix)
+    value: 80.0
+    unit: deg/s
+    min: 1.0
+    max: 400.0
+
   - id: servo_rate_limit
     kind: constant
     doc: Autopilot servo rate limit.
@@ -539,16 +564,14 @@ entries:
       altitude).
     source: {document: b720b-model-report, section: LOCALIZER, figure: 65}
     provenance: estimated
-    basis: >-
-      Gain = h/1500 clipped to [0.25, 1]: the localizer's angular sensitivity per foot grows as range
-      shrinks, which on a 3 deg glide path is proportional to height.
+    basis: "Gain = h/1500 from 1500 ft down to 750 ft, held at 0.5 below: the localizer's angular sensitivity per foot grows as the range to its antenna shrinks, which on a 3 deg glide path is about proportional to height. The first floor, 0.25 below 375 ft, left the track loop with 0.01 deg of bank per ft in the last 200 ft, and moderate turbulence drifted the aircraft 30 ft off in the flare (matrix seed 5); with 0.5 the gain per foot near the threshold is about 1.8 times that at 1,500 ft."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
     output: {name: gain, unit: "1"}
     axes:
       - {name: h, unit: ft, breakpoints: [0.0, 200.0, 500.0, 1000.0, 1500.0, 2500.0], extrapolation: clamp}
-    data: [0.25, 0.25, 0.333333, 0.666667, 1.0, 1.0]
+    data: [0.5, 0.5, 0.5, 0.666667, 1.0, 1.0]
 
   - id: servo_time_constant
     kind: constant
@@ -636,3 +659,25 @@ entries:
     min: 0.0
     max: 17.0
     unit: deg
+  - id: flare_heading_gain
+    kind: constant
+    doc: Rudder servo per degree of heading change from the flare's start (the yaw channel's heading hold in the flare).
+    source: {document: b720b-model-report, figure: 67}
+    provenance: estimated
+    basis: "8 deg of servo (1.8 deg of rudder) per deg. The report's yaw channel is a washed-out yaw damper; in moderate low-altitude turbulence the heading swung +-6 deg in the flare and the track followed it off the centreline (matrix seeds 3 and 5: 53 and 84 ft off). Holding the flare-entry heading keeps the crab of a steady crosswind (no decrab: that is the pilot's, pilot.decrab)."
+    reference: autoland issue (moderate-turbulence cases of the off-nominal matrix)
+    value: 8.0
+    min: 0.0
+    max: 20.0
+    unit: deg/deg
+  - id: sideslip_gain
+    kind: constant
+    doc: Rudder servo per degree of sideslip in glide-slope track and the flare.
+    source: {document: b720b-model-report, figure: 67}
+    provenance: estimated
+    basis: "6 deg of servo (1.3 deg of rudder) per deg of sideslip. The report's yaw channel is a washed-out yaw damper and leaves a steady sideslip alone; in moderate low-altitude turbulence gusts held 3-5 deg of sideslip for several seconds in the flare, and its rolling moment (the swept wing's dihedral effect) took the aileron the bank command needed."
+    reference: autoland issue (moderate-turbulence cases of the off-nominal matrix)
+    value: 6.0
+    min: 0.0
+    max: 20.0
+    unit: deg/deg

@@ -44,6 +44,16 @@ TEST(AutopilotCheckPoints, BankLimitFlare) {
   ExpectClose(kBankLimitFlareDeg, 5.0);
 }
 
+TEST(AutopilotCheckPoints, FlareBankFadeHeight) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlareBankFadeHeightFt, 25.0);
+}
+
+TEST(AutopilotCheckPoints, FlareBankFloor) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlareBankFloorDeg, 1.0);
+}
+
 TEST(AutopilotCheckPoints, BankLimitReductionDelay) {
   using namespace b720::tables::autopilot;
   ExpectClose(kBankLimitReductionDelayS, 60.0);
@@ -76,12 +86,12 @@ TEST(AutopilotCheckPoints, PitchCommandRate) {
 
 TEST(AutopilotCheckPoints, RollAttitudeGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kRollAttitudeGainDegPerDeg, 5.0);
+  ExpectClose(kRollAttitudeGainDegPerDeg, 10.0);
 }
 
 TEST(AutopilotCheckPoints, RollRateGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kRollRateGainDegPerDegps, 3.0);
+  ExpectClose(kRollRateGainDegPerDegps, 5.0);
 }
 
 TEST(AutopilotCheckPoints, RollIntegratorGain) {
@@ -204,6 +214,11 @@ TEST(AutopilotCheckPoints, AileronServoLimit) {
   ExpectClose(kAileronServoLimitDeg, 80.0);
 }
 
+TEST(AutopilotCheckPoints, AileronServoRateLimit) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kAileronServoRateLimitDegps, 80.0);
+}
+
 TEST(AutopilotCheckPoints, ServoRateLimit) {
   using namespace b720::tables::autopilot;
   ExpectClose(kServoRateLimitDegps, 40.0);
@@ -216,18 +231,18 @@ TEST(AutopilotCheckPoints, GlideslopeCaptureHysteresis) {
 
 TEST(AutopilotCheckPoints, LocDesensitization) {
   using namespace b720::tables::autopilot;
-  ExpectClose(LocDesensitization(0.0), 0.25);
-  ExpectClose(LocDesensitization(200.0), 0.25);
-  ExpectClose(LocDesensitization(500.0), 0.333333);
+  ExpectClose(LocDesensitization(0.0), 0.5);
+  ExpectClose(LocDesensitization(200.0), 0.5);
+  ExpectClose(LocDesensitization(500.0), 0.5);
   ExpectClose(LocDesensitization(1000.0), 0.666667);
   ExpectClose(LocDesensitization(1500.0), 1.0);
   ExpectClose(LocDesensitization(2500.0), 1.0);
-  ExpectClose(LocDesensitization(100.0), 0.25);
-  ExpectClose(LocDesensitization(350.0), 0.2916665);
-  ExpectClose(LocDesensitization(750.0), 0.5);
+  ExpectClose(LocDesensitization(100.0), 0.5);
+  ExpectClose(LocDesensitization(350.0), 0.5);
+  ExpectClose(LocDesensitization(750.0), 0.5833335);
   ExpectClose(LocDesensitization(1250.0), 0.8333335);
   ExpectClose(LocDesensitization(2000.0), 1.0);
-  ExpectClose(LocDesensitization(-625.0), 0.25);
+  ExpectClose(LocDesensitization(-625.0), 0.5);
   ExpectClose(LocDesensitization(3125.0), 1.0);
 }
 
@@ -264,4 +279,14 @@ TEST(AutopilotCheckPoints, GoAroundIntegratorGain) {
 TEST(AutopilotCheckPoints, GoAroundIntegratorLimit) {
   using namespace b720::tables::autopilot;
   ExpectClose(kGoAroundIntegratorLimitDeg, 6.0);
+}
+
+TEST(AutopilotCheckPoints, FlareHeadingGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlareHeadingGainDegPerDeg, 8.0);
+}
+
+TEST(AutopilotCheckPoints, SideslipGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kSideslipGainDegPerDeg, 6.0);
 }

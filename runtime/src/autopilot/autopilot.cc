@@ -58,7 +58,11 @@ std::string Autopilot::GoAround(const Sensors& s) {
 
 double Autopilot::bank_limit_deg() const {
   if (roll_mode_ == RollMode::kLocalizer) {
-    if (pitch_mode_ == PitchMode::kFlare) return t::kBankLimitFlareDeg;
+    if (pitch_mode_ == PitchMode::kFlare) {
+      // Near the runway the limit closes in with the main-gear height: wings level at the contact.
+      const double fade = std::fmin(1.0, std::fmax(t::kFlareBankFloorDeg / t::kBankLimitFlareDeg, h_radio_ft_ / t::kFlareBankFadeHeightFt));
+      return t::kBankLimitFlareDeg * fade;
+    }
     return bank_limit_reduced_ ? t::kBankLimitGlideslopeDeg : t::kBankLimitLocalizerDeg;
   }
   return t::kBankLimitAttitudeDeg;
@@ -102,6 +106,7 @@ void Autopilot::EnterPitch(PitchMode m, const Sensors& s) {
       if (t_gs_ < 0.0) t_gs_ = s.t_s;
       break;
     case PitchMode::kFlare:
+      flare_psi_deg_ = s.psi_deg;
       flare_h0_ = s.h_radio_ft;
       theta_base_ = s.theta_deg;
       t_flare_ = s.t_s;
@@ -201,6 +206,7 @@ void Autopilot::UpdateModes(const Sensors& s) {
 }
 
 ServoCommands Autopilot::Update(const Sensors& s, double dt) {
+  h_radio_ft_ = s.h_radio_ft;
   UpdateModes(s);
   ServoCommands c;
   // Pitch channel (Figure 66).
@@ -293,6 +299,12 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     r_lowpass_ += (s.r_degps - r_lowpass_) * dt / t::kYawRateWashoutS;
     c.rudder_deg = t::kYawDamperGainDegPerDegps * (s.r_degps - r_lowpass_);
     if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) c.rudder_deg -= t::kRollToYawCrossfeedDegPerDeg * phi_cmd_;
+    // In the flare the yaw channel also holds the heading it had at the flare's start (the crab):
+    // gusts then yaw the aircraft less, and its track wanders less in the last seconds.
+    if (pitch_mode_ == PitchMode::kFlare) c.rudder_deg += t::kFlareHeadingGainDegPerDeg * std::remainder(s.psi_deg - flare_psi_deg_, 360.0);
+    // On the glide slope and in the flare the yaw channel also works the sideslip off: + sideslip
+    // (nose left of the air path) asks for nose-right rudder.
+    if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) c.rudder_deg -= t::kSideslipGainDegPerDeg * s.beta_deg;
   }
   return c;
 }

@@ -47,9 +47,9 @@ double StopAccel(double pos, double rate, double lo, double hi) noexcept {
   return over == 0.0 ? 0.0 : -ta::kSurfaceStopStiffnessPerS2 * over - ta::kSurfaceStopDampingPerS * rate;
 }
 
-double ServoRate(double pos, double cmd, double limit_deg = tp::kServoLimitDeg) noexcept {
+double ServoRate(double pos, double cmd, double limit_deg = tp::kServoLimitDeg, double rate_limit_degps = tp::kServoRateLimitDegps) noexcept {
   const double c = ClampTo(cmd, -limit_deg, limit_deg);
-  return ClampTo((c - pos) / tp::kServoTimeConstantS, -tp::kServoRateLimitDegps, tp::kServoRateLimitDegps);
+  return ClampTo((c - pos) / tp::kServoTimeConstantS, -rate_limit_degps, rate_limit_degps);
 }
 
 }  // namespace
@@ -118,7 +118,7 @@ void SurfaceDerivatives(const StateVector& x, const Controls& u, const FlightCon
   d[kRudder] = (dr_cmd - x[kRudder]) / tc::kRudderPcuTimeConstantS;
 
   d[kServoElevator] = ServoRate(x[kServoElevator], u.servo_elevator_cmd_deg);
-  d[kServoAileron] = ServoRate(x[kServoAileron], u.servo_aileron_cmd_deg, tp::kAileronServoLimitDeg);
+  d[kServoAileron] = ServoRate(x[kServoAileron], u.servo_aileron_cmd_deg, tp::kAileronServoLimitDeg, tp::kAileronServoRateLimitDegps);
   d[kServoRudder] = ServoRate(x[kServoRudder], u.servo_rudder_cmd_deg);
 }
 

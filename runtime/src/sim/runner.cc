@@ -149,7 +149,7 @@ class Crew {
     const double track_deg = RadToDeg(std::atan2(v_ned.y, v_ned.x));
     return autopilot::Sensors{t, RadToDeg(x[kTheta]), RadToDeg(x[kPhi]), RadToDeg(x[kPsi]), RadToDeg(x[kP]), RadToDeg(x[kQ]),
                               RadToDeg(x[kR]), x[kH], y.h_gear_ft, y.h_dot_fps, x[kServoElevator], il,
-                              std::remainder(track_deg - sc_.runway.heading_deg, 360.0)};
+                              std::remainder(track_deg - sc_.runway.heading_deg, 360.0), RadToDeg(x[kBeta])};
   }
 
   /// Once per step, before integrating it: events, autopilot, pilot.

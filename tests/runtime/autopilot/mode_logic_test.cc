@@ -4,9 +4,12 @@
 
 #include "b720/autopilot/mode_logic.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "b720/autopilot/autopilot.h"
+#include "b720/tables/autopilot/autopilot.h"
 
 namespace {
 
@@ -222,11 +225,24 @@ TEST(AutopilotModesTest, GoAroundPitchesUpWingsLevelWithEverySelectorOff) {
   EXPECT_FALSE(ap.selection().localizer || ap.selection().gs_man || ap.selection().gs_auto || ap.selection().alt_hold);
   EXPECT_TRUE(ap.selection().manual);  // the report's heading hold
   EXPECT_DOUBLE_EQ(ap.go_around_t(), 1.0);
-  // 2 deg/s from 0 to 12 deg: 6 s of rotation.
-  for (int i = 0; i < 300; ++i) ap.Update(s, 0.01);
-  EXPECT_NEAR(ap.theta_cmd_deg(), 6.0, 1e-9);
-  for (int i = 0; i < 600; ++i) ap.Update(s, 0.01);
-  EXPECT_NEAR(ap.theta_cmd_deg(), 12.0, 1e-9);
+  // The attitude follows the command exactly here, so the integral stays near zero: the command
+  // rotates at the go-around rate to the go-around attitude.
+  namespace t = b720::tables::autopilot;
+  const double ramp_s = t::kGoAroundPitchDeg / t::kGoAroundPitchRateDegps;
+  for (int i = 0; i < static_cast<int>(std::lround(50.0 * ramp_s)); ++i) {
+    ap.Update(s, 0.01);
+    s.theta_deg = ap.theta_cmd_deg();
+  }
+  EXPECT_NEAR(ap.theta_cmd_deg(), 0.5 * t::kGoAroundPitchDeg, 0.05);
+  for (int i = 0; i < static_cast<int>(std::lround(100.0 * ramp_s)); ++i) {
+    ap.Update(s, 0.01);
+    s.theta_deg = ap.theta_cmd_deg();
+  }
+  EXPECT_NEAR(ap.theta_cmd_deg(), t::kGoAroundPitchDeg, 0.05);
+  // Held 3 deg low (go-around thrust's pitch-up, reversed here), the integral raises the command.
+  s.theta_deg = t::kGoAroundPitchDeg - 3.0;
+  for (int i = 0; i < 100; ++i) ap.Update(s, 0.01);
+  EXPECT_GT(ap.theta_cmd_deg(), t::kGoAroundPitchDeg + 0.5);
   EXPECT_NEAR(ap.phi_cmd_deg(), 0.0, 1e-3);  // heading held at 10 deg: wings level
   // The inner marker during the climb does nothing.
   s.ils.last_marker_passed = b720::ils::Marker::kInner;

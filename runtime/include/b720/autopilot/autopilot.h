@@ -27,6 +27,7 @@ struct Sensors {
   /// Ground track minus the runway course, wrapped to +-180 (the localizer's path damping: in a
   /// crosswind the heading differs from it by the crab, the track does not).
   double track_error_deg = 0.0;
+  double beta_deg = 0.0;  ///< sideslip (sideslip vane), + nose left of the air path
 };
 
 struct ServoCommands {
@@ -101,7 +102,8 @@ class Autopilot {
   double last_gs_error_ = 0.0;
   bool have_last_gs_ = false;
   bool bank_limit_reduced_ = false;
-  double flare_h0_ = 0.0, flare_h_cmd_ = 0.0;
+  double flare_h0_ = 0.0, flare_h_cmd_ = 0.0, flare_psi_deg_ = 0.0;
+  double h_radio_ft_ = 0.0;  ///< the last sensed main-gear height (the flare's bank limit)
   double t_gs_ = -1.0, t_flare_ = -1.0, t_loc_ = -1.0, t_ga_ = -1.0;
   std::vector<ModeEvent> events_;
 };

@@ -18,7 +18,7 @@ namespace b720::tables::autopilot {
 namespace detail_autopilot {
 inline constexpr double kLocDesensitizationAxis0[6] = {0.0, 200.0, 500.0, 1000.0, 1500.0, 2500.0};
 inline constexpr double kLocDesensitizationData[6] = {
-    0.25, 0.25, 0.333333, 0.666667, 1.0, 1.0,
+    0.5, 0.5, 0.5, 0.666667, 1.0, 1.0,
 };
 }  // namespace detail_autopilot
 
@@ -41,6 +41,14 @@ inline constexpr double kBankLimitGlideslopeDeg = 17.0;
 /// Bank command limit in LOCALIZER once the flare has engaged. [deg]
 /// Section LOCALIZER (estimated)
 inline constexpr double kBankLimitFlareDeg = 5.0;
+
+/// Main-gear height below which the flare's bank limit closes in proportion to the height. [ft]
+/// Section LOCALIZER (estimated)
+inline constexpr double kFlareBankFadeHeightFt = 25.0;
+
+/// Least bank limit at the contact (the fade stops here). [deg]
+/// Section LOCALIZER (estimated)
+inline constexpr double kFlareBankFloorDeg = 1.0;
 
 /// Time after GS track engagement at which the LOCALIZER bank limit drops to 17 deg. [s]
 /// Section LOCALIZER; Text 60 seconds after glide slope track mode is engaged (report)
@@ -68,11 +76,11 @@ inline constexpr double kPitchCommandRateDegps = 1.0;
 
 /// Aileron servo per degree of bank error. [deg/deg]
 /// Figure 65 (estimated)
-inline constexpr double kRollAttitudeGainDegPerDeg = 5.0;
+inline constexpr double kRollAttitudeGainDegPerDeg = 10.0;
 
 /// Aileron servo per deg/s of roll rate (roll damping). [deg/degps]
 /// Figure 65 (estimated)
-inline constexpr double kRollRateGainDegPerDegps = 3.0;
+inline constexpr double kRollRateGainDegPerDegps = 5.0;
 
 /// Aileron servo per degree-second of bank error (the roll loop's integral). [deg/(deg*s)]
 /// Figure 65 (estimated)
@@ -170,6 +178,10 @@ inline constexpr double kServoLimitDeg = 40.0;
 /// Figure 65 (estimated)
 inline constexpr double kAileronServoLimitDeg = 80.0;
 
+/// Autopilot aileron servo rate limit (the roll channel; servo_rate_limit holds the other two). [deg/s]
+/// Figure 65 (estimated)
+inline constexpr double kAileronServoRateLimitDegps = 80.0;
+
 /// Autopilot servo rate limit. [deg/s]
 /// Figure 65 (estimated)
 inline constexpr double kServoRateLimitDegps = 40.0;
@@ -221,5 +233,13 @@ inline constexpr double kGoAroundIntegratorGainPerS = 0.3;
 /// Largest correction the go-around integral may make to the pitch command. [deg]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
 inline constexpr double kGoAroundIntegratorLimitDeg = 6.0;
+
+/// Rudder servo per degree of heading change from the flare's start (the yaw channel's heading hold in the flare). [deg/deg]
+/// Figure 67 (estimated)
+inline constexpr double kFlareHeadingGainDegPerDeg = 8.0;
+
+/// Rudder servo per degree of sideslip in glide-slope track and the flare. [deg/deg]
+/// Figure 67 (estimated)
+inline constexpr double kSideslipGainDegPerDeg = 6.0;
 
 }  // namespace b720::tables::autopilot
