@@ -39,6 +39,12 @@ add_test(NAME cli_exit_status
          COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/cli/test_exit_status.py)
 set_tests_properties(cli_exit_status PROPERTIES ENVIRONMENT "B720_BIN=$<TARGET_FILE:b720>")
 
+# The run plotter and the autopilot-matrix table on synthetic runs (tools/plot_run.py,
+# tools/autopilot_matrix.py). The plot tests skip without python3-matplotlib, which
+# tools/install_deps.sh installs.
+add_test(NAME tools_pytest
+         COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/tools)
+
 add_test(NAME cli_coeff_runs COMMAND b720 coeff cl_basic alpha=4 flap=30)
 set_tests_properties(cli_coeff_runs PROPERTIES PASS_REGULAR_EXPRESSION "^cl_basic = 0.93 \\[1\\]")
 add_test(NAME cli_data_runs COMMAND b720 data)
