@@ -123,11 +123,9 @@ entries:
     doc: Main-gear height below which the pilot decrabs (default of pilot.decrab.height_ft).
     source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
     provenance: estimated
-    basis: >-
-      Airline crosswind technique: the crab is held to the flare and taken out with rudder in the
-      last seconds, wing down into the wind to hold the track; 50 ft is about 4 s before touchdown.
+    basis: "Airline crosswind technique: the crab is held into the flare and kicked out with rudder just before the contact, wing down into the wind to hold the track. 20 ft is about 3.5 s before touchdown. From 50 ft (7 s) the slip held for longer than the wheel could balance: in 25 kt across, 5 deg of sideslip rolled the aircraft 5 deg the wrong way against the full 60 deg wheel then allowed, and it touched down 76 ft off the centreline. From 20 ft the crab comes down from 11 to about 5 deg."
     reference: scenario-pilot design value (FAA-H-8083-3 crosswind landing, crab-then-decrab)
-    value: 50.0
+    value: 20.0
     min: 0.0
     max: 500.0
     unit: ft
@@ -180,9 +178,9 @@ entries:
     doc: Wheel per degree of bank error during the decrab.
     source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
     provenance: estimated
-    basis: 6 deg of wheel per deg, about the autopilot's roll loop (5 deg of servo per deg) seen at the wheel.
+    basis: "15 deg of wheel per deg of bank error: with 6 the wheel lagged the sideslip's rolling moment and the bank went 5.6 deg the wrong way (away from the wind) at the contact; with 15 it stays within 2.6 deg."
     reference: scenario-pilot design value; tables/autopilot/autopilot.yaml roll_attitude_gain
-    value: 6.0
+    value: 15.0
     min: 0.0
     max: 30.0
     unit: deg/deg
@@ -191,9 +189,9 @@ entries:
     doc: Wheel per deg/s of roll rate during the decrab.
     source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
     provenance: estimated
-    basis: 4 deg of wheel per deg/s damps the roll loop as the autopilot's 3 deg of servo per deg/s does.
+    basis: "6 deg of wheel per deg/s of roll rate, damping the faster roll loop of decrab_roll_gain."
     reference: scenario-pilot design value; tables/autopilot/autopilot.yaml roll_rate_gain
-    value: 4.0
+    value: 6.0
     min: 0.0
     max: 30.0
     unit: deg/degps
@@ -202,9 +200,9 @@ entries:
     doc: Most wheel the pilot uses in the decrab.
     source: {document: b720b-model-report, section: "LATERAL CONTROL SYSTEM"}
     provenance: estimated
-    basis: 60 deg, about half the wheel's throw; holding 5 deg of bank in a 25 kt crosswind needs far less.
+    basis: "The whole wheel, 120 deg: the swept wing's dihedral effect at 5-6 deg of sideslip with flaps 50 needs 13-14 deg of aileron and the spoilers (wheel 60-70 deg) just to hold the wings level."
     reference: scenario-pilot design value
-    value: 60.0
+    value: 120.0
     min: 0.0
     max: 120.0
     unit: deg

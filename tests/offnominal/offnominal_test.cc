@@ -157,6 +157,14 @@ TEST_P(MatrixTest, LandsInsideTheCriteria) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, MatrixTest, ::testing::ValuesIn(Cases()), [](const auto& info) { return info.param.name; });
 
+/// The first log line starting with `what`, or -1.
+double FirstTime(const RunOutcome& o, const std::string& what) {
+  for (const auto& e : o.mode_events) {
+    if (e.what.rfind(what, 0) == 0) return e.t_s;
+  }
+  return -1.0;
+}
+
 const Case& Named(const std::string& name) {
   for (const Case& c : Cases()) {
     if (c.name == name) return c;
@@ -204,6 +212,49 @@ TEST(MatrixDetailTest, GoAroundClimbsWithoutStallOrEnvelopeEvent) {
   EXPECT_LT(alpha_max_deg, 10.0);         // inside the data, far from the stall
   EXPECT_NEAR(f.rows.back().h_ft, 2600.0, 200.0);  // levelled in ALT HOLD
   for (const auto& e : f.out.envelope_events) EXPECT_LT(e.t_s, t_ga) << e.variable << " at " << e.t_s;
+}
+
+// The scenario pilot's decrab in a 25 kt crosswind: the nose comes toward the runway heading with
+// the rudder, the wheel holds the wings against the sideslip, and the touchdown stays in the box.
+TEST(MatrixDetailTest, DecrabAlignsTheNoseAndHoldsTheTrack) {
+  Case c = Named("crosswind_25");
+  const auto wind = c.change;
+  c.change = [wind](YAML::Node& s) {
+    wind(s);
+    s["pilot"]["decrab"] = Event("{}");  // the YAML height, 20 ft
+  };
+  c.name = "crosswind_25_decrab";
+  const Flown f = Fly(c);
+  ASSERT_TRUE(f.out.touchdown) << f.out.message;
+  const Touchdown& t = *f.out.touchdown;
+  EXPECT_EQ(f.out.outcome, Outcome::kLanded) << f.out.message;
+  // 11 deg of crab without the decrab; from 20 ft the rudder takes out more than half of it (the
+  // sideslip it leaves rolls the aircraft away from the wind as fast as the wheel can hold it).
+  EXPECT_LT(std::fabs(t.crab_deg), 5.5);
+  EXPECT_LE(std::fabs(t.bank_deg), 5.0);
+  EXPECT_LE(std::fabs(t.lateral_offset_ft), 27.0);
+  EXPECT_GT(FirstTime(f.out, "pilot: decrab"), 0.0);
+}
+
+// The decision-height rule: on the beams the pilot continues; off them, goes around.
+TEST(MatrixDetailTest, DecisionHeightContinuesOnTheBeamsAndGoesAroundOffThem) {
+  Case on = Named("calm");
+  on.change = [](YAML::Node& s) { s["pilot"]["decision_height"] = Event("{height_ft: 200}"); };
+  on.name = "decision_height_on_beams";
+  const Flown a = Fly(on);
+  EXPECT_EQ(a.out.outcome, Outcome::kLanded) << a.out.message;
+  EXPECT_GT(FirstTime(a.out, "pilot: decision height"), 0.0);
+  EXPECT_LT(a.out.t_go_around_s, 0.0);
+  // Limits the calm approach cannot meet (0 dots: no deviation at all) make the pilot go around.
+  Case off = on;
+  off.name = "decision_height_off_beams";
+  off.change = [](YAML::Node& s) {
+    s["pilot"]["decision_height"] = Event("{height_ft: 200, glideslope_dots: 0.0, localizer_dots: 0.0}");
+    s["simulation"]["duration_s"] = 1000;
+  };
+  const Flown b = Fly(off);
+  EXPECT_EQ(b.out.outcome, Outcome::kNoTouchdown) << b.out.message;
+  EXPECT_GT(b.out.t_go_around_s, 0.0);
 }
 
 // A 10,000 deg elevator step in direct mode: the elevator stops at its travel (the CSV shows

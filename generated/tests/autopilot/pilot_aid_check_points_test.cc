@@ -71,7 +71,7 @@ TEST(PilotAidCheckPoints, DescentLevelBand) {
 
 TEST(PilotAidCheckPoints, DecrabHeight) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kDecrabHeightFt, 50.0);
+  ExpectClose(kDecrabHeightFt, 20.0);
 }
 
 TEST(PilotAidCheckPoints, DecrabHeadingGain) {
@@ -96,17 +96,17 @@ TEST(PilotAidCheckPoints, DecrabBankLimit) {
 
 TEST(PilotAidCheckPoints, DecrabRollGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kDecrabRollGainDegPerDeg, 6.0);
+  ExpectClose(kDecrabRollGainDegPerDeg, 15.0);
 }
 
 TEST(PilotAidCheckPoints, DecrabRollRateGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kDecrabRollRateGainDegPerDegps, 4.0);
+  ExpectClose(kDecrabRollRateGainDegPerDegps, 6.0);
 }
 
 TEST(PilotAidCheckPoints, DecrabWheelLimit) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kDecrabWheelLimitDeg, 60.0);
+  ExpectClose(kDecrabWheelLimitDeg, 120.0);
 }
 
 TEST(PilotAidCheckPoints, DescentCaptureGain) {

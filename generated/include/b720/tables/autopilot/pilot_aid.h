@@ -60,7 +60,7 @@ inline constexpr double kDescentLevelBandFt = 20.0;
 
 /// Main-gear height below which the pilot decrabs (default of pilot.decrab.height_ft). [ft]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
-inline constexpr double kDecrabHeightFt = 50.0;
+inline constexpr double kDecrabHeightFt = 20.0;
 
 /// Rudder per degree of heading error from the runway course during the decrab (+ rudder yaws the nose left). [deg/deg]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
@@ -80,15 +80,15 @@ inline constexpr double kDecrabBankLimitDeg = 5.0;
 
 /// Wheel per degree of bank error during the decrab. [deg/deg]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
-inline constexpr double kDecrabRollGainDegPerDeg = 6.0;
+inline constexpr double kDecrabRollGainDegPerDeg = 15.0;
 
 /// Wheel per deg/s of roll rate during the decrab. [deg/degps]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
-inline constexpr double kDecrabRollRateGainDegPerDegps = 4.0;
+inline constexpr double kDecrabRollRateGainDegPerDegps = 6.0;
 
 /// Most wheel the pilot uses in the decrab. [deg]
 /// Section LATERAL CONTROL SYSTEM (estimated)
-inline constexpr double kDecrabWheelLimitDeg = 60.0;
+inline constexpr double kDecrabWheelLimitDeg = 120.0;
 
 /// Sink the pilot allows per foot above the descent's end altitude (the level-off's anticipation). [1/s]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)

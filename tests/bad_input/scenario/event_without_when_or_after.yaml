@@ -1,0 +1,5 @@
+initial:
+  trim: {altitude_ft: 3000, keas: 180, flaps_deg: 30}
+simulation: {controls: cockpit, duration_s: 60}
+events:
+  - do: [{flaps_deg: 30}]

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// Scenario events fire on crossing (a condition already true when armed waits to become true
+// again), times fire when reached, and `after` chains an event to a named earlier one.
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "b720/sim/runner.h"
+#include "b720/sim/scenario.h"
+
+namespace {
+
+using namespace b720::sim;
+
+// Cruise at 20,000 ft, descending: a gentle nose-down elevator step in direct mode.
+RunOutcome FlyWith(const std::string& events) {
+  ScenarioError err;
+  const auto sc = LoadScenarioText(R"(name: events
+initial:
+  trim: {altitude_ft: 20000, mach: 0.4}
+simulation: {duration_s: 60, rate_hz: 50, output_rate_hz: 10}
+inputs:
+  - {channel: elevator_deg, shape: step, start_s: 1.0, amplitude: 0.5}
+events:
+)" + events,
+                                   "events.yaml", &err);
+  EXPECT_TRUE(sc) << err.Format();
+  return sc ? Simulate(*sc, nullptr) : RunOutcome{};
+}
+
+double FirstTime(const RunOutcome& o, const std::string& what) {
+  for (const auto& e : o.mode_events) {
+    if (e.what == what) return e.t_s;
+  }
+  return -1.0;
+}
+
+TEST(EventsTest, AConditionTrueAtTheStartDoesNotFireThere) {
+  // From 20,000 ft (descending): above 19,000 holds at t = 0 but is never crossed; below 19,990 is.
+  const RunOutcome o = FlyWith("  - when: {altitude_above_ft: 19000}\n    do: [{flaps_deg: 10}]\n"
+                               "  - when: {altitude_below_ft: 19990}\n    do: [{flaps_deg: 20}]\n");
+  EXPECT_LT(FirstTime(o, "flaps 10"), 0.0);
+  const double t20 = FirstTime(o, "flaps 20");
+  EXPECT_GT(t20, 1.0);  // only once the descent has begun
+}
+
+TEST(EventsTest, ATimeOfZeroFiresAtTheStart) {
+  const RunOutcome o = FlyWith("  - when: {t_s: 0}\n    do: [{flaps_deg: 10}]\n");
+  EXPECT_DOUBLE_EQ(FirstTime(o, "flaps 10"), 0.0);
+}
+
+TEST(EventsTest, AfterChainsWithADelay) {
+  const RunOutcome o = FlyWith("  - name: first\n    when: {t_s: 5}\n    do: [{flaps_deg: 10}]\n"
+                               "  - after: {event: first, delay_s: 3}\n    do: [{flaps_deg: 20}]\n"
+                               "  - after: first\n    when: {altitude_above_ft: 19000}\n    do: [{flaps_deg: 30}]\n");
+  EXPECT_NEAR(FirstTime(o, "flaps 10"), 5.0, 1e-9);
+  EXPECT_NEAR(FirstTime(o, "flaps 20"), 8.0, 1e-9);
+  EXPECT_LT(FirstTime(o, "flaps 30"), 0.0);  // armed while already above 19,000 ft: no crossing
+}
+
+TEST(EventsTest, AChainedEventWaitsForItsPredecessor) {
+  // The predecessor never fires (a time after the run), so neither does the follower.
+  const RunOutcome o = FlyWith("  - name: never\n    when: {altitude_above_ft: 30000}\n    do: [{flaps_deg: 10}]\n"
+                               "  - after: never\n    do: [{flaps_deg: 20}]\n");
+  EXPECT_LT(FirstTime(o, "flaps 10"), 0.0);
+  EXPECT_LT(FirstTime(o, "flaps 20"), 0.0);
+}
+
+}  // namespace
