@@ -681,3 +681,25 @@ entries:
     min: 0.0
     max: 20.0
     unit: deg/deg
+  - id: flare_max_sink
+    kind: constant
+    doc: Largest sink rate the flare law commands (the exponential's rate is held to it).
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: "12 ft/s, the 3 deg glide path's sink at 140 KEAS: the flare never asks for a steeper descent than the approach. Without it, a flare that an updraft started at 133 ft (climbing, two dots high; matrix seed 15 of a wider sample) asked for 15 ft/s at once, the aircraft dived to 30 ft/s, ballooned and struck the runway at 21 ft/s."
+    reference: autoland issue (moderate-turbulence sample); tables/autopilot/ils.yaml glideslope_angle
+    value: 12.0
+    min: 1.0
+    max: 30.0
+    unit: fps
+  - id: flare_pitch_down_limit
+    kind: constant
+    doc: Most the flare may lower the pitch command below the attitude it started at.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: "2 deg. A flare starting above its exponential (an updraft at the inner marker, matrix seed 15 of a wider sample: 133 ft, climbing) otherwise commanded 5 deg nose down from the height error alone, the sink reached 30 ft/s and the recovery ballooned and struck at 20 ft/s."
+    reference: autoland issue (moderate-turbulence sample)
+    value: 2.0
+    min: 0.0
+    max: 17.0
+    unit: deg

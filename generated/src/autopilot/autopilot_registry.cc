@@ -224,6 +224,14 @@ constexpr RegistryEntry kEntries[] = {
      "Figure 67", "tables/autopilot/autopilot.yaml", "Rudder servo per degree of sideslip in glide-slope track and the flare.",
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kSideslipGainDegPerDeg; }},
+    {"flare_max_sink", "constant", "b720::tables::autopilot::kFlareMaxSinkFps", "fps", "estimated",
+     "Section FLARE MODE", "tables/autopilot/autopilot.yaml", "Largest sink rate the flare law commands (the exponential's rate is held to it).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kFlareMaxSinkFps; }},
+    {"flare_pitch_down_limit", "constant", "b720::tables::autopilot::kFlarePitchDownLimitDeg", "deg", "estimated",
+     "Section FLARE MODE", "tables/autopilot/autopilot.yaml", "Most the flare may lower the pitch command below the attitude it started at.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kFlarePitchDownLimitDeg; }},
 };
 
 }  // namespace

@@ -290,3 +290,13 @@ TEST(AutopilotCheckPoints, SideslipGain) {
   using namespace b720::tables::autopilot;
   ExpectClose(kSideslipGainDegPerDeg, 6.0);
 }
+
+TEST(AutopilotCheckPoints, FlareMaxSink) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlareMaxSinkFps, 12.0);
+}
+
+TEST(AutopilotCheckPoints, FlarePitchDownLimit) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlarePitchDownLimitDeg, 2.0);
+}

@@ -247,8 +247,12 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         const double hf = t::kFlareFinalAltitudeFt, tau = t::kFlareTimeConstantS;
         flare_h_cmd_ = hf + (flare_h0_ - hf) * std::exp(-tf / tau);
         const double h_e = flare_h_cmd_ - s.h_radio_ft;
-        const double sink_cmd = -(s.h_radio_ft - hf) / tau;
+        // The exponential's own rate at this height, but never a steeper descent than the glide
+        // path's: a flare that starts high (a gust at the inner marker) must not dive to the curve.
+        const double sink_cmd = -std::fmin((s.h_radio_ft - hf) / tau, t::kFlareMaxSinkFps);
         theta_cmd_ = theta_base_ + t::kFlareGainDegPerFt * h_e + t::kFlareRateGainDegPerFps * (sink_cmd - s.h_dot_fps);
+        // The flare raises the nose; it may lower it only a little below where it started.
+        theta_cmd_ = std::fmax(theta_cmd_, theta_base_ - t::kFlarePitchDownLimitDeg);
         break;
       }
     }

@@ -242,4 +242,12 @@ inline constexpr double kFlareHeadingGainDegPerDeg = 8.0;
 /// Figure 67 (estimated)
 inline constexpr double kSideslipGainDegPerDeg = 6.0;
 
+/// Largest sink rate the flare law commands (the exponential's rate is held to it). [fps]
+/// Section FLARE MODE (estimated)
+inline constexpr double kFlareMaxSinkFps = 12.0;
+
+/// Most the flare may lower the pitch command below the attitude it started at. [deg]
+/// Section FLARE MODE (estimated)
+inline constexpr double kFlarePitchDownLimitDeg = 2.0;
+
 }  // namespace b720::tables::autopilot
