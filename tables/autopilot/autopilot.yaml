@@ -686,9 +686,9 @@ entries:
     doc: Largest sink rate the flare law commands (the exponential's rate is held to it).
     source: {document: b720b-model-report, section: "FLARE MODE"}
     provenance: estimated
-    basis: "12 ft/s, the 3 deg glide path's sink at 140 KEAS: the flare never asks for a steeper descent than the approach. Without it, a flare that an updraft started at 133 ft (climbing, two dots high; matrix seed 15 of a wider sample) asked for 15 ft/s at once, the aircraft dived to 30 ft/s, ballooned and struck the runway at 21 ft/s."
+    basis: "15 ft/s, a little above the 3 deg glide path's 12.4 ft/s at 140 KEAS, so the nominal flare (13 ft/s at its start from 111 ft) is untouched and the flare never asks for a much steeper descent than the approach. Without it, a flare that an updraft started at 133 ft (climbing, two dots high; matrix seed 15 of a wider sample) asked for 15 ft/s at once, the aircraft dived to 30 ft/s, ballooned and struck the runway at 21 ft/s."
     reference: autoland issue (moderate-turbulence sample); tables/autopilot/ils.yaml glideslope_angle
-    value: 12.0
+    value: 15.0
     min: 1.0
     max: 30.0
     unit: fps

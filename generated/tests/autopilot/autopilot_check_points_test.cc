@@ -293,7 +293,7 @@ TEST(AutopilotCheckPoints, SideslipGain) {
 
 TEST(AutopilotCheckPoints, FlareMaxSink) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kFlareMaxSinkFps, 12.0);
+  ExpectClose(kFlareMaxSinkFps, 15.0);
 }
 
 TEST(AutopilotCheckPoints, FlarePitchDownLimit) {

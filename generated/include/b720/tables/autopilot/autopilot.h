@@ -244,7 +244,7 @@ inline constexpr double kSideslipGainDegPerDeg = 6.0;
 
 /// Largest sink rate the flare law commands (the exponential's rate is held to it). [fps]
 /// Section FLARE MODE (estimated)
-inline constexpr double kFlareMaxSinkFps = 12.0;
+inline constexpr double kFlareMaxSinkFps = 15.0;
 
 /// Most the flare may lower the pitch command below the attitude it started at. [deg]
 /// Section FLARE MODE (estimated)
