@@ -110,6 +110,16 @@ add_executable(offnominal_test offnominal/offnominal_test.cc)
 target_link_libraries(offnominal_test PRIVATE b720_sim GTest::gtest_main)
 target_compile_definitions(offnominal_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(offnominal_test DISCOVERY_MODE PRE_TEST)
+# docs/autopilot.md's matrix table, from the matrix's own summaries (cmake --build build --target matrix).
+add_custom_target(matrix
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${PROJECT_BINARY_DIR}/matrix
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/matrix
+  COMMAND ${CMAKE_COMMAND} -E env B720_MATRIX_OUT=${PROJECT_BINARY_DIR}/matrix $<TARGET_FILE:offnominal_test> --gtest_filter=Cases/*:MatrixDocs.*
+  COMMAND ${B720_PYTHON} ${PROJECT_SOURCE_DIR}/tools/autopilot_matrix.py ${PROJECT_BINARY_DIR}/matrix
+          --cases ${PROJECT_BINARY_DIR}/matrix/cases.yaml --write-into ${PROJECT_SOURCE_DIR}/docs/autopilot.md
+  DEPENDS offnominal_test
+  COMMENT "Flying the off-nominal matrix and writing its table into docs/autopilot.md"
+  VERBATIM)
 
 # Benchmarks: cmake --build build --target bench runs them all; docs/performance.md. Built with
 # everything else so that ctest can check its stdout stays machine-readable (one quick lookup).

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -255,6 +256,37 @@ TEST(MatrixDetailTest, DecisionHeightContinuesOnTheBeamsAndGoesAroundOffThem) {
   const Flown b = Fly(off);
   EXPECT_EQ(b.out.outcome, Outcome::kNoTouchdown) << b.out.message;
   EXPECT_GT(b.out.t_go_around_s, 0.0);
+}
+
+// Beyond the matrix's five seeds: twenty seeds of moderate turbulence, as a guard on how often the
+// autoland lands inside the criteria (measured when this was written: 10 of 20; the rest land
+// outside them, on sink, lateral offset or bank, and one crash at 12 ft/s). None may leave the
+// model or diverge, and fewer than 10 inside would be a regression.
+TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
+  int inside = 0, crashed = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    Case c{"turbulence_sample_" + std::to_string(seed), "moderate Dryden turbulence, seed " + std::to_string(seed),
+           [seed](YAML::Node& s) { s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: " + std::to_string(seed) + "}"); },
+           Outcome::kLanded, 27.0};
+    const Flown f = Fly(c);
+    EXPECT_TRUE(f.out.outcome == Outcome::kLanded || f.out.outcome == Outcome::kLandedOutsideCriteria || f.out.outcome == Outcome::kCrashed)
+        << c.name << ": " << f.out.message;
+    inside += f.out.outcome == Outcome::kLanded;
+    crashed += f.out.outcome == Outcome::kCrashed;
+  }
+  EXPECT_GE(inside, 10);
+  EXPECT_LE(crashed, 1);
+  std::printf("moderate turbulence, 20 seeds: %d inside the criteria, %d crashed\n", inside, crashed);
+}
+
+// With B720_MATRIX_OUT set, the case list for tools/autopilot_matrix.py (order, descriptions and
+// expected outcomes come from here, the one place they are written).
+TEST(MatrixDocs, WritesTheCaseList) {
+  const char* dir = std::getenv("B720_MATRIX_OUT");
+  if (dir == nullptr || *dir == '\0') GTEST_SKIP() << "B720_MATRIX_OUT not set";
+  std::ofstream f(std::string(dir) + "/cases.yaml");
+  for (const Case& c : Cases()) f << "- {name: " << c.name << ", description: \"" << c.description << "\", expect: " << OutcomeName(c.expect) << "}\n";
+  ASSERT_TRUE(f.good());
 }
 
 // A 10,000 deg elevator step in direct mode: the elevator stops at its travel (the CSV shows
