@@ -53,6 +53,8 @@ UNIT_SUFFIX = {
     "1/lbf": "per_lbf",
     "deg/pct": "deg_per_pct",
     "1/kt": "per_kt",
+    "1/(kt*s)": "per_kt_s",
+    "s/kt": "s_per_kt",
     "1/ft": "per_ft",
     "kt/s": "kt_per_s",
     "deg/s": "degps",

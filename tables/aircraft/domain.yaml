@@ -83,7 +83,7 @@ entries:
     doc: Largest pitch attitude (either sign) the model may reach in flight.
     source: {document: b720b-model-report, section: DEFINITION OF FLIGHT REGIME}
     provenance: estimated
-    basis: 60 deg; the autopilot limits pitch to 17 deg and the go-around uses 12 deg. Past it the Euler angles head for their singularity at 90 deg.
+    basis: 60 deg; the autopilot limits pitch to 17 deg and the go-around uses 7 deg. Past it the Euler angles head for their singularity at 90 deg.
     reference: tables/autopilot/autopilot.yaml pitch_limit; design bound
     value: 60.0
     unit: deg

@@ -176,7 +176,7 @@ entries:
     doc: Aileron servo per degree-second of bank error (the roll loop's integral).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: "0.5 deg of servo per deg-second: an integral time of 10 s against the 5 deg/deg attitude gain, slow against the roll loop (0.15-0.35 rad/s crossover) so its margins hold. Added because with the proportional loop alone a steady rolling moment leaves a standing bank error: after an outboard engine failure at 1,000 ft, with the pilot's rudder centring the slip, the servo needed 25-28 deg for the aileron, so the bank stood 5 deg short of the localizer's 7 deg command and the aircraft drifted 500 ft off the centreline until the localizer deactivated."
+    basis: "0.5 deg of servo per deg-second: an integral time of 20 s against the 10 deg/deg attitude gain, slow against the roll loop (0.28-0.63 rad/s crossover, b720 margins) so its margins hold. Added because with the proportional loop alone a steady rolling moment leaves a standing bank error: after an outboard engine failure at 1,000 ft, with the pilot's rudder centring the slip, the servo needed 25-28 deg for the aileron, so the bank stood 5 deg short of the localizer's 7 deg command and the aircraft drifted 500 ft off the centreline until the localizer deactivated."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); autoland issue (engine-out case of the off-nominal matrix)
@@ -185,12 +185,24 @@ entries:
     min: 0.0
     max: 5.0
 
+  - id: roll_integrator_band
+    kind: constant
+    doc: Bank error within which the roll loop's integral runs (anti-windup).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: "5 deg: a steady rolling moment leaves an error of a few degrees, which the integral takes out; a turn's or an intercept's tens of degrees are the proportional term's (without the band the 45 deg intercept wound it up and the bank reached 32.9 deg against the 30 deg limit)."
+    reference: autoland issue (review of the roll integral)
+    value: 5.0
+    unit: deg
+    min: 0.0
+    max: 35.0
+
   - id: roll_integrator_limit
     kind: constant
     doc: Largest aileron servo the roll integral may hold.
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: 30 deg of the 40 deg servo travel, enough for the engine-out aileron (about 28 deg of servo at 140 KEAS) and leaving the proportional terms 10 deg to manoeuvre.
+    basis: "30 deg of the 80 deg aileron servo (aileron_servo_limit): enough for the engine-out aileron (about 28 deg of servo at 140 KEAS) and leaving the proportional terms 50 deg to manoeuvre."
     reference: tables/autopilot/autopilot.yaml servo_limit; design value
     value: 30.0
     unit: deg
@@ -230,7 +242,7 @@ entries:
     doc: Bank command per degree of localizer error (straight gain).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: "25 deg of bank per deg of localizer error (times the altitude desensitization), raised from 10: at 10 the track loop had about 0.085 rad/s (0.013 deg of bank per ft off the centreline near the runway), too slow for moderate turbulence, where seeds of the off-nominal matrix touched down 50-170 ft off. With the track damping (4 deg/deg) the linear track loop near the threshold has wn about 0.19 rad/s and damping about 1.5; 12 nmi out (desensitization 1) wn 0.1 rad/s. Closed-loop: the 45 deg intercept from 2 dots at 12 nmi overshoots 0.15 dot; the steady 25 kt crosswind lands 6 ft off."
+    basis: "25 deg of bank per deg of localizer error (times the altitude desensitization), raised from 10: at 10 the track loop had about 0.085 rad/s (0.013 deg of bank per ft off the centreline near the runway), too slow for moderate turbulence, where seeds of the off-nominal matrix touched down 50-170 ft off. With the track damping (4 deg/deg) the linear track loop near the threshold has wn about 0.19 rad/s and damping about 1.5; 12 nmi out (desensitization 1) wn 0.1 rad/s. Closed-loop: the 45 deg intercept from 2 dots at 12 nmi overshoots by 0.015 dot (9 ft) and lands 5 ft off; the steady 25 kt crosswind lands 6 ft off."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
@@ -570,8 +582,8 @@ entries:
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
     output: {name: gain, unit: "1"}
     axes:
-      - {name: h, unit: ft, breakpoints: [0.0, 200.0, 500.0, 1000.0, 1500.0, 2500.0], extrapolation: clamp}
-    data: [0.5, 0.5, 0.5, 0.666667, 1.0, 1.0]
+      - {name: h, unit: ft, breakpoints: [0.0, 200.0, 500.0, 750.0, 1000.0, 1500.0, 2500.0], extrapolation: clamp}
+    data: [0.5, 0.5, 0.5, 0.5, 0.666667, 1.0, 1.0]
 
   - id: servo_time_constant
     kind: constant
@@ -614,13 +626,7 @@ entries:
     doc: Pitch attitude the go-around mode rotates to and holds.
     source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
     provenance: estimated
-    basis: >-
-      The report's autopilot has no go-around mode; airline jets of the period rotate to about
-      12-15 deg with go-around thrust, but the report's data are valid to 10 deg of pitch
-      (tables/aircraft/envelope.yaml), and at 12 deg the thrust's pitch-up took the attitude to 17
-      deg. 8 deg at 140 KEAS with flaps 50, gear down and go-around thrust climbs at about 2,500
-      ft/min with the speed rising (the off-nominal matrix's go-around case), so the aircraft
-      cannot stall with the gear and flaps left as they are, and the overshoot stays inside the data.
+    basis: "The report's autopilot has no go-around mode; airline jets of the period rotate to about 12-15 deg with go-around thrust, but the report's data are valid to 10 deg of pitch (tables/aircraft/envelope.yaml). At 12 deg (2 deg/s, full throttle) the thrust's pitch-up took the attitude to 17 deg; at 8 deg (1 deg/s, throttles 0.75) to 10.08. 7 deg climbs from 200 ft at about 1,700-2,900 ft/min with the speed rising from 140 to 164 KEAS, the attitude peaking at 9.5 deg and alpha at 7.1 deg (the off-nominal matrix's go-around case): no stall with the gear and flaps left as they are, and inside the data."
     reference: autoland issue design value; tables/aircraft/envelope.yaml envelope_theta_max
     value: 7.0
     min: 0.0
@@ -631,7 +637,7 @@ entries:
     doc: Rate at which the go-around mode rotates the pitch-attitude reference.
     source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
     provenance: estimated
-    basis: 2 deg/s, a brisk airline rotation (the pitch command switch's 1 deg/s would lose 150 ft more).
+    basis: "1 deg/s, the pitch command switch's rate: at 2 deg/s the command ran ahead of the spooling engines' nose-up moment and the attitude overshot to 13 deg; the lower rate loses no more than about 30 ft more before the climb (the sink is arrested at 167 ft from 200)."
     reference: autoland issue design value
     value: 1.0
     min: 0.1
@@ -642,7 +648,7 @@ entries:
     doc: Pitch command per degree-second of attitude error in the go-around mode.
     source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
     provenance: estimated
-    basis: "0.3 1/s, an integral time of about 3 s, slower than the pitch-attitude loop (1-2 rad/s). Without it the go-around thrust's nose-up moment left the attitude 4-5 deg above the 8 deg command (the servo at 27 of 40 deg before the 0.15 deg/s automatic trim caught up) and the pitch went past the data's 10 deg."
+    basis: "0.3 1/s, an integral time of about 3 s, slower than the pitch-attitude loop (1-2 rad/s). Without it the go-around thrust's nose-up moment left the attitude 4-5 deg above the command (the elevator servo at 27 of its 40 deg before the 0.15 deg/s automatic trim caught up) and the pitch went past the data's 10 deg."
     reference: autoland issue (go-around case of the off-nominal matrix)
     value: 0.3
     min: 0.0

@@ -25,7 +25,7 @@ entries:
     value: 0.001
     min: 0.0
     max: 0.05
-    unit: 1/kt
+    unit: "1/(kt*s)"
   - id: speed_hold_rate_gain
     kind: constant
     doc: Throttle per knot/s of equivalent-airspeed rate (anticipation).
@@ -36,7 +36,7 @@ entries:
     value: 0.05
     min: 0.0
     max: 1.0
-    unit: 1/kt
+    unit: s/kt
   - id: throttle_rate_limit
     kind: constant
     doc: Fastest the scenario pilot moves the throttles.
@@ -51,7 +51,7 @@ entries:
     doc: Throttle the scenario pilot sets when the go-around mode engages (go-around thrust).
     source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
     provenance: estimated
-    basis: Full throttle; the report's autopilot has no autothrottle, so the pilot pushes the throttles up as the autopilot pitches up.
+    basis: "0.75, not full throttle: the report's autopilot has no autothrottle, so the pilot pushes the throttles up (at his 0.25/s) as the autopilot pitches up. Full throttle with flaps 50 and the gear down accelerated to 182 KEAS, where the flaps-50 angle of attack falls below the data's 0 deg, and its nose-up moment overshot the attitude; 0.75 climbs at up to 2,900 ft/min with the speed at 164 KEAS."
     reference: scenario-pilot design value
     value: 0.75
     min: 0.0
@@ -167,7 +167,7 @@ entries:
     doc: Most bank the pilot uses to hold the track while decrabbed.
     source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
     provenance: estimated
-    basis: 5 deg, the touchdown bank criterion (tables/ground/touchdown.yaml); more would put the outboard pod near the runway.
+    basis: 5 deg, the touchdown bank criterion (tables/ground/landing.yaml); more would put the outboard pod near the runway.
     reference: scenario-pilot design value
     value: 5.0
     min: 0.0

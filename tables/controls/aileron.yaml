@@ -196,6 +196,16 @@ entries:
       - {name: dw2, unit: deg, range: [90.0, 110.0]}
     expr: "qbar * (wheel_aero_gradient_flaps_down * min(wheel, dw1) + wheel_aero_tab_gradient_flaps_down * max(0.0, min(wheel, dw2) - dw1))"
 
+  - id: wheel_travel
+    kind: constant
+    doc: Control-wheel travel either side of neutral (what a scenario's wheel input may ask for).
+    source: {document: b720b-model-report, section: WHEEL FORCE CHARACTERISTICS}
+    provenance: estimated
+    basis: "The report gives the wheel angles where the aileron (dw1, 73.5-82 deg) and its tab (dw2, 93-100 deg) reach their stops, not the wheel's own stop; 120 deg is a little beyond dw2 (transport control wheels of the period turned about 110-120 deg each way), and the value scenarios have always been held to."
+    reference: report WHEEL FORCE CHARACTERISTICS (dw1, dw2); design value
+    value: 120.0
+    unit: deg
+
   - id: wheel_stop_angle
     kind: table
     doc: >-

@@ -163,3 +163,70 @@ def test_scenario_strings_are_escaped_in_run_messages_and_report(tmp_path):
     assert r.returncode == 0, r.stderr
     assert r.stdout.startswith(b"\\x1b[31mred: completed"), r.stdout
     assert b"\x1b" not in r.stdout + r.stderr
+
+
+# --- b720 run: outcome, --expect and the run's exit status (issue 11) ---
+
+SCENARIOS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scenarios")
+RUNAWAY = """name: elevator_runaway
+initial:
+  trim: {altitude_ft: 10000, keas: 250, flaps_deg: 0, gear: up}
+simulation: {duration_s: 120, rate_hz: 100, output_rate_hz: 10}
+inputs:
+  - {channel: elevator_deg, shape: step, start_s: 1.0, amplitude: %s}
+"""
+# A gear-up landing from a steady descent a little above the runway: the belly strikes.
+GEAR_UP = """name: gear_up
+initial:
+  state: {airspeed_kt: 140, alpha_deg: 4, theta_deg: 1, thrust_lbf: 3000, flaps_deg: 50, gear: up, altitude_ft: 30}
+simulation: {duration_s: 30, stop: duration}
+"""
+
+
+def run_summary(tmp_path, text, *args):
+    (tmp_path / "s.yaml").write_text(text)
+    r = b720("run", "s.yaml", "--summary", "out.json", *args, cwd=tmp_path)
+    return r, json.loads((tmp_path / "out.json").read_text())
+
+
+def test_default_approach_lands_and_expect_landed_exits_0(tmp_path):
+    r = b720("run", os.path.join(SCENARIOS, "approach.yaml"), "--summary", "out.json", "--expect", "landed", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    j = json.loads((tmp_path / "out.json").read_text())
+    assert j["outcome"] == "landed" and all(c["pass"] for c in j["touchdown"]["criteria"].values())
+    assert b"outcome: landed" in r.stdout
+
+
+def test_expecting_another_outcome_exits_4(tmp_path):
+    r = b720("run", os.path.join(SCENARIOS, "approach.yaml"), "--expect", "crashed", cwd=tmp_path)
+    assert r.returncode == 4
+    assert b"expected outcome crashed, got landed" in r.stderr
+
+
+def test_an_unknown_expected_outcome_is_a_usage_error(tmp_path):
+    r = b720("run", os.path.join(SCENARIOS, "approach.yaml"), "--expect", "survived", cwd=tmp_path)
+    assert r.returncode == 2
+
+
+@pytest.mark.parametrize("amplitude", ["10000", "-10000"])
+def test_runaway_elevator_leaves_the_model_with_exit_3(tmp_path, amplitude):
+    r, j = run_summary(tmp_path, RUNAWAY % amplitude)
+    assert r.returncode == 3, r.stderr
+    assert j["outcome"] == "left_model" and j["status"] == "left_model"
+    assert b"b720 run: error: left the model's domain" in r.stderr
+    assert j["t_end_s"] < 60
+
+
+def test_expecting_left_model_exits_0_without_an_error_line(tmp_path):
+    r, j = run_summary(tmp_path, RUNAWAY % "10000", "--expect", "left_model")
+    assert r.returncode == 0
+    assert j["outcome"] == "left_model"
+    assert b"error:" not in r.stderr and b"left the model's domain" in r.stderr
+
+
+def test_a_crash_is_an_outcome_exit_0_and_4_when_landed_is_expected(tmp_path):
+    r, j = run_summary(tmp_path, GEAR_UP)
+    assert r.returncode == 0, r.stderr
+    assert j["outcome"] == "crashed" and j["crash"] is not None
+    r2, _ = run_summary(tmp_path, GEAR_UP, "--expect", "landed")
+    assert r2.returncode == 4

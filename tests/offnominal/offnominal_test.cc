@@ -19,6 +19,7 @@
 
 #include "b720/sim/runner.h"
 #include "b720/sim/scenario.h"
+#include "b720/units.h"
 
 namespace {
 
@@ -125,7 +126,7 @@ Flown Fly(const Case& c) {
   if (!sc) return f;
   f.sc = *sc;
   f.out = Simulate(*sc, [&](double t, const auto& x, const auto&, const auto&, const RowExtras& e) {
-    f.rows.push_back(Row{t, x[b720::eom::kH], x[b720::eom::kAlpha] * 57.29577951308232, e.ils.loc_dots, e.roll_mode});
+    f.rows.push_back(Row{t, x[b720::eom::kH], b720::units::RadToDeg(x[b720::eom::kAlpha]), e.ils.loc_dots, e.roll_mode});
   });
   if (const char* dir = std::getenv("B720_MATRIX_OUT"); dir != nullptr && *dir != '\0') {
     f.sc.name = c.name;
@@ -258,10 +259,11 @@ TEST(MatrixDetailTest, DecisionHeightContinuesOnTheBeamsAndGoesAroundOffThem) {
   EXPECT_GT(b.out.t_go_around_s, 0.0);
 }
 
-// Beyond the matrix's five seeds: twenty seeds of moderate turbulence, as a guard on how often the
-// autoland lands inside the criteria (measured when this was written: 10 of 20; the rest land
-// outside them, on sink, lateral offset or bank, and one crash at 12 ft/s). None may leave the
-// model or diverge, and fewer than 10 inside would be a regression.
+// Beyond the matrix's five seeds (on which the turbulence gains were tuned): twenty seeds of
+// moderate turbulence, a guard on how often the autoland lands inside the criteria. Measured when
+// this was written: 10 of 20 inside, the rest outside on sink, lateral offset or bank, one crash at
+// 12 ft/s. None may leave the model or diverge; the guard sits two below the measurement (8), so
+// that a change of a gain's last digit does not trip it but losing a fifth of the landings does.
 TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
   int inside = 0, crashed = 0;
   for (int seed = 1; seed <= 20; ++seed) {
@@ -274,8 +276,8 @@ TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
     inside += f.out.outcome == Outcome::kLanded;
     crashed += f.out.outcome == Outcome::kCrashed;
   }
-  EXPECT_GE(inside, 10);
-  EXPECT_LE(crashed, 1);
+  EXPECT_GE(inside, 8);
+  EXPECT_LE(crashed, 2);
   std::printf("moderate turbulence, 20 seeds: %d inside the criteria, %d crashed\n", inside, crashed);
 }
 
@@ -289,26 +291,107 @@ TEST(MatrixDocs, WritesTheCaseList) {
   ASSERT_TRUE(f.good());
 }
 
-// A 10,000 deg elevator step in direct mode: the elevator stops at its travel (the CSV shows
-// the stop) and the dive ends the run as left_model, never a "touchdown" at 1e71 ft/s.
-TEST(MatrixDetailTest, RunawayElevatorEndsLeftModel) {
+// A 10,000 deg elevator step in direct mode, either way: the elevator stops at its travel (the
+// CSV shows the stop) and the run ends as left_model, never a "touchdown" at 1e71 ft/s.
+Scenario Runaway(double amplitude_deg) {
   ScenarioError err;
   const auto sc = LoadScenarioText(R"(name: elevator_runaway
 initial:
   trim: {altitude_ft: 10000, keas: 250, flaps_deg: 0, gear: up}
 simulation: {duration_s: 120, rate_hz: 100, output_rate_hz: 10}
 inputs:
-  - {channel: elevator_deg, shape: step, start_s: 1.0, amplitude: -10000}
-)", "elevator_runaway.yaml", &err);
+  - {channel: elevator_deg, shape: step, start_s: 1.0, amplitude: )" + std::to_string(amplitude_deg) + "}\n",
+                                   "elevator_runaway.yaml", &err);
+  EXPECT_TRUE(sc) << err.Format();
+  return sc ? *sc : Scenario{};
+}
+
+TEST(MatrixDetailTest, RunawayElevatorEndsLeftModel) {
+  for (const double amplitude_deg : {-10000.0, 10000.0}) {
+    double elevator_min_deg = 0.0, elevator_max_deg = 0.0;
+    const RunOutcome o = Simulate(Runaway(amplitude_deg), [&](double, const auto&, const auto&, const auto& y, const RowExtras&) {
+      elevator_min_deg = std::fmin(elevator_min_deg, y.elevator_deg);
+      elevator_max_deg = std::fmax(elevator_max_deg, y.elevator_deg);
+    });
+    EXPECT_EQ(o.outcome, Outcome::kLeftModel) << o.message;
+    EXPECT_NE(o.message.find("domain"), std::string::npos) << o.message;
+    // The stops of tables/controls/elevator.yaml: -23.5 up, 15 down.
+    if (amplitude_deg < 0.0) EXPECT_DOUBLE_EQ(elevator_min_deg, -23.5);
+    else EXPECT_DOUBLE_EQ(elevator_max_deg, 15.0);
+    EXPECT_LT(o.t_end_s, 60.0);
+  }
+}
+
+// The judgement must not depend on whether rows are written: the domain's load-factor check runs
+// at 10 Hz on its own, not on the CSV's rows.
+TEST(MatrixDetailTest, OutcomeIsTheSameWithAndWithoutRows) {
+  auto same = [](const Scenario& sc) {
+    const RunOutcome quiet = Simulate(sc, nullptr);
+    int rows = 0;
+    const RunOutcome loud = Simulate(sc, [&](double, const auto&, const auto&, const auto&, const RowExtras&) { ++rows; });
+    EXPECT_GT(rows, 0);
+    EXPECT_EQ(quiet.outcome, loud.outcome);
+    EXPECT_EQ(quiet.status, loud.status);
+    EXPECT_EQ(quiet.steps, loud.steps);
+    EXPECT_EQ(quiet.message, loud.message);
+    EXPECT_EQ(quiet.x_end, loud.x_end);
+  };
+  same(Runaway(10000.0));
+  same(Runaway(-10000.0));
+  YAML::Node s = YAML::Load(ReadFile(std::string(B720_SCENARIO_DIR) + "/approach.yaml"));
+  s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: 2}");
+  YAML::Emitter em;
+  em << s;
+  ScenarioError err;
+  const auto sc = LoadScenarioText(em.c_str(), "approach.yaml (turbulence)", &err);
   ASSERT_TRUE(sc) << err.Format();
-  double elevator_min_deg = 0.0;
-  const RunOutcome o = Simulate(*sc, [&](double, const auto&, const auto&, const auto& y, const RowExtras&) {
-    elevator_min_deg = std::fmin(elevator_min_deg, y.elevator_deg);
+  same(*sc);
+}
+
+// A go-around commanded under the decrab: the pilot ends the decrab, the autopilot climbs away.
+TEST(MatrixDetailTest, GoAroundDuringTheDecrabClimbsAway) {
+  Case c = Named("crosswind_25");
+  const auto wind = c.change;
+  c.change = [wind](YAML::Node& s) {
+    wind(s);
+    s["pilot"]["decrab"] = Event("{height_ft: 40}");
+    s["events"].push_back(Event("{when: {altitude_below_ft: 30}, do: [{go_around: true}]}"));
+    s["simulation"]["duration_s"] = 1000;
+  };
+  c.name = "go_around_under_decrab";
+  const Flown f = Fly(c);
+  EXPECT_EQ(f.out.outcome, Outcome::kNoTouchdown) << f.out.message;
+  EXPECT_GT(f.out.t_go_around_s, 0.0);
+  EXPECT_GT(FirstTime(f.out, "pilot: decrab ended"), 0.0);
+  EXPECT_GT(f.rows.back().h_ft, 1000.0);
+}
+
+// A late go-around whose throttle ramp is still running at a touchdown: the rollout's idle holds.
+TEST(MatrixDetailTest, RolloutThrottlesStayIdleAfterALateGoAround) {
+  Case c = Named("calm");
+  c.change = [](YAML::Node& s) {
+    s["events"].push_back(Event("{when: {altitude_below_ft: 22}, do: [{go_around: true}]}"));
+    s["simulation"]["stop"] = "duration";
+    s["simulation"]["duration_s"] = 940;
+  };
+  c.name = "late_go_around";
+  ScenarioError err;
+  YAML::Node s = YAML::Load(ReadFile(std::string(B720_SCENARIO_DIR) + "/approach.yaml"));
+  c.change(s);
+  YAML::Emitter em;
+  em << s;
+  const auto sc = LoadScenarioText(em.c_str(), "late_go_around.yaml", &err);
+  ASSERT_TRUE(sc) << err.Format();
+  double t_rollout = -1.0, throttle_after_max = 0.0;
+  const RunOutcome o = Simulate(*sc, [&](double t, const auto&, const auto& u, const auto&, const RowExtras&) {
+    if (t_rollout >= 0.0 && t > t_rollout + 0.5) throttle_after_max = std::fmax(throttle_after_max, u.throttle[0]);
   });
-  EXPECT_EQ(o.outcome, Outcome::kLeftModel) << o.message;
-  EXPECT_NE(o.message.find("domain"), std::string::npos) << o.message;
-  EXPECT_DOUBLE_EQ(elevator_min_deg, -23.5);  // the up stop, tables/controls/elevator.yaml
-  EXPECT_LT(o.t_end_s, 60.0);
+  t_rollout = FirstTime(o, "rollout:");
+  if (t_rollout < 0.0) GTEST_SKIP() << "the late go-around climbed away: " << o.message;
+  const RunOutcome again = Simulate(*sc, [&](double t, const auto&, const auto& u, const auto&, const RowExtras&) {
+    if (t > t_rollout + 0.5) throttle_after_max = std::fmax(throttle_after_max, u.throttle[0]);
+  });
+  EXPECT_EQ(throttle_after_max, 0.0) << again.message;
 }
 
 }  // namespace

@@ -99,6 +99,11 @@ TEST(AutopilotCheckPoints, RollIntegratorGain) {
   ExpectClose(kRollIntegratorGainDegPerDegS, 0.5);
 }
 
+TEST(AutopilotCheckPoints, RollIntegratorBand) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kRollIntegratorBandDeg, 5.0);
+}
+
 TEST(AutopilotCheckPoints, RollIntegratorLimit) {
   using namespace b720::tables::autopilot;
   ExpectClose(kRollIntegratorLimitDeg, 30.0);
@@ -234,12 +239,14 @@ TEST(AutopilotCheckPoints, LocDesensitization) {
   ExpectClose(LocDesensitization(0.0), 0.5);
   ExpectClose(LocDesensitization(200.0), 0.5);
   ExpectClose(LocDesensitization(500.0), 0.5);
+  ExpectClose(LocDesensitization(750.0), 0.5);
   ExpectClose(LocDesensitization(1000.0), 0.666667);
   ExpectClose(LocDesensitization(1500.0), 1.0);
   ExpectClose(LocDesensitization(2500.0), 1.0);
   ExpectClose(LocDesensitization(100.0), 0.5);
   ExpectClose(LocDesensitization(350.0), 0.5);
-  ExpectClose(LocDesensitization(750.0), 0.5833335);
+  ExpectClose(LocDesensitization(625.0), 0.5);
+  ExpectClose(LocDesensitization(875.0), 0.5833335);
   ExpectClose(LocDesensitization(1250.0), 0.8333335);
   ExpectClose(LocDesensitization(2000.0), 1.0);
   ExpectClose(LocDesensitization(-625.0), 0.5);

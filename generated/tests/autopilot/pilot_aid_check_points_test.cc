@@ -26,12 +26,12 @@ TEST(PilotAidCheckPoints, SpeedHoldGain) {
 
 TEST(PilotAidCheckPoints, SpeedHoldIntegralGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kSpeedHoldIntegralGainPerKt, 0.001);
+  ExpectClose(kSpeedHoldIntegralGainPerKtS, 0.001);
 }
 
 TEST(PilotAidCheckPoints, SpeedHoldRateGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kSpeedHoldRateGainPerKt, 0.05);
+  ExpectClose(kSpeedHoldRateGainSPerKt, 0.05);
 }
 
 TEST(PilotAidCheckPoints, ThrottleRateLimit) {

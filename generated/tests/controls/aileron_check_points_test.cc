@@ -110,6 +110,11 @@ TEST(AileronCheckPoints, WheelAeroForceFlapsDown) {
   ExpectClose(WheelAeroForceFlapsDown(120.0, 36.0, 69.0, 96.0), 9.936);
 }
 
+TEST(AileronCheckPoints, WheelTravel) {
+  using namespace b720::tables::controls;
+  ExpectClose(kWheelTravelDeg, 120.0);
+}
+
 TEST(AileronCheckPoints, WheelStopAngle) {
   using namespace b720::tables::controls;
   ExpectClose(WheelStopAngle(0.0), 81.5);

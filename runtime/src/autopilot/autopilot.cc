@@ -109,7 +109,8 @@ void Autopilot::EnterPitch(PitchMode m, const Sensors& s) {
       flare_psi_deg_ = s.psi_deg;
       flare_h0_ = s.h_radio_ft;
       theta_base_ = s.theta_deg;
-      t_flare_ = s.t_s;
+      t_flare_ = s.t_s;  // the exponential's clock
+      if (t_flare_first_ < 0.0) t_flare_first_ = s.t_s;
       break;
     case PitchMode::kGoAround:
       theta_ref_ = s.theta_deg;  // rotates from here to the go-around attitude at its rate
@@ -143,7 +144,8 @@ std::string Autopilot::Select(Selector which, bool on, const Sensors& s) {
     psi_ref_ = s.psi_deg;  // heading hold at the engagement value
     failsafe_heading_ = false;
   }
-  if (on && which == Selector::kLocalizer) failsafe_heading_ = false;
+  // LOCALIZER selected again after the fail-safe arms under the heading hold; the hold ends at
+  // the capture, so an armed roll channel never flies a bank left over from before.
   // Leaving go-around: ALT HOLD (above) or GS MAN take over; LOCALIZER re-arms the roll channel.
   return "";
 }
@@ -156,6 +158,7 @@ void Autopilot::UpdateModes(const Sensors& s) {
     const bool within = std::fabs(s.ils.loc_error_deg) < t::kLocCaptureThresholdDeg;
     if (roll_mode_ != RollMode::kLocalizer && within) {
       roll_mode_ = RollMode::kLocalizer;
+      failsafe_heading_ = false;
       loc_integrator_deg_ = 0.0;
       if (t_loc_ < 0.0) t_loc_ = s.t_s;
       Log(s.t_s, "localizer track engaged");
@@ -270,9 +273,12 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     switch (roll_mode_) {
       case RollMode::kAttitude:
       case RollMode::kLocalizerArmed:
-        phi_ref_ = Clamp(phi_ref_ + roll_switch_ * t::kRollCommandRateDegps * dt, t::kBankLimitAttitudeDeg);
-        phi_cmd = phi_ref_;
-        break;
+        if (!failsafe_heading_) {
+          phi_ref_ = Clamp(phi_ref_ + roll_switch_ * t::kRollCommandRateDegps * dt, t::kBankLimitAttitudeDeg);
+          phi_cmd = phi_ref_;
+          break;
+        }
+        [[fallthrough]];  // armed after the fail-safe: the heading hold goes on until the capture
       case RollMode::kHeading: {
         const double err = std::remainder(psi_ref_ - s.psi_deg, 360.0);
         heading_integrator_deg_ += t::kHeadingIntegratorGainDegPerDegS * err * dt;
@@ -295,7 +301,11 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     // A low-gain integral of the bank error carries a steady rolling moment (an engine out, a
     // rudder held against it) so the bank follows its command; held to a share of the servo.
     const double bank_error_deg = phi_cmd_ - s.phi_deg;
-    roll_integrator_deg_ = Clamp(roll_integrator_deg_ + t::kRollIntegratorGainDegPerDegS * bank_error_deg * dt, t::kRollIntegratorLimitDeg);
+    // It integrates only near the command (anti-windup: a turn's large error is the proportional
+    // term's). It is not reset at a mode change: it holds a steady moment, which does not change.
+    if (std::fabs(bank_error_deg) < t::kRollIntegratorBandDeg) {
+      roll_integrator_deg_ = Clamp(roll_integrator_deg_ + t::kRollIntegratorGainDegPerDegS * bank_error_deg * dt, t::kRollIntegratorLimitDeg);
+    }
     c.aileron_deg = t::kRollAttitudeGainDegPerDeg * bank_error_deg - t::kRollRateGainDegPerDegps * s.p_degps + roll_integrator_deg_;
   }
   // Yaw channel (Figure 67): washed-out yaw rate; roll command fed across during GS track.

@@ -22,9 +22,9 @@ void PilotSpeedHold::Engage(double keas, double throttle_now) {
 
 double PilotSpeedHold::Update(double ve_kt, double ve_dot_ktps, double dt) {
   const double err = target_kt_ - ve_kt;
-  const double unclamped = integral_ + t::kSpeedHoldGainPerKt * err - t::kSpeedHoldRateGainPerKt * ve_dot_ktps;
+  const double unclamped = integral_ + t::kSpeedHoldGainPerKt * err - t::kSpeedHoldRateGainSPerKt * ve_dot_ktps;
   // Integrate only while the throttle is not pinned (anti-windup).
-  if ((unclamped < 1.0 || err < 0.0) && (unclamped > 0.0 || err > 0.0)) integral_ += t::kSpeedHoldIntegralGainPerKt * err * dt;
+  if ((unclamped < 1.0 || err < 0.0) && (unclamped > 0.0 || err > 0.0)) integral_ += t::kSpeedHoldIntegralGainPerKtS * err * dt;
   const double want = std::fmin(1.0, std::fmax(0.0, unclamped));
   const double step = t::kThrottleRateLimitPerS * dt;
   throttle_ += std::fmin(step, std::fmax(-step, want - throttle_));

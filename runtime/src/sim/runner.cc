@@ -94,6 +94,7 @@ class Crew {
     namespace tg = b720::tables::ground;
     rollout_ = true;
     descent_.Stop();
+    throttle_target_ = -1.0;  // a late go-around's throttle ramp ends with the landing
     engine_out_.Stop();  // the rollout crew steers with the pedals
     if (decrabbing_) base_.wheel_deg = 0.0;
     decrabbing_ = false;
@@ -132,6 +133,16 @@ class Crew {
     else base_.rudder_deg = rudder_deg;
   }
   bool rolling_out() const { return rollout_; }
+
+  /// After initial.disturbance moved the aircraft at t = 0: the crossing conditions' first look
+  /// is taken again at the state the run flies from.
+  void Relook(double t, const StateVector& x, const ils::IlsSignals& il) {
+    for (std::size_t i = 0; i < sc_.events.size(); ++i) {
+      const ScenarioEvent& ev = sc_.events[i];
+      if (fired_[i] || !armed_[i] || !ev.has_when || ev.when.kind == EventCondition::kTime || ev.when.kind == EventCondition::kModeEngaged) continue;
+      if (was_[i] != -1) was_[i] = Holds(ev.when, modes_[i], t, x, il) ? 1 : 0;
+    }
+  }
   void Note(double t, const std::string& what) { log_.push_back(autopilot::ModeEvent{t, what}); }
   double t_nose_gear_s() const { return t_nose_s_; }
   const autopilot::Autopilot& ap() const { return ap_; }
@@ -190,8 +201,16 @@ class Crew {
     }
     if (throttle_target_ >= 0.0) {
       const double step = tables::autopilot::kThrottleRateLimitPerS * dt;
-      for (double& th : base_.throttle) th += std::fmin(step, std::fmax(-step, throttle_target_ - th));
-      if (base_.throttle[0] == throttle_target_) throttle_target_ = -1.0;
+      bool reached = true;
+      for (double& th : base_.throttle) {
+        if (std::fabs(throttle_target_ - th) <= step) {
+          th = throttle_target_;
+        } else {
+          th += throttle_target_ > th ? step : -step;
+          reached = false;
+        }
+      }
+      if (reached) throttle_target_ = -1.0;
     }
     if (pilot_.active()) {
       const double ve_dot = have_ve_ ? (y.ve_kt - last_ve_) / dt : 0.0;
@@ -233,7 +252,9 @@ class Crew {
       }
     }
     const PilotOrders& po = sc_.pilot;
-    if (po.decision_height.on && !decided_ && h_gear_prev_ > po.decision_height.height_ft && y.h_gear_ft <= po.decision_height.height_ft) {
+    // Heights are crossed going down: a run that starts below one has not crossed it.
+    auto crossed = [&](double h_ft) { return h_gear_prev_ > h_ft && y.h_gear_ft <= h_ft; };
+    if (po.decision_height.on && !decided_ && crossed(po.decision_height.height_ft)) {
       decided_ = true;
       const bool tracking = ap_.roll_mode() == autopilot::RollMode::kLocalizer &&
                             (ap_.pitch_mode() == autopilot::PitchMode::kGlideslope || ap_.pitch_mode() == autopilot::PitchMode::kFlare);
@@ -248,9 +269,12 @@ class Crew {
         GoAround(t, s);
       }
     }
+    const bool decrab_now = po.decrab.on && !decrabbing_ && !decrabbed_ && crossed(po.decrab.height_ft) &&
+                            ap_.pitch_mode() != autopilot::PitchMode::kGoAround;
     h_gear_prev_ = y.h_gear_ft;
-    if (po.decrab.on && !decrabbing_ && !decrabbed_ && y.h_gear_ft < po.decrab.height_ft && ap_.pitch_mode() != autopilot::PitchMode::kGoAround) {
+    if (decrab_now) {
       decrabbing_ = decrabbed_ = true;
+      decrab_pedal0_in_ = base_.pedal_in;  // an engine-out pedal stays in under the decrab's
       ap_.Engage(ap_.pitch_engaged(), false, false, s);
       base_.servo_aileron_cmd_deg = base_.servo_rudder_cmd_deg = 0.0;
       Note(t, "pilot: decrab at " + FormatNumber(po.decrab.height_ft) + " ft: roll and yaw channels off, rudder to align, wing down to hold the track");
@@ -260,17 +284,22 @@ class Crew {
       const DecrabControls c = Decrab(std::remainder(RadToDeg(x[kPsi]) - sc_.runway.heading_deg, 360.0), RadToDeg(x[kR]), s.track_error_deg,
                                       RadToDeg(x[kPhi]), RadToDeg(x[kP]));
       base_.wheel_deg = c.wheel_deg;
-      base_.pedal_in = c.pedal_in;
+      base_.pedal_in = decrab_pedal0_in_ + c.pedal_in;
     }
   }
 
   void GoAround(double t, const autopilot::Sensors& s) {
+    if (decrabbing_) {
+      // The pilot lets go of the decrab and gives the roll and yaw back to the autopilot, which
+      // the go-around needs.
+      decrabbing_ = false;
+      base_.wheel_deg = 0.0;
+      base_.pedal_in = decrab_pedal0_in_;
+      ap_.Engage(ap_.pitch_engaged(), true, true, s);
+      Note(t, "pilot: decrab ended for the go-around, roll and yaw channels back on");
+    }
     if (!ap_.GoAround(s).empty()) return;
     descent_.Stop();
-    if (decrabbing_) {
-      decrabbing_ = false;
-      base_.wheel_deg = base_.pedal_in = 0.0;
-    }
     pilot_.Disengage();
     // The throttles go up at the pilot's throttle rate, not in one step: the thrust's nose-up
     // moment then builds no faster than the pitch loop holds the attitude.
@@ -379,7 +408,8 @@ class Crew {
   PilotEngineOut engine_out_;
   double throttle_target_ = -1.0;  ///< throttles moving there at the pilot's rate (go-around), or < 0
   bool decided_ = false, decrabbing_ = false, decrabbed_ = false;
-  double h_gear_prev_ = INFINITY;
+  double decrab_pedal0_in_ = 0.0;
+  double h_gear_prev_ = NAN;  ///< main-gear height at the last step (NaN before the first: nothing crossed)
   std::vector<autopilot::ModeEvent> log_;
   double last_ve_ = 0.0;
   bool have_ve_ = false;
@@ -555,6 +585,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
   crew.Act(0.0, dt, x, y, il);
   ApplyDisturbance(sc.disturbance, &x);
   sample(0.0, x);
+  crew.Relook(0.0, x, il);
   full_outputs(x);
   if (sink) sink(0.0, x, u, y, extras());
   const bool out_at_start = env_mon.Check(0.0, x, y);
@@ -978,13 +1009,16 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
   }
   const bool output_failed = res.exit_code == 2;
   // Exit status (README): 0, 2 usage/input or a lost output, 3 diverged or left the model,
-  // 4 expectation failed (--expect, --envelope-error), 130 interrupted. How the flight went is
-  // the outcome's to say; without --expect a crash is a result, not a failure of the program.
+  // 4 expectation failed (--expect, or the scenario's simulation.envelope: error), 130 interrupted. How the
+  // flight went is the outcome's to say; without --expect a crash is a result, not a failure of
+  // the program. An outcome --expect asked for is no error, however it ended.
+  const bool as_expected = opt.expect && o.status != RunStatus::kInterrupted && o.outcome == *opt.expect;
+  const char* const error_tag = as_expected ? "" : "error: ";
   if (o.status == RunStatus::kDiverged || o.status == RunStatus::kLeftModel) {
-    err << "b720 run: error: " << o.message << "\n";
+    err << "b720 run: " << error_tag << o.message << "\n";
     res.exit_code = 3;
   } else if (o.status == RunStatus::kEnvelopeError) {
-    err << "b720 run: error: " << o.message << "\n";
+    err << "b720 run: " << error_tag << o.message << "\n";
     res.exit_code = 4;
   } else if (o.status == RunStatus::kCrashed || o.status == RunStatus::kLowAirspeed) {
     err << "b720 run: " << o.message << "\n";

@@ -263,6 +263,12 @@ void ParseInputs(const YAML::Node& n, Scenario* sc) {
   }
 }
 
+/// A control setting inside its travel (TravelOf): the one home of those limits.
+double NumIn(const YAML::Node& parent, const std::string& key, Channel c) {
+  const Travel tr = TravelOf(c);
+  return Num(parent, key, tr.lo, tr.hi);
+}
+
 void ParseEvents(const YAML::Node& n, Scenario* sc) {
   if (!n.IsSequence()) Throw(n, "events", "events must be a list");
   std::map<std::string, int> named;
@@ -356,21 +362,21 @@ void ParseEvents(const YAML::Node& n, Scenario* sc) {
       } else if (k == "speed_hold") {
         Str(a, "speed_hold", {"off"}, "");
         act = {EventAction::kSpeedHoldOff, "", 0.0};
-      } else if (k == "flaps_deg") act = {EventAction::kFlaps, "", Num(a, k, 0.0, 50.0)};
-      else if (k == "airbrake_deg") act = {EventAction::kAirbrake, "", Num(a, k, 0.0, 60.0)};
-      else if (k == "throttle") act = {EventAction::kThrottle, "", Num(a, k, 0.0, 1.0)};
+      } else if (k == "flaps_deg") act = {EventAction::kFlaps, "", NumIn(a, k, Channel::kFlaps)};
+      else if (k == "airbrake_deg") act = {EventAction::kAirbrake, "", NumIn(a, k, Channel::kAirbrake)};
+      else if (k == "throttle") act = {EventAction::kThrottle, "", NumIn(a, k, Channel::kThrottle)};
       else if (k == "speed_keas") act = {EventAction::kSpeed, "", Num(a, k, 60.0, 400.0)};
       else if (k == "pitch_switch") act = {EventAction::kPitchSwitch, "", static_cast<double>(Int(a, k, -1, 1))};  // -1, 0, +1
       else if (k == "roll_switch") act = {EventAction::kRollSwitch, "", static_cast<double>(Int(a, k, -1, 1))};
-      else if (k == "column_in") act = {EventAction::kColumn, "", Num(a, k, -8.0, 8.0)};
-      else if (k == "wheel_deg") act = {EventAction::kWheel, "", Num(a, k, -120.0, 120.0)};
-      else if (k == "pedal_in") act = {EventAction::kPedal, "", Num(a, k, -4.2, 4.2)};
+      else if (k == "column_in") act = {EventAction::kColumn, "", NumIn(a, k, Channel::kColumn)};
+      else if (k == "wheel_deg") act = {EventAction::kWheel, "", NumIn(a, k, Channel::kWheel)};
+      else if (k == "pedal_in") act = {EventAction::kPedal, "", NumIn(a, k, Channel::kPedal)};
       else if (k == "engine_fail") {
         const double n_eng = Num(a, k, 1.0, 4.0);
         if (n_eng != std::floor(n_eng)) Throw(a[k], k, "engine_fail takes an engine number 1..4");
         act = {EventAction::kEngineFail, "", n_eng};
       }
-      else act = {EventAction::kStabilizer, "", Num(a, k, -13.0, 1.5)};
+      else act = {EventAction::kStabilizer, "", NumIn(a, k, Channel::kStabilizer)};
       ev.actions.push_back(act);
     }
     sc->events.push_back(ev);
@@ -636,6 +642,11 @@ std::optional<Scenario> LoadScenarioText(const std::string& text, const std::str
         sc.pilot.decrab.on = true;
         sc.pilot.decrab.height_ft = Num(dc, "height_ft", 0.0, 500.0, tp::kDecrabHeightFt);
       }
+      if (sc.pilot.decrab.on && sc.pilot.decision_height.on && sc.pilot.decision_height.height_ft <= sc.pilot.decrab.height_ft) {
+        Throw(p["decision_height"]["height_ft"], "height_ft",
+              "the decision height (" + Fmt(sc.pilot.decision_height.height_ft) + " ft) must be above the decrab height (" +
+                  Fmt(sc.pilot.decrab.height_ft) + " ft): under the decrab the autopilot no longer tracks the localizer");
+      }
     }
     if (root["events"]) ParseEvents(root["events"], &sc);
     if (root["golden"]) ParseTolerances(root["golden"], &sc);
@@ -820,6 +831,8 @@ Controls ControlsAt(const Scenario& sc, const Controls& base_u, double t) noexce
   clamp(&u.stabilizer_cmd_deg, Channel::kStabilizer);
   clamp(&u.airbrake_cmd_deg, Channel::kAirbrake);
   clamp(&u.pedal_in, Channel::kPedal);
+  clamp(&u.column_in, Channel::kColumn);
+  clamp(&u.wheel_deg, Channel::kWheel);
   return u;
 }
 
@@ -836,8 +849,8 @@ Travel TravelOf(Channel c) noexcept {
     case Channel::kThrottle: return {0.0, 1.0};
     case Channel::kFlaps: return {te::kEnvelopeFlapMinDeg, te::kEnvelopeFlapMaxDeg};
     case Channel::kGear: return {0.0, 1.0};
-    case Channel::kColumn: return {-8.0, 8.0};
-    case Channel::kWheel: return {-120.0, 120.0};
+    case Channel::kColumn: return {-tc::kColumnAftTravelIn, tc::kColumnForwardTravelIn};  // + forward
+    case Channel::kWheel: return {-tc::kWheelTravelDeg, tc::kWheelTravelDeg};
     case Channel::kPedal: return {-tc::kPedalForwardStopIn, tc::kPedalForwardStopIn};
   }
   return {0.0, 0.0};

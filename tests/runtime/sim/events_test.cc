@@ -37,12 +37,53 @@ double FirstTime(const RunOutcome& o, const std::string& what) {
 }
 
 TEST(EventsTest, AConditionTrueAtTheStartDoesNotFireThere) {
-  // From 20,000 ft (descending): above 19,000 holds at t = 0 but is never crossed; below 19,990 is.
+  // From 20,000 ft (descending): above 19,000 holds at t = 0 and is never crossed, so it does not
+  // fire (the old fire-while-true rule fired it at t = 0); below 19,990 is crossed on the way down.
   const RunOutcome o = FlyWith("  - when: {altitude_above_ft: 19000}\n    do: [{flaps_deg: 10}]\n"
                                "  - when: {altitude_below_ft: 19990}\n    do: [{flaps_deg: 20}]\n");
   EXPECT_LT(FirstTime(o, "flaps 10"), 0.0);
   const double t20 = FirstTime(o, "flaps 20");
   EXPECT_GT(t20, 1.0);  // only once the descent has begun
+}
+
+TEST(EventsTest, AConditionTrueAtTheStartFiresWhenItIsCrossedAgain) {
+  // Down from 20,000 ft (nose-down step), then up through it (nose-up step at 12 s): above
+  // 19,990 ft holds at t = 0 but fires only on the climb back through it, near 22.5 s.
+  ScenarioError err;
+  const auto sc = LoadScenarioText(R"(name: climb_back
+initial:
+  trim: {altitude_ft: 20000, mach: 0.4}
+simulation: {duration_s: 40, rate_hz: 50, output_rate_hz: 10}
+inputs:
+  - {channel: elevator_deg, shape: step, start_s: 1.0, amplitude: 0.5}
+  - {channel: elevator_deg, shape: step, start_s: 12.0, amplitude: -1.5}
+events:
+  - when: {altitude_above_ft: 19990}
+    do: [{flaps_deg: 10}]
+)", "climb_back.yaml", &err);
+  ASSERT_TRUE(sc) << err.Format();
+  const RunOutcome o = Simulate(*sc, nullptr);
+  const double t = FirstTime(o, "flaps 10");
+  EXPECT_GT(t, 15.0);
+  EXPECT_LT(t, 30.0);
+}
+
+TEST(EventsTest, AModeEngagedAtTheStartCountsAsACrossing) {
+  // ALT HOLD selected at t = 0 engages at once; the mode_engaged event fires then, not never.
+  ScenarioError err;
+  const auto sc = LoadScenarioText(R"(name: mode_at_start
+initial:
+  trim: {altitude_ft: 5000, keas: 200, flaps_deg: 0}
+simulation: {duration_s: 5, rate_hz: 50, output_rate_hz: 10, controls: cockpit}
+events:
+  - when: {t_s: 0}
+    do: [{engage: [pitch, roll, yaw]}, {select: [localizer, alt_hold]}]
+  - when: {mode_engaged: altitude_hold}
+    do: [{flaps_deg: 10}]
+)", "mode_at_start.yaml", &err);
+  ASSERT_TRUE(sc) << err.Format();
+  const RunOutcome o = Simulate(*sc, nullptr);
+  EXPECT_NEAR(FirstTime(o, "flaps 10"), 0.0, 1e-9);
 }
 
 TEST(EventsTest, ATimeOfZeroFiresAtTheStart) {
@@ -60,7 +101,7 @@ TEST(EventsTest, AfterChainsWithADelay) {
 }
 
 TEST(EventsTest, AChainedEventWaitsForItsPredecessor) {
-  // The predecessor never fires (a time after the run), so neither does the follower.
+  // The predecessor never fires (its altitude is never reached), so neither does the follower.
   const RunOutcome o = FlyWith("  - name: never\n    when: {altitude_above_ft: 30000}\n    do: [{flaps_deg: 10}]\n"
                                "  - after: never\n    do: [{flaps_deg: 20}]\n");
   EXPECT_LT(FirstTime(o, "flaps 10"), 0.0);

@@ -74,7 +74,7 @@ class Autopilot {
   const std::vector<ModeEvent>& events() const { return events_; }
   /// Time a mode first engaged (glide-slope track, flare, localizer track), or -1.
   double gs_engaged_t() const { return t_gs_; }
-  double flare_engaged_t() const { return t_flare_; }
+  double flare_engaged_t() const { return t_flare_first_; }
   double loc_engaged_t() const { return t_loc_; }
   double go_around_t() const { return t_ga_; }
 
@@ -104,7 +104,7 @@ class Autopilot {
   bool bank_limit_reduced_ = false;
   double flare_h0_ = 0.0, flare_h_cmd_ = 0.0, flare_psi_deg_ = 0.0;
   double h_radio_ft_ = 0.0;  ///< the last sensed main-gear height (the flare's bank limit)
-  double t_gs_ = -1.0, t_flare_ = -1.0, t_loc_ = -1.0, t_ga_ = -1.0;
+  double t_gs_ = -1.0, t_flare_ = -1.0, t_flare_first_ = -1.0, t_loc_ = -1.0, t_ga_ = -1.0;
   std::vector<ModeEvent> events_;
 };
 

@@ -16,9 +16,9 @@ static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 namespace b720::tables::autopilot {
 
 namespace detail_autopilot {
-inline constexpr double kLocDesensitizationAxis0[6] = {0.0, 200.0, 500.0, 1000.0, 1500.0, 2500.0};
-inline constexpr double kLocDesensitizationData[6] = {
-    0.5, 0.5, 0.5, 0.666667, 1.0, 1.0,
+inline constexpr double kLocDesensitizationAxis0[7] = {0.0, 200.0, 500.0, 750.0, 1000.0, 1500.0, 2500.0};
+inline constexpr double kLocDesensitizationData[7] = {
+    0.5, 0.5, 0.5, 0.5, 0.666667, 1.0, 1.0,
 };
 }  // namespace detail_autopilot
 
@@ -85,6 +85,10 @@ inline constexpr double kRollRateGainDegPerDegps = 5.0;
 /// Aileron servo per degree-second of bank error (the roll loop's integral). [deg/(deg*s)]
 /// Figure 65 (estimated)
 inline constexpr double kRollIntegratorGainDegPerDegS = 0.5;
+
+/// Bank error within which the roll loop's integral runs (anti-windup). [deg]
+/// Figure 65 (estimated)
+inline constexpr double kRollIntegratorBandDeg = 5.0;
 
 /// Largest aileron servo the roll integral may hold. [deg]
 /// Figure 65 (estimated)
@@ -194,7 +198,7 @@ inline constexpr double kGlideslopeCaptureHysteresisDeg = 0.01;
 /// Figure 65; Section LOCALIZER (estimated)
 /// @param h_ft [0.0, 2500.0] ft, clamped outside
 /// @return gain [1]
-/// 6 breakpoints, linear, clamp; h: unrolled search
+/// 7 breakpoints, linear, clamp; h: unrolled search
 [[nodiscard]] inline double LocDesensitizationAt(Index h) noexcept {
   const double f0 = ClampFrac(h.f);
   const double* d = detail_autopilot::kLocDesensitizationData + h.i;
@@ -203,7 +207,7 @@ inline constexpr double kGlideslopeCaptureHysteresisDeg = 0.01;
 
 /// LocDesensitization at raw inputs (locates each axis itself).
 [[nodiscard]] inline double LocDesensitization(double h_ft) noexcept {
-  return LocDesensitizationAt(LocateUnrolled<6>(h_ft, detail_autopilot::kLocDesensitizationAxis0));
+  return LocDesensitizationAt(LocateUnrolled<7>(h_ft, detail_autopilot::kLocDesensitizationAxis0));
 }
 
 /// First-order lag of the three autopilot servos (electro-hydraulic actuators). [s]

@@ -22,13 +22,13 @@ namespace detail_pilot_aid {
 /// Section APPROACH AND LANDING MODE DESCRIPTION; Text descent and engine throttling back (estimated)
 inline constexpr double kSpeedHoldGainPerKt = 0.02;
 
-/// Throttle per knot-second of equivalent-airspeed error. [1/kt]
+/// Throttle per knot-second of equivalent-airspeed error. [1/(kt*s)]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
-inline constexpr double kSpeedHoldIntegralGainPerKt = 0.001;
+inline constexpr double kSpeedHoldIntegralGainPerKtS = 0.001;
 
-/// Throttle per knot/s of equivalent-airspeed rate (anticipation). [1/kt]
+/// Throttle per knot/s of equivalent-airspeed rate (anticipation). [s/kt]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
-inline constexpr double kSpeedHoldRateGainPerKt = 0.05;
+inline constexpr double kSpeedHoldRateGainSPerKt = 0.05;
 
 /// Fastest the scenario pilot moves the throttles. [1/s]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)

@@ -130,6 +130,10 @@ inline constexpr double kWheelAeroTabGradientFlapsDownLbfPerPsfDeg = 0.00708;
   return (qbar_psf * ((b720::tables::controls::kWheelAeroGradientFlapsDownLbfPerPsfDeg * std::fmin(wheel_deg, dw1_deg)) + (b720::tables::controls::kWheelAeroTabGradientFlapsDownLbfPerPsfDeg * std::fmax(0.0, (std::fmin(wheel_deg, dw2_deg) - dw1_deg)))));
 }
 
+/// Control-wheel travel either side of neutral (what a scenario's wheel input may ask for). [deg]
+/// Section WHEEL FORCE CHARACTERISTICS (estimated)
+inline constexpr double kWheelTravelDeg = 120.0;
+
 /// Wheel angle dw1 at which the aileron reaches its stop (flaps down: outboard aileron at 20 deg).
 /// Section WHEEL FORCE CHARACTERISTICS; Text dw1 = 73.5/80.0/82.0/81.5 deg for flaps 50/40/30/up (report)
 /// @param flap_deg [0.0, 50.0] deg, clamped outside
