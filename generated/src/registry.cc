@@ -65,7 +65,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{145, 20, 272};
+  return ProvenanceCounts{145, 20, 273};
 }
 
 }  // namespace b720::tables

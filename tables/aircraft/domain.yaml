@@ -87,3 +87,12 @@ entries:
     reference: tables/autopilot/autopilot.yaml pitch_limit; design bound
     value: 60.0
     unit: deg
+  - id: domain_load_check_interval
+    kind: constant
+    doc: How often the load factor is checked against its bounds when nothing else has computed it (the check needs a full evaluation of the model).
+    source: {document: b720b-model-report, section: DEFINITION OF FLIGHT REGIME}
+    provenance: estimated
+    basis: "0.5 s: a runaway that breaks the load-factor bound does it over seconds (a 10,000 deg elevator step reaches n_z = -2 at 5.4 s), and the attitude and angle-of-attack bounds are checked every step. At 0.1 s the extra evaluation cost 2.4 % of a calm approach's instructions per step."
+    reference: docs/performance.md; design value
+    value: 0.5
+    unit: s

@@ -49,6 +49,10 @@ constexpr RegistryEntry kEntries[] = {
      "Section DEFINITION OF FLIGHT REGIME", "tables/aircraft/domain.yaml", "Largest pitch attitude (either sign) the model may reach in flight.",
      std::span<const RegistryInput>(),
      [](const double*) { return aircraft::kDomainPitchMaxDeg; }},
+    {"domain_load_check_interval", "constant", "b720::tables::aircraft::kDomainLoadCheckIntervalS", "s", "estimated",
+     "Section DEFINITION OF FLIGHT REGIME", "tables/aircraft/domain.yaml", "How often the load factor is checked against its bounds when nothing else has computed it (the check needs a full evaluation of the model).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return aircraft::kDomainLoadCheckIntervalS; }},
 };
 
 }  // namespace

@@ -63,3 +63,8 @@ TEST(DomainCheckPoints, DomainPitchMax) {
   using namespace b720::tables::aircraft;
   ExpectClose(kDomainPitchMaxDeg, 60.0);
 }
+
+TEST(DomainCheckPoints, DomainLoadCheckInterval) {
+  using namespace b720::tables::aircraft;
+  ExpectClose(kDomainLoadCheckIntervalS, 0.5);
+}

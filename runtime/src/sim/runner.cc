@@ -17,6 +17,7 @@
 #include "b720/tables/ground/gear.h"
 #include "b720/environment/turbulence.h"
 #include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/aircraft/domain.h"
 #include "b720/tables/autopilot/pilot_aid.h"
 #include "b720/eom/aircraft_model.h"
 #include "b720/eom/rigid_body.h"
@@ -156,7 +157,9 @@ class Crew {
   }
 
   autopilot::Sensors Sense(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) const {
-    const Vec3 v_ned = GroundVelocity(x, y);
+    return Sense(t, x, y, il, GroundVelocity(x, y));
+  }
+  autopilot::Sensors Sense(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il, const Vec3& v_ned) const {
     const double track_deg = RadToDeg(std::atan2(v_ned.y, v_ned.x));
     return autopilot::Sensors{t, RadToDeg(x[kTheta]), RadToDeg(x[kPhi]), RadToDeg(x[kPsi]), RadToDeg(x[kP]), RadToDeg(x[kQ]),
                               RadToDeg(x[kR]), x[kH], y.h_gear_ft, y.h_dot_fps, x[kServoElevator], il,
@@ -165,7 +168,8 @@ class Crew {
 
   /// Once per step, before integrating it: events, autopilot, pilot.
   void Act(double t, double dt, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
-    const autopilot::Sensors s = Sense(t, x, y, il);
+    const Vec3 v_ground = GroundVelocity(x, y);  // once a step: the autopilot's track and the pilot's closing speed
+    const autopilot::Sensors s = Sense(t, x, y, il, v_ground);
     for (std::size_t i = 0; i < sc_.events.size(); ++i) {
       const ScenarioEvent& ev = sc_.events[i];
       if (fired_[i] || !armed_[i] || t < t_armed_[i] - 1e-9) continue;
@@ -188,7 +192,7 @@ class Crew {
         }
       }
     }
-    if (!rollout_) Pilot(t, dt, x, y, il, s);
+    if (!rollout_) Pilot(t, dt, x, y, il, s, v_ground);
     if (rollout_) {
       Rollout(t, x, y, il);
     } else if (ap_.pitch_engaged() || ap_.roll_engaged() || ap_.yaw_engaged()) {
@@ -231,14 +235,14 @@ class Crew {
   }
 
   /// The pilot's standing orders each step: the planned descent, the decision height, the decrab.
-  void Pilot(double t, double dt, const StateVector& x, const Outputs& y, const ils::IlsSignals& il, const autopilot::Sensors& s) {
+  void Pilot(double t, double dt, const StateVector& x, const Outputs& y, const ils::IlsSignals& il, const autopilot::Sensors& s,
+             const Vec3& v) {
     if (descent_.active()) {
       if (!ap_.pitch_engaged() || ap_.pitch_mode() != autopilot::PitchMode::kAttitude) {
         descent_.Stop();
         ap_.SetPitchCommand(0.0);
         Note(t, "pilot: planned descent ended (the autopilot left pitch attitude hold)");
       } else {
-        const Vec3 v = GroundVelocity(x, y);
         const double hdg = units::DegToRad(sc_.runway.heading_deg);
         const double closing_fps = v.x * std::cos(hdg) + v.y * std::sin(hdg);
         const double range_ft = -il.along_ft;
@@ -570,9 +574,10 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
     Derivatives(xs, u, env, sc.options, &d, &y);
     full_at_step = step_now;
   };
-  // The load factor needs the aerodynamic forces: the domain checks it at 10 Hz (and whenever
-  // the full outputs exist anyway), the same steps whether or not a CSV is written.
-  const long load_every = std::max(1L, std::lround(sc.rate_hz / 10.0));
+  // The load factor needs the aerodynamic forces: the domain checks it every
+  // domain_load_check_interval (and whenever the full outputs exist anyway), on the same steps
+  // whether or not a CSV is written.
+  const long load_every = std::max(1L, std::lround(sc.rate_hz * tables::aircraft::kDomainLoadCheckIntervalS));
   auto extras = [&] {
     const auto& ap = crew.ap();
     return RowExtras{il, static_cast<int>(ap.roll_mode()), static_cast<int>(ap.pitch_mode()),

@@ -836,24 +836,5 @@ Controls ControlsAt(const Scenario& sc, const Controls& base_u, double t) noexce
   return u;
 }
 
-Travel TravelOf(Channel c) noexcept {
-  namespace tc = b720::tables::controls;
-  namespace te = b720::tables::aircraft;
-  switch (c) {
-    case Channel::kElevator: return {tc::kElevatorUpLimitDeg, tc::kElevatorDownLimitDeg};
-    case Channel::kStabilizer: return {tc::kStabilizerMinDeg, tc::kStabilizerMaxDeg};
-    case Channel::kAileron: return {-tc::kAileronInboardStopDeg, tc::kAileronInboardStopDeg};
-    case Channel::kRudder: return {-tc::kRudderLimitDeg, tc::kRudderLimitDeg};
-    case Channel::kSpoiler: return {-tc::kAirbrakeMaxDeg, tc::kAirbrakeMaxDeg};
-    case Channel::kAirbrake: return {0.0, tc::kAirbrakeMaxDeg};
-    case Channel::kThrottle: return {0.0, 1.0};
-    case Channel::kFlaps: return {te::kEnvelopeFlapMinDeg, te::kEnvelopeFlapMaxDeg};
-    case Channel::kGear: return {0.0, 1.0};
-    case Channel::kColumn: return {-tc::kColumnAftTravelIn, tc::kColumnForwardTravelIn};  // + forward
-    case Channel::kWheel: return {-tc::kWheelTravelDeg, tc::kWheelTravelDeg};
-    case Channel::kPedal: return {-tc::kPedalForwardStopIn, tc::kPedalForwardStopIn};
-  }
-  return {0.0, 0.0};
-}
 
 }  // namespace b720::sim

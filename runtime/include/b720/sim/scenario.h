@@ -16,6 +16,11 @@
 #include "b720/ils/ils.h"
 #include "b720/sim/integrator.h"
 #include "b720/sim/trim.h"
+#include "b720/tables/aircraft/envelope.h"
+#include "b720/tables/controls/aileron.h"
+#include "b720/tables/controls/elevator.h"
+#include "b720/tables/controls/rudder.h"
+#include "b720/tables/controls/spoiler.h"
 
 namespace b720::sim {
 
@@ -154,7 +159,25 @@ void ApplyDisturbance(const Scenario::Disturbance& d, eom::StateVector* x) noexc
 struct Travel {
   double lo, hi;
 };
-[[nodiscard]] Travel TravelOf(Channel c) noexcept;
+[[nodiscard]] constexpr Travel TravelOf(Channel c) noexcept {
+  namespace tc = b720::tables::controls;
+  namespace te = b720::tables::aircraft;
+  switch (c) {
+    case Channel::kElevator: return {tc::kElevatorUpLimitDeg, tc::kElevatorDownLimitDeg};
+    case Channel::kStabilizer: return {tc::kStabilizerMinDeg, tc::kStabilizerMaxDeg};
+    case Channel::kAileron: return {-tc::kAileronInboardStopDeg, tc::kAileronInboardStopDeg};
+    case Channel::kRudder: return {-tc::kRudderLimitDeg, tc::kRudderLimitDeg};
+    case Channel::kSpoiler: return {-tc::kAirbrakeMaxDeg, tc::kAirbrakeMaxDeg};
+    case Channel::kAirbrake: return {0.0, tc::kAirbrakeMaxDeg};
+    case Channel::kThrottle: return {0.0, 1.0};
+    case Channel::kFlaps: return {te::kEnvelopeFlapMinDeg, te::kEnvelopeFlapMaxDeg};
+    case Channel::kGear: return {0.0, 1.0};
+    case Channel::kColumn: return {-tc::kColumnAftTravelIn, tc::kColumnForwardTravelIn};  // + forward
+    case Channel::kWheel: return {-tc::kWheelTravelDeg, tc::kWheelTravelDeg};
+    case Channel::kPedal: return {-tc::kPedalForwardStopIn, tc::kPedalForwardStopIn};
+  }
+  return {0.0, 0.0};
+}
 
 /// Control positions at time t: `base` (the initial settings as events have changed them)
 /// plus every scheduled input.

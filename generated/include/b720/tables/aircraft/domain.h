@@ -54,4 +54,8 @@ inline constexpr double kDomainBankMaxDeg = 90.0;
 /// Section DEFINITION OF FLIGHT REGIME (estimated)
 inline constexpr double kDomainPitchMaxDeg = 60.0;
 
+/// How often the load factor is checked against its bounds when nothing else has computed it (the check needs a full evaluation of the model). [s]
+/// Section DEFINITION OF FLIGHT REGIME (estimated)
+inline constexpr double kDomainLoadCheckIntervalS = 0.5;
+
 }  // namespace b720::tables::aircraft
