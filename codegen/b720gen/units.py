@@ -62,6 +62,8 @@ UNIT_SUFFIX = {
     "deg/rad": "deg_per_rad",
     "deg/lbf": "deg_per_lbf",
     "s/deg": "s_per_deg",
+    "byte": "bytes",   # run limits (tables/common/run_limits.yaml): output sizes
+    "MB": "mb",        # 10^6 bytes, as b720 run --max-output-mb counts them
 }
 
 # Suffixes a bare name must not already end with (the generator appends them).

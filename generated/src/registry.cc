@@ -27,6 +27,7 @@ std::span<const RegistryEntry> AtmosphereAtmosphereEntries() noexcept;
 std::span<const RegistryEntry> AutopilotAutopilotEntries() noexcept;
 std::span<const RegistryEntry> AutopilotIlsEntries() noexcept;
 std::span<const RegistryEntry> AutopilotPilotAidEntries() noexcept;
+std::span<const RegistryEntry> CommonRunLimitsEntries() noexcept;
 std::span<const RegistryEntry> ControlsAileronEntries() noexcept;
 std::span<const RegistryEntry> ControlsElevatorEntries() noexcept;
 std::span<const RegistryEntry> ControlsRudderEntries() noexcept;
@@ -45,7 +46,7 @@ namespace {
 const std::vector<RegistryEntry>& All() {
   static const std::vector<RegistryEntry> all = [] {
     std::vector<RegistryEntry> v;
-    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAutopilotEntries(), AutopilotIlsEntries(), AutopilotPilotAidEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
+    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAutopilotEntries(), AutopilotIlsEntries(), AutopilotPilotAidEntries(), CommonRunLimitsEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
       v.insert(v.end(), part.begin(), part.end());
     }
     return v;
@@ -65,7 +66,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{145, 20, 273};
+  return ProvenanceCounts{145, 20, 278};
 }
 
 }  // namespace b720::tables

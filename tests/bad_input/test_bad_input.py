@@ -5,6 +5,7 @@ cases (tests/bad_input/tables/*.yaml) are driven by codegen/tests/test_generator
 case's .expected_error is the exact first error line; a failed run must neither create nor
 alter any output file.
 """
+import json
 import os
 import shutil
 import subprocess
@@ -75,7 +76,8 @@ def test_deeply_nested_scenario_is_refused(tmp_path):
 # this is what catches a setlocale(LC_ALL, "") in main() that leaves CLI11's strtold, the reports'
 # printf or strerror text in the summary following the user's locale.
 COMMA_LOCALES = ("de_DE.UTF-8", "fr_FR.UTF-8")
-LOCALE_SCENARIO = ("initial:\n  trim: {altitude_ft: 20000, mach: 0.4}\nsimulation: {duration_s: 3, output_rate_hz: 100}\n"
+# Named: an unnamed scenario is known by its canonical path, which differs per locale directory.
+LOCALE_SCENARIO = ("name: locale\ninitial:\n  trim: {altitude_ft: 20000, mach: 0.4}\nsimulation: {duration_s: 3, output_rate_hz: 100}\n"
                    "inputs:\n  - {channel: rudder_deg, shape: doublet, start_s: 0.5, duration_s: 1, amplitude: 2}\n")
 # Every front door that parses or prints a number, and a failed write (its strerror text is in
 # the summary). Each runs in its own directory per locale, with the same relative names.
@@ -145,3 +147,63 @@ def test_output_does_not_depend_on_the_output_path(tmp_path):
         assert r.returncode == 0, r.stderr
         outs.append((tmp_path / out).read_bytes())
     assert outs[0] == outs[1] == outs[2]
+
+
+# Issue 15: times on the step grid, events at the final time, resource bounds, the summary's name.
+TRIM = "initial:\n  trim: {altitude_ft: 20000, mach: 0.4}\n"
+
+
+def test_an_event_at_the_final_time_fires(tmp_path):
+    text = TRIM + ("simulation: {duration_s: 10}\nevents:\n  - name: last\n    when: {t_s: 10}\n    do: [{flaps_deg: 30}]\n"
+                   "  - after: {event: last}\n    do: [{gear: down}]\n")
+    (tmp_path / "s.yaml").write_text(text)
+    r = subprocess.run([B720, "run", "s.yaml", "--summary", "s.json"], cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    s = json.loads((tmp_path / "s.json").read_text())
+    assert s["status"] == "completed" and s["t_end_s"] == 10
+    assert [(e["t_s"], e["event"]) for e in s["mode_events"]] == [(10, "flaps 30"), (10, "gear down")]
+
+
+def test_max_output_mb_raises_the_limit(tmp_path):
+    # 10 s at 100 Hz: 1001 rows, estimated at 1.1 MB.
+    (tmp_path / "s.yaml").write_text(TRIM + "simulation: {duration_s: 10, output_rate_hz: 100}\n")
+    r = subprocess.run([B720, "run", "s.yaml", "-o", "out.csv", "--max-output-mb", "1"], cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2
+    assert r.stderr.splitlines()[0] == (
+        "s.yaml:3:46: error: the CSV would be about 1.1 MB (1001 rows of about 1100 bytes: duration_s 10 at output_rate_hz 100), "
+        "more than the 1 MB limit (tables/common/run_limits.yaml csv_output_max); lower output_rate_hz or duration_s, or raise the "
+        "limit with --max-output-mb; nothing was written")
+    assert sorted(os.listdir(tmp_path)) == ["s.yaml"]
+    r = subprocess.run([B720, "run", "s.yaml", "-o", "out.csv", "--max-output-mb", "2"], cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    rows = (tmp_path / "out.csv").read_bytes().count(b"\n") - 1
+    assert rows == 1001
+    # The estimate's row width (csv_row_typical, 1100 bytes) is not below what this run wrote.
+    assert (tmp_path / "out.csv").stat().st_size <= 1100 * rows + 2000
+
+
+@pytest.mark.parametrize("what,count,entry", [
+    ("events", 50001, "  - {when: {t_s: 1}, do: [{gear: up}]}\n"),
+    ("inputs", 1001, "  - {channel: elevator_deg, shape: step, start_s: 1, amplitude: 0}\n"),
+])
+def test_too_many_entries_are_refused_with_their_location(tmp_path, what, count, entry):
+    limit = {"events": "50000", "inputs": "1000"}[what]
+    text = (TRIM + "simulation: {duration_s: 10}\n" + what + ":\n" + entry * count).encode()
+    r = run_case(tmp_path, "many", text)
+    assert r.returncode == 2, r.stderr[-500:]
+    assert r.stderr.splitlines()[0] == (f"many.yaml:5:3: error: {what} lists {count} entries, more than the {limit} allowed "
+                                        f"(tables/common/run_limits.yaml scenario_{what}_max) [key: {what}]")
+    assert_nothing_written(tmp_path, "many")
+
+
+def test_an_unnamed_scenario_is_summarised_by_its_canonical_path(tmp_path):
+    (tmp_path / "d").mkdir()
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "d" / "s.yaml").write_text(TRIM + "simulation: {duration_s: 1}\n")
+    (tmp_path / "link.yaml").symlink_to(tmp_path / "d" / "s.yaml")
+    (tmp_path / "n.yaml").write_text("name: cruise\n" + TRIM + "simulation: {duration_s: 1}\n")
+    real = os.path.realpath(tmp_path / "d" / "s.yaml")
+    for i, path in enumerate(("d/s.yaml", "./sub/../d/s.yaml", str(tmp_path / "d" / "s.yaml"), "link.yaml", "n.yaml")):
+        r = subprocess.run([B720, "run", path, "--summary", f"{i}.json"], cwd=tmp_path, capture_output=True, text=True, timeout=60)
+        assert r.returncode == 0, r.stderr
+        assert json.loads((tmp_path / f"{i}.json").read_text())["scenario"] == ("cruise" if path == "n.yaml" else real), path

@@ -104,7 +104,8 @@ def test_a_replaced_file_keeps_its_mode_and_a_symlink_stays_a_link(tmp_path):
 
 def start_long(tmp_path, preexec=None):
     (tmp_path / "s.yaml").write_text(LONG)
-    return subprocess.Popen([B720, "run", "s.yaml", "-o", "out.csv", "--summary", "sum.json"], cwd=tmp_path,
+    # LONG's CSV would be about 8 GB: the limit is raised, the run is stopped long before.
+    return subprocess.Popen([B720, "run", "s.yaml", "-o", "out.csv", "--summary", "sum.json", "--max-output-mb", "10000"], cwd=tmp_path,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, preexec_fn=preexec)
 
 

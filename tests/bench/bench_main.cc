@@ -242,6 +242,34 @@ void BM_ApproachRun(benchmark::State& st) {
   st.SetLabel(logging ? "CSV every column every step" : (turbulent ? "no logging, moderate Dryden turbulence" : "no logging"));
 }
 
+/// A cruise run with N time events pending (due at t = 100 s, after the 20 s flown): event
+/// checking costs the events that can fire now, so a step with N = 10,000 should cost what one
+/// with N = 0 does (us_per_step; the queue is built once per run, about 0.1 ms for 10,000). The
+/// run is ended at 20 s through the stop flag, set from the 10 Hz row sink.
+void BM_StepWithPendingEvents(benchmark::State& st) {
+  std::string text = "name: pending\ninitial:\n  trim: {altitude_ft: 20000, mach: 0.4}\nsimulation: {duration_s: 100}\n";
+  if (st.range(0) > 0) text += "events:\n";
+  for (long i = 0; i < st.range(0); ++i) text += "  - {when: {t_s: 100}, do: [{gear: down}]}\n";
+  sim::ScenarioError err;
+  const auto sc = sim::LoadScenarioText(text, "pending.yaml", &err);
+  if (!sc) {
+    std::fprintf(stderr, "%s\n", err.Format().c_str());
+    std::abort();
+  }
+  volatile int stop = 0;
+  const sim::RowSink sink = [&](double t, const eom::StateVector&, const eom::Controls&, const eom::Outputs&, const sim::RowExtras&) {
+    if (t >= 20.0 - 1e-9) stop = 1;
+  };
+  double steps = 0.0;
+  for (auto _ : st) {
+    stop = 0;
+    const sim::RunOutcome o = sim::Simulate(*sc, sink, &stop);
+    steps += static_cast<double>(o.steps);
+  }
+  st.counters["us_per_step"] = benchmark::Counter(steps * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.SetLabel(std::to_string(st.range(0)) + " pending time events, cruise, 100 Hz");
+}
+
 void BM_CsvRowFormatting(benchmark::State& st) {
   const auto t = TrimAt(false);
   eom::StateVector d;
@@ -276,6 +304,7 @@ BENCHMARK(BM_Rk4StepTurbulence)->Repetitions(9)->ReportAggregatesOnly(true)->Com
   return *std::min_element(v.begin(), v.end());
 });
 BENCHMARK(BM_CsvRowFormatting);
+BENCHMARK(BM_StepWithPendingEvents)->Arg(0)->Arg(10000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 // Rates per wall second (UseRealTime): a real-time factor counts the time spent waiting on writes too.
 BENCHMARK(BM_ApproachRun)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 

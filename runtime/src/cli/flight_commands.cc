@@ -21,6 +21,7 @@
 #include "b720/sim/scenario.h"
 #include "b720/sim/trim.h"
 #include "b720/tables/aircraft/envelope.h"
+#include "b720/tables/common/run_limits.h"
 #include "b720/units.h"
 
 namespace b720::cli {
@@ -45,6 +46,7 @@ struct TrimArgs {
 
 struct RunArgs {
   std::string scenario, csv, summary, expect;
+  double max_output_mb = b720::tables::common::kCsvOutputMaxMb;
 };
 
 
@@ -351,6 +353,7 @@ int RunScenario(const RunArgs& a) {
   RunOptions ro;
   ro.csv_path = a.csv;
   ro.summary_path = a.summary;
+  ro.max_output_mb = a.max_output_mb;
   if (!a.expect.empty()) ro.expect = OutcomeFromName(a.expect);  // the option's check has vetted the name
   const RunResult res = RunScenarioToFiles(*sc, ro, safe_err);
   safe_err.flush();
@@ -381,6 +384,10 @@ FlightCommands AddFlightCommands(CLI::App& app) {
   c.run->add_option("scenario", g_run.scenario, "Scenario YAML")->required()->check(CLI::ExistingFile);
   c.run->add_option("-o,--output", g_run.csv, "CSV output (written as the run goes)");
   c.run->add_option("--summary", g_run.summary, "JSON summary output");
+  c.run->add_option("--max-output-mb", g_run.max_output_mb,
+                    "Largest CSV the run may write, estimated before it starts [MB, 10^6 bytes] (default: tables/common/run_limits.yaml)")
+      ->default_val(g_run.max_output_mb)
+      ->check(InRange(0.0, 1e9, "MB", "the CSV size limit"));
   {
     std::vector<std::string> names(std::begin(kOutcomeNames), std::end(kOutcomeNames));
     c.run->add_option("--expect", g_run.expect, "Exit 4 unless the run's outcome is this one")->check(CLI::IsMember(names));

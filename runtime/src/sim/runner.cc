@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <charconv>
 #include <map>
+#include <queue>
 #include <cmath>
 #include <cstdio>
 
@@ -19,6 +20,7 @@
 #include "b720/tables/aircraft/aircraft.h"
 #include "b720/tables/aircraft/domain.h"
 #include "b720/tables/autopilot/pilot_aid.h"
+#include "b720/tables/common/run_limits.h"
 #include "b720/eom/aircraft_model.h"
 #include "b720/eom/rigid_body.h"
 #include "b720/sim/float_mode.h"
@@ -74,17 +76,19 @@ namespace {
 class Crew {
  public:
   explicit Crew(const Scenario& sc)
-      : sc_(sc), base_(sc.u0), fired_(sc.events.size(), false), armed_(sc.events.size(), false), t_armed_(sc.events.size(), 0.0),
-        was_(sc.events.size(), -1), modes_(sc.events.size(), kFlare) {
+      : sc_(sc), base_(sc.u0), fired_(sc.events.size(), false), was_(sc.events.size(), -1), modes_(sc.events.size(), kFlare),
+        followers_(sc.events.size()) {
     if (sc.speed_hold_keas) pilot_.Engage(SpeedFor(*sc.speed_hold_keas), sc.u0.throttle[0]);
     // Mode names resolved once, not compared as strings every step.
     for (std::size_t i = 0; i < sc.events.size(); ++i) {
       const std::string& m = sc.events[i].when.mode;
       modes_[i] = m == "localizer" ? kLocalizer : m == "altitude_hold" ? kAltitudeHold : m == "glideslope" ? kGlideslope
                 : m == "go_around" ? kGoAround : kFlare;
-      armed_[i] = sc.events[i].after < 0;
+      const bool armed = sc.events[i].after < 0;
       // No mode is engaged before the run starts: one that engages at t = 0 has crossed.
-      if (armed_[i] && sc.events[i].has_when && sc.events[i].when.kind == EventCondition::kModeEngaged) was_[i] = 0;
+      if (armed && sc.events[i].has_when && sc.events[i].when.kind == EventCondition::kModeEngaged) was_[i] = 0;
+      if (armed) Arm(static_cast<int>(i), 0.0, -1.0);
+      else followers_[sc.events[i].after].push_back(static_cast<int>(i));
     }
   }
   const Controls& base() const { return base_; }
@@ -138,9 +142,9 @@ class Crew {
   /// After initial.disturbance moved the aircraft at t = 0: the crossing conditions' first look
   /// is taken again at the state the run flies from.
   void Relook(double t, const StateVector& x, const ils::IlsSignals& il) {
-    for (std::size_t i = 0; i < sc_.events.size(); ++i) {
+    for (const int i : watched_) {  // the armed, unfired conditions (a later-armed one has had no look yet)
       const ScenarioEvent& ev = sc_.events[i];
-      if (fired_[i] || !armed_[i] || !ev.has_when || ev.when.kind == EventCondition::kTime || ev.when.kind == EventCondition::kModeEngaged) continue;
+      if (ev.when.kind == EventCondition::kModeEngaged) continue;
       if (was_[i] != -1) was_[i] = Holds(ev.when, modes_[i], t, x, il) ? 1 : 0;
     }
   }
@@ -166,32 +170,15 @@ class Crew {
                               std::remainder(track_deg - sc_.runway.heading_deg, 360.0), RadToDeg(x[kBeta])};
   }
 
+  /// The events at the run's final time, when it has flown its whole duration: they fire as at
+  /// any step (logged; no step follows for their actions to move anything).
+  void FinalEvents(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) { Events(t, Sense(t, x, y, il), x, il); }
+
   /// Once per step, before integrating it: events, autopilot, pilot.
   void Act(double t, double dt, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
     const Vec3 v_ground = GroundVelocity(x, y);  // once a step: the autopilot's track and the pilot's closing speed
     const autopilot::Sensors s = Sense(t, x, y, il, v_ground);
-    for (std::size_t i = 0; i < sc_.events.size(); ++i) {
-      const ScenarioEvent& ev = sc_.events[i];
-      if (fired_[i] || !armed_[i] || t < t_armed_[i] - 1e-9) continue;
-      bool fire;
-      if (!ev.has_when || ev.when.kind == EventCondition::kTime) {
-        fire = !ev.has_when || t >= ev.when.value - 1e-9;
-      } else {
-        // On crossing: true now, and seen false since the event was armed.
-        const bool now = Holds(ev.when, modes_[i], t, x, il);
-        fire = now && was_[i] == 0;
-        was_[i] = now ? 1 : 0;
-      }
-      if (!fire) continue;
-      fired_[i] = true;
-      for (const auto& a : ev.actions) Apply(a, s, x, il);
-      for (std::size_t j = i + 1; j < sc_.events.size(); ++j) {
-        if (sc_.events[j].after == static_cast<int>(i)) {
-          armed_[j] = true;
-          t_armed_[j] = t + sc_.events[j].after_delay_s;
-        }
-      }
-    }
+    Events(t, s, x, il);
     if (!rollout_) Pilot(t, dt, x, y, il, s, v_ground);
     if (rollout_) {
       Rollout(t, x, y, il);
@@ -226,6 +213,64 @@ class Crew {
 
  private:
   enum Mode { kLocalizer, kAltitudeHold, kGlideslope, kFlare, kGoAround };
+
+  static bool Timed(const ScenarioEvent& ev) { return !ev.has_when || ev.when.kind == EventCondition::kTime; }
+
+  /// Arms event i from t_armed_s: a timed one (t_s, or none: at arming) is due at the later of
+  /// its time and its arming; a condition is watched from its arming. When that is already the
+  /// step `t_now` (>= 0), it joins this step's candidates instead of a queue.
+  void Arm(int i, double t_armed_s, double t_now) {
+    const ScenarioEvent& ev = sc_.events[i];
+    const bool timed = Timed(ev);
+    const double at = timed && ev.has_when ? std::fmax(t_armed_s, ev.when.value) : t_armed_s;
+    if (t_now >= 0.0 && t_now >= at - 1e-9) {
+      if (!timed) Watch(i);
+      candidates_.push(i);
+    } else if (timed) {
+      due_.push({at, i});
+    } else if (t_armed_s <= 0.0) {
+      Watch(i);  // armed at the start: watched from the first step
+    } else {
+      arming_.push({at, i});
+    }
+  }
+  void Watch(int i) { watched_.insert(std::lower_bound(watched_.begin(), watched_.end(), i), i); }
+
+  /// The events of step t, at O(events that can fire now): the timed ones due by t come off a
+  /// time-ordered queue, and only the armed, unfired conditions are looked at. Each fires (in
+  /// the scenario's order, the order the actions apply in) as the scenario reference says: a
+  /// time when t >= t_s, a condition on crossing (seen false, then true, once armed), an
+  /// `after` event armed when the one it follows fires (plus delay_s; with no `when` it fires
+  /// at arming, within the same step when that is now).
+  void Events(double t, const autopilot::Sensors& s, const StateVector& x, const ils::IlsSignals& il) {
+    while (!due_.empty() && t >= due_.top().t_s - 1e-9) {
+      candidates_.push(due_.top().index);
+      due_.pop();
+    }
+    while (!arming_.empty() && t >= arming_.top().t_s - 1e-9) {
+      Watch(arming_.top().index);
+      arming_.pop();
+    }
+    for (const int i : watched_) candidates_.push(i);
+    bool watched_fired = false;
+    while (!candidates_.empty()) {
+      const int i = candidates_.top();
+      candidates_.pop();
+      const ScenarioEvent& ev = sc_.events[i];
+      if (!Timed(ev)) {
+        // On crossing: true now, and seen false since the event was armed.
+        const bool now = Holds(ev.when, modes_[i], t, x, il);
+        const bool fire = now && was_[i] == 0;
+        was_[i] = now ? 1 : 0;
+        if (!fire) continue;
+        watched_fired = true;
+      }
+      fired_[i] = true;
+      for (const auto& a : ev.actions) Apply(a, s, x, il);
+      for (const int j : followers_[i]) Arm(j, t + sc_.events[j].after_delay_s, t);
+    }
+    if (watched_fired) std::erase_if(watched_, [&](int i) { return fired_[i]; });
+  }
 
   /// A scenario speed as the pilot flies it at the run's weight (pilot.speeds_at_weight_lbf).
   double SpeedFor(double keas) const {
@@ -404,10 +449,19 @@ class Crew {
   Controls base_;
   autopilot::Autopilot ap_;
   PilotSpeedHold pilot_;
-  std::vector<bool> fired_, armed_;
-  std::vector<double> t_armed_;
+  std::vector<bool> fired_;
   std::vector<int> was_;  ///< the condition at the last look: -1 not yet looked at, 0 false, 1 true
   std::vector<Mode> modes_;
+  std::vector<std::vector<int>> followers_;  ///< the `after` events of each event
+  struct At {
+    double t_s;
+    int index;
+    bool operator>(const At& o) const { return t_s != o.t_s ? t_s > o.t_s : index > o.index; }
+  };
+  std::priority_queue<At, std::vector<At>, std::greater<At>> due_;     ///< armed timed events, by due time
+  std::priority_queue<At, std::vector<At>, std::greater<At>> arming_;  ///< conditions armed later, by arming time
+  std::vector<int> watched_;                                           ///< armed, unfired conditions, in scenario order
+  std::priority_queue<int, std::vector<int>, std::greater<int>> candidates_;  ///< this step's, in scenario order
   PilotDescent descent_;
   PilotEngineOut engine_out_;
   double throttle_target_ = -1.0;  ///< throttles moving there at the pilot's rate (go-around), or < 0
@@ -768,6 +822,8 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
     y_prev = y;
     out.t_end_s = t1;
   }
+  // The events due at the final time fire too, when the run has flown its whole duration.
+  if (out.status == RunStatus::kCompleted && k == n_steps) crew.FinalEvents(out.t_end_s, x, y, il);
   out.steps = k;
   out.x_end = x;
   out.u_end = u;
@@ -892,6 +948,24 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
       const auto& e = m.events().front();
       err << "b720 run: error: initial state is outside the model envelope: " << e.variable << " = " << FormatNumber(e.value)
           << " (limit " << FormatNumber(e.limit) << "); nothing was written\n";
+      res.exit_code = 2;
+      return res;
+    }
+  }
+  if (!opt.csv_path.empty()) {
+    // The CSV's size, estimated before the first step for the whole duration (a run may end
+    // sooner): rows at output_rate_hz plus the t = 0 row, each about csv_row_typical bytes.
+    namespace tl = b720::tables::common;
+    const long n_steps = std::lround(sc.duration_s * sc.rate_hz);
+    const long rows = 1 + n_steps / std::max(1L, std::lround(sc.rate_hz / sc.output_rate_hz));
+    const double mb = (static_cast<double>(CsvHeader().size()) + static_cast<double>(rows) * tl::kCsvRowTypicalBytes) / 1e6;
+    if (mb > opt.max_output_mb) {
+      err << sc.path << ":" << sc.output_rate_line << ":" << sc.output_rate_column << ": error: the CSV would be about "
+          << FormatNumber(std::round(mb * 10.0) / 10.0) << " MB (" << rows << " rows of about " << FormatNumber(tl::kCsvRowTypicalBytes)
+          << " bytes: duration_s " << FormatNumber(sc.duration_s) << " at output_rate_hz " << FormatNumber(sc.output_rate_hz)
+          << "), more than the " << FormatNumber(opt.max_output_mb)
+          << " MB limit (tables/common/run_limits.yaml csv_output_max); lower output_rate_hz or duration_s, or raise the limit with "
+             "--max-output-mb; nothing was written\n";
       res.exit_code = 2;
       return res;
     }

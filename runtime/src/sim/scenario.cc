@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <climits>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <cmath>
@@ -17,6 +19,7 @@
 #include "b720/eom/rigid_body.h"
 #include "b720/tables/aircraft/envelope.h"
 #include "b720/tables/aircraft/mass.h"
+#include "b720/tables/common/run_limits.h"
 #include "b720/tables/autopilot/pilot_aid.h"
 #include "b720/tables/controls/aileron.h"
 #include "b720/tables/controls/elevator.h"
@@ -101,6 +104,26 @@ int Int(const YAML::Node& parent, const std::string& key, int lo, int hi, std::o
   const double v = Num(parent, key, lo, hi, def ? std::optional<double>(*def) : std::nullopt);
   if (v != std::floor(v)) Throw(parent[key], key, "'" + key + "' must be a whole number (got '" + parent[key].Scalar() + "')");
   return static_cast<int>(v);
+}
+
+// A time this close to a step (in steps: 1e-6 of one) is on it; it absorbs only the rounding of
+// the decimal text (0.07 s x 100 Hz = 7.000000000000001).
+constexpr double kOnStepTolerance = 1e-6;
+
+/// Refuses a time between two integration steps: the run looks at events, inputs and gusts at
+/// t = k / rate_hz only, so such a time would silently mean "the next step" (README, Scenarios).
+void OnStep(const YAML::Node& n, const std::string& key, double t_s, const Scenario& sc) {
+  const double steps = t_s * sc.rate_hz;
+  if (std::fabs(steps - std::round(steps)) <= kOnStepTolerance) return;
+  Throw(n, key, "'" + key + "' = " + n.Scalar() + " s falls between integration steps (rate_hz " + Fmt(sc.rate_hz) + ": one every " +
+                    Fmt(1.0 / sc.rate_hz) + " s); give " + Fmt(std::floor(steps) / sc.rate_hz) + " or " + Fmt(std::ceil(steps) / sc.rate_hz));
+}
+
+/// Refuses a list longer than its tables/common/run_limits.yaml bound.
+void AtMost(const YAML::Node& n, const std::string& what, double max, const char* id) {
+  if (static_cast<double>(n.size()) <= max) return;
+  Throw(n, what, what + " lists " + std::to_string(n.size()) + " entries, more than the " + Fmt(max) + " allowed (tables/common/run_limits.yaml " +
+                     id + ")");
 }
 
 std::string Str(const YAML::Node& parent, const std::string& key, const std::set<std::string>& allowed, const std::string& def) {
@@ -236,6 +259,7 @@ Channel ParseChannel(const YAML::Node& n) {
 
 void ParseInputs(const YAML::Node& n, Scenario* sc) {
   if (!n.IsSequence()) Throw(n, "inputs", "inputs must be a list");
+  AtMost(n, "inputs", tables::common::kScenarioInputsMax, "scenario_inputs_max");
   for (const auto& e : n) {
     Keys(e, "an input", {"channel", "shape", "engine", "start_s", "duration_s", "amplitude", "to"});
     if (!e["channel"]) Throw(e, "channel", "input has no 'channel'");
@@ -248,7 +272,9 @@ void ParseInputs(const YAML::Node& n, Scenario* sc) {
     if (e["engine"] && ev.channel != Channel::kThrottle) Throw(e["engine"], "engine", "'engine' applies to the throttle channel only");
     ev.start_s = Num(e, "start_s", 0.0, 1e6);
     if (ev.start_s > sc->duration_s) Throw(e["start_s"], "start_s", "input starts after the end of the run");
+    OnStep(e["start_s"], "start_s", ev.start_s, *sc);
     ev.duration_s = Num(e, "duration_s", 0.0, 1e6, 0.0);
+    if (e["duration_s"]) OnStep(e["duration_s"], "duration_s", ev.duration_s, *sc);
     if (ev.shape != Shape::kStep && !(ev.duration_s > 0.0)) Throw(e, "duration_s", "ramp and doublet need duration_s > 0");
     if (e["to"]) {
       if (ev.shape == Shape::kDoublet) Throw(e["to"], "to", "a doublet takes 'amplitude', not 'to'");
@@ -271,6 +297,7 @@ double NumIn(const YAML::Node& parent, const std::string& key, Channel c) {
 
 void ParseEvents(const YAML::Node& n, Scenario* sc) {
   if (!n.IsSequence()) Throw(n, "events", "events must be a list");
+  AtMost(n, "events", tables::common::kScenarioEventsMax, "scenario_events_max");
   std::map<std::string, int> named;
   for (const auto& e : n) {
     Keys(e, "an event", {"name", "after", "when", "do"});
@@ -291,6 +318,7 @@ void ParseEvents(const YAML::Node& n, Scenario* sc) {
         if (!af["event"]) Throw(af, "event", "event.after needs 'event' (the name of an earlier event)");
         target = Str(af, "event", {}, "");
         ev.after_delay_s = Num(af, "delay_s", 0.0, 1e6, 0.0);
+        if (af["delay_s"]) OnStep(af["delay_s"], "delay_s", ev.after_delay_s, *sc);
       } else {
         target = Str(e, "after", {}, "");
       }
@@ -307,7 +335,10 @@ void ParseEvents(const YAML::Node& n, Scenario* sc) {
     } else {
     Keys(w, "event.when", {"t_s", "altitude_below_ft", "altitude_above_ft", "range_to_threshold_below_ft", "marker", "mode_engaged"});
     if (w.size() != 1) Throw(w, "when", "event.when takes exactly one condition");
-    if (w["t_s"]) ev.when = {EventCondition::kTime, Num(w, "t_s", 0.0, sc->duration_s), ils::Marker::kNone, ""};
+    if (w["t_s"]) {
+      ev.when = {EventCondition::kTime, Num(w, "t_s", 0.0, sc->duration_s), ils::Marker::kNone, ""};
+      OnStep(w["t_s"], "t_s", ev.when.value, *sc);
+    }
     else if (w["altitude_below_ft"]) ev.when = {EventCondition::kAltitudeBelow, Num(w, "altitude_below_ft", -1000.0, 40000.0), ils::Marker::kNone, ""};
     else if (w["altitude_above_ft"]) ev.when = {EventCondition::kAltitudeAbove, Num(w, "altitude_above_ft", -1000.0, 40000.0), ils::Marker::kNone, ""};
     else if (w["range_to_threshold_below_ft"]) ev.when = {EventCondition::kRangeBelow, Num(w, "range_to_threshold_below_ft", 0.0, 1e7), ils::Marker::kNone, ""};
@@ -438,9 +469,7 @@ void ParseTurbulence(const YAML::Node& n, environment::TurbulenceSpec* t) {
 /// environment.gusts: [{t_s | altitude_below_ft, axis: u|v|w, amplitude_kt, length_ft}].
 void ParseGusts(const YAML::Node& n, Scenario* sc) {
   if (!n.IsSequence()) Throw(n, "gusts", "gusts must be a list");
-  if (n.size() > environment::GustSet::kMaxGusts) {
-    Throw(n, "gusts", "at most " + std::to_string(environment::GustSet::kMaxGusts) + " gusts");
-  }
+  AtMost(n, "gusts", tables::common::kScenarioGustsMax, "scenario_gusts_max");  // GustSet's fixed storage
   for (const auto& g : n) {
     Keys(g, "a gust", {"t_s", "altitude_below_ft", "axis", "amplitude_kt", "length_ft", "shape"});
     environment::DiscreteGust d;
@@ -448,6 +477,7 @@ void ParseGusts(const YAML::Node& n, Scenario* sc) {
     if (g["t_s"]) {
       d.trigger = environment::DiscreteGust::Trigger::kTime;
       d.t_s = Num(g, "t_s", 0.0, sc->duration_s);
+      OnStep(g["t_s"], "t_s", d.t_s, *sc);
     } else if (g["altitude_below_ft"]) {
       d.trigger = environment::DiscreteGust::Trigger::kAltitudeBelow;
       d.altitude_ft = Num(g, "altitude_below_ft", 0.0, 40000.0);
@@ -541,7 +571,15 @@ std::optional<Scenario> LoadScenarioText(const std::string& text, const std::str
     Scenario sc;
     sc.path = path;
     Keys(root, "the scenario", {"name", "description", "initial", "environment", "simulation", "inputs", "golden", "model", "pilot", "events"});
-    sc.name = Str(root, "name", {}, path);
+    // Unnamed, a run is known by its file's canonical path: the summary says the same however
+    // the file was reached (./s.yaml, ../x/s.yaml, a symlink). Text with no file keeps its label.
+    if (root["name"]) sc.name = Str(root, "name", {}, path);
+    else if (char* real = ::realpath(path.c_str(), nullptr)) {
+      sc.name = real;
+      std::free(real);
+    } else {
+      sc.name = path;
+    }
     if (root["simulation"]) {
       const YAML::Node s = root["simulation"];
       Keys(s, "simulation", {"duration_s", "rate_hz", "output_rate_hz", "integrator", "envelope", "controls", "stop"});
@@ -554,6 +592,19 @@ std::optional<Scenario> LoadScenarioText(const std::string& text, const std::str
       if (sc.output_rate_hz > sc.rate_hz) Throw(s["output_rate_hz"], "output_rate_hz", "output_rate_hz exceeds rate_hz");
       const double ratio = sc.rate_hz / sc.output_rate_hz;
       if (std::fabs(ratio - std::round(ratio)) > 1e-9) Throw(s["output_rate_hz"], "output_rate_hz", "rate_hz must be a whole multiple of output_rate_hz");
+      // The run is a whole number of steps, at least one (a shorter duration would fly none).
+      const YAML::Node dn = s["duration_s"] ? s["duration_s"] : s["rate_hz"];
+      const std::string dkey = s["duration_s"] ? "duration_s" : "rate_hz";
+      if (sc.duration_s * sc.rate_hz < 1.0 - kOnStepTolerance) {
+        Throw(dn, dkey, "duration_s = " + Fmt(sc.duration_s) + " s is shorter than one integration step (" + Fmt(1.0 / sc.rate_hz) + " s at rate_hz " +
+                            Fmt(sc.rate_hz) + ")");
+      }
+      if (s["duration_s"]) OnStep(dn, dkey, sc.duration_s, sc);
+      else if (const double steps = sc.duration_s * sc.rate_hz; std::fabs(steps - std::round(steps)) > kOnStepTolerance) {
+        Throw(dn, dkey, "the default duration_s = " + Fmt(sc.duration_s) + " s is not a whole number of steps at rate_hz " + Fmt(sc.rate_hz) + "; give duration_s");
+      }
+      sc.output_rate_line = (s["output_rate_hz"] ? s["output_rate_hz"] : s).Mark().line + 1;
+      sc.output_rate_column = (s["output_rate_hz"] ? s["output_rate_hz"] : s).Mark().column + 1;
       ParseMethod(Str(s, "integrator", {"rk4", "rk2", "euler"}, "rk4"), &sc.method);
       sc.envelope_is_error = Str(s, "envelope", {"warn", "error"}, "warn") == "error";
     }

@@ -3,6 +3,8 @@
 // again), times fire when reached, and `after` chains an event to a named earlier one.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -106,6 +108,60 @@ TEST(EventsTest, AChainedEventWaitsForItsPredecessor) {
                                "  - after: never\n    do: [{flaps_deg: 20}]\n");
   EXPECT_LT(FirstTime(o, "flaps 10"), 0.0);
   EXPECT_LT(FirstTime(o, "flaps 20"), 0.0);
+}
+
+TEST(EventsTest, AnEventAtTheFinalTimeFires) {
+  // The run is 60 s: the last look at the events is at t = 60, after the last step.
+  const RunOutcome o = FlyWith("  - name: late\n    when: {t_s: 50}\n    do: [{flaps_deg: 10}]\n"
+                               "  - after: {event: late, delay_s: 10}\n    do: [{flaps_deg: 20}]\n"
+                               "  - when: {t_s: 60}\n    do: [{flaps_deg: 30}]\n");
+  EXPECT_EQ(o.status, RunStatus::kCompleted);
+  EXPECT_NEAR(FirstTime(o, "flaps 10"), 50.0, 1e-9);
+  EXPECT_NEAR(FirstTime(o, "flaps 20"), 60.0, 1e-9);
+  EXPECT_NEAR(FirstTime(o, "flaps 30"), 60.0, 1e-9);
+}
+
+TEST(EventsTest, EventsDueTogetherActInTheScenariosOrder) {
+  // Listed late-first: each fires at its own time, and the two due at 5 s act in the order listed
+  // (the log keeps that order; the last action wins), whatever order they wait in.
+  const RunOutcome o = FlyWith("  - when: {t_s: 9}\n    do: [{flaps_deg: 30}]\n"
+                               "  - when: {t_s: 5}\n    do: [{flaps_deg: 20}]\n"
+                               "  - when: {altitude_below_ft: 30000}\n    do: [{gear: down}]\n"  // true from the start: never crosses
+                               "  - when: {t_s: 5}\n    do: [{flaps_deg: 10}]\n"
+                               "  - when: {t_s: 0}\n    do: [{airbrake_deg: 5}]\n");
+  std::vector<std::pair<double, std::string>> log;
+  for (const auto& e : o.mode_events) log.emplace_back(e.t_s, e.what);
+  const std::vector<std::pair<double, std::string>> want = {{0.0, "speed brakes 5"}, {5.0, "flaps 20"}, {5.0, "flaps 10"}, {9.0, "flaps 30"}};
+  ASSERT_EQ(log.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_NEAR(log[i].first, want[i].first, 1e-9) << i;
+    EXPECT_EQ(log[i].second, want[i].second) << i;
+  }
+}
+
+TEST(EventsTest, FiftyThousandEventsThatNeverFire) {
+  // At the cap (tables/common/run_limits.yaml scenario_events_max): events chained to one that
+  // never fires (with and without a time of their own) and conditions never crossed, around one
+  // that fires. Only the result is checked here; what pending events cost a step is measured by
+  // the bench target (BM_StepWithPendingEvents).
+  std::string events = "  - name: never\n    when: {altitude_above_ft: 30000}\n    do: [{flaps_deg: 40}]\n";
+  for (int i = 2; i < 50000; ++i) {
+    if (i % 100 == 0) events += "  - {when: {altitude_above_ft: 30000}, do: [{gear: down}]}\n";
+    else if (i % 2 == 0) events += "  - {after: never, do: [{gear: down}]}\n";
+    else events += "  - {after: never, when: {t_s: 20}, do: [{gear: down}]}\n";
+  }
+  events += "  - when: {t_s: 30}\n    do: [{flaps_deg: 10}]\n";
+  ScenarioError err;
+  const auto sc = LoadScenarioText("name: many\ninitial:\n  trim: {altitude_ft: 20000, mach: 0.4}\n"
+                                   "simulation: {duration_s: 60, rate_hz: 50, output_rate_hz: 10}\nevents:\n" + events,
+                                   "many.yaml", &err);
+  ASSERT_TRUE(sc) << err.Format();
+  ASSERT_EQ(sc->events.size(), 50000u);
+  const RunOutcome o = Simulate(*sc, nullptr);
+  EXPECT_EQ(o.status, RunStatus::kCompleted);
+  ASSERT_EQ(o.mode_events.size(), 1u);
+  EXPECT_EQ(o.mode_events[0].what, "flaps 10");
+  EXPECT_NEAR(o.mode_events[0].t_s, 30.0, 1e-9);
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "b720/tables/common/run_limits.h"
+
 namespace b720::environment {
 
 struct DiscreteGust {
@@ -33,7 +35,8 @@ struct DiscreteGust {
 /// Up to kMaxGusts gusts in fixed storage: Update never allocates.
 class GustSet {
  public:
-  static constexpr std::size_t kMaxGusts = 16;
+  /// tables/common/run_limits.yaml scenario_gusts_max: the loader refuses more.
+  static constexpr std::size_t kMaxGusts = static_cast<std::size_t>(tables::common::kScenarioGustsMax);
 
   /// Copies the gusts into fixed storage. More than kMaxGusts is the caller's error to check
   /// first (a scenario loader should refuse it); any beyond kMaxGusts are ignored.

@@ -17,6 +17,7 @@
 #include "b720/ils/ils.h"
 #include "b720/landing/criteria.h"
 #include "b720/sim/csv_row.h"
+#include "b720/tables/common/run_limits.h"
 #include "b720/sim/envelope.h"
 #include "b720/sim/outcome.h"
 #include "b720/sim/scenario.h"
@@ -99,6 +100,8 @@ struct RunOptions {
   std::string csv_path;      ///< empty: no CSV
   std::string summary_path;  ///< empty: no summary file
   std::optional<Outcome> expect;  ///< --expect: exit 4 unless the outcome is this
+  /// --max-output-mb: a CSV estimated larger than this [MB, 10^6 bytes] is refused before the run.
+  double max_output_mb = tables::common::kCsvOutputMaxMb;
 };
 
 struct RunResult {

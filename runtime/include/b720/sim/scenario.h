@@ -101,7 +101,7 @@ struct ColumnTolerance {
 
 struct Scenario {
   std::string path;
-  std::string name;
+  std::string name;  ///< the scenario's name:, else the file's canonical path (else `path`, for text with no file)
   bool trimmed = false;
   TrimRequest trim;
   eom::StateVector x0{};
@@ -121,6 +121,8 @@ struct Scenario {
   double duration_s = 60.0;
   double rate_hz = 100.0;
   double output_rate_hz = 10.0;
+  /// Where simulation.output_rate_hz is (or simulation:, or 1:1): the output-size refusal names it.
+  int output_rate_line = 1, output_rate_column = 1;
   Method method = Method::kRk4;
   /// simulation.stop: end at the first main-gear contact (the report's end), roll out to a
   /// stop, or fly (and roll) for the whole duration.

@@ -1,0 +1,41 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/common/run_limits.yaml   Template: concern.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Bounds on what one run may ask of the machine, checked before the first step: the CSV it would write, and how many inputs, events and gusts a scenario may list. None is aircraft data; each is a design bound far above any scenario in the repository, so that a typo (output_rate_hz: 10000 for 10) or a generated scenario gone wrong is refused with a message instead of filling a disk or slowing every step.
+
+#include <cmath>
+
+#include "b720/tables/support.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::common {
+
+namespace detail_run_limits {
+}  // namespace detail_run_limits
+
+/// Bytes per CSV row used to estimate a run's output before it starts (rows = duration_s x output_rate_hz + 1, the t = 0 row). [byte]
+/// Text CsvRowFormatter (runtime/src/sim/csv_row.cc), shortest round-trip numbers (estimated)
+inline constexpr double kCsvRowTypicalBytes = 1100.0;
+
+/// Largest CSV (estimated, csv_row_typical per row) a run writes without being asked: beyond it b720 run refuses before the first step; b720 run --max-output-mb N raises the limit. [MB]
+/// Text a run's -o file (estimated)
+inline constexpr double kCsvOutputMaxMb = 1000.0;
+
+/// Most entries a scenario's events list may hold. [1]
+/// Text events: (estimated)
+inline constexpr double kScenarioEventsMax = 50000.0;
+
+/// Most entries a scenario's inputs list may hold. [1]
+/// Text inputs: (estimated)
+inline constexpr double kScenarioInputsMax = 1000.0;
+
+/// Most discrete gusts a scenario's environment.gusts may list (they are held in fixed storage). [1]
+/// Text environment.gusts: (estimated)
+inline constexpr double kScenarioGustsMax = 16.0;
+
+}  // namespace b720::tables::common

@@ -1,0 +1,42 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/common/run_limits.yaml   Template: concern_registry.cc.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+// Registry rows of one concern (b720 coeff); the table of all concerns is registry.cc.
+
+#include "b720/tables/registry.h"
+
+#include "b720/tables/common/run_limits.h"
+
+namespace b720::tables {
+namespace {
+
+constexpr RegistryEntry kEntries[] = {
+    {"csv_row_typical", "constant", "b720::tables::common::kCsvRowTypicalBytes", "byte", "estimated",
+     "Text CsvRowFormatter (runtime/src/sim/csv_row.cc), shortest round-trip numbers", "tables/common/run_limits.yaml", "Bytes per CSV row used to estimate a run's output before it starts (rows = duration_s x output_rate_hz + 1, the t = 0 row).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return common::kCsvRowTypicalBytes; }},
+    {"csv_output_max", "constant", "b720::tables::common::kCsvOutputMaxMb", "MB", "estimated",
+     "Text a run's -o file", "tables/common/run_limits.yaml", "Largest CSV (estimated, csv_row_typical per row) a run writes without being asked: beyond it b720 run refuses before the first step; b720 run --max-output-mb N raises the limit.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return common::kCsvOutputMaxMb; }},
+    {"scenario_events_max", "constant", "b720::tables::common::kScenarioEventsMax", "1", "estimated",
+     "Text events:", "tables/common/run_limits.yaml", "Most entries a scenario's events list may hold.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return common::kScenarioEventsMax; }},
+    {"scenario_inputs_max", "constant", "b720::tables::common::kScenarioInputsMax", "1", "estimated",
+     "Text inputs:", "tables/common/run_limits.yaml", "Most entries a scenario's inputs list may hold.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return common::kScenarioInputsMax; }},
+    {"scenario_gusts_max", "constant", "b720::tables::common::kScenarioGustsMax", "1", "estimated",
+     "Text environment.gusts:", "tables/common/run_limits.yaml", "Most discrete gusts a scenario's environment.gusts may list (they are held in fixed storage).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return common::kScenarioGustsMax; }},
+};
+
+}  // namespace
+
+std::span<const RegistryEntry> CommonRunLimitsEntries() noexcept { return kEntries; }
+
+}  // namespace b720::tables

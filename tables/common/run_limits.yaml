@@ -1,0 +1,76 @@
+concern: run_limits
+doc: >-
+  Bounds on what one run may ask of the machine, checked before the first step: the CSV it would
+  write, and how many inputs, events and gusts a scenario may list. None is aircraft data; each is
+  a design bound far above any scenario in the repository, so that a typo (output_rate_hz: 10000
+  for 10) or a generated scenario gone wrong is refused with a message instead of filling a disk
+  or slowing every step.
+entries:
+  - id: csv_row_typical
+    kind: constant
+    doc: >-
+      Bytes per CSV row used to estimate a run's output before it starts (rows = duration_s x
+      output_rate_hz + 1, the t = 0 row).
+    source: {document: "b720 CSV output", text: "CsvRowFormatter (runtime/src/sim/csv_row.cc), shortest round-trip numbers"}
+    provenance: estimated
+    basis: >-
+      Measured on the golden CSVs (tests/golden/*.csv, written by the same formatter): mean row
+      widths 749 (cruise_trim) to 1087 bytes (aileron_step), 971 for the approach, widest row 1143;
+      1100 is the largest mean rounded up, so the estimate errs towards refusing.
+    reference: tests/golden/*.csv (python3 mean of len(row) + 1 over the data rows)
+    value: 1100
+    unit: byte
+
+  - id: csv_output_max
+    kind: constant
+    doc: >-
+      Largest CSV (estimated, csv_row_typical per row) a run writes without being asked: beyond it
+      b720 run refuses before the first step; b720 run --max-output-mb N raises the limit.
+    source: {document: "b720 CSV output", text: "a run's -o file"}
+    provenance: estimated
+    basis: >-
+      1000 MB (10^6 bytes each) holds the longest run the loader accepts (duration_s 7200) logged at
+      the default integration rate (100 Hz): 720,001 rows x 1100 bytes = 792 MB. Logging at 10 kHz
+      for that long would be 79 GB, which no one asks for on purpose.
+    reference: simulation.duration_s limit (runtime/src/sim/scenario.cc) and rate_hz default 100
+    value: 1000
+    unit: MB
+
+  - id: scenario_events_max
+    kind: constant
+    doc: Most entries a scenario's events list may hold.
+    source: {document: "b720 scenario format", text: "events:"}
+    provenance: estimated
+    basis: >-
+      The scenarios in the repository list at most a dozen; 50,000 leaves room for generated
+      scripts while bounding the memory of a load. Each step checks only the events that can fire
+      then (the due time events and the armed condition events), so the count no longer costs
+      step time.
+    reference: tests/runtime/sim/events_test.cc (50,000 never-firing events)
+    value: 50000
+    unit: "1"
+
+  - id: scenario_inputs_max
+    kind: constant
+    doc: Most entries a scenario's inputs list may hold.
+    source: {document: "b720 scenario format", text: "inputs:"}
+    provenance: estimated
+    basis: >-
+      The scheduled inputs are summed at every integrator stage (ControlsAt), so their number is a
+      per-step cost: the scenarios in the repository use at most two; 1,000 is far above any
+      hand-written test input and keeps that sum well below the cost of an RK4 step.
+    reference: runtime/src/sim/scenario.cc ControlsAt
+    value: 1000
+    unit: "1"
+
+  - id: scenario_gusts_max
+    kind: constant
+    doc: Most discrete gusts a scenario's environment.gusts may list (they are held in fixed storage).
+    source: {document: "b720 scenario format", text: "environment.gusts:"}
+    provenance: estimated
+    basis: >-
+      The gust set is updated once per step without allocating (environment/gust.h keeps this many
+      slots); a gust study flies one to a few gusts, 16 leaves room for a sequence.
+    reference: runtime/include/b720/environment/gust.h GustSet
+    value: 16
+    unit: "1"

@@ -1,0 +1,3 @@
+initial:
+  trim: {altitude_ft: 20000, mach: 0.4}
+simulation: {duration_s: 0.005}
