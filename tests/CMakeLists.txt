@@ -61,6 +61,7 @@ add_executable(runtime_test
   runtime/sim/envelope_test.cc
   runtime/sim/scenario_test.cc
   runtime/sim/events_test.cc
+  runtime/sim/json_test.cc
   runtime/sim/csv_row_test.cc
   runtime/sim/float_mode_test.cc
   runtime/fcs/flight_controls_test.cc

@@ -207,3 +207,16 @@ def test_an_unnamed_scenario_is_summarised_by_its_canonical_path(tmp_path):
         r = subprocess.run([B720, "run", path, "--summary", f"{i}.json"], cwd=tmp_path, capture_output=True, text=True, timeout=60)
         assert r.returncode == 0, r.stderr
         assert json.loads((tmp_path / f"{i}.json").read_text())["scenario"] == ("cruise" if path == "n.yaml" else real), path
+
+
+def test_summary_stays_json_when_the_scenario_path_is_not_utf8(tmp_path):
+    # No name: the summary's `scenario` is the canonical path, whose bytes here are not UTF-8.
+    text = b"initial:\n  trim: {altitude_ft: 5000, keas: 200}\nsimulation: {duration_s: 1}\n"
+    d = os.fsencode(str(tmp_path))
+    path = d + b"/bad\xff\xc0\xafname.yaml"
+    with open(path, "wb") as f:
+        f.write(text)
+    r = subprocess.run([os.fsencode(B720), b"run", path, b"--summary", d + b"/out.json"], capture_output=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    j = json.loads((tmp_path / "out.json").read_bytes().decode("utf-8"))  # strict: must be valid UTF-8 JSON
+    assert j["scenario"].endswith("bad\ufffd\ufffd\ufffdname.yaml")
