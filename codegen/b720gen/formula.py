@@ -23,6 +23,8 @@ def parse(text):
         tree = ast.parse(text, mode="eval")
     except SyntaxError as e:
         raise FormulaError(f"formula does not parse: {e.msg}", max(0, (e.offset or 1) - 1))
+    except (RecursionError, MemoryError, ValueError):
+        raise FormulaError(f"formula is too large or nested too deeply to parse")
     return tree.body
 
 
@@ -49,7 +51,11 @@ def check(node):
         elif isinstance(n, ast.Constant):
             if isinstance(n.value, bool) or not isinstance(n.value, (int, float)):
                 raise FormulaError(f"constant {n.value!r} is not a number", n.col_offset)
-            if not math.isfinite(float(n.value)):
+            try:
+                v = float(n.value)
+            except OverflowError:
+                raise FormulaError(f"the number {str(n.value)[:12]}... is beyond the double range", n.col_offset)
+            if not math.isfinite(v):
                 raise FormulaError("non-finite number in formula", n.col_offset)
         elif isinstance(n, ast.Name):
             if n.id in ALLOWED_CALLS and not any(isinstance(c, ast.Call) and c.func is n for c in ast.walk(node)):
@@ -117,50 +123,94 @@ def evaluate(node, env):
     raise FormulaError(f"cannot evaluate {type(node).__name__}")
 
 
-def interval(node, ranges):
-    """Interval bounds of an expression over input ranges; None where unknown.
+MAX_DEPTH = 64  # nesting of the parsed expression; the interval analysis recurses this deep
 
-    Used to refuse a division whose denominator can reach zero inside the
-    declared input ranges.
+
+class DomainError(Exception):
+    """A formula that can leave the reals or the double range for inputs inside their ranges."""
+
+    def __init__(self, msg, node, division=False):
+        super().__init__(msg)
+        self.node = node
+        self.division = division
+
+
+def depth(node):
+    """Nesting depth of an expression tree, measured without recursion."""
+    best, stack = 0, [(node, 1)]
+    while stack:
+        n, d = stack.pop()
+        best = max(best, d)
+        stack.extend((c, d + 1) for c in ast.iter_child_nodes(n))
+    return best
+
+
+def _finite(node, lo, hi):
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        raise DomainError(f"'{ast.unparse(node)}' overflows the double range for inputs inside their declared ranges", node)
+    return (lo, hi)
+
+
+def _corners(node, f, xs, ys):
+    try:
+        p = [f(x, y) for x in xs for y in ys]
+    except OverflowError:
+        raise DomainError(f"'{ast.unparse(node)}' overflows the double range for inputs inside their declared ranges", node)
+    return _finite(node, min(p), max(p))
+
+
+def _ipow(node, a, k):
+    """[a] ** k for an integer k."""
+    if k < 0 and a[0] <= 0.0 <= a[1]:
+        raise DomainError(f"'{ast.unparse(node.left)}' is raised to the negative power {k} and can be zero for inputs inside their declared ranges", node)
+    try:
+        c = [math.pow(a[0], k), math.pow(a[1], k)]
+    except (OverflowError, ValueError):
+        raise DomainError(f"'{ast.unparse(node)}' overflows the double range for inputs inside their declared ranges", node)
+    lo, hi = min(c), max(c)
+    if k > 0 and k % 2 == 0 and a[0] <= 0.0 <= a[1]:
+        lo = 0.0
+    return _finite(node, lo, hi)
+
+
+def interval(node, ranges):
+    """Sound interval bounds of an expression over the declared input ranges.
+
+    Raises DomainError where the expression can divide by zero, raise zero to a negative
+    power, take a non-integer power or the square root of a negative number, or overflow
+    the double range for some inputs inside the ranges. Constants have point ranges.
     """
     if isinstance(node, ast.Constant):
         v = float(node.value)
         return (v, v)
     if isinstance(node, ast.Name):
-        return ranges.get(node.id)
+        return ranges[node.id]
     if isinstance(node, ast.UnaryOp):
         r = interval(node.operand, ranges)
-        if r is None:
-            return None
         return (-r[1], -r[0]) if isinstance(node.op, ast.USub) else r
     if isinstance(node, ast.BinOp):
         a, b = interval(node.left, ranges), interval(node.right, ranges)
-        if a is None or b is None:
-            return None
         if isinstance(node.op, ast.Add):
-            return (a[0] + b[0], a[1] + b[1])
+            return _finite(node, a[0] + b[0], a[1] + b[1])
         if isinstance(node.op, ast.Sub):
-            return (a[0] - b[1], a[1] - b[0])
+            return _finite(node, a[0] - b[1], a[1] - b[0])
         if isinstance(node.op, ast.Mult):
-            p = [a[0] * b[0], a[0] * b[1], a[1] * b[0], a[1] * b[1]]
-            return (min(p), max(p))
+            return _corners(node, lambda x, y: x * y, a, b)
         if isinstance(node.op, ast.Div):
             if b[0] <= 0.0 <= b[1]:
-                return None
-            p = [a[0] / b[0], a[0] / b[1], a[1] / b[0], a[1] / b[1]]
-            return (min(p), max(p))
-        if isinstance(node.op, ast.Pow) and _is_small_int(node.right):
-            k = int(node.right.value)
-            c = [a[0] ** k, a[1] ** k]
-            lo, hi = min(c), max(c)
-            if k % 2 == 0 and a[0] <= 0.0 <= a[1]:
-                lo = 0.0
-            return (lo, hi)
-        return None
+                raise DomainError(ast.unparse(node.right), node.right, division=True)
+            return _corners(node, lambda x, y: x / y, a, b)
+        # Pow
+        if b[0] == b[1] and b[0].is_integer():
+            return _ipow(node, a, int(b[0]))
+        if a[0] < 0.0:
+            raise DomainError(f"'{ast.unparse(node.left)}' is raised to a non-integer power and can be negative for inputs inside their declared ranges", node)
+        if a[0] == 0.0 and b[0] <= 0.0:
+            raise DomainError(f"'{ast.unparse(node.left)}' is raised to a power that can be negative or zero and can itself be zero for inputs inside their declared ranges", node)
+        # A positive base: x ** y is monotonic in each argument, so the corners bound it.
+        return _corners(node, math.pow, a, b)
     if isinstance(node, ast.Call):
         rs = [interval(a, ranges) for a in node.args]
-        if any(r is None for r in rs):
-            return None
         f = node.func.id
         if f == "min":
             return (min(rs[0][0], rs[1][0]), min(rs[0][1], rs[1][1]))
@@ -170,17 +220,13 @@ def interval(node, ranges):
             lo, hi = rs[0]
             return (0.0 if lo <= 0 <= hi else min(abs(lo), abs(hi)), max(abs(lo), abs(hi)))
         if f == "exp":
-            return (math.exp(min(rs[0][0], 700)), math.exp(min(rs[0][1], 700)))
+            try:
+                return _finite(node, math.exp(rs[0][0]), math.exp(rs[0][1]))
+            except OverflowError:
+                raise DomainError(f"'{ast.unparse(node)}' overflows the double range for inputs inside their declared ranges", node)
         if f == "sqrt":
             lo, hi = rs[0]
-            return (math.sqrt(max(lo, 0.0)), math.sqrt(max(hi, 0.0)))
-    return None
-
-
-def risky_divisions(node, ranges):
-    """Yield (col_offset, text) of each division whose denominator may be zero."""
-    for n in ast.walk(node):
-        if isinstance(n, ast.BinOp) and isinstance(n.op, ast.Div):
-            r = interval(n.right, ranges)
-            if r is None or r[0] <= 0.0 <= r[1]:
-                yield n.right.col_offset, ast.unparse(n.right)
+            if lo < 0.0:
+                raise DomainError(f"sqrt of '{ast.unparse(node.args[0])}', which can be negative for inputs inside their declared ranges", node)
+            return (math.sqrt(lo), math.sqrt(hi))
+    raise DomainError(f"cannot bound '{ast.unparse(node)}'", node)

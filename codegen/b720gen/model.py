@@ -33,6 +33,29 @@ def cpp_float(x):
     return r
 
 
+def cpp_name(kind, id_, unit):
+    """The C++ name of an entry in its area's namespace."""
+    if kind in ("constant", "linkage"):
+        return "k" + camel(id_) + camel(suffix_for(unit))
+    if kind == "axis":
+        return "Locate" + camel(id_)
+    return camel(id_)
+
+
+def emitted_names(kind, id_, unit, area, concern, n_axes=0):
+    """Every (namespace, name) the headers declare for an entry; two entries must not share one."""
+    cpp = cpp_name(kind, id_, unit)
+    detail = f"b720::tables::{area}::detail_{concern}"
+    out = [(f"b720::tables::{area}", cpp)]
+    if kind == "table":
+        out.append((f"b720::tables::{area}", cpp + "At"))
+        out.append((detail, "k" + cpp + "Data"))
+        out += [(detail, f"k{cpp}Axis{k}") for k in range(n_axes)]
+    if kind == "axis":
+        out.append((detail, "k" + cpp))
+    return out
+
+
 def arg_name(name, unit):
     s = suffix_for(unit)
     return f"{name}_{s}" if s else name
@@ -131,11 +154,7 @@ class Entry:
 
     @property
     def cpp(self):
-        if self.kind in ("constant", "linkage"):
-            return "k" + camel(self.id) + camel(suffix_for(self.unit))
-        if self.kind == "axis":
-            return "Locate" + camel(self.id)
-        return camel(self.id)
+        return cpp_name(self.kind, self.id, self.unit)
 
     @property
     def cpp_namespace(self):

@@ -3,15 +3,18 @@
 Every error across all files is collected and reported gcc-style
 (file:line:col: error: ...); nothing is emitted unless the whole data set is clean.
 """
+import ast
 import keyword
 import math
 import os
 import re
+import stat
 
 import yaml
 
 from . import formula as fm
-from .model import Axis, DataSet, Entry, Mark, Provenance, TableFile, arg_name, camel, cpp_float
+from . import interp
+from .model import Axis, DataSet, Entry, Mark, Provenance, TableFile, arg_name, camel, cpp_float, emitted_names
 from .units import UNIT_SUFFIX, carries_suffix
 
 AREAS = ("aero", "aircraft", "atmosphere", "autopilot", "common", "controls", "engine", "environment", "ground")
@@ -21,6 +24,7 @@ EXTRAPOLATIONS = ("clamp", "linear", "error")
 SOURCE_KEYS = ("document", "table", "figure", "section", "page", "text", "equation")
 MAX_FILE_BYTES = 2 * 1024 * 1024
 MAX_DEPTH = 12
+MAX_EXPR_CHARS = 2000
 
 COMMON_KEYS = {"id", "kind", "doc", "source", "provenance", "basis", "reference", "erratum"}
 KIND_KEYS = {
@@ -48,7 +52,7 @@ CPP_KEYWORDS = set(
     typedef typeid typename union unsigned using virtual void volatile wchar_t while xor xor_eq
     final override import module std NULL assert errno""".split()
 )
-IDENT_RE = re.compile(r"^[a-z][a-z0-9]*(_[a-z0-9]+)*$")
+IDENT_RE = re.compile(r"[a-z][a-z0-9]*(_[a-z0-9]+)*")  # used with fullmatch: '$' also matches before a final newline
 FORMULA_RESERVED = set(fm.ALLOWED_CALLS)
 
 
@@ -74,11 +78,33 @@ class ErrorList:
 class _NoAliasLoader(yaml.SafeLoader):
     """Refuses aliases: they are never needed in tables and enable expansion bombs."""
 
+    depth = 0
+
     def compose_node(self, parent, index):
         if self.check_event(yaml.AliasEvent):
             ev = self.peek_event()
             raise yaml.MarkedYAMLError(None, None, "YAML aliases (*name) are not allowed in tables/", ev.start_mark)
-        return super().compose_node(parent, index)
+        # The composer recurses once per level: refuse deep nesting before Python's stack runs out.
+        if self.depth > MAX_DEPTH:
+            raise _TooDeep(self.peek_event().start_mark)
+        self.depth += 1
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self.depth -= 1
+
+    def compose_scalar_node(self, anchor):
+        ev = self.peek_event()
+        node = super().compose_scalar_node(anchor)
+        if ev.tag not in (None, "!"):
+            node.explicit_tag = ev.tag
+        return node
+
+
+class _TooDeep(Exception):
+    def __init__(self, mark):
+        super().__init__("too deep")
+        self.mark = mark
 
 
 class Ctx:
@@ -124,6 +150,10 @@ def _num(ctx, node, what):
     if node.style is not None:
         ctx.err(node, f"{what} must be a number, not a quoted string ({v!r})")
         return None
+    tag = getattr(node, "explicit_tag", None)
+    if tag is not None:
+        ctx.err(node, f"{what} must be a plain number, not a tagged scalar ({tag.replace('tag:yaml.org,2002:', '!!')} {v})")
+        return None
     if v.strip().lower() in (".inf", "+.inf", "-.inf", ".nan"):
         ctx.err(node, f"{what} must be finite, not {v!r}", "NaN, inf and values beyond the double range are refused")
         return None
@@ -134,6 +164,9 @@ def _num(ctx, node, what):
         return None
     if not math.isfinite(x):
         ctx.err(node, f"{what} must be finite, not {v!r}", "NaN, inf and values beyond the double range are refused")
+        return None
+    if x == 0.0 and re.search(r"[1-9]", v.lower().split("e")[0]):
+        ctx.err(node, f"{what} must not underflow to zero ({v!r})", "values this small are beyond the double range; write 0 if zero is meant")
         return None
     return x
 
@@ -181,8 +214,9 @@ def _ident(ctx, node, what, kind="id"):
     v = _scalar(ctx, node, what)
     if v is None:
         return None
-    if not IDENT_RE.match(v) or len(v) > 64:
-        ctx.err(node, f"{what} '{v}' is not a safe identifier", "use lower_snake_case: [a-z][a-z0-9_]*, at most 64 characters, no double or trailing underscores")
+    if not IDENT_RE.fullmatch(v) or len(v) > 64:
+        shown = v if v.isprintable() else repr(v)[1:-1]
+        ctx.err(node, f"{what} '{shown}' is not a safe identifier", "use lower_snake_case: [a-z][a-z0-9_]*, at most 64 characters, no double or trailing underscores")
         return None
     if v in CPP_KEYWORDS or keyword.iskeyword(v) or v in FORMULA_RESERVED:
         ctx.err(node, f"{what} '{v}' is a reserved word in C++ or in formulas", "choose another name")
@@ -209,16 +243,6 @@ def _bare_name(ctx, node, what):
         ctx.err(node, f"{what} '{name}' already ends in the unit suffix '_{s}'", f"write the bare name ('{name[: -len(s) - 1]}') and give the unit in 'unit:'; the generator appends the suffix")
         return None
     return name
-
-
-def _depth(node, d=0):
-    if d > MAX_DEPTH:
-        return d
-    if isinstance(node, yaml.SequenceNode):
-        return max([_depth(c, d + 1) for c in node.value] or [d])
-    if isinstance(node, yaml.MappingNode):
-        return max([_depth(v, d + 1) for _, v in node.value] or [d])
-    return d
 
 
 class _Raw:
@@ -305,6 +329,18 @@ def _breakpoints(ctx, node, what):
             ctx.err(n, f"breakpoints of {what} must be strictly increasing ({cpp_float(v)} after {cpp_float(vals[-1])})")
             return None
         vals.append(v)
+    # The emitted code and its check points use the spacing, its reciprocal and points a
+    # quarter of the span outside: all must be finite doubles.
+    span = vals[-1] - vals[0]
+    for i in range(len(vals) - 1):
+        d = vals[i + 1] - vals[i]
+        if not (math.isfinite(d) and math.isfinite(1.0 / d) and math.isfinite(0.5 * (vals[i] + vals[i + 1]))):
+            ctx.err(seq[i + 1], f"breakpoints of {what}: the spacing from {cpp_float(vals[i])} to {cpp_float(vals[i + 1])} is beyond what a double interpolates",
+                    "spacing and its reciprocal must be finite doubles")
+            return None
+    if not (math.isfinite(span) and math.isfinite(vals[0] - 0.25 * span) and math.isfinite(vals[-1] + 0.25 * span)):
+        ctx.err(node, f"breakpoints of {what} span {cpp_float(vals[0])} to {cpp_float(vals[-1])}, beyond what a double interpolates")
+        return None
     return tuple(vals)
 
 
@@ -332,17 +368,36 @@ def _flatten(ctx, node, shape, what):
     return tuple(out) if ok else None
 
 
+def _file_kind(mode):
+    for test, name in ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+                       (stat.S_ISSOCK, "a socket"), (stat.S_ISDIR, "a directory")):
+        if test(mode):
+            return name
+    return "not a regular file"
+
+
 def load_file(root, relpath, errors):
     """Parse and check one YAML file; return (concern-doc, [raw entries]) or None."""
     full = os.path.join(root, relpath)
     shown = os.path.join("tables", relpath)
     ctx = Ctx(shown, errors)
-    size = os.path.getsize(full)
-    if size > MAX_FILE_BYTES:
+    # Non-blocking open so a FIFO cannot hang us; fstat the descriptor we read so the check
+    # and the read see the same file; read at most the limit plus one byte, whatever it is.
+    try:
+        fd = os.open(full, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    except OSError as e:
+        errors.add(Mark(shown, 1, 1), f"cannot open: {e.strerror}")
+        return None
+    with os.fdopen(fd, "rb") as f:
+        st = os.fstat(f.fileno())
+        if not stat.S_ISREG(st.st_mode):
+            errors.add(Mark(shown, 1, 1), f"not a regular file ({_file_kind(st.st_mode)}); only regular files are read from tables/")
+            return None
+        raw = f.read(MAX_FILE_BYTES + 1)
+    if len(raw) > MAX_FILE_BYTES:
+        size = max(st.st_size, len(raw))
         errors.add(Mark(shown, 1, 1), f"file is {size} bytes; table files are limited to {MAX_FILE_BYTES} bytes")
         return None
-    with open(full, "rb") as f:
-        raw = f.read()
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as e:
@@ -351,6 +406,9 @@ def load_file(root, relpath, errors):
         return None
     try:
         root_node = yaml.compose(text, Loader=_NoAliasLoader)
+    except _TooDeep as e:
+        errors.add(Mark(shown, e.mark.line + 1, e.mark.column + 1), f"nesting deeper than {MAX_DEPTH} levels")
+        return None
     except yaml.MarkedYAMLError as e:
         mk = e.problem_mark or e.context_mark
         line, col = (mk.line + 1, mk.column + 1) if mk else (1, 1)
@@ -361,9 +419,6 @@ def load_file(root, relpath, errors):
         return None
     if root_node is None:
         errors.add(Mark(shown, 1, 1), "file is empty")
-        return None
-    if _depth(root_node) > MAX_DEPTH:
-        ctx.err(root_node, f"nesting deeper than {MAX_DEPTH} levels")
         return None
     top = _map(ctx, root_node, "the file")
     if top is None:
@@ -535,17 +590,28 @@ def _load_inputs(ctx, raw, node):
     return tuple(out)
 
 
+def _expr_mark(ctx, node, col_offset):
+    mk = ctx.mark(node)
+    return Mark(mk.path, mk.line, mk.col + (col_offset if node.style is None else col_offset + 1))
+
+
 def _parse_expr(ctx, node, what):
     text = _scalar(ctx, node, what)
     if text is None:
         return None
+    if len(text) > MAX_EXPR_CHARS:
+        ctx.err(node, f"{what} is {len(text)} characters; formulas are limited to {MAX_EXPR_CHARS}", "split it into named formulas or a table")
+        return None
     try:
         tree = fm.parse(text)
+        if fm.depth(tree) > fm.MAX_DEPTH:
+            raise fm.FormulaError(f"formula nests deeper than {fm.MAX_DEPTH} levels")
         fm.check(tree)
+        for n in ast.walk(tree):
+            if isinstance(n, ast.Constant) and n.value == 0 and re.search(r"[1-9]", (ast.get_source_segment(text, n) or "").lower().split("e")[0]):
+                raise fm.FormulaError(f"the number {ast.get_source_segment(text, n)} underflows to zero", n.col_offset)
     except fm.FormulaError as e:
-        mk = ctx.mark(node)
-        plain = node.style is None
-        ctx.errors.add(Mark(mk.path, mk.line, mk.col + (e.col_offset if plain else e.col_offset + 1)), f"{what}: {e}")
+        ctx.errors.add(_expr_mark(ctx, node, e.col_offset), f"{what}: {e}")
         return None
     return (text, tree, node)
 
@@ -654,10 +720,14 @@ def finish(files_raw, errors):
     # C++ symbol clash (e.g. a_b vs ab both camel to Ab) within a namespace
     seen = {}
     for r in by_id.values():
-        sym = (r.area, camel(r.id))
-        if sym in seen:
-            r.ctx.err(r.m["id"][1], f"id '{r.id}' and '{seen[sym].id}' map to the same C++ name '{camel(r.id)}'")
-        seen[sym] = r
+        for scope, name in emitted_names(r.kind, r.id, getattr(r, "unit", None), r.area, r.concern, len(getattr(r, "axes", ()))):
+            o = seen.get((scope, name))
+            if o is not None and o is not r:
+                r.ctx.err(r.m["id"][1], f"id '{r.id}' and '{o.id}' map to the same C++ name '{name}'", f"'{o.id}' is defined at {o.mark}")
+                break
+        else:
+            for scope, name in emitted_names(r.kind, r.id, getattr(r, "unit", None), r.area, r.concern, len(getattr(r, "axes", ()))):
+                seen[(scope, name)] = r
 
     out_files = []
     for path, doc, raws in files_raw:
@@ -704,7 +774,14 @@ def _finish_entry(r, by_id, errors):
         data = _flatten(ctx, r.data_node, [a.n for a in axes], f"data of '{r.id}'")
         if data is None:
             return None
-        return _common(r, out_name=r.out_name, out_unit=r.out_unit, axes=tuple(axes), data=data)
+        # Interpolation forms differences and extrapolates a quarter span out: keep every
+        # difference of two data values a finite double, so no lookup can overflow.
+        if not math.isfinite(max(data) - min(data)) or not math.isfinite(2.5 * (max(data) - min(data)) + max(abs(max(data)), abs(min(data)))):
+            ctx.err(r.data_node, f"data of '{r.id}' spans {cpp_float(min(data))} to {cpp_float(max(data))}, beyond what a double interpolates",
+                    "differences of data values and their extrapolation must be finite doubles")
+            return None
+        e = _common(r, out_name=r.out_name, out_unit=r.out_unit, axes=tuple(axes), data=data)
+        return e if _check_points_finite(ctx, r.data_node, e) else None
     if r.kind == "formula":
         return _finish_formula(r, by_id)
     if r.kind == "linkage":
@@ -732,6 +809,21 @@ def _finish_entry(r, by_id, errors):
             return None
         return _common(r, value=r.value, unit=r.unit, numerator=tuple(items_n), denominator=tuple(items_d), stated_text=r.stated_text, computed=comp)
     return None
+
+
+def _check_points_finite(ctx, node, e, ds=None):
+    """Evaluate the check points the emitter will write; refuse any that is not a finite double (NaN is a policy)."""
+    for xs in interp.check_points(e):
+        try:
+            v = interp.evaluate(e, ds, xs)
+            bad = not all(math.isfinite(x) for x in xs) or math.isinf(v) or isinstance(v, complex)
+        except (ArithmeticError, ValueError):
+            bad = True
+        if bad:
+            ctx.err(node, f"'{e.id}' is not a finite double at the check point ({', '.join(repr(x) for x in xs)})",
+                    "every value the generated code can return must be a finite double")
+            return False
+    return True
 
 
 def _finish_formula(r, by_id):
@@ -769,9 +861,24 @@ def _finish_formula(r, by_id):
         if name not in used and not (r.piecewise and r.piecewise[0] == name):
             ctx.err(r.m["inputs"][1], f"input '{name}' of formula '{r.id}' is never used")
             return None
-    for x in exprs:
-        for off, txt in fm.risky_divisions(x[1], ranges):
-            ctx.err(x[2], f"formula '{r.id}' divides by '{txt}', which can be zero for inputs inside their declared ranges", "narrow the input range or rewrite the formula")
+    # Each branch of a piecewise formula is analysed over the part of its 'on' input it serves.
+    spans = [dict(ranges)]
+    if r.piecewise:
+        on, bs = r.piecewise[0], r.piecewise[3]
+        spans = []
+        for k, (lo, hi, _x) in enumerate(bs):
+            if r.piecewise[2] == "linear" and on in ranges:
+                lo = min(lo, ranges[on][0]) if k == 0 else lo
+                hi = max(hi, ranges[on][1]) if k == len(bs) - 1 else hi
+            spans.append(dict(ranges, **{on: (lo, hi)}))
+    for x, rg in zip(exprs, spans):
+        try:
+            fm.interval(x[1], rg)
+        except fm.DomainError as e:
+            if e.division:
+                ctx.err(x[2], f"formula '{r.id}' divides by '{e}', which can be zero for inputs inside their declared ranges", "narrow the input range or rewrite the formula")
+            else:
+                ctx.errors.add(_expr_mark(ctx, x[2], e.node.col_offset), f"formula '{r.id}': {e}", "narrow the input range or rewrite the formula")
             return None
     pw = None
     if r.piecewise:

@@ -131,6 +131,37 @@ def test_ten_megabyte_table_file_is_refused(tmp_path):
     assert os.listdir(root / "generated") == []
 
 
+# A FIFO and a device cannot be committed as corpus files (git stores neither, and the corpus
+# test copies its input), so these two build their special file in place.
+def special_file_root(tmp_path, make):
+    root = tmp_path / "repo"
+    (root / "tables" / "aero").mkdir(parents=True)
+    make(root / "tables" / "aero" / "x.yaml")
+    (root / "generated").mkdir()
+    return root
+
+
+def test_fifo_table_file_is_refused_without_blocking(tmp_path):
+    root = special_file_root(tmp_path, os.mkfifo)
+    r = subprocess.run([sys.executable, "-B", "-m", "b720gen", "--root", str(root), "--write"],
+                       cwd=CODEGEN, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1
+    assert "tables/aero/x.yaml:1:1: error: not a regular file (a FIFO); only regular files are read from tables/" in r.stderr
+    assert os.listdir(root / "generated") == []
+
+
+def test_symlink_to_dev_zero_is_refused_without_reading_it(tmp_path):
+    root = special_file_root(tmp_path, lambda p: os.symlink("/dev/zero", p))
+    # Bounded memory: reading /dev/zero to the end would hit this limit and fail differently.
+    limit = "import resource; resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))"
+    r = subprocess.run([sys.executable, "-B", "-c", f"{limit}; import runpy, sys; sys.argv = ['b720gen', '--root', {str(root)!r}, '--write']; "
+                        "runpy.run_module('b720gen', run_name='__main__')"],
+                       cwd=CODEGEN, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1, r.stderr[-2000:]
+    assert "tables/aero/x.yaml:1:1: error: not a regular file (a character device); only regular files are read from tables/" in r.stderr
+    assert os.listdir(root / "generated") == []
+
+
 def modes(root):
     out = {}
     for d in ("generated", "docs"):
