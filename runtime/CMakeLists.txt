@@ -2,7 +2,7 @@
 # Data flows one way: generated tables -> model -> simulation -> CLI. Each concern is its own
 # library: the loaded aircraft, the environment (wind field, gusts, turbulence) and the ground
 # (gear, airframe strikes) feed the equations of motion in b720_model.
-add_library(b720_aircraft STATIC src/aircraft/mass_properties.cc)
+add_library(b720_aircraft STATIC src/aircraft/mass_properties.cc src/aircraft/model_domain.cc)
 target_include_directories(b720_aircraft PUBLIC include)
 target_link_libraries(b720_aircraft PUBLIC b720_tables)
 
@@ -29,8 +29,8 @@ target_link_libraries(b720_model PUBLIC b720_tables b720_aircraft b720_environme
 # What the EOM calls on every evaluation from the other concerns is inline in their headers.
 set_target_properties(b720_model PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
-# How a landing is judged (tables/ground/landing.yaml).
-add_library(b720_landing STATIC src/landing/criteria.cc)
+# How a landing, and a run, is judged (tables/ground/landing.yaml).
+add_library(b720_landing STATIC src/landing/criteria.cc src/landing/outcome.cc)
 target_include_directories(b720_landing PUBLIC include)
 target_link_libraries(b720_landing PUBLIC b720_tables)
 
@@ -45,8 +45,6 @@ add_library(b720_sim STATIC
   src/sim/margins.cc
   src/sim/scenario.cc
   src/sim/envelope.cc
-  src/sim/model_domain.cc
-  src/sim/outcome.cc
   src/sim/runner.cc
   src/sim/csv_row.cc
   src/sim/json.cc

@@ -178,7 +178,7 @@ entries:
     doc: Wheel per degree of bank error during the decrab.
     source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
     provenance: estimated
-    basis: "15 deg of wheel per deg of bank error: with 6 the wheel lagged the sideslip's rolling moment and the bank went 5.6 deg the wrong way (away from the wind) at the contact; with 15 it stays within 2.6 deg."
+    basis: "15 deg of wheel per deg of bank error: with 6 the wheel lagged the sideslip's rolling moment and the bank went 5.6 deg the wrong way (away from the wind) at the contact; with 15 it stays within 2.6 deg. The wheel may go to its whole travel (tables/controls/aileron.yaml wheel_travel): the swept wing's dihedral effect at 5-6 deg of sideslip with flaps 50 needs 13-14 deg of aileron and the spoilers (wheel 60-70 deg) just to hold the wings level, and a 60 deg limit let the bank go 5.6 deg the wrong way."
     reference: scenario-pilot design value; tables/autopilot/autopilot.yaml roll_attitude_gain
     value: 15.0
     min: 0.0
@@ -195,17 +195,6 @@ entries:
     min: 0.0
     max: 30.0
     unit: deg/degps
-  - id: decrab_wheel_limit
-    kind: constant
-    doc: Most wheel the pilot uses in the decrab.
-    source: {document: b720b-model-report, section: "LATERAL CONTROL SYSTEM"}
-    provenance: estimated
-    basis: "The whole wheel, 120 deg: the swept wing's dihedral effect at 5-6 deg of sideslip with flaps 50 needs 13-14 deg of aileron and the spoilers (wheel 60-70 deg) just to hold the wings level."
-    reference: scenario-pilot design value
-    value: 120.0
-    min: 0.0
-    max: 120.0
-    unit: deg
   - id: descent_capture_gain
     kind: constant
     doc: Sink the pilot allows per foot above the descent's end altitude (the level-off's anticipation).

@@ -104,11 +104,6 @@ TEST(PilotAidCheckPoints, DecrabRollRateGain) {
   ExpectClose(kDecrabRollRateGainDegPerDegps, 6.0);
 }
 
-TEST(PilotAidCheckPoints, DecrabWheelLimit) {
-  using namespace b720::tables::autopilot;
-  ExpectClose(kDecrabWheelLimitDeg, 120.0);
-}
-
 TEST(PilotAidCheckPoints, DescentCaptureGain) {
   using namespace b720::tables::autopilot;
   ExpectClose(kDescentCaptureGainPerS, 0.07);

@@ -91,8 +91,9 @@ DecrabControls Decrab(double heading_error_deg, double r_degps, double track_err
                                             -tc::kRudderLimitDeg, tc::kRudderLimitDeg);
   // A track right of the course (+) needs the left wing down.
   const double phi_cmd_deg = tables::ClampTo(-t::kDecrabTrackGainDegPerDeg * track_error_deg, -t::kDecrabBankLimitDeg, t::kDecrabBankLimitDeg);
+  // The whole wheel if need be (pilot_aid.yaml decrab_roll_gain says why).
   const double wheel_deg = tables::ClampTo(t::kDecrabRollGainDegPerDeg * (phi_cmd_deg - phi_deg) - t::kDecrabRollRateGainDegPerDegps * p_degps,
-                                           -t::kDecrabWheelLimitDeg, t::kDecrabWheelLimitDeg);
+                                           -tc::kWheelTravelDeg, tc::kWheelTravelDeg);
   return DecrabControls{wheel_deg, rudder_deg / tc::kRudderPerPedalDegPerIn};
 }
 

@@ -27,7 +27,7 @@
 #include "b720/sim/integrator.h"
 #include "b720/output/output_file.h"
 #include "b720/sim/json.h"
-#include "b720/sim/model_domain.h"
+#include "b720/aircraft/model_domain.h"
 #include "b720/sim/pilot_aid.h"
 #include "b720/tables/controls/elevator.h"
 #include "b720/tables/controls/rudder.h"
@@ -560,6 +560,34 @@ void InstallStopSignals() {
   }
 }
 
+namespace {
+
+/// The run's outcome and touchdown criteria (landing/outcome.h) from how it ended.
+void Judge(RunOutcome* out) {
+  RunOutcome& o = *out;
+  landing::RunEnd end = landing::RunEnd::kFlown;
+  switch (o.status) {
+    case RunStatus::kInterrupted: end = landing::RunEnd::kInterrupted; break;
+    case RunStatus::kDiverged: end = landing::RunEnd::kDiverged; break;
+    // envelope: error is the domain the scenario asked the run to keep to (README).
+    case RunStatus::kLeftModel:
+    case RunStatus::kEnvelopeError: end = landing::RunEnd::kLeftModel; break;
+    case RunStatus::kCrashed: end = landing::RunEnd::kCrashed; break;
+    default: break;
+  }
+  std::optional<landing::Contact> contact;
+  if (o.touchdown) {
+    const Touchdown& t = *o.touchdown;
+    contact = landing::Contact{{t.distance_past_threshold_ft, t.lateral_offset_ft, t.sink_rate_fps, t.bank_deg, t.pitch_deg, t.ve_kt},
+                               t.on_runway};
+  }
+  const landing::Judgement j = landing::Judge(end, contact);
+  o.outcome = j.outcome;
+  o.criteria = j.criteria;
+}
+
+}  // namespace
+
 RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int* stop) {
   const FlushSubnormals ftz;  // see float_mode.h
   RunOutcome out;
@@ -804,10 +832,10 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
       }
     }
     if (out.status == RunStatus::kCompleted && !out.touchdown) {
-      // Airborne, the state must stay where the model makes physical sense (model_domain.h).
+      // Airborne, the state must stay where the model makes physical sense (aircraft/model_domain.h).
       if (full_at_step != k + 1 && (k + 1) % load_every == 0) full_outputs(x);
       const bool loads_known = full_at_step == k + 1 && !y.weight_on_wheels && !(y.gear_load_lbf[0] > 0.0);
-      const std::string why = OutsideModelDomain(x, y, loads_known);
+      const std::string why = aircraft::OutsideModelDomain(x, y, loads_known);
       if (!why.empty()) {
         out.status = RunStatus::kLeftModel;
         out.message = "left the model's domain (tables/aircraft/domain.yaml): " + why + " at t = " + FormatNumber(t1) + " s";
@@ -839,7 +867,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
   out.t_flare_s = crew.ap().flare_engaged_t();
   out.t_go_around_s = crew.ap().go_around_t();
   if (out.rollout) out.rollout->t_nose_gear_s = crew.t_nose_gear_s();
-  JudgeOutcome(&out);
+  Judge(&out);
   return out;
 }
 

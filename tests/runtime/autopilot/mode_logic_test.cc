@@ -145,18 +145,25 @@ TEST(AutopilotModesTest, LosingTheLocalizerRollsWingsLevelAndHoldsHeading) {
   EXPECT_EQ(ap.roll_mode(), RollMode::kLocalizer);
 }
 
-TEST(AutopilotModesTest, LosingTheLocalizerInGlideslopeTrackLeavesItForPitchAttitude) {
-  Autopilot ap;
+/// LOCALIZER, ALT HOLD and GS AUTO selected on both beams' centres at pitch `theta_deg`: glide-slope
+/// track once a previous sample exists (the second update).
+Sensors OnTheGlideslope(Autopilot* ap, double theta_deg) {
   Sensors s{};
   s.ils.range_to_gs_ft = 20000.0;
-  s.theta_deg = -1.0;
-  ap.Engage(true, true, true, s);
-  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
-  ASSERT_EQ(ap.Select(Selector::kAltHold, true, s), "");
-  ASSERT_EQ(ap.Select(Selector::kGsAuto, true, s), "");
-  ap.Update(s, 0.01);
-  ap.Update(s, 0.01);  // on the beam's centre: captured once a previous sample exists
-  ASSERT_EQ(ap.pitch_mode(), PitchMode::kGlideslope);
+  s.theta_deg = theta_deg;
+  ap->Engage(true, true, true, s);
+  EXPECT_EQ(ap->Select(Selector::kLocalizer, true, s), "");
+  EXPECT_EQ(ap->Select(Selector::kAltHold, true, s), "");
+  EXPECT_EQ(ap->Select(Selector::kGsAuto, true, s), "");
+  ap->Update(s, 0.01);
+  ap->Update(s, 0.01);
+  EXPECT_EQ(ap->pitch_mode(), PitchMode::kGlideslope);
+  return s;
+}
+
+TEST(AutopilotModesTest, LosingTheLocalizerInGlideslopeTrackLeavesItForPitchAttitude) {
+  Autopilot ap;
+  Sensors s = OnTheGlideslope(&ap, -1.0);
   s.ils.loc_error_deg = 2.5;
   s.t_s = 1.0;
   ap.Update(s, 0.01);
@@ -167,16 +174,7 @@ TEST(AutopilotModesTest, LosingTheLocalizerInGlideslopeTrackLeavesItForPitchAtti
 
 TEST(AutopilotModesTest, DeselectingGsAutoLeavesGlideslopeTrackAndNoFlareFollows) {
   Autopilot ap;
-  Sensors s{};
-  s.ils.range_to_gs_ft = 20000.0;
-  s.theta_deg = -0.5;
-  ap.Engage(true, true, true, s);
-  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
-  ASSERT_EQ(ap.Select(Selector::kAltHold, true, s), "");
-  ASSERT_EQ(ap.Select(Selector::kGsAuto, true, s), "");
-  ap.Update(s, 0.01);
-  ap.Update(s, 0.01);  // on the beam's centre: captured once a previous sample exists
-  ASSERT_EQ(ap.pitch_mode(), PitchMode::kGlideslope);
+  Sensors s = OnTheGlideslope(&ap, -0.5);
   s.t_s = 1.0;
   ASSERT_EQ(ap.Select(Selector::kGsAuto, false, s), "");
   EXPECT_EQ(ap.pitch_mode(), PitchMode::kAttitude);

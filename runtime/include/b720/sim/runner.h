@@ -16,13 +16,19 @@
 #include "b720/eom/state.h"
 #include "b720/ils/ils.h"
 #include "b720/landing/criteria.h"
+#include "b720/landing/outcome.h"
 #include "b720/sim/csv_row.h"
 #include "b720/tables/common/run_limits.h"
 #include "b720/sim/envelope.h"
-#include "b720/sim/outcome.h"
 #include "b720/sim/scenario.h"
 
 namespace b720::sim {
+
+// The judgement is landing/outcome.h's; runs, the CLI and the tests name it from here.
+using landing::kOutcomeNames;
+using landing::Outcome;
+using landing::OutcomeFromName;
+using landing::OutcomeName;
 
 struct Touchdown {
   double t_s;
@@ -63,7 +69,7 @@ struct Rollout {
 /// kStopped: came to rest (simulation.stop: stopped). kCrashed: airframe strike or a strut beyond
 /// its stroke. kLowAirspeed: on the ground the airspeed fell below the model's floor (its
 /// air-relative states are singular at zero airspeed) before the run could end as asked.
-/// kLeftModel: the airborne state left the model's physical domain (model_domain.h).
+/// kLeftModel: the airborne state left the model's physical domain (aircraft/model_domain.h).
 enum class RunStatus { kCompleted, kTouchdown, kDiverged, kEnvelopeError, kInterrupted, kStopped, kCrashed, kLowAirspeed, kLeftModel };
 
 struct RunOutcome {
@@ -80,7 +86,7 @@ struct RunOutcome {
   long steps = 0;
   std::vector<autopilot::ModeEvent> mode_events;  ///< autopilot and scenario-event log
   double t_localizer_s = -1.0, t_glideslope_s = -1.0, t_flare_s = -1.0, t_go_around_s = -1.0;
-  Outcome outcome = Outcome::kNoTouchdown;          ///< the judgement (outcome.h)
+  Outcome outcome = Outcome::kNoTouchdown;          ///< the judgement (landing/outcome.h)
   std::optional<landing::Criteria> criteria;        ///< with a touchdown
 };
 

@@ -181,6 +181,10 @@ struct Travel {
   return {0.0, 0.0};
 }
 
+/// "wind 270/15 kt, moderate turbulence (seed 3), ISA +10 degC, 160000 lbf, cg 0.25 MAC, ...": the
+/// scenario's conditions as one line, for the summary and plot titles.
+[[nodiscard]] std::string ConditionsText(const Scenario& sc);
+
 /// Control positions at time t: `base` (the initial settings as events have changed them)
 /// plus every scheduled input.
 [[nodiscard]] eom::Controls ControlsAt(const Scenario& sc, const eom::Controls& base, double t) noexcept;

@@ -86,10 +86,6 @@ inline constexpr double kDecrabRollGainDegPerDeg = 15.0;
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
 inline constexpr double kDecrabRollRateGainDegPerDegps = 6.0;
 
-/// Most wheel the pilot uses in the decrab. [deg]
-/// Section LATERAL CONTROL SYSTEM (estimated)
-inline constexpr double kDecrabWheelLimitDeg = 120.0;
-
 /// Sink the pilot allows per foot above the descent's end altitude (the level-off's anticipation). [1/s]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
 inline constexpr double kDescentCaptureGainPerS = 0.07;

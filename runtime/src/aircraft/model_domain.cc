@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "b720/sim/model_domain.h"
+#include "b720/aircraft/model_domain.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include "b720/tables/aircraft/domain.h"
 #include "b720/units.h"
 
-namespace b720::sim {
+namespace b720::aircraft {
 
 std::string OutsideModelDomain(const eom::StateVector& x, const eom::Outputs& y, bool loads_known) {
   namespace t = b720::tables::aircraft;
@@ -32,4 +32,4 @@ std::string OutsideModelDomain(const eom::StateVector& x, const eom::Outputs& y,
   return {};
 }
 
-}  // namespace b720::sim
+}  // namespace b720::aircraft

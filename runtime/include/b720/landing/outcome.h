@@ -3,12 +3,15 @@
 
 // A run's judged outcome (summary `outcome`, `b720 run --expect`): landed inside the criteria of
 // tables/ground/landing.yaml, landed outside them, no touchdown, crashed, left the model's
-// domain, diverged or interrupted; and the one-line statement of the run's conditions.
+// domain, diverged or interrupted.
 
+#include <iterator>
 #include <optional>
 #include <string>
 
-namespace b720::sim {
+#include "b720/landing/criteria.h"
+
+namespace b720::landing {
 
 enum class Outcome { kLanded, kLandedOutsideCriteria, kNoTouchdown, kCrashed, kLeftModel, kDiverged, kInterrupted };
 
@@ -19,14 +22,23 @@ inline constexpr const char* kOutcomeNames[] = {"landed", "landed_outside_criter
 /// The outcome a name stands for (`--expect`), or nullopt.
 [[nodiscard]] std::optional<Outcome> OutcomeFromName(const std::string& name) noexcept;
 
-struct Scenario;
-struct RunOutcome;
+/// How the run ended, as far as the judgement cares: flown (to a touchdown, a stop or its
+/// duration) or cut short.
+enum class RunEnd { kFlown, kInterrupted, kDiverged, kLeftModel, kCrashed };
 
-/// Sets out->outcome (and out->criteria when there was a touchdown) from how the run ended.
-void JudgeOutcome(RunOutcome* out);
+/// The first main-gear contact, when there was one.
+struct Contact {
+  TouchdownMeasures measures;
+  bool on_runway;
+};
 
-/// "wind 270/15 kt, turbulence moderate (seed 3), ISA +10 degC, 160000 lbf, cg 0.25 MAC, ...":
-/// the scenario's conditions, for the summary and plot titles.
-[[nodiscard]] std::string ConditionsText(const Scenario& sc);
+struct Judgement {
+  Outcome outcome;
+  std::optional<Criteria> criteria;  ///< with a contact
+};
 
-}  // namespace b720::sim
+/// A contact off the paved runway, or faster than the gear survives, is a crash however the
+/// struts then behave; otherwise a contact is judged by every criterion.
+[[nodiscard]] Judgement Judge(RunEnd end, const std::optional<Contact>& contact) noexcept;
+
+}  // namespace b720::landing
