@@ -453,7 +453,7 @@ def check_include_cycles(ds, errors):
     edges = {}  # header -> {header: (entry, ref id)}, first entry in file order
     for tf in ds.files:
         for e in tf.entries:
-            refs = _includes(e) + [(ds.by_id[c].header, c) for c in e.const_refs if c in ds.by_id]
+            refs = _includes(e) + [(ds.by_id[c].include, c) for c in e.const_refs if c in ds.by_id]
             for h, rid in refs:
                 if h != tf.header:
                     edges.setdefault(tf.header, {}).setdefault(h, (e, rid))

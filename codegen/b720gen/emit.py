@@ -13,7 +13,7 @@ import tempfile
 import jinja2
 
 from . import GENERATOR_VERSION, SCHEMA_VERSION, buildup, interp
-from .model import camel, cpp_float, position_type
+from .model import SCALAR_KINDS, camel, cpp_float, position_type
 from .units import suffix_for
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -129,12 +129,14 @@ def header_for(tf, ds):
             if a.shared_header and a.shared_header != tf.header:
                 includes.add(a.shared_header)
         for c in e.const_refs:
-            h = ds.by_id[c].header
-            if h != tf.header:
+            h = ds.by_id[c].include
+            if h != tf.header and h != tf.constants_header:
                 includes.add(h)
         for f in e.fields:
             if f[0] == "position" and f[8] != tf.header:
                 includes.add(f[8])
+    if tf.constants_header:
+        includes.add(tf.constants_header)
     return sorted(includes)
 
 
@@ -171,7 +173,10 @@ def render_all(ds, root):
                 d["position_type"] = position_type(e.id)
             entries.append(d)
         files[f"generated/include/{tf.header}"] = env.get_template("cpp/concern.h.jinja").render(
-            tf=tf, entries=entries, includes=header_for(tf, ds), **common)
+            tf=tf, entries=[d for d in entries if d["e"].kind not in SCALAR_KINDS], includes=header_for(tf, ds), **common)
+        if tf.constants_header:
+            files[f"generated/include/{tf.constants_header}"] = env.get_template("cpp/constants.h.jinja").render(
+                tf=tf, entries=[e for e in tf.entries if e.kind in SCALAR_KINDS], **common)
     files["generated/include/b720/tables/all.h"] = env.get_template("cpp/all.h.jinja").render(ds=ds, **common)
     files["generated/include/b720/tables/registry.h"] = env.get_template("cpp/registry.h.jinja").render(**common)
     counts = provenance_counts(ds)

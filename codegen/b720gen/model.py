@@ -187,6 +187,13 @@ class Entry:
         return f"b720/tables/{self.area}/{self.concern}.h"
 
     @property
+    def include(self):
+        """The header another file's code includes to use this entry: a constant's or linkage's is
+        its file's small constants header (runtime code that needs one value does not recompile
+        when the file's tables change), anything else's its file's header."""
+        return constants_header(self.area, self.concern) if self.kind in SCALAR_KINDS else self.header
+
+    @property
     def out_arg(self):
         return arg_name(self.out_name, self.out_unit)
 
@@ -223,6 +230,14 @@ class Entry:
         return tuple(reversed(out))
 
 
+# Entries that are one number: they live in <concern>_constants.h, apart from the tables.
+SCALAR_KINDS = ("constant", "linkage")
+
+
+def constants_header(area, concern):
+    return f"b720/tables/{area}/{concern}_constants.h"
+
+
 @dataclass(frozen=True)
 class TableFile:
     path: str  # tables-relative, e.g. aero/lift.yaml
@@ -234,6 +249,13 @@ class TableFile:
     @property
     def header(self):
         return f"b720/tables/{self.area}/{self.concern}.h"
+
+    @property
+    def constants_header(self):
+        """Its constants and linkages, or None when it has none."""
+        if any(e.kind in SCALAR_KINDS for e in self.entries):
+            return constants_header(self.area, self.concern)
+        return None
 
 
 @dataclass(frozen=True)

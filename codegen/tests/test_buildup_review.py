@@ -46,7 +46,10 @@ def test_entries_are_emitted_after_what_they_name(tmp_path):
     root = write_one(tmp_path, "buildup_forward_reference")
     h = (root / "generated" / "include" / "b720" / "tables" / "aero" / "buildup_forward_reference.h").read_text()
     assert h.index("struct FlapAxisIndex") < h.index("struct Cond")
-    assert h.index("kGainPerDeg =") < h.index("inline double Total")
+    # The constant lives in the file's constants header, which the header includes first.
+    c = (root / "generated" / "include" / "b720" / "tables" / "aero" / "buildup_forward_reference_constants.h").read_text()
+    assert "kGainPerDeg =" in c and "kGainPerDeg =" not in h
+    assert h.index('#include "b720/tables/aero/buildup_forward_reference_constants.h"') < h.index("inline double Total")
     with open(tmp_path / "tu.cc", "w") as f:
         f.write('#include "b720/tables/aero/buildup_forward_reference.h"\n')
     syntax_ok(root, tmp_path / "tu.cc")

@@ -78,7 +78,7 @@ def test_check_reports_hand_edit_and_stale_file(tmp_path):
     root = tmp_path / "repo"
     shutil.copytree(os.path.join(REPO, "tables"), root / "tables")
     assert run(root, "--write").returncode == 0
-    h = root / "generated/include/b720/tables/aero/lift.h"
+    h = root / "generated/include/b720/tables/aero/lift_constants.h"
     h.write_text(h.read_text().replace("0.0042", "0.0043"))
     (root / "generated" / "orphan.h").write_text("x\n")
     r = run(root, "--check")
@@ -101,13 +101,33 @@ def test_one_value_edit_changes_only_matching_lines(tmp_path):
     assert r.returncode == 0
     after = snapshot(root)
     changed = sorted(p for p in after if after[p] != before.get(p))
-    assert changed == ["docs/data-sheet.md", "generated/MANIFEST.txt", "generated/include/b720/tables/aero/lift.h",
+    # A constant lives in the file's constants header: the tables' header is untouched.
+    assert changed == ["docs/data-sheet.md", "generated/MANIFEST.txt", "generated/include/b720/tables/aero/lift_constants.h",
                        "generated/tests/aero/lift_check_points_test.cc"]
     import difflib
-    old = before["generated/include/b720/tables/aero/lift.h"].decode().splitlines()
-    new = after["generated/include/b720/tables/aero/lift.h"].decode().splitlines()
+    old = before["generated/include/b720/tables/aero/lift_constants.h"].decode().splitlines()
+    new = after["generated/include/b720/tables/aero/lift_constants.h"].decode().splitlines()
     diff = [l for l in difflib.unified_diff(old, new, lineterm="", n=0) if l[:1] in "+-" and not l.startswith(("+++", "---"))]
     assert diff == ["-inline constexpr double kClElevatorPerDeg = 0.0042;", "+inline constexpr double kClElevatorPerDeg = 0.0044;"]
+
+
+def test_table_value_edit_leaves_the_constants_header(tmp_path):
+    # Code that needs only a constant includes <concern>_constants.h, so a table edit must not touch it.
+    root = tmp_path / "repo"
+    shutil.copytree(os.path.join(REPO, "tables"), root / "tables")
+    assert run(root, "--write").returncode == 0
+    before = snapshot(root)
+    y = root / "tables/aero/lift.yaml"
+    import yaml
+    doc = yaml.safe_load(y.read_text())
+    cl = next(e for e in doc["entries"] if e["id"] == "cl_basic")
+    cl["data"][0][0] += 0.01
+    y.write_text(yaml.safe_dump(doc, sort_keys=False))
+    assert run(root, "--write").returncode == 0
+    after = snapshot(root)
+    changed = sorted(p for p in after if after[p] != before.get(p))
+    assert "generated/include/b720/tables/aero/lift.h" in changed
+    assert not any(p.endswith("_constants.h") for p in changed), changed
 
 
 def test_every_error_is_collected_before_exit(tmp_path):

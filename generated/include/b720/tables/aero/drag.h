@@ -11,6 +11,7 @@
 
 #include "b720/tables/support.h"
 #include "b720/tables/aero/condition.h"
+#include "b720/tables/aero/drag_constants.h"
 #include "b720/tables/aero/lift.h"
 #include "b720/tables/common/axes.h"
 
@@ -130,10 +131,6 @@ inline constexpr double kDcdSideslipData[27] = {
   return CdBasicAt(b720::tables::common::LocateClDrag(c_l), b720::tables::common::LocateFlapFive(flap_deg), b720::tables::common::LocateLeFlapPosition(le_flap));
 }
 
-/// Drag increment due to Mach number, dC_DM: negligible over the flight regime. [1]
-/// Table 5; Text This effect is negligible over the flight regime of interest (report)
-inline constexpr double kDcdMach = 0.0;
-
 /// Drag increment in ground effect at K = 1, dC_DGE-bar (the model multiplies it by K).
 /// Figure 11 (estimated)
 /// @param c_l [0.0, 1.8] 1, extrapolated linearly outside
@@ -188,10 +185,6 @@ inline constexpr double kDcdMach = 0.0;
 [[nodiscard]] inline double DcdAirbrakeFlapsDown(double airbrake_deg, double flap_deg) noexcept {
   return DcdAirbrakeFlapsDownAt(b720::tables::common::LocateAirbrakeFour(airbrake_deg), b720::tables::common::LocateFlapDownThree(flap_deg));
 }
-
-/// Drag increment of the extended landing gear, dC_DG. [1]
-/// Table 5; Text dC_DG = .0221 for the flight regime of interest (report)
-inline constexpr double kDcdGear = 0.0221;
 
 /// Drag increment due to sideslip and rudder, dC_D_beta.
 /// Table 14 (report)

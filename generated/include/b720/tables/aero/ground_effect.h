@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "b720/tables/support.h"
+#include "b720/tables/aero/ground_effect_constants.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 
@@ -33,9 +34,5 @@ inline constexpr double kGroundEffectFactorData[11] = {
   const double* d = detail_ground_effect::kGroundEffectFactorData + p0.i;
   return Lerp(f0, d[0], d[1]);
 }
-
-/// Height of the wing quarter-chord above the runway with the main gear on the ground (used to build K). [ft]
-/// Figure 6 (estimated)
-inline constexpr double kWingHeightOnGroundFt = 12.0;
 
 }  // namespace b720::tables::aero

@@ -11,6 +11,7 @@
 
 #include "b720/tables/support.h"
 #include "b720/tables/aero/condition.h"
+#include "b720/tables/aero/lift_constants.h"
 #include "b720/tables/common/axes.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
@@ -150,18 +151,6 @@ inline constexpr double kDclAirbrakeFlapsDownData[21] = {
   return DclaMachAltitudeAt(b720::tables::common::LocateMachTable11(mach), b720::tables::common::LocateAltitudeTable11(h_ft));
 }
 
-/// Lift due to stabilizer angle from its -4 deg reference, C_L_SFRL (multiplies S_FRL + 4). [1/deg]
-/// Table 4; Text C_LSFRL is constant over the flight range of interest and is equal to .01/degree (report)
-inline constexpr double kClStabilizerPerDeg = 0.01;
-
-/// Stabilizer angle at which the basic lift and moment data hold (the 4 in S_FRL + 4). [deg]
-/// Table 4; Text change of stabilizer angle from S_FRL = -4 (report)
-inline constexpr double kStabilizerReferenceDeg = -4.0;
-
-/// Lift due to elevator angle, C_L_de. [1/deg]
-/// Table 4; Text C_Lde = .0042/degree over the flight range of interest (report)
-inline constexpr double kClElevatorPerDeg = 0.0042;
-
 /// Lift increment in ground effect, dC_L_GE = K (.0125 + .009 dF + .004 alpha).
 /// Table 4; Section LIFT CHARACTERISTICS (report)
 /// @param k_ge [1], valid on [0.0, 1.0]
@@ -230,10 +219,6 @@ inline constexpr double kClElevatorPerDeg = 0.0042;
 [[nodiscard]] inline double DclAirbrakeFlapsDown(double airbrake_deg, double flap_deg) noexcept {
   return DclAirbrakeFlapsDownAt(b720::tables::common::LocateAirbrakeSeven(airbrake_deg), b720::tables::common::LocateFlapDownThree(flap_deg));
 }
-
-/// Flap angle at which the flaps-down airbrake data (Figures 9, 12, 16) begin. Between flaps up and this angle the airbrake increments blend linearly from the flaps-up data. [deg]
-/// Figure 9, 12, 16; Text Linear interpolation may be assumed between the flaps up and the flaps down conditions (estimated)
-inline constexpr double kAirbrakeFlapsDownStartDeg = 30.0;
 
 /// Stabilizer angle from the -4 deg at which the basic lift and moment data hold (the report's S_FRL + 4), the multiplier of C_L_SFRL and Cm_S.
 /// Table 4, 6; Text change of stabilizer angle from S_FRL = -4 (report)

@@ -11,6 +11,7 @@
 
 #include "b720/tables/support.h"
 #include "b720/tables/aero/condition.h"
+#include "b720/tables/aero/side_constants.h"
 #include "b720/tables/common/axes.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
@@ -142,14 +143,6 @@ inline constexpr double kCyWheelData[15] = {
 [[nodiscard]] inline double CyWheel(double c_l, double flap_deg) noexcept {
   return CyWheelAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg));
 }
-
-/// Side force due to aileron, dC_Y_da: negligible over the flight regime. [1/deg]
-/// Table 8; Section SIDE FORCE CHARACTERISTICS (report)
-inline constexpr double kDcyAileronPerDeg = 0.0;
-
-/// Side force due to rudder C_Y_dr, per deg (positive rudder gives positive side force). [1/deg]
-/// Table 8; Section SIDE FORCE CHARACTERISTICS; Text C_Ydr = .00394 over the flight regime of interest (report)
-inline constexpr double kCyRudderPerDeg = 0.00394;
 
 /// Side-force coefficient in stability axes (report SIDE FORCE CHARACTERISTICS): CY = CY_beta beta + (b/2V) CY_p p + (b/2V) CY_r r + CY_dw dw + dCY_da da + CY_dr dr.
 /// Section SIDE FORCE CHARACTERISTICS (report)

@@ -11,6 +11,7 @@
 
 #include "b720/tables/support.h"
 #include "b720/tables/aero/condition.h"
+#include "b720/tables/aero/yaw_constants.h"
 #include "b720/tables/common/axes.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
@@ -78,10 +79,6 @@ inline constexpr double kCnWheelData[15] = {
   return CnSideslipAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg), b720::tables::common::LocateGearPosition(gear));
 }
 
-/// Yaw due to sideslip rate C_n_beta-dot, per deg (used as (b/2V) C_n_beta-dot beta-dot). [1/deg]
-/// Table 9; Section YAWING MOMENT CHARACTERISTICS (report)
-inline constexpr double kCnSideslipRatePerDeg = 0.0003;
-
 /// Yaw due to roll rate C_n_phi-dot, per deg (used as (b/2V) C_n_phi-dot phi-dot), versus CL and flap angle.
 /// Figure 27 (estimated)
 /// @param c_l [0.0, 1.6] 1, clamped outside
@@ -117,10 +114,6 @@ inline constexpr double kCnSideslipRatePerDeg = 0.0003;
 [[nodiscard]] inline double CnYawRate(double c_l, double flap_deg) noexcept {
   return CnYawRateAt(b720::tables::common::LocateClLateral(c_l), b720::tables::common::LocateFlapThree(flap_deg));
 }
-
-/// Yaw due to rudder C_n_dr, per deg (positive rudder yaws nose left). [1/deg]
-/// Table 9; Section YAWING MOMENT CHARACTERISTICS (report)
-inline constexpr double kCnRudderPerDeg = -0.001625;
 
 /// Yaw due to lateral control C_n_dw, per deg of wheel, versus CL and flap angle.
 /// Figure 29 (estimated)

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "b720/tables/support.h"
+#include "b720/tables/common/realtime_constants.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 
@@ -17,89 +18,5 @@ namespace b720::tables::common {
 
 namespace detail_realtime {
 }  // namespace detail_realtime
-
-/// How far behind its schedule a real-time run may fall and still catch up by flying the late steps back to back; further behind, the schedule slips (restarts from now) and the slip is counted in the summary's realtime figures. [1]
-/// Text pacing policy (estimated)
-inline constexpr double kMaxCatchupSteps = 10.0;
-
-/// Rate the panel's state stream (Server-Sent Events) is published at. [Hz]
-/// Text --panel (estimated)
-inline constexpr double kPanelRateHz = 50.0;
-
-/// Default rate of FlightGear native FDM packets (b720 fly --fdm-rate-hz). [Hz]
-/// Text --native-fdm=socket,in,60,,PORT,udp (estimated)
-inline constexpr double kFdmRateDefaultHz = 60.0;
-
-/// Fastest FDM packet rate b720 fly and b720 replay accept (--fdm-rate-hz). [Hz]
-/// Text --fdm-rate-hz (estimated)
-inline constexpr double kFdmRateMaxHz = 1000.0;
-
-/// Slowest time scale (simulated seconds per wall second) b720 fly, b720 replay and the panel's time-scale command accept. [1]
-/// Text --time-scale; POST /api/time_scale (estimated)
-inline constexpr double kTimeScaleMin = 0.01;
-
-/// Fastest time scale b720 fly, b720 replay and the panel's time-scale command accept. [1]
-/// Text --time-scale; POST /api/time_scale (estimated)
-inline constexpr double kTimeScaleMax = 100.0;
-
-/// An input source (FlightGear controls, JSON controls) silent this long is stale: its last values are held and an alert is raised in the panel and the run's log. [s]
-/// Text --ctrls-in, --controls-in (estimated)
-inline constexpr double kStaleInputTimeoutS = 0.5;
-
-/// Reposition point final_10nmi (instructor): distance before the threshold on the extended centreline. [ft]
-/// Text reposition: 10 nmi final at 3,000 ft (estimated)
-inline constexpr double kRepositionFinal10RangeFt = 60761.0;
-
-/// Reposition point final_10nmi, height above the runway. [ft]
-/// Text reposition: 10 nmi final at 3,000 ft (estimated)
-inline constexpr double kRepositionFinal10HeightFt = 3000.0;
-
-/// Reposition point final_10nmi, equivalent airspeed (flaps 30, gear down). [kt]
-/// Text reposition: trimmed on the localizer (estimated)
-inline constexpr double kRepositionFinal10SpeedKt = 160.0;
-
-/// Reposition point final_5nmi (instructor): distance before the threshold on the extended centreline. [ft]
-/// Text reposition (estimated)
-inline constexpr double kRepositionFinal5RangeFt = 33419.0;
-
-/// Reposition point final_5nmi, height above the runway. [ft]
-/// Text reposition (estimated)
-inline constexpr double kRepositionFinal5HeightFt = 1500.0;
-
-/// Reposition point final_5nmi, equivalent airspeed (flaps 30, gear down). [kt]
-/// Text reposition (estimated)
-inline constexpr double kRepositionFinal5SpeedKt = 150.0;
-
-/// The panel's marker lights (outer, middle, inner) are lit while the aircraft is within this distance, along the runway, of the marker beacon. [ft]
-/// Text marker lights (estimated)
-inline constexpr double kMarkerLitHalfLengthFt = 700.0;
-
-/// Reposition point final_10nmi, trailing-edge flaps. [deg]
-/// Text reposition (estimated)
-inline constexpr double kRepositionFinal10FlapsDeg = 30.0;
-
-/// Reposition point final_5nmi, trailing-edge flaps. [deg]
-/// Text reposition (estimated)
-inline constexpr double kRepositionFinal5FlapsDeg = 30.0;
-
-/// A held stabilizer-trim switch (the panel's Home/End, JSON stab_trim +-1) is let go when no message has renewed it for this long: a page that died with the key held does not trim to the stop. [s]
-/// Text stab_trim (estimated)
-inline constexpr double kStabTrimHoldTimeoutS = 1.0;
-
-/// Threads of the panel server's pool (cpp-httplib holds one per open connection). [1]
-/// Text --panel (estimated)
-inline constexpr double kPanelThreads = 48.0;
-
-/// Most state streams (GET /events) open at once; past it, 503. [1]
-/// Text --panel (estimated)
-inline constexpr double kPanelStreamsMax = 16.0;
-
-/// An idle kept-alive panel connection is closed after this long, giving its thread back. [s]
-/// Text --panel (estimated)
-inline constexpr double kPanelKeepAliveS = 2.0;
-
-/// Largest body of a panel command (POST); a larger one is refused by the server. [byte]
-/// Text --panel (estimated)
-inline constexpr double kPanelPayloadMaxBytes = 65536.0;
 
 }  // namespace b720::tables::common

@@ -11,6 +11,7 @@
 
 #include "b720/tables/support.h"
 #include "b720/tables/common/axes.h"
+#include "b720/tables/controls/aileron_constants.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 
@@ -39,73 +40,6 @@ inline constexpr double kAileronTabHingeData[15] = {
 };
 }  // namespace detail_aileron
 
-/// Inboard aileron quadrant motion per wheel motion. [deg/deg]
-/// Table 17, 20 (report)
-/// Stated .222; the factors multiply to 0.22212230215827342.
-inline constexpr double kAilQuadrantPerWheelDegPerDeg = 0.222;
-
-/// Commanded aileron tab motion per quadrant motion. [deg/deg]
-/// Table 17, 20 (report)
-/// Stated 1.65; the factors multiply to 1.6470588235294117.
-inline constexpr double kAilTabPerQuadrantDegPerDeg = 1.65;
-
-/// Commanded aileron tab motion per wheel motion. [deg/deg]
-/// Table 17, 20 (report)
-/// Stated .366; the factors multiply to 0.36629999999999996.
-inline constexpr double kAilTabPerWheelDegPerDeg = 0.366;
-
-/// Aileron quadrant motion per autopilot servo motion. [deg/deg]
-/// Table 20 (erratum); erratum, chose stated .1685
-/// Stated .1685; the factors multiply to 0.16861510791366907.
-inline constexpr double kAilQuadrantPerServoDegPerDeg = 0.1685;
-
-/// Commanded aileron tab motion per servo motion. [deg/deg]
-/// Table 20 (report)
-/// Stated .278; the factors multiply to 0.278025.
-inline constexpr double kAilTabPerServoDegPerDeg = 0.278;
-
-/// Aileron aerodynamic gain K_a (approach, aileron under 15 deg). [1]
-/// Table 17, 20 (report)
-inline constexpr double kAileronAeroGain = 1.27;
-
-/// Inboard aileron motion per commanded tab motion, K_a/(1 + K_a), approach. [deg/deg]
-/// Table 17, 20 (report)
-/// Stated .56; the factors multiply to 0.5594713656387665.
-inline constexpr double kAileronPerTabDegPerDeg = 0.56;
-
-/// Inboard aileron motion per servo motion, approach. [deg/deg]
-/// Table 20 (report)
-/// Stated .156; the factors multiply to 0.15568000000000004.
-inline constexpr double kAileronPerServoDegPerDeg = 0.156;
-
-/// Wheel rim radius at which wheel force is measured. [in]
-/// Section WHEEL FORCE CHARACTERISTICS; Text 7 in. radius (report)
-inline constexpr double kWheelRadiusIn = 7.0;
-
-/// Wheel force due to system friction (sign of wheel rate). [lbf]
-/// Section WHEEL FORCE CHARACTERISTICS (report)
-inline constexpr double kWheelFrictionLbf = 4.5;
-
-/// Control-system inertia as wheel force per wheel acceleration. [lbf*s2/deg]
-/// Section WHEEL FORCE CHARACTERISTICS; Text I = .00224 (pound wheel force)/(deg/sec^2) (report)
-inline constexpr double kWheelInertiaLbfS2PerDeg = 0.00224;
-
-/// Aerodynamic wheel-force gradient inside +/-dw1, flaps up (F = .00151 q dw). [lbf/(psf*deg)]
-/// Section WHEEL FORCE CHARACTERISTICS (report)
-inline constexpr double kWheelAeroGradientFlapsUpLbfPerPsfDeg = 0.00151;
-
-/// Aerodynamic wheel-force gradient inside +/-dw1, flaps 30-50 (F = .0023 q dw). [lbf/(psf*deg)]
-/// Section WHEEL FORCE CHARACTERISTICS (report)
-inline constexpr double kWheelAeroGradientFlapsDownLbfPerPsfDeg = 0.0023;
-
-/// Aerodynamic wheel-force gradient between dw1 and dw2 (aileron on its stop, tab still moving), flaps up. [lbf/(psf*deg)]
-/// Section WHEEL FORCE CHARACTERISTICS (erratum); erratum, chose .0032
-inline constexpr double kWheelAeroTabGradientFlapsUpLbfPerPsfDeg = 0.0032;
-
-/// Aerodynamic wheel-force gradient between dw1 and dw2, flaps 30-50. [lbf/(psf*deg)]
-/// Section WHEEL FORCE CHARACTERISTICS (erratum); erratum, chose .00708
-inline constexpr double kWheelAeroTabGradientFlapsDownLbfPerPsfDeg = 0.00708;
-
 /// Aerodynamic wheel force for wheel magnitude |dw| (apply the sign of dw), flaps up.
 /// Section WHEEL FORCE CHARACTERISTICS (erratum); erratum, chose q [.00151 min(dw, dw1) + .0032 (min(dw, dw2) - dw1)+]
 /// @param qbar_psf [psf], valid on [0.0, 400.0]
@@ -129,10 +63,6 @@ inline constexpr double kWheelAeroTabGradientFlapsDownLbfPerPsfDeg = 0.00708;
 [[nodiscard]] inline double WheelAeroForceFlapsDown(double qbar_psf, double wheel_deg, double dw1_deg, double dw2_deg) noexcept {
   return (qbar_psf * ((b720::tables::controls::kWheelAeroGradientFlapsDownLbfPerPsfDeg * std::fmin(wheel_deg, dw1_deg)) + (b720::tables::controls::kWheelAeroTabGradientFlapsDownLbfPerPsfDeg * std::fmax(0.0, (std::fmin(wheel_deg, dw2_deg) - dw1_deg)))));
 }
-
-/// Control-wheel travel either side of neutral (what a scenario's wheel input may ask for). [deg]
-/// Section WHEEL FORCE CHARACTERISTICS (estimated)
-inline constexpr double kWheelTravelDeg = 120.0;
 
 /// Wheel angle dw1 at which the aileron reaches its stop (flaps down: outboard aileron at 20 deg).
 /// Section WHEEL FORCE CHARACTERISTICS; Text dw1 = 73.5/80.0/82.0/81.5 deg for flaps 50/40/30/up (report)
@@ -158,18 +88,6 @@ inline constexpr double kWheelTravelDeg = 120.0;
   return Lerp(f0, d[0], d[1]);
 }
 
-/// Cable-stretch force law F_RATE = .025 dw2 + 7.92 (dw - dw2): the constant per degree of dw2. [lbf/deg]
-/// Section WHEEL FORCE CHARACTERISTICS (report)
-inline constexpr double kCableStretchBaseLbfPerDeg = 0.025;
-
-/// Cable-stretch force gradient beyond dw2 (F_RATE = .025 dw2 + 7.92 (dw - dw2)). [lbf/deg]
-/// Section WHEEL FORCE CHARACTERISTICS (report)
-inline constexpr double kCableStretchGradientLbfPerDeg = 7.92;
-
-/// Wheel angle correction for cable stretch: dw' = dw + .187 sum(forces). [deg/lbf]
-/// Section WHEEL FORCE CHARACTERISTICS (report)
-inline constexpr double kCableStretchCorrectionDegPerLbf = 0.187;
-
 /// Combined trim and centering spring wheel force versus wheel angle (trim at neutral; positive is right wheel).
 /// Figure 44 (estimated)
 /// @param wheel_deg [-100.0, 100.0] deg, extrapolated linearly outside
@@ -181,14 +99,6 @@ inline constexpr double kCableStretchCorrectionDegPerLbf = 0.187;
   const double* d = detail_aileron::kWheelSpringForceData + p0.i;
   return Lerp(f0, d[0], d[1]);
 }
-
-/// Inboard aileron deflection stop. [deg]
-/// Section WHEEL FORCE CHARACTERISTICS; Text dw1 corresponds to wheel angle when aileron reaches stops (estimated)
-inline constexpr double kAileronInboardStopDeg = 17.0;
-
-/// Outboard aileron deflection limit with flaps down. [deg]
-/// Section WHEEL FORCE CHARACTERISTICS; Text limit aileron angle is defined by outboard aileron reaching 20 deg (report)
-inline constexpr double kAileronOutboardStopDeg = 20.0;
 
 /// Inboard aileron spring-tab hinge-moment coefficient versus tab deflection relative to the aileron and flap angle.
 /// Figure 46 (estimated)

@@ -11,8 +11,11 @@
 
 #include "b720/tables/support.h"
 #include "b720/tables/controls/aileron.h"
+#include "b720/tables/controls/aileron_constants.h"
 #include "b720/tables/controls/elevator.h"
+#include "b720/tables/controls/elevator_constants.h"
 #include "b720/tables/controls/rudder.h"
+#include "b720/tables/controls/rudder_constants.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 

@@ -11,6 +11,7 @@
 
 #include "b720/tables/support.h"
 #include "b720/tables/common/axes.h"
+#include "b720/tables/controls/spoiler_constants.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 
@@ -41,10 +42,6 @@ inline constexpr double kOutboardAirbrakeFlapScheduleData[2] = {
     0.0, 7.0,
 };
 }  // namespace detail_spoiler
-
-/// Equivalent airspeed up to which full spoiler deflection is available. [kt]
-/// Section LATERAL CONTROL SYSTEM; Text Maximum spoiler deflection may be obtained up to an equivalent airspeed of 200 knots (report)
-inline constexpr double kSpoilerFullDeflectionSpeedKt = 200.0;
 
 /// Maximum spoiler / airbrake deflection versus equivalent airspeed (hydraulic blow-down).
 /// Figure 3, 47 (estimated)
@@ -121,9 +118,5 @@ inline constexpr double kSpoilerFullDeflectionSpeedKt = 200.0;
   const double* d = detail_spoiler::kOutboardAirbrakeFlapScheduleData + p0.i;
   return Lerp(f0, d[0], d[1]);
 }
-
-/// Speed-brake deflection limit. [deg]
-/// Section DEFINITION OF FLIGHT REGIME; Text Speed brakes 0 to 60 deg (report)
-inline constexpr double kAirbrakeMaxDeg = 60.0;
 
 }  // namespace b720::tables::controls

@@ -11,6 +11,7 @@
 
 #include "b720/tables/support.h"
 #include "b720/tables/common/axes.h"
+#include "b720/tables/engine/engine_constants.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 
@@ -165,13 +166,5 @@ inline constexpr double kEngineSpoolTimeConstantData[4] = {
   const double* d = detail_engine::kEngineSpoolTimeConstantData + p0.i;
   return Lerp(f0, d[0], d[1]);
 }
-
-/// Maximum continuous thrust, sea-level static, per engine. [lbf]
-/// Figure 31 (estimated)
-inline constexpr double kEngineMaxContinuousLbf = 14500.0;
-
-/// Take-off thrust, sea-level static, per engine (dry). [lbf]
-/// Figure 31 (estimated)
-inline constexpr double kEngineTakeoffThrustLbf = 17000.0;
 
 }  // namespace b720::tables::engine

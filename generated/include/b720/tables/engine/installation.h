@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "b720/tables/support.h"
+#include "b720/tables/engine/installation_constants.h"
 
 static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 
@@ -17,22 +18,6 @@ namespace b720::tables::engine {
 
 namespace detail_installation {
 }  // namespace detail_installation
-
-/// Spanwise distance of the inboard engines' thrust lines (engines 2 and 3) from the plane of symmetry; engine 2 is on the left (y = -arm), engine 3 on the right. [ft]
-/// Figure 5; Text three-view lost in extraction (estimated)
-inline constexpr double kEngineInboardLateralArmFt = 30.1;
-
-/// Spanwise distance of the outboard engines' thrust lines (engines 1 and 4) from the plane of symmetry; engine 1 is on the left (y = -arm), engine 4 on the right. [ft]
-/// Figure 5; Text three-view lost in extraction (estimated)
-inline constexpr double kEngineOutboardLateralArmFt = 44.9;
-
-/// Inlet (fan face) area of one JT3D, the reference area of the windmilling drag. [ft2]
-/// Section ENGINE THRUST DATA; Text not given (estimated)
-inline constexpr double kEngineInletAreaFt2 = 15.4;
-
-/// Drag of a failed, windmilling engine over dynamic pressure times inlet area. [1]
-/// Section ENGINE THRUST DATA; Text not given (estimated)
-inline constexpr double kWindmillDragCoefficient = 0.3;
 
 /// Drag of one windmilling engine: C_D,wm q A_inlet. A failed engine's net thrust spools down to minus this value.
 /// Section ENGINE THRUST DATA; Text not given (estimated)

@@ -1,0 +1,53 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/common/run_limits.yaml   Template: constants.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The constants and linkages of tables/common/run_limits.yaml, apart from its tables: code that needs one
+// of these values includes this header, and does not recompile when the file's tables change.
+
+#include "b720/tables/support.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::common {
+
+/// Bytes per CSV row used to estimate a run's output before it starts (rows = duration_s x output_rate_hz + 1, the t = 0 row). [byte]
+/// Text CsvRowFormatter (runtime/src/sim/csv_row.cc), shortest round-trip numbers (estimated)
+inline constexpr double kCsvRowTypicalBytes = 1100.0;
+
+/// Largest CSV (estimated, csv_row_typical per row) a run writes without being asked: beyond it b720 run refuses before the first step; b720 run --max-output-mb N raises the limit. [MB]
+/// Text a run's -o file (estimated)
+inline constexpr double kCsvOutputMaxMb = 1000.0;
+
+/// Most entries a scenario's events list may hold. [1]
+/// Text events: (estimated)
+inline constexpr double kScenarioEventsMax = 50000.0;
+
+/// Most entries a scenario's inputs list may hold. [1]
+/// Text inputs: (estimated)
+inline constexpr double kScenarioInputsMax = 1000.0;
+
+/// Most discrete gusts a scenario's environment.gusts may list (they are held in fixed storage). [1]
+/// Text environment.gusts: (estimated)
+inline constexpr double kScenarioGustsMax = 16.0;
+
+/// Most runs one campaign (b720 campaign) may ask for. Its runs.csv row and its record are kept in memory until the statistics are written, about 1 kB each. [1]
+/// Text runs: in CAMPAIGN.yaml (estimated)
+inline constexpr double kCampaignRunsMax = 1000000.0;
+
+/// Least fraction of a normal a campaign dispersion's [min, max] may keep: a truncation further out is refused at load (a uniform says what is meant better). [1]
+/// Text normal {mean, sd, min, max} (estimated)
+inline constexpr double kCampaignTruncationMinMass = 0.01;
+
+/// Most Philox counters a truncated normal draw tries (two candidates each) before it gives up. [1]
+/// Text normal {mean, sd, min, max} (estimated)
+inline constexpr double kCampaignDrawAttemptsMax = 10000.0;
+
+/// An untruncated normal dispersion is tried on the base scenario at mean +- this many sd at load; a run whose draw falls beyond and is refused is recorded as scenario_refused. [1]
+/// Text normal {mean, sd} (estimated)
+inline constexpr double kCampaignNormalCheckSd = 6.0;
+
+}  // namespace b720::tables::common

@@ -1,0 +1,65 @@
+// -----------------------------------------------------------------------------
+// GENERATED FILE - DO NOT EDIT.   Regenerate: python3 -m b720gen --write
+// Source: tables/ground/rollout.yaml   Template: constants.h.jinja   b720gen 1.0 / schema 1
+// -----------------------------------------------------------------------------
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The constants and linkages of tables/ground/rollout.yaml, apart from its tables: code that needs one
+// of these values includes this header, and does not recompile when the file's tables change.
+
+#include "b720/tables/support.h"
+
+static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
+
+namespace b720::tables::ground {
+
+/// Time after main-gear touchdown over which the landing's peak load factor is taken (touchdown.peak_vertical_load_factor). With simulation.stop = touchdown the run flies on this long with the controls held to find it, then reports the touchdown as always. [s]
+/// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
+inline constexpr double kLandingLoadWindowS = 1.5;
+
+/// Speed-brake handle at main-gear touchdown (ground spoilers). [deg]
+/// Figure 3; Text Speed brakes (delta_s): 0 deg to 60 deg (estimated)
+inline constexpr double kRolloutSpeedBrakeDeg = 60.0;
+
+/// Wheel brakes applied on the rollout, fraction of maximum braking. [1]
+/// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
+inline constexpr double kRolloutBrakeFraction = 0.5;
+
+/// Time from nose-gear contact to brake application. [s]
+/// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
+inline constexpr double kRolloutBrakeDelayS = 1.0;
+
+/// Nose-wheel steering per foot of lateral offset from the centreline (+ right of the line steers left). [deg/ft]
+/// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
+inline constexpr double kRolloutSteerCrossGainDegPerFt = 0.05;
+
+/// Largest heading away from the runway heading the rollout law asks for to regain the centreline. [deg]
+/// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
+inline constexpr double kRolloutInterceptLimitDeg = 5.0;
+
+/// Nose-wheel steering per degree of heading away from the runway heading (+ nose right steers left). [deg/deg]
+/// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
+inline constexpr double kRolloutSteerHeadingGainDegPerDeg = 1.0;
+
+/// Nose-wheel steering per deg/s of yaw rate (+ yawing right steers left), the heading loop's damping. [deg/degps]
+/// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
+inline constexpr double kRolloutSteerYawRateGainDegPerDegps = 0.5;
+
+/// Rudder per degree of steering command (the pilot's pedals move rudder and nose wheel together; the rudder does the work at speed, the nose wheel as the aircraft slows). [deg/deg]
+/// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
+inline constexpr double kRolloutRudderPerSteerDegPerDeg = 3.0;
+
+/// Largest nose-wheel steering the rollout law commands (the tiller goes further at taxi speed). [deg]
+/// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
+inline constexpr double kRolloutSteerLimitDeg = 7.0;
+
+/// Ground speed below which the aircraft counts as stopped (simulation.stop = stopped ends the run). [kt]
+/// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
+inline constexpr double kRolloutStopGroundSpeedKt = 3.0;
+
+/// Airspeed below which a run on the ground ends: the state carries V, alpha and beta relative to the air, which are singular as the airspeed goes to zero. [kt]
+/// Section EQUATIONS; Text translational equations in wind axes (V, alpha, beta) (estimated)
+inline constexpr double kRolloutMinAirspeedKt = 2.0;
+
+}  // namespace b720::tables::ground
