@@ -55,6 +55,10 @@ target_link_libraries(buildup_edit_trim PRIVATE b720_sim)
 add_test(NAME buildup_edit_changes_trim
          COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/tables/test_buildup_edit.py $<TARGET_FILE:b720>
                  $<TARGET_FILE:buildup_edit_trim> ${B720_EDIT_ROOT} ${PROJECT_SOURCE_DIR})
+# The YAML edit loop: one cl_basic value edited (as YAML data) in a copy of tables/ recompiles only
+# the b720 objects that read lift's tables, as the built objects' dependency files say.
+add_test(NAME yaml_edit_recompiles
+         COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/tables/test_edit_rebuild.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # One source of truth: every generated name is read (or documentation_only), and no number in
 # runtime/ re-types a YAML datum (tests/tables/test_one_source.py).
 add_test(NAME one_source

@@ -32,7 +32,7 @@
 #include "b720/sim/scenario.h"
 #include "b720/sim/trim.h"
 #include "b720/tables/aero/drag.h"
-#include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/tables/aero/ground_effect.h"
 #include "b720/tables/aero/lift.h"
 #include "b720/tables/aero/pitch.h"

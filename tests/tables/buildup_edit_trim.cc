@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "b720/sim/trim.h"
-#include "b720/tables/aero/lift.h"
+#include "b720/tables/aero/lift_constants.h"
 #include "b720/units.h"
 
 int main() {

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/tables/aero/drag.h"
+#include "b720/tables/aero/drag_constants.h"
 #include "b720/tables/aero/ground_effect.h"
 #include "b720/tables/aero/lift.h"
 #include "b720/tables/support.h"

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/tables/controls/aileron.h"
-#include "b720/tables/controls/elevator.h"
-#include "b720/tables/controls/rudder.h"
+#include "b720/tables/controls/aileron_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
+#include "b720/tables/controls/rudder_constants.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include "b720/tables/aero/roll.h"
 #include "b720/tables/aero/side.h"
 #include "b720/tables/aero/yaw.h"
-#include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/tables/common/axes.h"
 
 namespace b720::aero {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "b720/tables/aircraft/domain.h"
+#include "b720/tables/aircraft/domain_constants.h"
 #include "b720/units.h"
 
 namespace b720::aircraft {

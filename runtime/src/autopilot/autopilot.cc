@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "b720/tables/autopilot/autopilot.h"
-#include "b720/tables/autopilot/ils.h"
+#include "b720/tables/autopilot/ils_constants.h"
 #include "b720/units.h"
 
 namespace b720::autopilot {

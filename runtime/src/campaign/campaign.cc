@@ -16,7 +16,7 @@
 #include <set>
 
 #include "b720/sim/json.h"
-#include "b720/tables/common/run_limits.h"
+#include "b720/tables/common/run_limits_constants.h"
 
 namespace b720::campaign {
 namespace {

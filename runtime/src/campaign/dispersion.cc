@@ -8,7 +8,7 @@
 
 #include "b720/campaign/philox.h"
 #include "b720/sim/json.h"
-#include "b720/tables/common/run_limits.h"
+#include "b720/tables/common/run_limits_constants.h"
 
 namespace b720::campaign {
 namespace {

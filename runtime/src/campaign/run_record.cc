@@ -7,8 +7,8 @@
 
 #include "b720/autopilot/mode_logic.h"
 #include "b720/sim/runner.h"
-#include "b720/tables/autopilot/ils.h"
-#include "b720/tables/ground/landing.h"
+#include "b720/tables/autopilot/ils_constants.h"
+#include "b720/tables/ground/landing_constants.h"
 #include "b720/units.h"
 
 namespace b720::campaign {

@@ -20,10 +20,10 @@
 #include "b720/sim/runner.h"
 #include "b720/sim/scenario.h"
 #include "b720/sim/trim.h"
-#include "b720/tables/aero/lift.h"
-#include "b720/tables/aircraft/envelope.h"
-#include "b720/tables/common/run_limits.h"
-#include "b720/tables/common/scenario_limits.h"
+#include "b720/tables/aero/lift_constants.h"
+#include "b720/tables/aircraft/envelope_constants.h"
+#include "b720/tables/common/run_limits_constants.h"
+#include "b720/tables/common/scenario_limits_constants.h"
 #include "b720/units.h"
 
 namespace b720::cli {

@@ -22,7 +22,7 @@
 #include "b720/sim/csv_row.h"
 #include "b720/sim/json.h"
 #include "b720/sim/runner.h"
-#include "b720/tables/common/realtime.h"
+#include "b720/tables/common/realtime_constants.h"
 #include "b720/units.h"
 
 namespace b720::cli {

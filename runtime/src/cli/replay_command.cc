@@ -17,7 +17,7 @@
 #include "b720/panel/panel_server.h"
 #include "b720/realtime/session.h"
 #include "b720/sim/scenario.h"
-#include "b720/tables/common/realtime.h"
+#include "b720/tables/common/realtime_constants.h"
 #include "b720/units.h"
 
 namespace b720::cli {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "b720/tables/environment/wind.h"
+#include "b720/tables/environment/wind_constants.h"
 #include "b720/units.h"
 
 // Frames: NED (north, east, down), positions in ft, winds in ft/s, height h = -x_down (up).

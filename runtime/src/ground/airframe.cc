@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "b720/ground/gear.h"
-#include "b720/tables/engine/installation.h"
+#include "b720/tables/engine/installation_constants.h"
 #include "b720/tables/ground/airframe.h"
 
 namespace b720::ground {

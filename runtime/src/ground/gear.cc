@@ -12,9 +12,9 @@
 #include <cmath>
 
 #include "b720/eom/rigid_body.h"
-#include "b720/tables/aircraft/aircraft.h"
-#include "b720/tables/aircraft/mass.h"
-#include "b720/tables/ground/gear.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
+#include "b720/tables/aircraft/mass_constants.h"
+#include "b720/tables/ground/gear_constants.h"
 #include "b720/units.h"
 
 namespace b720::ground {

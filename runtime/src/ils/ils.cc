@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "b720/tables/autopilot/ils.h"
+#include "b720/tables/autopilot/ils_constants.h"
 #include "b720/units.h"
 
 namespace b720::ils {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "b720/landing/criteria.h"
 
-#include "b720/tables/ground/landing.h"
+#include "b720/tables/ground/landing_constants.h"
 
 namespace b720::landing {
 namespace {

@@ -10,8 +10,8 @@
 
 #include "b720/panel/panel_assets.h"
 #include "b720/sim/json.h"
-#include "b720/tables/common/realtime.h"
-#include "b720/tables/common/scenario_limits.h"
+#include "b720/tables/common/realtime_constants.h"
+#include "b720/tables/common/scenario_limits_constants.h"
 
 namespace b720::panel {
 namespace {

@@ -3,11 +3,11 @@
 
 #include <algorithm>
 
-#include "b720/tables/aircraft/envelope.h"
-#include "b720/tables/controls/aileron.h"
-#include "b720/tables/controls/elevator.h"
-#include "b720/tables/controls/rudder.h"
-#include "b720/tables/controls/spoiler.h"
+#include "b720/tables/aircraft/envelope_constants.h"
+#include "b720/tables/controls/aileron_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
+#include "b720/tables/controls/rudder_constants.h"
+#include "b720/tables/controls/spoiler_constants.h"
 
 namespace b720::realtime {
 namespace {

@@ -13,14 +13,14 @@
 
 #include "b720/eom/rigid_body.h"
 #include "b720/realtime/controls_mapping.h"
-#include "b720/tables/aircraft/aircraft.h"
-#include "b720/tables/aircraft/envelope.h"
-#include "b720/tables/atmosphere/atmosphere.h"
-#include "b720/tables/controls/aileron.h"
-#include "b720/tables/controls/elevator.h"
-#include "b720/tables/controls/rudder.h"
-#include "b720/tables/controls/spoiler.h"
-#include "b720/tables/ground/gear.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
+#include "b720/tables/aircraft/envelope_constants.h"
+#include "b720/tables/atmosphere/atmosphere_constants.h"
+#include "b720/tables/controls/aileron_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
+#include "b720/tables/controls/rudder_constants.h"
+#include "b720/tables/controls/spoiler_constants.h"
+#include "b720/tables/ground/gear_constants.h"
 #include "b720/units.h"
 
 namespace b720::realtime {

@@ -11,8 +11,8 @@
 #include "b720/realtime/controls_mapping.h"
 #include "b720/realtime/fdm_packet.h"
 #include "b720/sim/json.h"
-#include "b720/tables/autopilot/ils.h"
-#include "b720/tables/common/realtime.h"
+#include "b720/tables/autopilot/ils_constants.h"
+#include "b720/tables/common/realtime_constants.h"
 #include "b720/units.h"
 
 namespace b720::realtime {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "b720/tables/aircraft/envelope.h"
+#include "b720/tables/aircraft/envelope_constants.h"
 #include "b720/units.h"
 
 namespace b720::sim {

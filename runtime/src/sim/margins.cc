@@ -6,10 +6,10 @@
 #include <limits>
 
 #include "b720/eom/state.h"
-#include "b720/tables/autopilot/autopilot.h"
-#include "b720/tables/controls/aileron.h"
-#include "b720/tables/controls/elevator.h"
-#include "b720/tables/controls/rudder.h"
+#include "b720/tables/autopilot/autopilot_constants.h"
+#include "b720/tables/controls/aileron_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
+#include "b720/tables/controls/rudder_constants.h"
 #include "b720/units.h"
 
 namespace b720::sim {

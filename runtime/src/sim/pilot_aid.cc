@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "b720/tables/autopilot/autopilot.h"
-#include "b720/tables/autopilot/pilot_aid.h"
-#include "b720/tables/controls/aileron.h"
-#include "b720/tables/controls/rudder.h"
+#include "b720/tables/autopilot/autopilot_constants.h"
+#include "b720/tables/autopilot/pilot_aid_constants.h"
+#include "b720/tables/controls/aileron_constants.h"
+#include "b720/tables/controls/rudder_constants.h"
 #include "b720/tables/support.h"
 
 namespace b720::sim {

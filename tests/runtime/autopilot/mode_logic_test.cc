@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "b720/autopilot/autopilot.h"
-#include "b720/tables/autopilot/autopilot.h"
+#include "b720/tables/autopilot/autopilot_constants.h"
 
 namespace {
 

@@ -17,7 +17,7 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
 
 namespace {
 

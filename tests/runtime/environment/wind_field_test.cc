@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "b720/tables/environment/wind.h"
+#include "b720/tables/environment/wind_constants.h"
 #include "b720/units.h"
 
 namespace b720::environment {

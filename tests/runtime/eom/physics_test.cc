@@ -10,7 +10,7 @@
 
 #include "b720/sim/integrator.h"
 #include "b720/sim/trim.h"
-#include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/units.h"
 #include "../../common/reference_conditions.h"
 

@@ -12,8 +12,8 @@
 #include "b720/eom/aircraft_model.h"
 #include "b720/sim/integrator.h"
 #include "b720/sim/trim.h"
-#include "b720/tables/controls/aileron.h"
-#include "b720/tables/controls/elevator.h"
+#include "b720/tables/controls/aileron_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
 #include "b720/units.h"
 #include "../../common/reference_conditions.h"
 

@@ -13,7 +13,7 @@
 
 #include "b720/eom/rigid_body.h"
 #include "b720/aircraft/mass_properties.h"
-#include "b720/tables/ground/gear.h"
+#include "b720/tables/ground/gear_constants.h"
 #include "b720/units.h"
 
 namespace {

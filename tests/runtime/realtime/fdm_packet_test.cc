@@ -15,8 +15,8 @@
 #include "b720/eom/aircraft_model.h"
 #include "b720/eom/rigid_body.h"
 #include "b720/realtime/udp.h"
-#include "b720/tables/aircraft/aircraft.h"
-#include "b720/tables/ground/gear.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
+#include "b720/tables/ground/gear_constants.h"
 #include "b720/units.h"
 
 namespace b720::realtime {

@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "b720/tables/environment/airport.h"
+#include "b720/tables/environment/airport_constants.h"
 #include "b720/units.h"
 
 namespace b720::realtime {

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "b720/sim/trim.h"
-#include "b720/tables/aircraft/envelope.h"
+#include "b720/tables/aircraft/envelope_constants.h"
 #include "b720/tables/registry.h"
 #include "b720/units.h"
 #include "../../common/reference_conditions.h"

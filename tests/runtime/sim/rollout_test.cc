@@ -9,7 +9,7 @@
 
 #include "b720/sim/runner.h"
 #include "b720/sim/scenario.h"
-#include "b720/tables/ground/rollout.h"
+#include "b720/tables/ground/rollout_constants.h"
 #include "b720/units.h"
 
 namespace {

@@ -11,7 +11,7 @@
 #include "b720/eom/aircraft_model.h"
 #include "b720/eom/rigid_body.h"
 #include "b720/sim/integrator.h"
-#include "b720/tables/aircraft/aircraft.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/units.h"
 #include "../../common/reference_conditions.h"
 

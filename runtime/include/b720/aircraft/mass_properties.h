@@ -9,8 +9,8 @@
 #include <string>
 
 #include "b720/eom/rigid_body.h"
-#include "b720/tables/aircraft/aircraft.h"
-#include "b720/tables/aircraft/mass.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
+#include "b720/tables/aircraft/mass_constants.h"
 
 namespace b720::aircraft {
 

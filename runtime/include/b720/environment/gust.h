@@ -12,7 +12,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "b720/tables/common/run_limits.h"
+#include "b720/tables/common/run_limits_constants.h"
 
 namespace b720::environment {
 

@@ -9,7 +9,7 @@
 // frame (north, east, down), ft/s. Positions are north and east of the runway origin, ft, and
 // height above the runway, ft (positive up); the NED down coordinate is x_down = -height.
 
-#include "b720/tables/environment/wind.h"
+#include "b720/tables/environment/wind_constants.h"
 
 namespace b720::environment {
 

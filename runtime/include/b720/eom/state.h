@@ -20,7 +20,7 @@
 
 #include "b720/aircraft/mass_properties.h"
 #include "b720/environment/wind_field.h"
-#include "b720/tables/aero/lift.h"
+#include "b720/tables/aero/lift_constants.h"
 
 namespace b720::eom {
 

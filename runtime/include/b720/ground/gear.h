@@ -16,8 +16,8 @@
 #include <array>
 
 #include "b720/eom/rigid_body.h"
-#include "b720/tables/aircraft/aircraft.h"
-#include "b720/tables/aircraft/mass.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
+#include "b720/tables/aircraft/mass_constants.h"
 #include "b720/tables/ground/gear.h"
 
 namespace b720::ground {

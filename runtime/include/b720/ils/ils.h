@@ -5,7 +5,7 @@
 // angular deviations and receiver outputs (dots, clipped at full scale), marker passage.
 // Geometry constants in tables/autopilot/ils.yaml; the runway itself comes from the scenario.
 
-#include "b720/tables/common/scenario_limits.h"
+#include "b720/tables/common/scenario_limits_constants.h"
 
 namespace b720::ils {
 

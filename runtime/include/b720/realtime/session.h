@@ -27,7 +27,7 @@
 #include "b720/realtime/udp.h"
 #include "b720/sim/live_link.h"
 #include "b720/sim/scenario.h"
-#include "b720/tables/common/realtime.h"
+#include "b720/tables/common/realtime_constants.h"
 
 namespace b720::realtime {
 

@@ -18,7 +18,7 @@
 #include "b720/landing/criteria.h"
 #include "b720/landing/outcome.h"
 #include "b720/sim/csv_row.h"
-#include "b720/tables/common/run_limits.h"
+#include "b720/tables/common/run_limits_constants.h"
 #include "b720/sim/envelope.h"
 #include "b720/sim/live_link.h"
 #include "b720/sim/scenario.h"

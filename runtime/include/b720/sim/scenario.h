@@ -17,12 +17,12 @@
 #include "b720/ils/ils.h"
 #include "b720/sim/integrator.h"
 #include "b720/sim/trim.h"
-#include "b720/tables/aircraft/envelope.h"
-#include "b720/tables/common/scenario_limits.h"
-#include "b720/tables/controls/aileron.h"
-#include "b720/tables/controls/elevator.h"
-#include "b720/tables/controls/rudder.h"
-#include "b720/tables/controls/spoiler.h"
+#include "b720/tables/aircraft/envelope_constants.h"
+#include "b720/tables/common/scenario_limits_constants.h"
+#include "b720/tables/controls/aileron_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
+#include "b720/tables/controls/rudder_constants.h"
+#include "b720/tables/controls/spoiler_constants.h"
 
 namespace YAML {
 class Node;

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "b720/eom/state.h"
-#include "b720/tables/aero/lift.h"
-#include "b720/tables/common/scenario_limits.h"
+#include "b720/tables/aero/lift_constants.h"
+#include "b720/tables/common/scenario_limits_constants.h"
 
 namespace b720::sim {
 

@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""The YAML edit loop, counted: which of b720's objects one table edit recompiles.
+
+    test_edit_rebuild.py SOURCE_DIR BUILD_DIR
+
+A copy of tables/ gets one value of cl_basic (tables/aero/lift.yaml) changed, edited as YAML data
+(load, change, dump: any formatting of the file works), and is generated beside a copy of
+generated/. The generated files whose bytes change are what make sees change; the compiler's
+dependency files (*.o.d) of the built b720 say which objects include them. Those are the objects
+the rebuild compiles: the ones that read lift's tables, and none that needs only a constant
+(a constant lives in <concern>_constants.h, which a table edit does not touch).
+"""
+import pathlib
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import yaml
+
+# What reads lift's tables: their own registry, the registries of the files whose build-ups use
+# a lift table (drag, pitch), the one model TU (the aero build-ups), and trim (cl_basic's alpha
+# range). Anything more is an include of a table header where a constants header would do.
+EXPECTED = 5
+
+
+def b720_depfiles(build):
+    """The dependency files of every object linked into b720 (not the tests')."""
+    out = sorted(build.glob("CMakeFiles/b720_tables.dir/**/*.o.d"))
+    out += sorted(p for p in build.glob("runtime/**/*.o.d") if "/tests/" not in str(p))
+    return out
+
+
+def deps_of(depfile):
+    text = depfile.read_text().replace("\\\n", " ")
+    _, _, rest = text.partition(":")
+    return {pathlib.Path(p).resolve() for p in rest.split()}
+
+
+def main():
+    src, build = pathlib.Path(sys.argv[1]).resolve(), pathlib.Path(sys.argv[2]).resolve()
+    depfiles = b720_depfiles(build)
+    if len(depfiles) < 40:
+        sys.exit(f"only {len(depfiles)} dependency files under {build}: is b720 built?")
+    with tempfile.TemporaryDirectory() as tmp:
+        root = pathlib.Path(tmp)
+        shutil.copytree(src / "tables", root / "tables")
+        shutil.copytree(src / "generated", root / "generated")
+        lift = root / "tables" / "aero" / "lift.yaml"
+        doc = yaml.safe_load(lift.read_text())
+        cl = next(e for e in doc["entries"] if e["id"] == "cl_basic")
+        cl["data"][0][2] += 0.001
+        lift.write_text(yaml.safe_dump(doc, sort_keys=False))
+        r = subprocess.run([sys.executable, "-B", "-m", "b720gen", "--write", "--root", str(root)],
+                           cwd=src / "codegen", capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit(r.stderr)
+        changed = {src / p.relative_to(root) for p in (root / "generated").rglob("*")
+                   if p.is_file() and p.read_bytes() != (src / p.relative_to(root)).read_bytes()}
+    headers = {p.resolve() for p in changed if p.suffix == ".h"}
+    sources = {p.resolve() for p in changed if p.suffix == ".cc"}
+    assert src / "generated/include/b720/tables/aero/lift.h" in headers, sorted(changed)
+    assert not any(p.name.endswith("_constants.h") for p in headers), sorted(headers)
+    rebuilt = [d for d in depfiles if deps_of(d) & (headers | sources)]
+    names = [str(d.relative_to(build))[:-2] for d in rebuilt]
+    print(f"cl_basic edited: {len(changed)} generated files change, {len(rebuilt)} of {len(depfiles)} b720 objects recompile:")
+    for n in names:
+        print("  " + n)
+    assert len(rebuilt) == EXPECTED, f"expected {EXPECTED} objects to recompile, got {len(rebuilt)}: {names}"
+
+
+if __name__ == "__main__":
+    main()
