@@ -33,13 +33,14 @@ def generated_files(root):
 def test_the_generated_diff_is_the_new_term_and_its_constant():
     old, new = generated_files(ROOT), generated_files(EDIT_ROOT)
     changed = sorted(p for p in set(old) | set(new) if old.get(p) != new.get(p))
-    assert changed == ["MANIFEST.txt", "include/b720/tables/aero/lift.h", "src/aero/lift_registry.cc", "src/registry.cc",
-                       "tests/aero/lift_check_points_test.cc"], changed
-    diff = [l for l in difflib.unified_diff(old["include/b720/tables/aero/lift.h"].splitlines(),
-                                            new["include/b720/tables/aero/lift.h"].splitlines(), lineterm="", n=0)
-            if l[:1] in "+-" and not l.startswith(("+++", "---"))]
+    assert changed == ["MANIFEST.txt", "include/b720/tables/aero/lift.h", "include/b720/tables/aero/lift_constants.h",
+                       "src/aero/lift_registry.cc", "src/registry.cc", "tests/aero/lift_check_points_test.cc"], changed
+    diff = []
+    for h in ("include/b720/tables/aero/lift.h", "include/b720/tables/aero/lift_constants.h"):
+        diff += [l for l in difflib.unified_diff(old[h].splitlines(), new[h].splitlines(), lineterm="", n=0)
+                 if l[:1] in "+-" and not l.startswith(("+++", "---"))]
     code = [l for l in diff if l[1:].strip() and not l[1:].lstrip().startswith("//")]
-    # One summand in LiftCoefficient and the constant it names; nothing else moves.
+    # One summand in LiftCoefficient and the constant it names (in lift_constants.h); nothing else moves.
     assert sorted(code) == ["+         + kBuildupEditIncrement", "+inline constexpr double kBuildupEditIncrement = 0.05;"], diff
 
 
