@@ -35,23 +35,28 @@ add_test(NAME typed_axis_positions
 
 # Adding a term to a build-up changes the flying with no C++ edit: a copy of tables/ with one
 # more lift term is generated into the build tree and the unchanged coefficients.cc compiled
-# against it (the rest of the model links from b720_sim as built).
+# against it (the rest of the model links from b720_output as built).
 set(B720_EDIT_ROOT ${PROJECT_BINARY_DIR}/buildup_edit)
 file(GLOB_RECURSE B720_EDIT_DEPS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tables/*.yaml ${PROJECT_SOURCE_DIR}/codegen/b720gen/*)
 add_custom_command(OUTPUT ${B720_EDIT_ROOT}/generated/include/b720/tables/aero/lift.h
   COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/tables/add_lift_term.py ${PROJECT_SOURCE_DIR} ${B720_EDIT_ROOT}
   DEPENDS ${B720_EDIT_DEPS} ${PROJECT_SOURCE_DIR}/tests/tables/add_lift_term.py
   COMMENT "Generating tables/ with one more lift term (build-up edit test)")
-# The per-derivative model (b720_model's sources, one unity TU as there) is compiled again
-# against the edited headers; its objects define every b720_model symbol, so the linker takes
-# nothing from libb720_model.a.
-get_target_property(B720_MODEL_SOURCES b720_model SOURCES)
-list(TRANSFORM B720_MODEL_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/runtime/)
+# The per-derivative code (the sources of the floors the derivative evaluates: atmosphere, aero,
+# engine, fcs, model) is compiled again against the edited headers, as one unity TU; its objects
+# define every symbol of those floors, so the linker takes nothing from their libraries.
+set(B720_MODEL_SOURCES)
+foreach(floor atmosphere aero engine fcs model)
+  get_target_property(_srcs b720_${floor} SOURCES)
+  get_target_property(_dir b720_${floor} SOURCE_DIR)
+  list(TRANSFORM _srcs PREPEND ${_dir}/)
+  list(APPEND B720_MODEL_SOURCES ${_srcs})
+endforeach()
 add_executable(buildup_edit_trim tables/buildup_edit_trim.cc ${B720_MODEL_SOURCES}
                ${B720_EDIT_ROOT}/generated/include/b720/tables/aero/lift.h)
 set_target_properties(buildup_edit_trim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_include_directories(buildup_edit_trim BEFORE PRIVATE ${B720_EDIT_ROOT}/generated/include)
-target_link_libraries(buildup_edit_trim PRIVATE b720_sim)
+target_link_libraries(buildup_edit_trim PRIVATE b720_output)
 add_test(NAME buildup_edit_changes_trim
          COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/tables/test_buildup_edit.py $<TARGET_FILE:b720>
                  $<TARGET_FILE:buildup_edit_trim> ${B720_EDIT_ROOT} ${PROJECT_SOURCE_DIR})
@@ -104,7 +109,7 @@ add_executable(runtime_test
   runtime/aircraft/mass_properties_test.cc
   runtime/sim/weather_run_test.cc
   runtime/sim/rollout_test.cc)
-target_link_libraries(runtime_test PRIVATE b720_sim GTest::gtest_main)
+target_link_libraries(runtime_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(runtime_test PRIVATE B720_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(runtime_test DISCOVERY_MODE PRE_TEST)
 
@@ -118,7 +123,7 @@ target_link_libraries(ground_test PRIVATE b720_model GTest::gtest_main)
 gtest_discover_tests(ground_test DISCOVERY_MODE PRE_TEST)
 
 add_executable(golden_test golden/golden_test.cc)
-target_link_libraries(golden_test PRIVATE b720_sim GTest::gtest_main)
+target_link_libraries(golden_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(golden_test PRIVATE B720_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
                                                B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(golden_test DISCOVERY_MODE PRE_TEST)
@@ -138,7 +143,7 @@ add_executable(realtime_test
   runtime/realtime/geodetic_test.cc
   runtime/realtime/udp_test.cc
   runtime/realtime/session_test.cc)
-target_link_libraries(realtime_test PRIVATE b720_realtime b720_fly GTest::gtest_main)
+target_link_libraries(realtime_test PRIVATE b720_realtime b720_realtime GTest::gtest_main)
 target_compile_definitions(realtime_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(realtime_test TEST_PREFIX "realtime." DISCOVERY_MODE PRE_TEST)  # ctest -R realtime
 
@@ -149,7 +154,7 @@ gtest_discover_tests(environment_test DISCOVERY_MODE PRE_TEST)
 
 # Autopilot: mode logic, and closed-loop flying of tests/closed_loop/*.yaml and the default approach.
 add_executable(autopilot_test runtime/autopilot/mode_logic_test.cc closed_loop/closed_loop_test.cc)
-target_link_libraries(autopilot_test PRIVATE b720_sim GTest::gtest_main)
+target_link_libraries(autopilot_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(autopilot_test PRIVATE B720_CLOSED_LOOP_DIR="${PROJECT_SOURCE_DIR}/tests/closed_loop"
                                                   B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(autopilot_test DISCOVERY_MODE PRE_TEST)
@@ -188,7 +193,7 @@ set_tests_properties(realtime_fly PROPERTIES ENVIRONMENT "B720_BIN=$<TARGET_FILE
 
 # The off-nominal matrix: the default approach with one condition changed per case, judged.
 add_executable(offnominal_test offnominal/offnominal_test.cc)
-target_link_libraries(offnominal_test PRIVATE b720_sim GTest::gtest_main)
+target_link_libraries(offnominal_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(offnominal_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(offnominal_test DISCOVERY_MODE PRE_TEST)
 # docs/autopilot.md's matrix table, from the matrix's own summaries (cmake --build build --target matrix).
@@ -206,7 +211,7 @@ add_custom_target(matrix
 # everything else so that ctest can check its stdout stays machine-readable (one quick lookup).
 find_package(benchmark REQUIRED)
 add_executable(b720_bench bench/bench_main.cc)
-target_link_libraries(b720_bench PRIVATE b720_sim b720_campaign b720_fly benchmark::benchmark yaml-cpp)
+target_link_libraries(b720_bench PRIVATE b720_output b720_campaign b720_realtime benchmark::benchmark yaml-cpp)
 target_compile_definitions(b720_bench PRIVATE B720_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
                                               B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
                                               B720_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
@@ -219,7 +224,13 @@ set_tests_properties(bench_machine_readable_stdout PROPERTIES TIMEOUT 30)
 # the sanitizer builds leave to ASan, so it runs in the normal build only).
 if(NOT B720_SANITIZE)
   add_executable(allocation_test runtime/sim/allocation_test.cc)
-  target_link_libraries(allocation_test PRIVATE b720_sim b720_campaign GTest::gtest_main)
+  target_link_libraries(allocation_test PRIVATE b720_output b720_campaign GTest::gtest_main)
   target_compile_definitions(allocation_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
   gtest_discover_tests(allocation_test DISCOVERY_MODE PRE_TEST)
 endif()
+
+# The runtime's floors: every include looks down, the floors form no cycle, docs/architecture.md
+# lists them as the build does; and the check fails on an upward include (tests/architecture/).
+add_test(NAME architecture_layers
+         COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/architecture/test_layers.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/architecture)

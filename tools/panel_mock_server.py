@@ -9,7 +9,7 @@ ALT HOLD at 2,000 ft with LOCALIZER armed and captured, GS AUTO selected, glide-
 the centreline crossing, the outer, middle and inner markers, flaps 50 and gear, the flare at the
 inner marker, touchdown and rollout (outcome "landed"), about 290 s of simulation time. A
 stale-input alert is shown from 60 to 75 s. The autopilot selectors follow Table 23 as
-runtime/src/autopilot/mode_logic.cc implements it, with its refusal texts, so a refused
+runtime/autopilot/src/mode_logic.cc implements it, with its refusal texts, so a refused
 selection gets the real reply. Freeze, reset, reposition, environment and engine failure act on
 the mock; flight controls are echoed in the `controls` block (the flight path is scripted and
 does not respond to them).
@@ -44,7 +44,7 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from urllib.parse import parse_qs, urlsplit
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-PANEL_DIR = os.path.join(HERE, "..", "runtime", "src", "panel", "page")
+PANEL_DIR = os.path.join(HERE, "..", "runtime", "panel", "src", "page")
 
 # The mock's world -------------------------------------------------------------------------
 RUNWAY = {"heading_deg": 235.0, "length_ft": 10000.0, "width_ft": 150.0,
@@ -149,7 +149,7 @@ def wrap360(a):
 
 
 class MockAutopilot:
-    """Selectors, channels and modes, with Table 23 (runtime/src/autopilot/mode_logic.cc)."""
+    """Selectors, channels and modes, with Table 23 (runtime/autopilot/src/mode_logic.cc)."""
     NAMES = {"manual": "MANUAL", "localizer": "LOCALIZER", "alt_hold": "ALT HOLD", "gs_auto": "GS AUTO",
              "gs_man": "GS MAN"}
     PERMITTED = {0b00000, 0b10000, 0b10100, 0b01000, 0b01100, 0b01110, 0b01010, 0b01001, 0b00001}

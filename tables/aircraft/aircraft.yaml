@@ -189,8 +189,8 @@ entries:
     kind: constant
     doc: >-
       One radian in degrees as the report's formulas write it (57.3). The runtime's conversions use
-      the exact value (runtime/include/b720/units.h); this one serves only trim's Newton scaling
-      (runtime/src/sim/trim.cc), where the unknowns in degrees are scaled by 1/57.3 so that their
+      the exact value (runtime/core/include/b720/core/units.h); this one serves only trim's Newton scaling
+      (runtime/analysis/src/trim.cc), where the unknowns in degrees are scaled by 1/57.3 so that their
       finite-difference steps match those of the unknowns in radians.
     source: {document: b720b-model-report, section: ACCELERATION EQUATIONS, text: /57.3}
     provenance: report

@@ -130,7 +130,7 @@ entries:
     documentation_only: true
     documentation_only_reason: >-
       The checked reference for density: the runtime computes rho = p / (R T) in
-      runtime/src/atmosphere/air_data.cc sharing one pressure evaluation; the check points compare
+      runtime/atmosphere/src/air_data.cc sharing one pressure evaluation; the check points compare
       this formula with interp.py.
     doc: "Air density rho = p / (R T), with the offset temperature."
     source: {document: b720b-model-report, section: GENERAL DISCUSSION, text: atmospheric density rho ... programmed as a function of altitude and temperature}
@@ -150,7 +150,7 @@ entries:
     kind: formula
     documentation_only: true
     documentation_only_reason: >-
-      The checked reference for the speed of sound: runtime/src/atmosphere/air_data.cc computes
+      The checked reference for the speed of sound: runtime/atmosphere/src/air_data.cc computes
       sqrt(gamma R T) from the same constants inline; the check points compare this formula with
       interp.py.
     doc: "Speed of sound sqrt(gamma R T), with the offset temperature."

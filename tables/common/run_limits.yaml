@@ -11,7 +11,7 @@ entries:
     doc: >-
       Bytes per CSV row used to estimate a run's output before it starts (rows = duration_s x
       output_rate_hz + 1, the t = 0 row).
-    source: {document: "b720 CSV output", text: "CsvRowFormatter (runtime/src/sim/csv_row.cc), shortest round-trip numbers"}
+    source: {document: "b720 CSV output", text: "CsvRowFormatter (runtime/output/src/csv_row.cc), shortest round-trip numbers"}
     provenance: estimated
     basis: >-
       Measured on the golden CSVs (tests/golden/*.csv, written by the same formatter): mean row
@@ -32,7 +32,7 @@ entries:
       1000 MB (10^6 bytes each) holds the longest run the loader accepts (duration_s 7200) logged at
       the default integration rate (100 Hz): 720,001 rows x 1100 bytes = 792 MB. Logging at 10 kHz
       for that long would be 79 GB, which no one asks for on purpose.
-    reference: simulation.duration_s limit (runtime/src/sim/scenario.cc) and rate_hz default 100
+    reference: simulation.duration_s limit (runtime/scenario/src/scenario.cc) and rate_hz default 100
     value: 1000
     unit: MB
 
@@ -59,7 +59,7 @@ entries:
       The scheduled inputs are summed at every integrator stage (ControlsAt), so their number is a
       per-step cost: the scenarios in the repository use at most two; 1,000 is far above any
       hand-written test input and keeps that sum well below the cost of an RK4 step.
-    reference: runtime/src/sim/scenario.cc ControlsAt
+    reference: runtime/scenario/src/scenario.cc ControlsAt
     value: 1000
     unit: "1"
 
@@ -71,7 +71,7 @@ entries:
     basis: >-
       The gust set is updated once per step without allocating (environment/gust.h keeps this many
       slots); a gust study flies one to a few gusts, 16 leaves room for a sequence.
-    reference: runtime/include/b720/environment/gust.h GustSet
+    reference: runtime/environment/include/b720/environment/gust.h GustSet
     value: 16
     unit: "1"
 
@@ -100,7 +100,7 @@ entries:
     basis: >-
       Truncated draws are made by rejection: at 1 % kept, a draw takes 100 candidates on average
       and campaign_draw_attempts_max bounds it with a failure probability below 1e-87.
-    reference: runtime/src/campaign/dispersion.cc Sample
+    reference: runtime/campaign/src/dispersion.cc Sample
     value: 0.01
     unit: "1"
 
@@ -110,7 +110,7 @@ entries:
     source: {document: "b720 campaign", text: "normal {mean, sd, min, max}"}
     provenance: estimated
     basis: "With at least 1 % kept (campaign_truncation_min_mass), 20,000 candidates all fail with probability 0.99^20000 = 1e-87."
-    reference: runtime/src/campaign/dispersion.cc Sample
+    reference: runtime/campaign/src/dispersion.cc Sample
     value: 10000
     unit: "1"
 

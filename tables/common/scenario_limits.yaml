@@ -1,6 +1,6 @@
 concern: scenario_limits
 doc: >-
-  What a scenario file (runtime/src/sim/scenario.cc), the b720 trim options and the panel's weather
+  What a scenario file (runtime/scenario/src/scenario.cc), the b720 trim options and the panel's weather
   form accept, and the defaults they use when a key is left out. None is aircraft data: each
   bound is a sanity range far around what a flight can be, so that a typo (altitude_ft: 200000 for
   20000) is refused with a message naming the key and the range. Bounds that are aircraft data
@@ -14,7 +14,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.trim/state altitude_ft; events when altitude_below_ft/above_ft; descent to_altitude_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: -1000.0
     unit: ft
@@ -26,7 +26,7 @@ entries:
     source: {document: "b720 scenario format", text: "the same keys, and a gust's altitude_below_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 40000.0
     unit: ft
@@ -38,7 +38,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.trim keas"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 60.0
     unit: kt
@@ -50,7 +50,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.trim keas"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 450.0
     unit: kt
@@ -62,7 +62,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.trim mach"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 0.05
     unit: "1"
@@ -74,7 +74,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.trim mach"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 0.9
     unit: "1"
@@ -86,7 +86,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.trim gamma_deg (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 10.0
     unit: deg
@@ -98,7 +98,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.trim bank_deg (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 60.0
     unit: deg
@@ -122,7 +122,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.state airspeed_kt"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 40.0
     unit: kt
@@ -134,7 +134,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.state airspeed_kt"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 500.0
     unit: kt
@@ -146,7 +146,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.state alpha_deg"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: -20.0
     unit: deg
@@ -158,7 +158,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.state alpha_deg"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 30.0
     unit: deg
@@ -170,7 +170,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.state beta_deg (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 30.0
     unit: deg
@@ -182,7 +182,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.state p_degps, q_degps, r_degps (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 100.0
     unit: degps
@@ -254,7 +254,7 @@ entries:
     source: {document: "b720 scenario format", text: "events when range_to_threshold_below_ft; descent at_range_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 10000000.0
     unit: ft
@@ -266,7 +266,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial north_ft/east_ft, runway threshold_north_ft/east_ft, microburst center_north_ft/east_ft (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 10000000.0
     unit: ft
@@ -290,7 +290,7 @@ entries:
     source: {document: "b720 scenario format", text: "events speed_keas; pilot speed_hold_keas"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 400.0
     unit: kt
@@ -350,7 +350,7 @@ entries:
     source: {document: "b720 scenario format", text: "wind shear reference_height_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 1000.0
     unit: ft
@@ -362,7 +362,7 @@ entries:
     source: {document: "b720 scenario format", text: "wind shear z0_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 0.001
     unit: ft
@@ -386,7 +386,7 @@ entries:
     source: {document: "b720 scenario format", text: "wind shear exponent"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 0.01
     unit: "1"
@@ -398,7 +398,7 @@ entries:
     source: {document: "b720 scenario format", text: "microburst radius_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 300.0
     unit: ft
@@ -410,7 +410,7 @@ entries:
     source: {document: "b720 scenario format", text: "microburst radius_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 30000.0
     unit: ft
@@ -422,7 +422,7 @@ entries:
     source: {document: "b720 scenario format", text: "microburst max_outflow_kt"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 100.0
     unit: kt
@@ -434,7 +434,7 @@ entries:
     source: {document: "b720 scenario format", text: "microburst altitude_of_max_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 30.0
     unit: ft
@@ -446,7 +446,7 @@ entries:
     source: {document: "b720 scenario format", text: "microburst altitude_of_max_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 3000.0
     unit: ft
@@ -458,7 +458,7 @@ entries:
     source: {document: "b720 scenario format", text: "environment wind_speed_kt; turbulence w20_kt; panel weather"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 100.0
     unit: kt
@@ -470,7 +470,7 @@ entries:
     source: {document: "b720 scenario format", text: "turbulence sigma_fps"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 100.0
     unit: fps
@@ -482,7 +482,7 @@ entries:
     source: {document: "b720 scenario format", text: "gusts amplitude_kt (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 100.0
     unit: kt
@@ -494,7 +494,7 @@ entries:
     source: {document: "b720 scenario format", text: "gusts length_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 10.0
     unit: ft
@@ -506,7 +506,7 @@ entries:
     source: {document: "b720 scenario format", text: "gusts length_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 50000.0
     unit: ft
@@ -518,7 +518,7 @@ entries:
     source: {document: "b720 scenario format", text: "expect tolerances abs (in the compared column's unit)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 1000000000.0
     unit: "1"
@@ -530,7 +530,7 @@ entries:
     source: {document: "b720 scenario format", text: "simulation duration_s"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 0.001
     unit: s
@@ -566,7 +566,7 @@ entries:
     source: {document: "b720 scenario format", text: "simulation rate_hz, output_rate_hz"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 10000.0
     unit: Hz
@@ -590,7 +590,7 @@ entries:
     source: {document: "b720 scenario format", text: "simulation output_rate_hz"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 0.001
     unit: Hz
@@ -614,7 +614,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.disturbance theta_deg (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 20.0
     unit: deg
@@ -638,7 +638,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.disturbance h_ft (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 5000.0
     unit: ft
@@ -650,7 +650,7 @@ entries:
     source: {document: "b720 scenario format", text: "initial.disturbance north_ft, east_ft (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 100000.0
     unit: ft
@@ -662,7 +662,7 @@ entries:
     source: {document: "b720 scenario format", text: "environment isa_deviation_degC; b720 trim --isa-deviation-degC; panel weather (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 50.0
     unit: degC
@@ -686,7 +686,7 @@ entries:
     source: {document: "b720 scenario format", text: "environment vertical_wind_fps (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 50.0
     unit: fps
@@ -698,7 +698,7 @@ entries:
     source: {document: "b720 scenario format", text: "environment runway length_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 3000.0
     unit: ft
@@ -710,7 +710,7 @@ entries:
     source: {document: "b720 scenario format", text: "environment runway length_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 20000.0
     unit: ft
@@ -734,7 +734,7 @@ entries:
     source: {document: "b720 scenario format", text: "environment runway width_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 75.0
     unit: ft
@@ -746,7 +746,7 @@ entries:
     source: {document: "b720 scenario format", text: "environment runway width_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 400.0
     unit: ft
@@ -770,7 +770,7 @@ entries:
     source: {document: "b720 scenario format", text: "environment runway elevation_ft (from scenario_altitude_min)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 14000.0
     unit: ft
@@ -782,7 +782,7 @@ entries:
     source: {document: "b720 scenario format", text: "environment ils localizer_offset_ft (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 350.0
     unit: ft
@@ -794,7 +794,7 @@ entries:
     source: {document: "b720 scenario format", text: "environment ils glideslope_angle_error_deg (plus or minus)"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 1.0
     unit: deg
@@ -806,7 +806,7 @@ entries:
     source: {document: "b720 scenario format", text: "pilot decision height_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 5000.0
     unit: ft
@@ -830,7 +830,7 @@ entries:
     source: {document: "b720 scenario format", text: "pilot decrab height_ft"}
     provenance: estimated
     basis: >-
-      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/src/sim/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
+      A sanity bound on the scenario text, not aircraft data, kept as the loader had it (runtime/scenario/src/scenario.cc before the bounds moved here): far outside every scenario in the repository, so it refuses typos only.
     reference: README.md (Scenarios)
     value: 500.0
     unit: ft
@@ -863,7 +863,7 @@ entries:
     kind: constant
     doc: >-
       Altitude of a trim request that does not say (the report's cruise condition).
-    source: {document: "b720 scenario format", text: "TrimRequest (runtime/include/b720/sim/trim.h)"}
+    source: {document: "b720 scenario format", text: "TrimRequest (runtime/analysis/include/b720/analysis/trim.h)"}
     provenance: estimated
     basis: >-
       The report's typical approach starts in cruise at 20,000 ft, Mach .4 (README, Quick start), the top of the data (envelope.yaml).
@@ -875,7 +875,7 @@ entries:
     kind: constant
     doc: >-
       Mach number of a trim request that does not say (the report's cruise condition).
-    source: {document: "b720 scenario format", text: "TrimRequest (runtime/include/b720/sim/trim.h)"}
+    source: {document: "b720 scenario format", text: "TrimRequest (runtime/analysis/include/b720/analysis/trim.h)"}
     provenance: estimated
     basis: >-
       As trim_default_altitude.

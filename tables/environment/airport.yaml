@@ -4,7 +4,7 @@ doc: >-
   threshold of runway 13 at Atlantic City International (KACY), beside the FAA William J. Hughes
   Technical Center (the report's NAFEC). The flight itself stays on b720's flat Earth; the
   threshold of the scenario's runway is placed on this one, its heading turned onto this
-  runway's (runtime/src/realtime/geodetic.cc, docs/flightgear.md). None of it is in the 720B
+  runway's (runtime/realtime/src/geodetic.cc, docs/flightgear.md). None of it is in the 720B
   report: each entry is the FAA's published figure as the source names it.
 entries:
   - id: kacy_rwy13_latitude

@@ -5,7 +5,7 @@ doc: >-
   and the height), the probability-of-exceedance intensities of medium and high altitudes (above
   2000 ft, all scale lengths 1750 ft), the boundaries between them and the constants of the
   rotational (gust-gradient) spectra. None of this is in the 720B report; every entry is estimated
-  from the military specification. The runtime (runtime/src/environment/turbulence.cc) does the
+  from the military specification. The runtime (runtime/environment/src/turbulence.cc) does the
   filtering; these are its only numbers.
 entries:
   - id: turbulence_w20_light

@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/sim/runner.h"
-#include "b720/sim/scenario.h"
+#include "b720/run/runner.h"
+#include "b720/scenario/scenario.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 // cruise at 20,000 ft / Mach 0.4 clean, and the approach at 1,500 ft / 140 KEAS / flaps 50 /
 // gear down / -3 deg.
 
-#include "b720/sim/trim.h"
+#include "b720/analysis/trim.h"
 
 namespace b720::testing {
 

@@ -14,8 +14,9 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/sim/runner.h"
-#include "b720/sim/scenario.h"
+#include "b720/output/csv_row.h"
+#include "b720/run/runner.h"
+#include "b720/scenario/scenario.h"
 
 namespace {
 

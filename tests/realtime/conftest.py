@@ -17,7 +17,7 @@ import pytest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 MOCK = os.path.join(ROOT, "tools", "panel_mock_server.py")
-PANEL_DIR = os.path.join(ROOT, "runtime", "src", "panel", "page")
+PANEL_DIR = os.path.join(ROOT, "runtime", "panel", "src", "page")
 
 
 def find_chromium():

@@ -1,4 +1,4 @@
-"""The instrument panel (runtime/src/panel/page) against the mock server, read back from the DOM.
+"""The instrument panel (runtime/panel/src/page) against the mock server, read back from the DOM.
 
 Headless Chromium loads http://127.0.0.1:PORT/?fixed=1&count=3 (the fixed state, three messages a
 connection, so --virtual-time-budget can run), and --dump-dom gives the DOM: every displayed number

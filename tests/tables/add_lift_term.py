@@ -5,7 +5,7 @@
 EDIT_ROOT gets tables/ (lift.yaml with a constant `buildup_edit_increment` of 0.05 appended
 and `- [buildup_edit_increment]` added to lift_coefficient's terms: exactly what a user adding
 a Boeing increment writes), codegen's output in EDIT_ROOT/generated, and nothing else. The
-C++ under runtime/ is not touched: tests/CMakeLists.txt compiles runtime/src/aero/coefficients.cc
+C++ under runtime/ is not touched: tests/CMakeLists.txt compiles runtime/aero/src/coefficients.cc
 against EDIT_ROOT/generated/include.
 """
 import os

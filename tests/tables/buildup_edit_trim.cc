@@ -4,9 +4,9 @@
 // compares it with b720 trim on the committed tables.
 #include <cstdio>
 
-#include "b720/sim/trim.h"
+#include "b720/analysis/trim.h"
 #include "b720/tables/aero/lift_constants.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 
 int main() {
   const b720::sim::TrimResult r = b720::sim::Trim(b720::sim::TrimRequest{});

@@ -2,7 +2,7 @@
 
 The build (tests/CMakeLists.txt) ran add_lift_term.py, which appended `- [buildup_edit_increment]`
 (a 0.05 constant) to lift_coefficient in a copy of tables/ and generated it, and compiled the
-unchanged runtime/src/aero/coefficients.cc against that generated code into buildup_edit_trim.
+unchanged runtime/aero/src/coefficients.cc against that generated code into buildup_edit_trim.
 
     test_buildup_edit.py B720 BUILDUP_EDIT_TRIM EDIT_ROOT SOURCE_ROOT
 """

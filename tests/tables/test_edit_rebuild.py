@@ -20,16 +20,20 @@ import tempfile
 import yaml
 
 # What reads lift's tables: their own registry, the registries of the files whose build-ups use
-# a lift table (drag, pitch), the one model TU (the aero build-ups), and trim (cl_basic's alpha
-# range). Anything more is an include of a table header where a constants header would do.
+# a lift table (drag, pitch), the aero floor's coefficients (the lift build-up), and trim
+# (cl_basic's alpha range). Anything more is an include of a table header where a constants
+# header would do.
 EXPECTED = 5
 
 
 def b720_depfiles(build):
-    """The dependency files of every object linked into b720 (not the tests')."""
-    out = sorted(build.glob("CMakeFiles/b720_tables.dir/**/*.o.d"))
-    out += sorted(p for p in build.glob("runtime/**/*.o.d") if "/tests/" not in str(p))
-    return out
+    """The dependency files of every object linked into b720 (not the tests'): those of the
+    generated tables and the runtime's floors, in the target directories the build system lists
+    now (a folder left from an earlier layout is not a target any more)."""
+    listed = (build / "CMakeFiles" / "TargetDirectories.txt").read_text().split()
+    dirs = [pathlib.Path(d) for d in listed
+            if pathlib.Path(d).name.startswith("b720_") and "/tests/" not in d]
+    return sorted(p for d in dirs for p in d.glob("**/*.o.d"))
 
 
 def deps_of(depfile):

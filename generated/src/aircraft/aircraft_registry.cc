@@ -82,7 +82,7 @@ constexpr RegistryEntry kEntries[] = {
      std::span<const RegistryInput>(),
      [](const double*) { return aircraft::kGravityFps2; }},
     {"radian", "constant", "b720::tables::aircraft::kRadianDegPerRad", "deg/rad", "report",
-     "Section ACCELERATION EQUATIONS; Text /57.3", "tables/aircraft/aircraft.yaml", "One radian in degrees as the report's formulas write it (57.3). The runtime's conversions use the exact value (runtime/include/b720/units.h); this one serves only trim's Newton scaling (runtime/src/sim/trim.cc), where the unknowns in degrees are scaled by 1/57.3 so that their finite-difference steps match those of the unknowns in radians.",
+     "Section ACCELERATION EQUATIONS; Text /57.3", "tables/aircraft/aircraft.yaml", "One radian in degrees as the report's formulas write it (57.3). The runtime's conversions use the exact value (runtime/core/include/b720/core/units.h); this one serves only trim's Newton scaling (runtime/analysis/src/trim.cc), where the unknowns in degrees are scaled by 1/57.3 so that their finite-difference steps match those of the unknowns in radians.",
      std::span<const RegistryInput>(),
      [](const double*) { return aircraft::kRadianDegPerRad; }},
     {"qbar_from_ve_divisor", "constant", "b720::tables::aircraft::kQbarFromVeDivisor", "1", "report",

@@ -14,7 +14,7 @@ namespace {
 
 constexpr RegistryEntry kEntries[] = {
     {"csv_row_typical", "constant", "b720::tables::common::kCsvRowTypicalBytes", "byte", "estimated",
-     "Text CsvRowFormatter (runtime/src/sim/csv_row.cc), shortest round-trip numbers", "tables/common/run_limits.yaml", "Bytes per CSV row used to estimate a run's output before it starts (rows = duration_s x output_rate_hz + 1, the t = 0 row).",
+     "Text CsvRowFormatter (runtime/output/src/csv_row.cc), shortest round-trip numbers", "tables/common/run_limits.yaml", "Bytes per CSV row used to estimate a run's output before it starts (rows = duration_s x output_rate_hz + 1, the t = 0 row).",
      std::span<const RegistryInput>(),
      [](const double*) { return common::kCsvRowTypicalBytes; }},
     {"csv_output_max", "constant", "b720::tables::common::kCsvOutputMaxMb", "MB", "estimated",

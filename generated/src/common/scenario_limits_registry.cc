@@ -298,11 +298,11 @@ constexpr RegistryEntry kEntries[] = {
      std::span<const RegistryInput>(),
      [](const double*) { return common::kTrimBankMaxDeg; }},
     {"trim_default_altitude", "constant", "b720::tables::common::kTrimDefaultAltitudeFt", "ft", "estimated",
-     "Text TrimRequest (runtime/include/b720/sim/trim.h)", "tables/common/scenario_limits.yaml", "Altitude of a trim request that does not say (the report's cruise condition).",
+     "Text TrimRequest (runtime/analysis/include/b720/analysis/trim.h)", "tables/common/scenario_limits.yaml", "Altitude of a trim request that does not say (the report's cruise condition).",
      std::span<const RegistryInput>(),
      [](const double*) { return common::kTrimDefaultAltitudeFt; }},
     {"trim_default_mach", "constant", "b720::tables::common::kTrimDefaultMach", "1", "estimated",
-     "Text TrimRequest (runtime/include/b720/sim/trim.h)", "tables/common/scenario_limits.yaml", "Mach number of a trim request that does not say (the report's cruise condition).",
+     "Text TrimRequest (runtime/analysis/include/b720/analysis/trim.h)", "tables/common/scenario_limits.yaml", "Mach number of a trim request that does not say (the report's cruise condition).",
      std::span<const RegistryInput>(),
      [](const double*) { return common::kTrimDefaultMach; }},
 };

@@ -8,16 +8,16 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/eom/aircraft_model.h"
-#include "b720/sim/runner.h"
-#include "b720/sim/scenario.h"
-#include "b720/sim/trim.h"
+#include "b720/model/aircraft_model.h"
+#include "b720/run/runner.h"
+#include "b720/scenario/scenario.h"
+#include "b720/analysis/trim.h"
 #include "b720/tables/aero/side.h"
 #include "b720/tables/aero/yaw.h"
 #include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/tables/aircraft/mass_constants.h"
 #include "b720/tables/engine/installation.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 #include "../../common/reference_conditions.h"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "b720/tables/environment/wind_constants.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 
 namespace b720::environment {
 namespace {

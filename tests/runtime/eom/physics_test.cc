@@ -2,16 +2,16 @@
 // Physics checks of the assembled model: ballistic flight with aerodynamics and thrust off,
 // the report's roll sign convention, and no lateral motion from symmetric inputs.
 
-#include "b720/eom/aircraft_model.h"
+#include "b720/model/aircraft_model.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "b720/sim/integrator.h"
-#include "b720/sim/trim.h"
+#include "b720/model/integrator.h"
+#include "b720/analysis/trim.h"
 #include "b720/tables/aircraft/aircraft_constants.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 #include "../../common/reference_conditions.h"
 
 namespace {

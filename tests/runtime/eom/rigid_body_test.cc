@@ -2,7 +2,7 @@
 // External check of the rigid-body core: torque-free tumbling brick of NASA NESC check case
 // Atmos_02 (NASA/TM-2015-218675), body rates within 1e-3 deg/s over 30 s.
 
-#include "b720/eom/rigid_body.h"
+#include "b720/core/rigid_body.h"
 
 #include <cmath>
 #include <fstream>
@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/units.h"
+#include "b720/core/units.h"
 
 namespace {
 

@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/eom/aircraft_model.h"
-#include "b720/sim/envelope.h"
-#include "b720/sim/trim.h"
+#include "b720/model/aircraft_model.h"
+#include "b720/run/envelope.h"
+#include "b720/analysis/trim.h"
 #include "../../common/reference_conditions.h"
 
 namespace {

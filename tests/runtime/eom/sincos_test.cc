@@ -2,7 +2,7 @@
 // SinCosOf against long double sinl/cosl: within 1 ulp on [-pi/4, pi/4] (where glibc is
 // within about 0.52), exactly std::sin/std::cos outside it, and the special values right.
 
-#include "b720/eom/sincos.h"
+#include "b720/core/sincos.h"
 
 #include <cmath>
 #include <limits>

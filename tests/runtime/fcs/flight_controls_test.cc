@@ -9,12 +9,12 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/eom/aircraft_model.h"
-#include "b720/sim/integrator.h"
-#include "b720/sim/trim.h"
+#include "b720/model/aircraft_model.h"
+#include "b720/model/integrator.h"
+#include "b720/analysis/trim.h"
 #include "b720/tables/controls/aileron_constants.h"
 #include "b720/tables/controls/elevator_constants.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 #include "../../common/reference_conditions.h"
 
 namespace {

@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/eom/rigid_body.h"
+#include "b720/core/rigid_body.h"
 #include "b720/aircraft/mass_properties.h"
 #include "b720/tables/ground/gear_constants.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 
 namespace {
 

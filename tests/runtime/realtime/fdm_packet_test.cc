@@ -12,12 +12,12 @@
 #include <numbers>
 #include <vector>
 
-#include "b720/eom/aircraft_model.h"
-#include "b720/eom/rigid_body.h"
+#include "b720/model/aircraft_model.h"
+#include "b720/core/rigid_body.h"
 #include "b720/realtime/udp.h"
 #include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/tables/ground/gear_constants.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 
 namespace b720::realtime {
 namespace {

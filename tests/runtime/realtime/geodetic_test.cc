@@ -11,7 +11,7 @@
 #include <numbers>
 
 #include "b720/tables/environment/airport_constants.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 
 namespace b720::realtime {
 namespace {

@@ -15,7 +15,7 @@
 #include "b720/realtime/pacer.h"
 #include "b720/realtime/session.h"
 #include "b720/realtime/udp.h"
-#include "b720/sim/scenario.h"
+#include "b720/scenario/scenario.h"
 
 namespace {
 

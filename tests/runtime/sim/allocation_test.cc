@@ -12,11 +12,12 @@
 
 #include "b720/campaign/campaign.h"
 #include "b720/campaign/run_record.h"
-#include "b720/eom/aircraft_model.h"
-#include "b720/sim/integrator.h"
-#include "b720/sim/runner.h"
-#include "b720/sim/scenario.h"
-#include "b720/sim/trim.h"
+#include "b720/model/aircraft_model.h"
+#include "b720/model/integrator.h"
+#include "b720/output/csv_row.h"
+#include "b720/run/runner.h"
+#include "b720/scenario/scenario.h"
+#include "b720/analysis/trim.h"
 #include "../../common/reference_conditions.h"
 
 namespace {

@@ -2,7 +2,7 @@
 // The cached row formatter must write exactly the reference text (every value through
 // std::to_chars): over a flown run logged every step, and for the values its shortcuts touch.
 
-#include "b720/sim/csv_row.h"
+#include "b720/output/csv_row.h"
 
 #include <cmath>
 #include <limits>
@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/sim/runner.h"
-#include "b720/sim/scenario.h"
+#include "b720/run/runner.h"
+#include "b720/scenario/scenario.h"
 
 namespace {
 

@@ -3,7 +3,7 @@
 // reference trims lie within the data, the stall trim does not, and the envelope's
 // alpha, Mach and altitude ranges lie within the axes of the lift data.
 
-#include "b720/sim/envelope.h"
+#include "b720/run/envelope.h"
 
 #include <cmath>
 #include <string>
@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/sim/trim.h"
+#include "b720/analysis/trim.h"
 #include "b720/tables/aircraft/envelope_constants.h"
 #include "b720/tables/registry.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 #include "../../common/reference_conditions.h"
 
 namespace {

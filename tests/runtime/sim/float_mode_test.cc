@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // The scoped FTZ/DAZ mode a run integrates under (float_mode.h).
 
-#include "b720/sim/float_mode.h"
+#include "b720/core/float_mode.h"
 
 #include <gtest/gtest.h>
 
-#include "b720/sim/runner.h"
-#include "b720/sim/scenario.h"
+#include "b720/run/runner.h"
+#include "b720/scenario/scenario.h"
 
 namespace {
 

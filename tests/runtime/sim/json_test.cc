@@ -2,7 +2,7 @@
 // The summary's JSON writer: what JSON requires escaped is escaped, and bytes that are not UTF-8
 // (a file name can hold any) become U+FFFD, so the text stays valid JSON.
 
-#include "b720/sim/json.h"
+#include "b720/output/json.h"
 
 #include <gtest/gtest.h>
 

@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/sim/runner.h"
-#include "b720/sim/scenario.h"
+#include "b720/run/runner.h"
+#include "b720/scenario/scenario.h"
 #include "b720/tables/ground/rollout_constants.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Scenario parsing: errors name file:line:column and key; schedules shape the inputs.
 
-#include "b720/sim/scenario.h"
+#include "b720/scenario/scenario.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -14,7 +14,9 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/sim/runner.h"
+#include "b720/output/run_files.h"
+#include "b720/output/csv_row.h"
+#include "b720/run/runner.h"
 
 namespace {
 

@@ -2,17 +2,17 @@
 // Trim at the two reference conditions, steady-turn relations, trims that cannot exist,
 // and 60 s open-loop flight from trim.
 
-#include "b720/sim/trim.h"
+#include "b720/analysis/trim.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "b720/eom/aircraft_model.h"
-#include "b720/eom/rigid_body.h"
-#include "b720/sim/integrator.h"
+#include "b720/model/aircraft_model.h"
+#include "b720/core/rigid_body.h"
+#include "b720/model/integrator.h"
 #include "b720/tables/aircraft/aircraft_constants.h"
-#include "b720/units.h"
+#include "b720/core/units.h"
 #include "../../common/reference_conditions.h"
 
 namespace {

@@ -9,13 +9,13 @@
 
 #include <gtest/gtest.h>
 
-#include "b720/eom/aircraft_model.h"
-#include "b720/eom/rigid_body.h"
-#include "b720/sim/csv_row.h"
-#include "b720/sim/runner.h"
-#include "b720/sim/scenario.h"
-#include "b720/sim/trim.h"
-#include "b720/units.h"
+#include "b720/model/aircraft_model.h"
+#include "b720/core/rigid_body.h"
+#include "b720/output/csv_row.h"
+#include "b720/run/runner.h"
+#include "b720/scenario/scenario.h"
+#include "b720/analysis/trim.h"
+#include "b720/core/units.h"
 #include "../../common/reference_conditions.h"
 
 namespace {

@@ -82,7 +82,7 @@ inline constexpr double kThrustIncidenceDeg = 0.0;
 /// Section LIST OF ABBREVIATIONS AND SYMBOLS; Text g Acceleration of gravity (32.2) (report)
 inline constexpr double kGravityFps2 = 32.2;
 
-/// One radian in degrees as the report's formulas write it (57.3). The runtime's conversions use the exact value (runtime/include/b720/units.h); this one serves only trim's Newton scaling (runtime/src/sim/trim.cc), where the unknowns in degrees are scaled by 1/57.3 so that their finite-difference steps match those of the unknowns in radians. [deg/rad]
+/// One radian in degrees as the report's formulas write it (57.3). The runtime's conversions use the exact value (runtime/core/include/b720/core/units.h); this one serves only trim's Newton scaling (runtime/analysis/src/trim.cc), where the unknowns in degrees are scaled by 1/57.3 so that their finite-difference steps match those of the unknowns in radians. [deg/rad]
 /// Section ACCELERATION EQUATIONS; Text /57.3 (report)
 inline constexpr double kRadianDegPerRad = 57.3;
 

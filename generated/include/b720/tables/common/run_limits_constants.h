@@ -15,7 +15,7 @@ static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 namespace b720::tables::common {
 
 /// Bytes per CSV row used to estimate a run's output before it starts (rows = duration_s x output_rate_hz + 1, the t = 0 row). [byte]
-/// Text CsvRowFormatter (runtime/src/sim/csv_row.cc), shortest round-trip numbers (estimated)
+/// Text CsvRowFormatter (runtime/output/src/csv_row.cc), shortest round-trip numbers (estimated)
 inline constexpr double kCsvRowTypicalBytes = 1100.0;
 
 /// Largest CSV (estimated, csv_row_typical per row) a run writes without being asked: beyond it b720 run refuses before the first step; b720 run --max-output-mb N raises the limit. [MB]

@@ -5,7 +5,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// What a scenario file (runtime/src/sim/scenario.cc), the b720 trim options and the panel's weather form accept, and the defaults they use when a key is left out. None is aircraft data: each bound is a sanity range far around what a flight can be, so that a typo (altitude_ft: 200000 for 20000) is refused with a message naming the key and the range. Bounds that are aircraft data (surface stops, stabilizer travel, the data's flap range, the loading envelope) come from the aircraft's own tables, not from here.
+// What a scenario file (runtime/scenario/src/scenario.cc), the b720 trim options and the panel's weather form accept, and the defaults they use when a key is left out. None is aircraft data: each bound is a sanity range far around what a flight can be, so that a typo (altitude_ft: 200000 for 20000) is refused with a message naming the key and the range. Bounds that are aircraft data (surface stops, stabilizer travel, the data's flap range, the loading envelope) come from the aircraft's own tables, not from here.
 
 #include <cmath>
 

@@ -299,11 +299,11 @@ inline constexpr double kTrimAirspeedMinFps = 10.0;
 inline constexpr double kTrimBankMaxDeg = 80.0;
 
 /// Altitude of a trim request that does not say (the report's cruise condition). [ft]
-/// Text TrimRequest (runtime/include/b720/sim/trim.h) (estimated)
+/// Text TrimRequest (runtime/analysis/include/b720/analysis/trim.h) (estimated)
 inline constexpr double kTrimDefaultAltitudeFt = 20000.0;
 
 /// Mach number of a trim request that does not say (the report's cruise condition). [1]
-/// Text TrimRequest (runtime/include/b720/sim/trim.h) (estimated)
+/// Text TrimRequest (runtime/analysis/include/b720/analysis/trim.h) (estimated)
 inline constexpr double kTrimDefaultMach = 0.4;
 
 }  // namespace b720::tables::common

@@ -5,7 +5,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// Dryden continuous random turbulence after MIL-F-8785C (5 November 1980), section 3.7: the intensity and scale-length laws for low altitude (below 1000 ft, from the wind speed W20 at 20 ft and the height), the probability-of-exceedance intensities of medium and high altitudes (above 2000 ft, all scale lengths 1750 ft), the boundaries between them and the constants of the rotational (gust-gradient) spectra. None of this is in the 720B report; every entry is estimated from the military specification. The runtime (runtime/src/environment/turbulence.cc) does the filtering; these are its only numbers.
+// Dryden continuous random turbulence after MIL-F-8785C (5 November 1980), section 3.7: the intensity and scale-length laws for low altitude (below 1000 ft, from the wind speed W20 at 20 ft and the height), the probability-of-exceedance intensities of medium and high altitudes (above 2000 ft, all scale lengths 1750 ft), the boundaries between them and the constants of the rotational (gust-gradient) spectra. None of this is in the 720B report; every entry is estimated from the military specification. The runtime (runtime/environment/src/turbulence.cc) does the filtering; these are its only numbers.
 
 #include <cmath>
 

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Stability margins of the autopilot loops on the linearised airplane: each loop is broken
+// at its servo command (other loops open), the servo lag and linkage gearing included, and
+// gain and phase margins are read from the loop frequency response. Closed-loop damping
+// comes from the eigenvalues with the loop (and its inner loop) closed. The spring-tab
+// surface modes (20-30 rad/s) are left out: the servo to surface path is the static gearing.
+
+#include <string>
+#include <vector>
+
+#include "b720/analysis/linearize.h"
+
+namespace b720::sim {
+
+struct LoopMargins {
+  std::string loop;
+  double gain_margin_db;        ///< infinity when the phase never reaches -180 deg
+  double phase_crossover_radps;
+  double phase_margin_deg;
+  double gain_crossover_radps;
+  double min_closed_loop_zeta;  ///< least damping ratio among oscillatory closed-loop roots
+  double max_closed_loop_re;    ///< largest real part (negative: stable)
+  double gain_reduction_margin_db;  ///< for conditionally stable loops (integrators); infinity if none
+};
+
+/// Margins of pitch attitude, ALT HOLD (outer), roll attitude, heading hold (outer) and the yaw damper.
+[[nodiscard]] std::vector<LoopMargins> AutopilotMargins(const Linearization& lin);
+
+}  // namespace b720::sim

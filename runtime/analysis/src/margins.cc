@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: MIT
+#include "b720/analysis/margins.h"
+
+#include <cmath>
+#include <complex>
+#include <limits>
+
+#include "b720/state/state.h"
+#include "b720/tables/autopilot/autopilot_constants.h"
+#include "b720/tables/controls/aileron_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
+#include "b720/tables/controls/rudder_constants.h"
+#include "b720/core/units.h"
+
+namespace b720::sim {
+namespace {
+
+using namespace b720::eom;
+namespace t = b720::tables::autopilot;
+using Eigen::MatrixXcd;
+using Eigen::MatrixXd;
+using Eigen::VectorXcd;
+using Eigen::VectorXd;
+constexpr double kD = units::kDegPerRad;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A single-input loop: x' = A x + B c_in, c_out = C x + D c_in (c in servo degrees).
+struct Loop {
+  std::string name;
+  MatrixXd a;
+  VectorXd b;
+  Eigen::RowVectorXd c;
+  double d = 0.0;
+};
+
+/// Builds the augmented open loop: plant (16) + servo lag + extra controller states.
+class Builder {
+ public:
+  /// `axis` picks the plant states of one axis (the symmetric trim decouples them), so the
+  /// closed-loop damping speaks of that axis' modes only.
+  Builder(const Linearization& lin, int surface_input, double gearing, int extra_states, std::vector<int> axis)
+      : idx_(std::move(axis)), n_(static_cast<int>(idx_.size())), m_(n_ + 1 + extra_states) {
+    a_ = MatrixXd::Zero(m_, m_);
+    for (int i = 0; i < n_; ++i) {
+      for (int j = 0; j < n_; ++j) a_(i, j) = lin.a(idx_[i], idx_[j]);
+      // Surface = gearing x servo position (the servo state sits at index n_).
+      a_(i, n_) = lin.b(idx_[i], surface_input) * gearing;
+    }
+    a_(n_, n_) = -1.0 / t::kServoTimeConstantS;
+    b_ = VectorXd::Zero(m_);
+    b_(n_) = 1.0 / t::kServoTimeConstantS;
+    c_ = Eigen::RowVectorXd::Zero(m_);
+  }
+  int extra(int k) const { return n_ + 1 + k; }
+  /// Position of plant state `s` (a StateIndex) in this axis' reduced state.
+  int at(int s) const {
+    for (int i = 0; i < n_; ++i) {
+      if (idx_[i] == s) return i;
+    }
+    return -1;
+  }
+  MatrixXd& a() { return a_; }
+  Eigen::RowVectorXd& c() { return c_; }
+  /// A first-order low-pass of plant state `i` (deg) into extra state k with time constant tau.
+  void LowPass(int k, int i, double tau) {
+    a_(extra(k), at(i)) = kD / tau;
+    a_(extra(k), extra(k)) = -1.0 / tau;
+  }
+  Loop Done(std::string name) const { return Loop{std::move(name), a_, b_, c_, 0.0}; }
+
+ private:
+  std::vector<int> idx_;
+  int n_, m_;
+  MatrixXd a_;
+  VectorXd b_;
+  Eigen::RowVectorXd c_;
+};
+
+std::complex<double> Response(const Loop& l, double w) {
+  const int m = static_cast<int>(l.a.rows());
+  const MatrixXcd jw = std::complex<double>(0.0, w) * MatrixXcd::Identity(m, m) - l.a.cast<std::complex<double>>();
+  const VectorXcd x = jw.partialPivLu().solve(l.b.cast<std::complex<double>>());
+  return (l.c.cast<std::complex<double>>() * x)(0) + l.d;
+}
+
+LoopMargins Analyse(const Loop& l) {
+  LoopMargins m{l.name, kInf, NAN, kInf, NAN, 1.0, -kInf, kInf};
+  // Closing the loop: c_in = c_out (the controller as implemented), L = -T.
+  double prev_mag = NAN, prev_ph = NAN, prev_w = NAN;
+  for (int i = 0; i <= 3000; ++i) {
+    const double w = std::pow(10.0, -3.0 + 5.0 * i / 3000.0);
+    const std::complex<double> lw = -Response(l, w);
+    const double mag = std::abs(lw);
+    double ph = std::arg(lw) * kD;
+    if (i > 0) {
+      while (ph - prev_ph > 180.0) ph -= 360.0;
+      while (ph - prev_ph < -180.0) ph += 360.0;
+    }
+    if (i > 0) {
+      if ((prev_mag - 1.0) * (mag - 1.0) <= 0.0 && std::isnan(m.gain_crossover_radps)) {
+        const double f = (1.0 - prev_mag) / (mag - prev_mag);
+        m.gain_crossover_radps = prev_w + f * (w - prev_w);
+        const double p = prev_ph + f * (ph - prev_ph);
+        // Distance of the loop phase from -180 deg, whichever way round.
+        m.phase_margin_deg = 180.0 - std::fabs(std::remainder(p, 360.0));
+      }
+      const double k0 = std::floor((prev_ph + 180.0) / 360.0), k1 = std::floor((ph + 180.0) / 360.0);
+      if (k0 != k1) {
+        const double target = 360.0 * std::max(k0, k1) - 180.0;
+        const double f = (target - prev_ph) / (ph - prev_ph);
+        const double gmag = prev_mag + f * (mag - prev_mag);
+        const double db = 20.0 * std::log10(gmag);
+        // |L| < 1 at -180 deg: the gain may rise by -db. |L| > 1 (a low-frequency crossing of a
+        // loop with integrators): the gain may fall by db before the loop goes unstable.
+        if (db < 0.0 && -db < m.gain_margin_db) {
+          m.gain_margin_db = -db;
+          m.phase_crossover_radps = prev_w + f * (w - prev_w);
+        } else if (db >= 0.0 && db < m.gain_reduction_margin_db) {
+          m.gain_reduction_margin_db = db;
+        }
+      }
+    }
+    prev_mag = mag;
+    prev_ph = ph;
+    prev_w = w;
+  }
+  const MatrixXd acl = l.a + l.b * l.c / (1.0 - l.d);
+  Eigen::EigenSolver<MatrixXd> es(acl);
+  for (int i = 0; i < es.eigenvalues().size(); ++i) {
+    const auto e = es.eigenvalues()(i);
+    // Ignore the neutrally stable kinematic states (position, heading when not controlled).
+    if (std::abs(e) < 1e-7) continue;
+    m.max_closed_loop_re = std::fmax(m.max_closed_loop_re, e.real());
+    if (std::fabs(e.imag()) > 1e-6) m.min_closed_loop_zeta = std::fmin(m.min_closed_loop_zeta, -e.real() / std::abs(e));
+  }
+  return m;
+}
+
+}  // namespace
+
+std::vector<LoopMargins> AutopilotMargins(const Linearization& lin) {
+  namespace tc = b720::tables::controls;
+  const double ge = tc::kElevatorPerServoDegPerDeg, ga = tc::kAileronPerServoDegPerDeg, gr = tc::kRudderPerServoDegPerDeg;
+  std::vector<LoopMargins> out;
+  const std::vector<int> kLon = {kTrueAirspeedFps, kAlphaRad, kQRadps, kThetaRad, kAltitudeFt, kThrust1Lbf, kThrust2Lbf, kThrust3Lbf, kThrust4Lbf};
+  const std::vector<int> kLat = {kBetaRad, kPRadps, kRRadps, kPhiRad, kPsiRad};
+  // Pitch attitude hold: c = K_theta theta + K_q (q - lowpass(q)).
+  {
+    Builder b(lin, 0, ge, 1, kLon);
+    b.LowPass(0, kQRadps, t::kPitchRateWashoutS);
+    b.c()(b.at(kThetaRad)) = t::kPitchAttitudeGainDegPerDeg * kD;
+    b.c()(b.at(kQRadps)) = t::kPitchRateGainDegPerDegps * kD;
+    b.c()(b.extra(0)) = -t::kPitchRateGainDegPerDegps;
+    out.push_back(Analyse(b.Done("pitch attitude hold (elevator servo)")));
+  }
+  // ALT HOLD around the closed pitch loop, broken at the same servo: theta_cmd = K_h (-dh) + I.
+  {
+    Builder b(lin, 0, ge, 2, kLon);
+    b.LowPass(0, kQRadps, t::kPitchRateWashoutS);
+    b.a()(b.extra(1), b.at(kAltitudeFt)) = -t::kAltitudeIntegratorGainDegPerFtS;  // I' = K_i (-dh)
+    b.c()(b.at(kThetaRad)) = t::kPitchAttitudeGainDegPerDeg * kD;
+    b.c()(b.at(kQRadps)) = t::kPitchRateGainDegPerDegps * kD;
+    b.c()(b.extra(0)) = -t::kPitchRateGainDegPerDegps;
+    b.c()(b.at(kAltitudeFt)) = t::kPitchAttitudeGainDegPerDeg * t::kAltitudeGainDegPerFt;
+    b.c()(b.extra(1)) = -t::kPitchAttitudeGainDegPerDeg;
+    out.push_back(Analyse(b.Done("altitude hold (with pitch loop)")));
+  }
+  // Roll attitude hold: c = -K_phi phi - K_p p.
+  {
+    Builder b(lin, 1, ga, 0, kLat);
+    b.c()(b.at(kPhiRad)) = -t::kRollAttitudeGainDegPerDeg * kD;
+    b.c()(b.at(kPRadps)) = -t::kRollRateGainDegPerDegps * kD;
+    out.push_back(Analyse(b.Done("roll attitude hold (aileron servo)")));
+  }
+  // Heading hold around the roll loop: phi_cmd = K_psi (-dpsi) + I.
+  {
+    Builder b(lin, 1, ga, 1, kLat);
+    b.a()(b.extra(0), b.at(kPsiRad)) = -t::kHeadingIntegratorGainDegPerDegS * kD;
+    b.c()(b.at(kPhiRad)) = -t::kRollAttitudeGainDegPerDeg * kD;
+    b.c()(b.at(kPRadps)) = -t::kRollRateGainDegPerDegps * kD;
+    b.c()(b.at(kPsiRad)) = -t::kRollAttitudeGainDegPerDeg * t::kHeadingGainDegPerDeg * kD;
+    b.c()(b.extra(0)) = t::kRollAttitudeGainDegPerDeg;
+    out.push_back(Analyse(b.Done("heading hold (with roll loop)")));
+  }
+  // Yaw damper: c = K_r (r - lowpass(r)).
+  {
+    Builder b(lin, 2, gr, 1, kLat);
+    b.LowPass(0, kRRadps, t::kYawRateWashoutS);
+    b.c()(b.at(kRRadps)) = t::kYawDamperGainDegPerDegps * kD;
+    b.c()(b.extra(0)) = -t::kYawDamperGainDegPerDegps;
+    out.push_back(Analyse(b.Done("yaw damper (rudder servo)")));
+  }
+  return out;
+}
+
+}  // namespace b720::sim

@@ -1,0 +1,326 @@
+// SPDX-License-Identifier: MIT
+// Sign conventions: + elevator servo pitches nose down, + aileron servo rolls right,
+// + rudder servo yaws nose left (report derivative signs, docs/equations.md).
+
+#include "b720/autopilot/autopilot.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "b720/tables/autopilot/autopilot.h"
+#include "b720/tables/autopilot/ils_constants.h"
+#include "b720/core/units.h"
+
+namespace b720::autopilot {
+namespace {
+
+namespace t = b720::tables::autopilot;
+
+double Clamp(double v, double lim) noexcept { return v > lim ? lim : (v < -lim ? -lim : v); }
+
+}  // namespace
+
+void Autopilot::Log(double time, std::string what) { events_.push_back(ModeEvent{time, std::move(what)}); }
+
+std::string Autopilot::Deg(double v) {
+  char b[32];
+  std::snprintf(b, sizeof(b), "%.1f deg", v);
+  return b;
+}
+
+void Autopilot::EnterFailsafeHeading(const Sensors& s) {
+  failsafe_heading_ = true;
+  roll_mode_ = RollMode::kHeading;
+  psi_ref_ = s.psi_deg;
+  heading_integrator_deg_ = 0.0;
+  roll_switch_ = 0;
+}
+
+std::string Autopilot::GoAround(const Sensors& s) {
+  if (!pitch_on_ || !roll_on_) {
+    std::string why = "go-around refused: the pitch and roll channels must be engaged";
+    Log(s.t_s, why);
+    return why;
+  }
+  if (pitch_mode_ == PitchMode::kGoAround) return "";
+  // Every approach selector off, nothing may capture a beam during the climb; MANUAL on, the
+  // report's heading hold (and the row that lets the pilot add ALT HOLD to level off).
+  sel_ = Selection{};
+  sel_.manual = true;
+  pitch_switch_ = 0;
+  pitch_wheel_ = 0.0;
+  EnterFailsafeHeading(s);
+  EnterPitch(PitchMode::kGoAround, s);
+  Log(s.t_s, "go-around: pitch to " + Deg(t::kGoAroundPitchDeg) + ", wings level, heading hold " + Deg(s.psi_deg) +
+                   "; approach selectors off, MANUAL on");
+  return "";
+}
+
+double Autopilot::bank_limit_deg() const {
+  if (roll_mode_ == RollMode::kLocalizer) {
+    if (pitch_mode_ == PitchMode::kFlare) {
+      // Near the runway the limit closes in with the main-gear height: wings level at the contact.
+      const double fade = std::fmin(1.0, std::fmax(t::kFlareBankFloorDeg / t::kBankLimitFlareDeg, h_radio_ft_ / t::kFlareBankFadeHeightFt));
+      return t::kBankLimitFlareDeg * fade;
+    }
+    return bank_limit_reduced_ ? t::kBankLimitGlideslopeDeg : t::kBankLimitLocalizerDeg;
+  }
+  return t::kBankLimitAttitudeDeg;
+}
+
+void Autopilot::Engage(bool pitch, bool roll, bool yaw, const Sensors& s) {
+  if (pitch && !pitch_on_) {
+    theta_ref_ = s.theta_deg;
+    q_lowpass_ = s.q_degps;
+    alt_integrator_deg_ = 0.0;
+    EnterPitch(sel_.alt_hold ? PitchMode::kAltitudeHold : (sel_.gs_man ? PitchMode::kGlideslope : PitchMode::kAttitude), s);
+  }
+  if (roll && !roll_on_) {
+    phi_ref_ = s.phi_deg;
+    psi_ref_ = s.psi_deg;
+    heading_integrator_deg_ = loc_integrator_deg_ = roll_integrator_deg_ = 0.0;
+  }
+  if (yaw && !yaw_on_) r_lowpass_ = s.r_degps;
+  if (pitch != pitch_on_) Log(s.t_s, std::string("pitch channel ") + (pitch ? "engaged" : "disengaged"));
+  if (roll != roll_on_) Log(s.t_s, std::string("roll channel ") + (roll ? "engaged" : "disengaged"));
+  if (yaw != yaw_on_) Log(s.t_s, std::string("yaw channel ") + (yaw ? "engaged" : "disengaged"));
+  pitch_on_ = pitch;
+  roll_on_ = roll;
+  yaw_on_ = yaw;
+}
+
+void Autopilot::EnterPitch(PitchMode m, const Sensors& s) {
+  if (m == pitch_mode_ && !(m == PitchMode::kAttitude)) return;
+  switch (m) {
+    case PitchMode::kAttitude:
+      theta_ref_ = s.theta_deg;
+      break;
+    case PitchMode::kAltitudeHold:
+      h_ref_ = s.h_ft;
+      theta_base_ = s.theta_deg;
+      alt_integrator_deg_ = 0.0;
+      break;
+    case PitchMode::kGlideslope:
+      // The integrator carries over from ALT HOLD (report: the same integrator serves both).
+      theta_base_ = s.theta_deg + t::kGlideslopeCapturePitchStepDeg;
+      if (t_gs_ < 0.0) t_gs_ = s.t_s;
+      break;
+    case PitchMode::kFlare:
+      flare_psi_deg_ = s.psi_deg;
+      flare_h0_ = s.h_radio_ft;
+      theta_base_ = s.theta_deg;
+      t_flare_ = s.t_s;  // the exponential's clock
+      if (t_flare_first_ < 0.0) t_flare_first_ = s.t_s;
+      break;
+    case PitchMode::kGoAround:
+      theta_ref_ = s.theta_deg;  // rotates from here to the go-around attitude at its rate
+      ga_integrator_deg_ = 0.0;
+      t_ga_ = s.t_s;
+      break;
+  }
+  if (m != pitch_mode_) Log(s.t_s, std::string(PitchModeName(m)) + " engaged");
+  pitch_mode_ = m;
+}
+
+std::string Autopilot::Select(Selector which, bool on, const Sensors& s) {
+  const bool gs_track = pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare;
+  std::string why = Request(&sel_, which, on, gs_track);
+  if (!why.empty()) {
+    Log(s.t_s, why);
+    return why;
+  }
+  Log(s.t_s, std::string(SelectorName(which)) + (on ? " selected" : " deselected"));
+  // Immediate consequences in the pitch channel.
+  if (on && which == Selector::kGsMan) EnterPitch(PitchMode::kGlideslope, s);
+  if (on && which == Selector::kAltHold) EnterPitch(PitchMode::kAltitudeHold, s);
+  if (!on && which == Selector::kAltHold && pitch_mode_ == PitchMode::kAltitudeHold) EnterPitch(PitchMode::kAttitude, s);
+  // Deselecting the selector that holds glide-slope track (or the flare) leaves it for pitch
+  // attitude hold at the present attitude: nothing tracks a beam the pilot has turned off.
+  if (!on && (which == Selector::kGsMan || which == Selector::kGsAuto) && gs_track) {
+    EnterPitch(PitchMode::kAttitude, s);
+    Log(s.t_s, "glide-slope track left: pitch attitude hold");
+  }
+  if (on && which == Selector::kManual) {
+    psi_ref_ = s.psi_deg;  // heading hold at the engagement value
+    failsafe_heading_ = false;
+  }
+  // LOCALIZER selected again after the fail-safe arms under the heading hold; the hold ends at
+  // the capture, so an armed roll channel never flies a bank left over from before.
+  // Leaving go-around: ALT HOLD (above) or GS MAN take over; LOCALIZER re-arms the roll channel.
+  return "";
+}
+
+void Autopilot::UpdateModes(const Sensors& s) {
+  // Roll channel.
+  if (sel_.manual) {
+    roll_mode_ = RollMode::kHeading;
+  } else if (sel_.localizer) {
+    const bool within = std::fabs(s.ils.loc_error_deg) < t::kLocCaptureThresholdDeg;
+    if (roll_mode_ != RollMode::kLocalizer && within) {
+      roll_mode_ = RollMode::kLocalizer;
+      failsafe_heading_ = false;
+      loc_integrator_deg_ = 0.0;
+      if (t_loc_ < 0.0) t_loc_ = s.t_s;
+      Log(s.t_s, "localizer track engaged");
+    } else if (roll_mode_ == RollMode::kLocalizer && !within) {
+      // Beyond the capture threshold the LOCALIZER mode deactivates itself. Fail safe: wings
+      // level and hold the present heading, never the last bank command; GS AUTO, which
+      // depends on LOCALIZER, goes with it, and glide-slope track with GS AUTO.
+      EnterFailsafeHeading(s);
+      Log(s.t_s, "localizer deactivated: error beyond the capture threshold; wings level, heading hold " + Deg(s.psi_deg));
+      sel_.localizer = false;
+      if (sel_.gs_auto) {
+        sel_.gs_auto = false;
+        Log(s.t_s, "GS AUTO deselected: it depends on LOCALIZER");
+        if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) {
+          EnterPitch(PitchMode::kAttitude, s);
+          Log(s.t_s, "glide-slope track left: pitch attitude hold");
+        }
+      }
+    } else if (roll_mode_ != RollMode::kLocalizer) {
+      roll_mode_ = RollMode::kLocalizerArmed;
+    }
+  } else if (failsafe_heading_) {
+    roll_mode_ = RollMode::kHeading;
+  } else if (roll_mode_ != RollMode::kAttitude) {
+    roll_mode_ = RollMode::kAttitude;
+    phi_ref_ = s.phi_deg;
+  }
+  if (roll_mode_ == RollMode::kLocalizerArmed && !sel_.localizer) roll_mode_ = RollMode::kAttitude;
+
+  // Pitch channel: GS AUTO switches from ALT HOLD at the glide-slope centreline crossing.
+  const double e = s.ils.gs_error_deg;
+  if (sel_.gs_auto && sel_.localizer && roll_mode_ == RollMode::kLocalizer &&
+      (pitch_mode_ == PitchMode::kAltitudeHold || pitch_mode_ == PitchMode::kAttitude) && have_last_gs_ &&
+      ((last_gs_error_ < -t::kGlideslopeCaptureHysteresisDeg && e >= 0.0) || (last_gs_error_ > t::kGlideslopeCaptureHysteresisDeg && e <= 0.0) ||
+       std::fabs(e) <= t::kGlideslopeCaptureHysteresisDeg)) {
+    sel_.alt_hold = false;
+    EnterPitch(PitchMode::kGlideslope, s);
+  }
+  last_gs_error_ = e;
+  have_last_gs_ = true;
+  // Flare at the inner marker.
+  // Flare at the inner marker: only from glide-slope track with the pitch channel engaged.
+  if (pitch_on_ && pitch_mode_ == PitchMode::kGlideslope && s.ils.last_marker_passed == ils::Marker::kInner) EnterPitch(PitchMode::kFlare, s);
+  if (t_gs_ >= 0.0 && !bank_limit_reduced_ && s.t_s - t_gs_ >= t::kBankLimitReductionDelayS) {
+    bank_limit_reduced_ = true;
+    Log(s.t_s, "localizer bank limit reduced to 17 deg (60 s after GS track)");
+  }
+}
+
+ServoCommands Autopilot::Update(const Sensors& s, double dt) {
+  h_radio_ft_ = s.h_radio_ft;
+  UpdateModes(s);
+  ServoCommands c;
+  // Pitch channel (Figure 66).
+  if (pitch_on_) {
+    switch (pitch_mode_) {
+      case PitchMode::kAttitude: {
+        const double rate = pitch_switch_ != 0 ? pitch_switch_ : pitch_wheel_;
+        theta_ref_ = Clamp(theta_ref_ + rate * t::kPitchCommandRateDegps * dt, t::kPitchLimitDeg);
+        theta_cmd_ = theta_ref_;
+        break;
+      }
+      case PitchMode::kGoAround: {
+        // Rotate at the go-around pitch rate to the go-around attitude and hold it. Go-around
+        // thrust pitches the nose up faster than the automatic trim unloads the servo: an integral
+        // of the attitude error takes out the standing error the proportional loop would leave.
+        const double step = t::kGoAroundPitchRateDegps * dt;
+        theta_ref_ += Clamp(t::kGoAroundPitchDeg - theta_ref_, step);
+        ga_integrator_deg_ = Clamp(ga_integrator_deg_ + t::kGoAroundIntegratorGainPerS * (theta_ref_ - s.theta_deg) * dt, t::kGoAroundIntegratorLimitDeg);
+        theta_cmd_ = theta_ref_ + ga_integrator_deg_;
+        break;
+      }
+      case PitchMode::kAltitudeHold: {
+        const double err_ft = h_ref_ - s.h_ft;
+        alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * err_ft * dt;
+        theta_cmd_ = theta_base_ + t::kAltitudeGainDegPerFt * err_ft + alt_integrator_deg_;
+        break;
+      }
+      case PitchMode::kGlideslope: {
+        // Angular error times range: feet below (+) the path; desensitizes as the beam narrows.
+        const double below_ft = -s.ils.range_to_gs_ft * std::tan(units::DegToRad(s.ils.gs_error_deg));
+        alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * below_ft * dt;
+        theta_cmd_ = theta_base_ + t::kGlideslopeGainDegPerFt * below_ft + alt_integrator_deg_;
+        break;
+      }
+      case PitchMode::kFlare: {
+        // Report FLARE MODE: h_e = (h0 - hF) exp(-t/tau) - (h - hF), on the main-gear height.
+        const double tf = s.t_s - t_flare_;
+        const double hf = t::kFlareFinalAltitudeFt, tau = t::kFlareTimeConstantS;
+        flare_h_cmd_ = hf + (flare_h0_ - hf) * std::exp(-tf / tau);
+        const double h_e = flare_h_cmd_ - s.h_radio_ft;
+        // The exponential's own rate at this height, but never a steeper descent than the glide
+        // path's: a flare that starts high (a gust at the inner marker) must not dive to the curve.
+        const double sink_cmd = -std::fmin((s.h_radio_ft - hf) / tau, t::kFlareMaxSinkFps);
+        theta_cmd_ = theta_base_ + t::kFlareGainDegPerFt * h_e + t::kFlareRateGainDegPerFps * (sink_cmd - s.h_dot_fps);
+        // The flare raises the nose; it may lower it only a little below where it started.
+        theta_cmd_ = std::fmax(theta_cmd_, theta_base_ - t::kFlarePitchDownLimitDeg);
+        break;
+      }
+    }
+    theta_cmd_ = Clamp(theta_cmd_, t::kPitchLimitDeg);
+    q_lowpass_ += (s.q_degps - q_lowpass_) * dt / t::kPitchRateWashoutS;
+    const double q_wo = s.q_degps - q_lowpass_;
+    c.elevator_deg = t::kPitchAttitudeGainDegPerDeg * (s.theta_deg - theta_cmd_) + t::kPitchRateGainDegPerDegps * q_wo;
+    // Automatic trim: a steady servo offset moves the stabilizer the way that unloads it
+    // (+ servo, trailing edge down, is relieved by a nose-down, more positive stabilizer).
+    if (std::fabs(s.servo_elevator_deg) > t::kAutotrimBandDeg) c.stabilizer_trim_degps = s.servo_elevator_deg > 0 ? t::kAutotrimRateDegps : -t::kAutotrimRateDegps;
+  }
+  // Roll channel (Figure 65).
+  if (roll_on_) {
+    double phi_cmd = 0.0;
+    switch (roll_mode_) {
+      case RollMode::kAttitude:
+      case RollMode::kLocalizerArmed:
+        if (!failsafe_heading_) {
+          phi_ref_ = Clamp(phi_ref_ + roll_switch_ * t::kRollCommandRateDegps * dt, t::kBankLimitAttitudeDeg);
+          phi_cmd = phi_ref_;
+          break;
+        }
+        [[fallthrough]];  // armed after the fail-safe: the heading hold goes on until the capture
+      case RollMode::kHeading: {
+        const double err = std::remainder(psi_ref_ - s.psi_deg, 360.0);
+        heading_integrator_deg_ += t::kHeadingIntegratorGainDegPerDegS * err * dt;
+        phi_cmd = t::kHeadingGainDegPerDeg * err + heading_integrator_deg_;
+        break;
+      }
+      case RollMode::kLocalizer: {
+        const double e = s.ils.loc_error_deg * tables::autopilot::LocDesensitization(s.h_radio_ft);
+        // The integrator runs only while |error| < Gamma_R (report LOCALIZER).
+        if (std::fabs(s.ils.loc_error_deg) < t::kLocIntegratorWindowDeg) loc_integrator_deg_ += t::kLocIntegratorGainDegPerDegS * e * dt;
+        // Path damping from the ground track's error to the runway course. The report assumes
+        // heading error; in a crosswind the heading differs from the track by the crab, and a
+        // heading term then balances a standing beam error (0.8 dot at 15 kt). On the track the
+        // balance is at the centreline whatever the wind (tables/autopilot/autopilot.yaml).
+        phi_cmd = -t::kLocGainDegPerDeg * e - loc_integrator_deg_ - t::kLocPathDampingGainDegPerDeg * s.track_error_deg;
+        break;
+      }
+    }
+    phi_cmd_ = Clamp(phi_cmd, bank_limit_deg());
+    // A low-gain integral of the bank error carries a steady rolling moment (an engine out, a
+    // rudder held against it) so the bank follows its command; held to a share of the servo.
+    const double bank_error_deg = phi_cmd_ - s.phi_deg;
+    // It integrates only near the command (anti-windup: a turn's large error is the proportional
+    // term's). It is not reset at a mode change: it holds a steady moment, which does not change.
+    if (std::fabs(bank_error_deg) < t::kRollIntegratorBandDeg) {
+      roll_integrator_deg_ = Clamp(roll_integrator_deg_ + t::kRollIntegratorGainDegPerDegS * bank_error_deg * dt, t::kRollIntegratorLimitDeg);
+    }
+    c.aileron_deg = t::kRollAttitudeGainDegPerDeg * bank_error_deg - t::kRollRateGainDegPerDegps * s.p_degps + roll_integrator_deg_;
+  }
+  // Yaw channel (Figure 67): washed-out yaw rate; roll command fed across during GS track.
+  if (yaw_on_) {
+    r_lowpass_ += (s.r_degps - r_lowpass_) * dt / t::kYawRateWashoutS;
+    c.rudder_deg = t::kYawDamperGainDegPerDegps * (s.r_degps - r_lowpass_);
+    if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) c.rudder_deg -= t::kRollToYawCrossfeedDegPerDeg * phi_cmd_;
+    // In the flare the yaw channel also holds the heading it had at the flare's start (the crab):
+    // gusts then yaw the aircraft less, and its track wanders less in the last seconds.
+    if (pitch_mode_ == PitchMode::kFlare) c.rudder_deg += t::kFlareHeadingGainDegPerDeg * std::remainder(s.psi_deg - flare_psi_deg_, 360.0);
+    // On the glide slope and in the flare the yaw channel also works the sideslip off: + sideslip
+    // (nose left of the air path) asks for nose-right rudder.
+    if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) c.rudder_deg -= t::kSideslipGainDegPerDeg * s.beta_deg;
+  }
+  return c;
+}
+
+}  // namespace b720::autopilot

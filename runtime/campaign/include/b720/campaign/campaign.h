@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// A Monte Carlo campaign (CAMPAIGN.yaml): a base scenario, how many runs, the seed, and the
+// dispersions keyed by scenario paths. Run i is the base scenario with run i's draws set at
+// those paths and its own turbulence seed, loaded and checked by the scenario loader itself:
+// a path the scenario schema does not have, or a value it refuses, is refused at load with the
+// campaign file's line and column, before anything is written.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "b720/campaign/dispersion.h"
+#include "b720/scenario/scenario.h"
+
+namespace b720::campaign {
+
+/// One step of a scenario path: a mapping key, or a list index (`events[2]`).
+using PathStep = std::variant<std::string, int>;
+
+struct Dispersion {
+  std::string path;  ///< as written: "environment.wind_speed_kt", "events[3].when.altitude_below_ft"
+  std::vector<PathStep> steps;
+  Distribution dist;
+  std::uint32_t stream = 0;
+  int line = 0, column = 0;
+};
+
+struct Campaign {
+  std::string path;           ///< the campaign file
+  std::string name, description;
+  std::string scenario_path;  ///< the base scenario, as found (relative to the campaign's folder)
+  std::string scenario_text;  ///< its bytes
+  long runs = 0;
+  std::uint64_t seed = 0;
+  std::vector<Dispersion> dispersions;
+  /// The runs fly Dryden turbulence (the base has it, or a dispersion sets it): each run gets
+  /// its own seed from (seed, i), replacing any the base scenario gives.
+  bool turbulence = false;
+};
+
+struct CampaignError {
+  std::string file;
+  int line = 1, column = 1;
+  std::string message;
+  std::string Format() const;  ///< "file:line:column: error: message"
+};
+
+/// Loads and checks a campaign, and its base scenario. On error returns nullopt and fills `err`.
+[[nodiscard]] std::optional<Campaign> LoadCampaign(const std::string& path, CampaignError* err);
+
+/// Run i's draws, in the campaign's dispersion order, and its turbulence seed.
+struct RunDraws {
+  long run = 0;
+  std::vector<Draw> values;
+  std::uint64_t turbulence_seed = 0;
+};
+[[nodiscard]] RunDraws DrawRun(const Campaign& c, long run);
+
+/// Builds run scenarios from one parsed copy of the base (one builder per thread: a parsed
+/// YAML document is not shared between threads).
+class RunBuilder {
+ public:
+  explicit RunBuilder(const Campaign& c);
+  ~RunBuilder();
+  /// Run i's scenario, or nullopt with the scenario loader's error (a draw it refuses).
+  [[nodiscard]] std::optional<sim::Scenario> Build(const RunDraws& d, sim::ScenarioError* err) const;
+  /// Run i's scenario as YAML text (`b720 campaign --run i --scenario-out`): `b720 run` flies it
+  /// the same.
+  [[nodiscard]] std::string Text(const RunDraws& d) const;
+
+ private:
+  struct Impl;
+  const Campaign& c_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace b720::campaign

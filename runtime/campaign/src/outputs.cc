@@ -1,0 +1,204 @@
+// SPDX-License-Identifier: MIT
+#include "b720/campaign/outputs.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+
+#include "b720/campaign/statistics.h"
+#include "b720/output/json.h"
+
+namespace b720::campaign {
+namespace {
+
+/// RFC 4180: a field with a comma, quote or line break is quoted, its quotes doubled.
+void Field(std::string* out, const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) {
+    out->append(s);
+    return;
+  }
+  out->push_back('"');
+  for (const char ch : s) {
+    if (ch == '"') out->push_back('"');
+    out->push_back(ch);
+  }
+  out->push_back('"');
+}
+
+/// Shortest round-trip text; "not applicable" (NaN) is an empty field, as in a run's CSV.
+void Number(std::string* out, double v) {
+  if (!std::isfinite(v)) return;
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  out->append(buf, r.ptr);
+}
+
+void MomentsJson(sim::JsonWriter* w, const Moments& m) {
+  w->BeginObject().Key("n").Value(m.n).Key("mean").Value(m.mean).Key("sd").Value(m.sd).Key("min").Value(m.min).Key("max").Value(m.max);
+  for (std::size_t k = 0; k < kPercentiles.size(); ++k) {
+    static constexpr const char* kNames[] = {"p1", "p5", "p50", "p95", "p99"};
+    static_assert(std::size(kNames) == kPercentiles.size());
+    w->Key(kNames[k]).Value(m.percentile[k]);
+  }
+  w->Key("two_sigma").BeginArray().Value(m.mean - 2.0 * m.sd).Value(m.mean + 2.0 * m.sd).EndArray();
+  w->EndObject();
+}
+
+}  // namespace
+
+std::string RunsCsvHeader(const Campaign& c) {
+  std::string h = "run";
+  for (const Dispersion& d : c.dispersions) Field(&(h += ','), d.path);
+  if (c.turbulence) h += ",turbulence_seed";
+  h += ",outcome";
+  for (const char* m : kMetricNames) (h += ',') += m;
+  h += ",nose_gear_first,criteria_failed,message\n";
+  return h;
+}
+
+void AppendRunsCsvRow(const Campaign& c, const RunRecord& r, std::string* out) {
+  out->append(std::to_string(r.run));
+  for (const Draw& d : r.draws.values) Field(&(*out += ','), d.text);
+  if (c.turbulence) (*out += ',') += std::to_string(r.draws.turbulence_seed);
+  (*out += ',') += CampaignOutcomeName(r.outcome);
+  for (const double m : r.metrics) Number(&(*out += ','), m);
+  (*out += ',') += r.touchdown ? (r.nose_gear_first ? "true" : "false") : "";
+  out->push_back(',');
+  std::string failed;
+  if (r.touchdown) {
+    const landing::Criteria lim = CriteriaLimits();
+    for (int k = 0; k < landing::kCriteria; ++k) {
+      if (!r.criterion_pass[k]) (failed += failed.empty() ? "" : ";") += lim[k].name;
+    }
+  }
+  out->append(failed);
+  Field(&(*out += ','), r.message);
+  out->push_back('\n');
+}
+
+std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>& done, bool interrupted) {
+  sim::JsonWriter w;
+  w.BeginObject();
+  w.Key("campaign").Value(c.name).Key("scenario").Value(c.scenario_path).Key("seed").Value(static_cast<unsigned long>(c.seed));
+  w.Key("runs").Value(c.runs).Key("runs_done").Value(static_cast<long>(done.size())).Key("interrupted").Value(interrupted);
+  std::array<long, kCampaignOutcomes> counts{};
+  long touchdowns = 0;
+  for (const RunRecord& r : done) {
+    ++counts[r.outcome];
+    touchdowns += r.touchdown ? 1 : 0;
+  }
+  w.Key("outcomes").BeginObject();
+  for (int k = 0; k < kCampaignOutcomes; ++k) w.Key(CampaignOutcomeName(k)).Value(counts[k]);
+  w.EndObject();
+  w.Key("touchdowns").Value(touchdowns);
+  // Each numeric dispersion as drawn (a check on the sampling); a choice as counts per value.
+  w.Key("dispersions").BeginObject();
+  for (std::size_t k = 0; k < c.dispersions.size(); ++k) {
+    const Dispersion& d = c.dispersions[k];
+    w.Key(d.path);
+    if (d.dist.kind == Distribution::Kind::kChoice) {
+      std::vector<long> n(d.dist.values.size(), 0);
+      for (const RunRecord& r : done) ++n[r.draws.values[k].choice];
+      w.BeginObject();
+      for (std::size_t v = 0; v < n.size(); ++v) w.Key(d.dist.values[v]).Value(n[v]);
+      w.EndObject();
+    } else {
+      std::vector<double> v;
+      v.reserve(done.size());
+      for (const RunRecord& r : done) v.push_back(r.draws.values[k].number);
+      MomentsJson(&w, Describe(v));
+    }
+  }
+  w.EndObject();
+  // Touchdown metrics over the runs that touched down (max deviations over the runs that
+  // tracked the beam; t_end_s over all).
+  w.Key("metrics").BeginObject();
+  for (int m = 0; m < kMetrics; ++m) {
+    std::vector<double> v;
+    v.reserve(done.size());
+    for (const RunRecord& r : done) v.push_back(r.metrics[m]);
+    w.Key(kMetricNames[m]);
+    MomentsJson(&w, Describe(v));
+  }
+  w.EndObject();
+  w.Key("criteria").BeginObject();
+  const landing::Criteria lim = CriteriaLimits();
+  for (int k = 0; k < landing::kCriteria; ++k) {
+    std::vector<double> v;
+    long outside = 0, n = 0;
+    for (const RunRecord& r : done) {
+      if (!r.touchdown) continue;
+      v.push_back(r.criterion_value[k]);
+      ++n;
+      outside += r.criterion_pass[k] ? 0 : 1;
+    }
+    const Moments mo = Describe(v);
+    const Interval ci = Wilson95(outside, n);
+    w.Key(lim[k].name).BeginObject().Key("unit").Value(lim[k].unit).Key("min").Value(lim[k].min).Key("max").Value(lim[k].max);
+    w.Key("touchdowns").Value(n).Key("outside").Value(outside).Key("fraction_outside").Value(n > 0 ? static_cast<double>(outside) / n : NAN);
+    w.Key("fraction_outside_wilson95").BeginArray().Value(ci.lo).Value(ci.hi).EndArray();
+    w.Key("normal_tail_probability_outside").Value(NormalTailOutside(mo.mean, mo.sd, lim[k].min, lim[k].max));
+    w.EndObject();
+  }
+  w.EndObject();
+  w.Key("method").BeginObject();
+  w.Key("moments").Value("mean and sample sd (n - 1) over the runs with a value; NaN (null) values are not counted");
+  w.Key("percentiles").Value("linear interpolation between order statistics (Hyndman and Fan type 7, numpy's default)");
+  w.Key("two_sigma").Value("mean - 2 sd, mean + 2 sd");
+  w.Key("fraction_outside").Value("touchdowns outside the criterion's limits over touchdowns; runs without a touchdown are counted in outcomes only");
+  w.Key("fraction_outside_wilson95").Value("Wilson score interval at 95 % for that fraction");
+  w.Key("criterion_values").Value("a criterion whose limits go with the run (ve_kt's with sqrt(weight / landing.yaml's reference weight)) "
+                                  "is taken at the reference weight: value x table limit / the run's limit; min and max are the table's");
+  w.Key("normal_tail_probability_outside")
+      .Value("an estimate, not a measurement: P(outside) if the criterion's value were normal with the touchdowns' mean and sd; "
+             "optimistic when the real tails are heavier than normal");
+  w.EndObject();
+  w.EndObject();
+  return w.str() + "\n";
+}
+
+std::string ResolvedCampaignYaml(const Campaign& c, const std::string& scenario_file) {
+  YAML::Emitter e;
+  e << YAML::Comment("Resolved by b720 campaign from " + c.path + "; its base scenario " + c.scenario_path + " is copied to " + scenario_file);
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << c.name;
+  if (!c.description.empty()) e << YAML::Key << "description" << YAML::Value << c.description;
+  e << YAML::Key << "scenario" << YAML::Value << scenario_file;
+  e << YAML::Key << "runs" << YAML::Value << std::to_string(c.runs);
+  e << YAML::Key << "seed" << YAML::Value << std::to_string(c.seed);
+  if (!c.dispersions.empty()) {
+    e << YAML::Key << "dispersions" << YAML::Value << YAML::BeginMap;
+    for (const Dispersion& d : c.dispersions) {
+      using K = Distribution::Kind;
+      const Distribution& x = d.dist;
+      e << YAML::Key << d.path << YAML::Value << YAML::Flow << YAML::BeginMap;
+      switch (x.kind) {
+        case K::kFixed: e << YAML::Key << "fixed" << YAML::Value << x.values[0]; break;
+        case K::kUniform:
+          e << YAML::Key << "uniform" << YAML::Value << YAML::Flow << YAML::BeginSeq << sim::FormatNumber(x.lo) << sim::FormatNumber(x.hi) << YAML::EndSeq;
+          break;
+        case K::kNormal:
+          e << YAML::Key << "normal" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mean" << YAML::Value << sim::FormatNumber(x.mean)
+            << YAML::Key << "sd" << YAML::Value << sim::FormatNumber(x.sd);
+          if (x.truncated && std::isfinite(x.min)) e << YAML::Key << "min" << YAML::Value << sim::FormatNumber(x.min);
+          if (x.truncated && std::isfinite(x.max)) e << YAML::Key << "max" << YAML::Value << sim::FormatNumber(x.max);
+          e << YAML::EndMap;
+          break;
+        case K::kChoice:
+          e << YAML::Key << "choice" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+          for (const auto& v : x.values) e << v;
+          e << YAML::EndSeq << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+          for (const double v : x.weights) e << sim::FormatNumber(v);
+          e << YAML::EndSeq;
+          break;
+      }
+      e << YAML::EndMap;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace b720::campaign

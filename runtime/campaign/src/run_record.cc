@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: MIT
+#include "b720/campaign/run_record.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "b720/autopilot/mode_logic.h"
+#include "b720/run/runner.h"
+#include "b720/tables/autopilot/ils_constants.h"
+#include "b720/tables/ground/landing_constants.h"
+#include "b720/core/units.h"
+
+namespace b720::campaign {
+
+const char* CampaignOutcomeName(int outcome) noexcept {
+  return outcome == kScenarioRefused ? "scenario_refused" : landing::OutcomeName(static_cast<landing::Outcome>(outcome));
+}
+
+landing::Criteria CriteriaLimits() noexcept { return landing::Judge(landing::TouchdownMeasures{NAN, NAN, NAN, NAN, NAN, NAN, NAN}); }
+
+RunRecord RunOne(const Campaign& c, const RunBuilder& b, long run, const volatile int* stop) {
+  RunRecord r;
+  r.run = run;
+  r.draws = DrawRun(c, run);
+  r.metrics.fill(NAN);
+  r.criterion_value.fill(NAN);
+  sim::ScenarioError se;
+  const std::optional<sim::Scenario> sc = b.Build(r.draws, &se);
+  if (!sc) {
+    r.outcome = kScenarioRefused;
+    r.message = (se.key.empty() ? "" : se.key + ": ") + se.message;
+    return r;
+  }
+  // The largest beam deviations while the autopilot tracks each beam, at the output rate: the
+  // localizer from its capture to touchdown, the glide slope from its capture down to
+  // landing.yaml's monitor floor (or the flare, if that comes first).
+  // Linear deviations from the beams too (their angles shrink towards the antennas, feet do
+  // not), from landing.yaml's monitor top down: the lateral one from the localizer course (it
+  // crosses the threshold localizer_offset_ft right of the centreline and pivots on the antenna),
+  // the vertical one from the glide path the beam flies (its angle error included).
+  double max_loc = 0.0, max_gs = 0.0, max_lat_ft = 0.0, max_vert_ft = 0.0;
+  bool loc = false, gs = false, lat = false, vert = false;
+  const ils::Runway& rwy = sc->runway;
+  const double loc_x_ft = rwy.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt;
+  const double tan_gs = std::tan(units::DegToRad(tables::autopilot::kGlideslopeAngleDeg + rwy.glideslope_angle_error_deg));
+  namespace tg = tables::ground;
+  const auto sink = [&](double, const eom::StateVector&, const eom::Controls&, const eom::Outputs& y, const sim::RowExtras& e) {
+    const bool below_top = y.h_gear_ft <= tg::kApproachMonitorTopHeightFt;
+    if (e.roll_mode == static_cast<int>(autopilot::RollMode::kLocalizer)) {
+      loc = true;
+      max_loc = std::fmax(max_loc, std::fabs(e.ils.loc_dots));
+      if (below_top) {
+        lat = true;
+        const double course_ft = rwy.localizer_offset_ft * (loc_x_ft - e.ils.along_ft) / loc_x_ft;
+        max_lat_ft = std::fmax(max_lat_ft, std::fabs(e.ils.cross_ft - course_ft));
+      }
+    }
+    if (e.pitch_mode == static_cast<int>(autopilot::PitchMode::kGlideslope) && y.h_gear_ft >= tg::kGlideslopeMonitorFloorHeightFt) {
+      gs = true;
+      max_gs = std::fmax(max_gs, std::fabs(e.ils.gs_dots));
+      if (below_top) {
+        vert = true;
+        max_vert_ft = std::fmax(max_vert_ft, std::fabs(e.ils.height_ft - e.ils.range_to_gs_ft * tan_gs));
+      }
+    }
+  };
+  const sim::RunOutcome out = sim::Simulate(*sc, sink, stop);
+  r.outcome = static_cast<int>(out.outcome);
+  r.metrics[kMaxLocalizerDots] = loc ? max_loc : NAN;
+  r.metrics[kMaxGlideslopeDots] = gs ? max_gs : NAN;
+  r.metrics[kMaxLateralDeviation] = lat ? max_lat_ft : NAN;
+  r.metrics[kMaxVerticalDeviation] = vert ? max_vert_ft : NAN;
+  r.metrics[kEndTime] = out.t_end_s;
+  if (out.touchdown) {
+    const sim::Touchdown& t = *out.touchdown;
+    r.touchdown = true;
+    r.nose_gear_first = t.nose_gear_first;
+    r.metrics[kTouchdownTime] = t.t_s;
+    r.metrics[kDistance] = t.distance_past_threshold_ft;
+    r.metrics[kLateral] = t.lateral_offset_ft;
+    r.metrics[kSink] = t.sink_rate_fps;
+    r.metrics[kPitch] = t.pitch_deg;
+    r.metrics[kBank] = t.bank_deg;
+    r.metrics[kAirspeed] = t.airspeed_kt;
+    r.metrics[kEquivalentAirspeed] = t.ve_kt;
+    r.metrics[kCrab] = t.crab_deg;
+    r.metrics[kGroundSpeed] = t.ground_speed_kt;
+    r.metrics[kPeakLoadFactor] = t.peak_vertical_load_factor;
+  }
+  if (out.criteria) {
+    const landing::Criteria table = CriteriaLimits();
+    for (int k = 0; k < landing::kCriteria; ++k) {
+      const landing::Criterion& c = (*out.criteria)[k];
+      const double scale = !std::isnan(c.max) ? table[k].max / c.max : (!std::isnan(c.min) && c.min != 0.0 ? table[k].min / c.min : 1.0);
+      r.criterion_value[k] = c.value * scale;
+      r.criterion_pass[k] = c.pass;
+    }
+  }
+  if (out.crash) {
+    r.message = out.crash->what;
+  } else if (out.outcome == landing::Outcome::kCrashed && out.touchdown) {
+    // Judged a crash at the contact: say which limit, with the numbers.
+    const sim::Touchdown& t = *out.touchdown;
+    char why[200];
+    if (!t.on_runway) {
+      std::snprintf(why, sizeof why, "%s: %.0f ft past the threshold, %.1f ft off the centreline", out.message.c_str(), t.distance_past_threshold_ft,
+                    t.lateral_offset_ft);
+    } else {
+      std::snprintf(why, sizeof why, "%s: sink %.2f ft/s beyond the gear's %.0f ft/s (landing.yaml touchdown_sink_structural)", out.message.c_str(),
+                    t.sink_rate_fps, tables::ground::kTouchdownSinkStructuralFps);
+    }
+    r.message = why;
+  }
+  else if (out.outcome != landing::Outcome::kLanded && out.outcome != landing::Outcome::kLandedOutsideCriteria) r.message = out.message;
+  return r;
+}
+
+namespace {
+
+template <typename T>
+void Put(std::string* out, const T& v) {
+  char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));
+  out->append(b, sizeof(T));
+}
+template <typename T>
+bool Get(const std::string& in, std::size_t* pos, T* v) {
+  if (in.size() - *pos < sizeof(T)) return false;
+  std::memcpy(v, in.data() + *pos, sizeof(T));
+  *pos += sizeof(T);
+  return true;
+}
+void PutText(std::string* out, const std::string& s) {
+  Put(out, static_cast<std::uint64_t>(s.size()));
+  out->append(s);
+}
+bool GetText(const std::string& in, std::size_t* pos, std::string* s) {
+  std::uint64_t n = 0;
+  if (!Get(in, pos, &n) || in.size() - *pos < n) return false;
+  s->assign(in, *pos, n);
+  *pos += n;
+  return true;
+}
+
+}  // namespace
+
+// Ranks run the same binary on the same kind of machine (one build): native byte order.
+void AppendRecord(const RunRecord& r, std::string* out) {
+  Put(out, static_cast<std::int64_t>(r.run));
+  Put(out, r.draws.turbulence_seed);
+  for (const Draw& d : r.draws.values) {
+    PutText(out, d.text);
+    Put(out, d.number);
+    Put(out, static_cast<std::int32_t>(d.choice));
+  }
+  Put(out, static_cast<std::int32_t>(r.outcome));
+  Put(out, static_cast<std::uint8_t>((r.touchdown ? 1 : 0) | (r.nose_gear_first ? 2 : 0)));
+  for (const double m : r.metrics) Put(out, m);
+  for (const double v : r.criterion_value) Put(out, v);
+  for (const bool p : r.criterion_pass) Put(out, static_cast<std::uint8_t>(p));
+  PutText(out, r.message);
+}
+
+bool ReadRecord(const std::string& in, std::size_t* pos, std::size_t dispersions, RunRecord* r) {
+  std::int64_t run = 0;
+  if (!Get(in, pos, &run) || !Get(in, pos, &r->draws.turbulence_seed)) return false;
+  r->run = static_cast<long>(run);
+  r->draws.run = r->run;
+  r->draws.values.assign(dispersions, Draw{});
+  for (Draw& d : r->draws.values) {
+    std::int32_t choice = 0;
+    if (!GetText(in, pos, &d.text) || !Get(in, pos, &d.number) || !Get(in, pos, &choice)) return false;
+    d.choice = choice;
+  }
+  std::int32_t outcome = 0;
+  std::uint8_t flags = 0;
+  if (!Get(in, pos, &outcome) || !Get(in, pos, &flags)) return false;
+  r->outcome = outcome;
+  r->touchdown = flags & 1;
+  r->nose_gear_first = flags & 2;
+  for (double& m : r->metrics) {
+    if (!Get(in, pos, &m)) return false;
+  }
+  for (double& v : r->criterion_value) {
+    if (!Get(in, pos, &v)) return false;
+  }
+  for (std::size_t k = 0; k < r->criterion_pass.size(); ++k) {
+    std::uint8_t p = 0;
+    if (!Get(in, pos, &p)) return false;
+    r->criterion_pass[k] = p != 0;
+  }
+  return GetText(in, pos, &r->message);
+}
+
+}  // namespace b720::campaign

@@ -1,0 +1,409 @@
+// SPDX-License-Identifier: MIT
+#include "b720/cli/flight_commands.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "b720/aircraft/mass_properties.h"
+#include "b720/cli/exit_status.h"
+#include "b720/cli/terminal_text.h"
+#include "b720/state/state.h"
+#include "b720/run/envelope.h"
+#include "b720/output/json.h"
+#include "b720/analysis/linearize.h"
+#include "b720/analysis/margins.h"
+#include "b720/output/run_files.h"
+#include "b720/run/runner.h"
+#include "b720/scenario/scenario.h"
+#include "b720/analysis/trim.h"
+#include "b720/tables/aero/lift_constants.h"
+#include "b720/tables/aircraft/envelope_constants.h"
+#include "b720/tables/common/run_limits_constants.h"
+#include "b720/tables/common/scenario_limits_constants.h"
+#include "b720/core/units.h"
+
+namespace b720::cli {
+namespace {
+
+using namespace b720::sim;
+using namespace b720::eom;
+using units::RadToDeg;
+
+struct TrimArgs {
+  TrimRequest req;
+  std::string gear = "up";
+  std::string pitch = "stabilizer";
+  double mach = -1.0, keas = -1.0;
+  double weight_lbf = b720::tables::aircraft::kGrossWeightLbf, cg_mac = b720::tables::aircraft::kCgPosition;
+  double isa_deviation_degC = 0.0;
+  std::vector<int> failed_engines;
+  ModelOptions opt;
+  bool json = false;
+  bool allow_outside_data = false;
+};
+
+struct RunArgs {
+  std::string scenario, csv, summary, expect;
+  double max_output_mb = b720::tables::common::kCsvOutputMaxMb;
+};
+
+
+// An inclusive range check that names the range as the YAML gives it (CLI::Range prints its
+// ends with six decimals) and refuses NaN (which CLI::Range lets through).
+CLI::Validator InRange(double lo, double hi, const std::string& unit, const std::string& why) {
+  const std::string range = "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0.0;
+        // CLI11's own conversion, so "+60" or "6e1" are judged as they will be read.
+        if (!CLI::detail::lexical_cast(text, v)) return "";  // the conversion reports it
+        if (v >= lo && v <= hi) return "";
+        return "value " + text + " is outside " + range + " " + unit + ", " + why;
+      },
+      range);
+}
+
+void AddTrimOptions(CLI::App* c, TrimArgs* a) {
+  c->add_option("--altitude-ft", a->req.altitude_ft, "Altitude [ft]")->required();
+  auto* m = c->add_option("--mach", a->mach, "Mach number");
+  auto* k = c->add_option("--keas", a->keas, "Equivalent airspeed [kt]");
+  m->excludes(k);
+  // The flap settings the data cover (envelope.yaml); no other flap setting exists to trim at.
+  c->add_option("--flaps", a->req.flaps_deg, "Trailing-edge flaps [deg]")
+      ->default_val(0.0)
+      ->check(InRange(b720::tables::aircraft::kEnvelopeFlapMinDeg, b720::tables::aircraft::kEnvelopeFlapMaxDeg,
+                      "deg", "the flap settings the data cover (tables/aircraft/envelope.yaml)"));
+  c->add_option("--gear", a->gear, "up or down")->check(CLI::IsMember({"up", "down"}))->default_val("up");
+  c->add_option("--gamma-deg", a->req.gamma_deg, "Flight-path angle [deg]")->default_val(0.0);
+  c->add_option("--bank-deg", a->req.bank_deg, "Bank angle for a steady coordinated turn [deg]")->default_val(0.0);
+  c->add_option("--trim-with", a->pitch, "stabilizer (elevator held at 0) or elevator (stabilizer held)")
+      ->check(CLI::IsMember({"stabilizer", "elevator"}))->default_val("stabilizer");
+  c->add_option("--stabilizer-deg", a->req.fixed_stabilizer_deg, "Stabilizer when trimming with the elevator")->default_val(b720::tables::aero::kStabilizerReferenceDeg);
+  c->add_option("--weight-lbf", a->weight_lbf, "Gross weight [lbf] (tables/aircraft/mass.yaml envelope)")->default_val(a->weight_lbf);
+  c->add_option("--cg-mac", a->cg_mac, "Centre of gravity [fraction of MAC]")->default_val(a->cg_mac);
+  c->add_option("--isa-deviation-degC", a->isa_deviation_degC, "Temperature offset from the standard atmosphere [deg C]")
+      ->default_val(0.0)->check(CLI::Range(-b720::tables::common::kScenarioIsaDeviationMaxDegC, b720::tables::common::kScenarioIsaDeviationMaxDegC));
+  c->add_option("--failed-engine", a->failed_engines, "Engine failed (windmilling), 1..4; repeatable")->check(CLI::Range(1, 4));
+  c->add_flag("--json", a->json, "Print one JSON object");
+  c->add_flag("--allow-outside-data", a->allow_outside_data,
+              "Exit 0 even when the trimmed point lies outside the model's data (tables/aircraft/envelope.yaml)");
+}
+
+bool Finish(TrimArgs* a) {
+  // CLI11 reads "nan" and "inf" as numbers; no flight condition is made of them.
+  const std::pair<const char*, double> numbers[] = {
+      {"--altitude-ft", a->req.altitude_ft}, {"--mach", a->mach},         {"--keas", a->keas},
+      {"--flaps", a->req.flaps_deg},         {"--gamma-deg", a->req.gamma_deg}, {"--bank-deg", a->req.bank_deg},
+      {"--stabilizer-deg", a->req.fixed_stabilizer_deg}, {"--weight-lbf", a->weight_lbf}, {"--cg-mac", a->cg_mac},
+      {"--isa-deviation-degC", a->isa_deviation_degC}};
+  for (const auto& [name, v] : numbers) {
+    if (!std::isfinite(v)) {
+      std::cerr << "b720: error: " << name << " must be a finite number\n";
+      return false;
+    }
+  }
+  if ((a->mach > 0.0) == (a->keas > 0.0)) {
+    std::cerr << "b720: error: give exactly one of --mach or --keas (positive)\n";
+    return false;
+  }
+  a->req.mach = a->mach;
+  a->req.keas = a->keas > 0.0 ? a->keas : 0.0;
+  a->req.gear_down = a->gear == "down";
+  a->req.pitch_trim = a->pitch == "elevator" ? PitchTrim::kElevator : PitchTrim::kStabilizer;
+  if (const std::string why = aircraft::CheckLoading(a->weight_lbf, a->cg_mac); !why.empty()) {
+    std::cerr << "b720: error: " << why << "\n";
+    return false;
+  }
+  a->opt.mass = aircraft::MakeMassProperties(a->weight_lbf, a->cg_mac);
+  a->req.env.delta_t_degR = units::DegCToDegR(a->isa_deviation_degC);
+  for (int n : a->failed_engines) {
+    if (a->req.engine_failed[n - 1]) {
+      std::cerr << "b720: error: --failed-engine " << n << " is given twice\n";
+      return false;
+    }
+    a->req.engine_failed[n - 1] = true;
+  }
+  if (a->failed_engines.size() >= 4) {
+    std::cerr << "b720: error: at most three engines can fail\n";
+    return false;
+  }
+  return true;
+}
+
+void WriteTrimJson(JsonWriter& j, const TrimResult& r) {
+  j.Key("converged").Value(r.converged);
+  j.Key("message").Value(r.message);
+  j.Key("iterations").Value(r.iterations);
+  j.Key("residual").Value(r.residual);
+  j.Key("altitude_ft").Value(r.x[kAltitudeFt]);
+  j.Key("airspeed_fps").Value(r.x[kTrueAirspeedFps]);
+  j.Key("mach").Value(r.y.mach);
+  j.Key("ve_kt").Value(r.y.ve_kt);
+  j.Key("alpha_deg").Value(RadToDeg(r.x[kAlphaRad]));
+  j.Key("beta_deg").Value(RadToDeg(r.x[kBetaRad]));
+  j.Key("theta_deg").Value(RadToDeg(r.x[kThetaRad]));
+  j.Key("phi_deg").Value(RadToDeg(r.x[kPhiRad]));
+  j.Key("gamma_deg").Value(RadToDeg(r.y.gamma_rad));
+  j.Key("turn_rate_degps").Value(RadToDeg(r.turn_rate_radps));
+  j.Key("elevator_deg").Value(r.u.elevator_deg);
+  j.Key("stabilizer_deg").Value(r.x[kStabilizerDeg]);
+  j.Key("aileron_deg").Value(r.u.aileron_deg);
+  j.Key("rudder_deg").Value(r.u.rudder_deg);
+  j.Key("throttle").BeginArray();
+  for (double t : r.u.throttle) j.Value(t);
+  j.EndArray();
+  j.Key("thrust_lbf").BeginArray();
+  for (int i = 0; i < 4; ++i) j.Value(r.x[kThrust1Lbf + i]);
+  j.EndArray();
+  j.Key("c_l").Value(r.y.c_l);
+  j.Key("c_d").Value(r.y.c_d);
+  j.Key("n_z").Value(r.y.n_z);
+}
+
+// Where a converged trim lies outside the report's flight regime: tables/aircraft/envelope.yaml,
+// the limits a run's envelope monitor uses. The data are not valid there (the lift data, for
+// one, are extrapolated beyond their last alpha), so a trim found there is no answer to trust.
+std::vector<EnvelopeViolation> DataViolations(const TrimResult& r) {
+  return r.converged ? EnvelopeViolations(r.x, r.y) : std::vector<EnvelopeViolation>{};
+}
+
+// within_data is null when the trim did not converge: there is no trimmed point to judge.
+void WriteDataJson(JsonWriter& j, const TrimResult& r, const std::vector<EnvelopeViolation>& v) {
+  j.Key("within_data");
+  if (r.converged) j.Value(v.empty());
+  else j.Null();
+  j.Key("envelope_violations").BeginArray();
+  for (const auto& e : v) {
+    j.BeginObject().Key("variable").Value(e.variable).Key("value").Value(e.value).Key("min").Value(e.min);
+    j.Key("max").Value(e.max).Key("limit").Value(e.limit).EndObject();
+  }
+  j.EndArray();
+}
+
+std::string ViolationList(const std::vector<EnvelopeViolation>& v) {
+  std::string s;
+  char buf[160];
+  for (const auto& e : v) {
+    std::snprintf(buf, sizeof(buf), "%s%s = %.6g outside [%s, %s]", s.empty() ? "" : ", ", e.variable.c_str(), e.value,
+                  FormatNumber(e.min).c_str(), FormatNumber(e.max).c_str());
+    s += buf;
+  }
+  return s;
+}
+
+// Says on stderr that the trimmed point lies outside the data; returns the exit status that implies.
+int ReportOutsideData(const char* command, const std::vector<EnvelopeViolation>& v, bool allowed) {
+  if (v.empty()) return kExitSuccess;
+  std::cerr << "b720 " << command << ": " << (allowed ? "warning" : "error")
+            << ": the trimmed point lies outside the model's data (tables/aircraft/envelope.yaml): " << ViolationList(v)
+            << (allowed ? " (accepted: --allow-outside-data)" : "; --allow-outside-data accepts it") << "\n";
+  return allowed ? kExitSuccess : kExitExpectationFailed;
+}
+
+void PrintDataLine(const std::vector<EnvelopeViolation>& v) {
+  if (v.empty()) std::printf("  within the model's data (tables/aircraft/envelope.yaml): yes\n");
+  else std::printf("  within the model's data (tables/aircraft/envelope.yaml): NO: %s\n", ViolationList(v).c_str());
+}
+
+int RunTrim(TrimArgs& a) {
+  if (!Finish(&a)) return kExitUsage;
+  const TrimResult r = Trim(a.req, a.opt);
+  const auto outside = DataViolations(r);
+  if (a.json) {
+    JsonWriter j;
+    j.BeginObject();
+    WriteTrimJson(j, r);
+    WriteDataJson(j, r, outside);
+    j.EndObject();
+    std::cout << j.str() << "\n";
+  } else {
+    std::printf("trim %s at %.0f ft, %.1f KEAS (Mach %.3f), flaps %.0f, gear %s, gamma %.2f deg, bank %.1f deg\n",
+                r.converged ? "converged" : "FAILED", r.x[kAltitudeFt], r.y.ve_kt, r.y.mach, a.req.flaps_deg, a.gear.c_str(),
+                a.req.gamma_deg, a.req.bank_deg);
+    if (!r.converged) std::printf("  %s\n", r.message.c_str());
+    std::printf("  alpha %.4f deg  theta %.4f deg  beta %.4f deg\n", RadToDeg(r.x[kAlphaRad]), RadToDeg(r.x[kThetaRad]), RadToDeg(r.x[kBetaRad]));
+    std::printf("  stabilizer %.4f deg  elevator %.4f deg  aileron %.4f deg  rudder %.4f deg\n", r.x[kStabilizerDeg], r.u.elevator_deg,
+                r.u.aileron_deg, r.u.rudder_deg);
+    std::printf("  throttle %.4f  thrust %.1f / %.1f / %.1f / %.1f lbf  CL %.4f  CD %.5f  n_z %.4f  turn rate %.4f deg/s\n", r.throttle,
+                r.x[kThrust1Lbf], r.x[kThrust2Lbf], r.x[kThrust3Lbf], r.x[kThrust4Lbf], r.y.c_l, r.y.c_d, r.y.n_z, RadToDeg(r.turn_rate_radps));
+    std::printf("  weight %.0f lbf  cg %.3f MAC\n", a.opt.mass.weight_lbf, a.opt.mass.cg_mac);
+    std::printf("  residual (largest steady-state derivative) %.3g after %d Newton iterations\n", r.residual, r.iterations);
+    if (r.converged) PrintDataLine(outside);
+  }
+  std::fflush(stdout);  // the result first, then what stderr says about it
+  if (!r.converged) return kExitNoTrim;
+  return ReportOutsideData("trim", outside, a.allow_outside_data);
+}
+
+int RunLinearize(TrimArgs& a) {
+  if (!Finish(&a)) return kExitUsage;
+  const TrimResult r = Trim(a.req, a.opt);
+  if (!r.converged) {
+    std::cerr << "b720 linearize: error: trim failed: " << r.message << "\n";
+    return kExitNoTrim;
+  }
+  const auto outside = DataViolations(r);
+  const Linearization lin = Linearize(r.x, r.u, a.req.env, a.opt);
+  if (a.json) {
+    JsonWriter j;
+    j.BeginObject();
+    WriteDataJson(j, r, outside);
+    j.Key("trim").BeginObject();
+    WriteTrimJson(j, r);
+    j.EndObject();
+    j.Key("modes").BeginArray();
+    for (const auto& m : lin.modes) {
+      j.BeginObject().Key("name").Value(m.name).Key("wn_rad_s").Value(m.wn_radps).Key("zeta").Value(m.zeta);
+      j.Key("eigenvalue_re").Value(m.eigenvalue_re).Key("eigenvalue_im").Value(m.eigenvalue_im);
+      j.Key("t_half_s").Value(m.t_half_s).Key("t_double_s").Value(m.t_double_s).EndObject();
+    }
+    j.EndArray();
+    auto mat = [&](const char* name, const Eigen::MatrixXd& m) {
+      j.Key(name).BeginArray();
+      for (int i = 0; i < m.rows(); ++i) {
+        j.BeginArray();
+        for (int k = 0; k < m.cols(); ++k) j.Value(m(i, k));
+        j.EndArray();
+      }
+      j.EndArray();
+    };
+    mat("A", lin.a);
+    mat("B", lin.b);
+    mat("C", lin.c);
+    mat("D", lin.d);
+    auto names = [&](const char* key, const std::vector<std::string>& v) {
+      j.Key(key).BeginArray();
+      for (const auto& s : v) j.Value(s);
+      j.EndArray();
+    };
+    names("states", lin.states);
+    names("inputs", lin.inputs);
+    names("outputs", lin.outputs);
+    j.EndObject();
+    std::cout << j.str() << "\n";
+    std::fflush(stdout);
+    return ReportOutsideData("linearize", outside, a.allow_outside_data);
+  }
+  std::printf("linearized at %.0f ft, %.1f KEAS, flaps %.0f, gear %s (alpha %.3f deg)\n", r.x[kAltitudeFt], r.y.ve_kt, a.req.flaps_deg,
+              a.gear.c_str(), RadToDeg(r.x[kAlphaRad]));
+  PrintDataLine(outside);
+  std::printf("  %-26s %12s %12s %10s %8s %10s\n", "mode", "re [1/s]", "im [rad/s]", "wn [rad/s]", "zeta", "t1/2 [s]");
+  for (const auto& m : lin.modes) {
+    const double t = std::isnan(m.t_half_s) ? -m.t_double_s : m.t_half_s;
+    std::printf("  %-26s %12.5f %12.5f %10.4f %8.4f %10.2f%s\n", m.name.c_str(), m.eigenvalue_re, m.eigenvalue_im, m.wn_radps, m.zeta,
+                std::fabs(t), std::isnan(m.t_half_s) ? " (doubles)" : "");
+  }
+  std::fflush(stdout);  // the result first, then what stderr says about it
+  return ReportOutsideData("linearize", outside, a.allow_outside_data);
+}
+
+int RunMargins(TrimArgs& a) {
+  if (!Finish(&a)) return kExitUsage;
+  const TrimResult r = Trim(a.req, a.opt);
+  if (!r.converged) {
+    std::cerr << "b720 margins: error: trim failed: " << r.message << "\n";
+    return kExitNoTrim;
+  }
+  const auto outside = DataViolations(r);
+  const Linearization lin = Linearize(r.x, r.u, a.req.env, a.opt);
+  const auto ms = AutopilotMargins(lin);
+  if (a.json) {
+    JsonWriter j;
+    j.BeginObject();
+    WriteDataJson(j, r, outside);
+    j.Key("loops").BeginArray();
+    for (const auto& m : ms) {
+      j.BeginObject().Key("loop").Value(m.loop).Key("gain_margin_db").Value(m.gain_margin_db);
+      j.Key("phase_crossover_rad_s").Value(m.phase_crossover_radps).Key("phase_margin_deg").Value(m.phase_margin_deg);
+      j.Key("gain_crossover_rad_s").Value(m.gain_crossover_radps).Key("min_closed_loop_zeta").Value(m.min_closed_loop_zeta);
+      j.Key("max_closed_loop_re").Value(m.max_closed_loop_re).Key("gain_reduction_margin_db").Value(m.gain_reduction_margin_db).EndObject();
+    }
+    j.EndArray().EndObject();
+    std::cout << j.str() << "\n";
+    std::fflush(stdout);
+    return ReportOutsideData("margins", outside, a.allow_outside_data);
+  }
+  std::printf("autopilot loop margins at %.0f ft, %.1f KEAS, flaps %.0f, gear %s (linear plant, servo lag, linkage gearing)\n",
+              r.x[kAltitudeFt], r.y.ve_kt, a.req.flaps_deg, a.gear.c_str());
+  PrintDataLine(outside);
+  std::printf("  %-34s %8s %11s %9s %10s %9s %10s %12s\n", "loop", "GM [dB]", "w180 [r/s]", "PM [deg]", "wc [r/s]", "min zeta",
+              "max re", "GM down [dB]");
+  for (const auto& m : ms) {
+    std::printf("  %-34s %8.1f %11.3f %9.1f %10.3f %9.3f %10.4f %12.1f\n", m.loop.c_str(), m.gain_margin_db, m.phase_crossover_radps,
+                m.phase_margin_deg, m.gain_crossover_radps, m.min_closed_loop_zeta, m.max_closed_loop_re, m.gain_reduction_margin_db);
+  }
+  std::fflush(stdout);  // the result first, then what stderr says about it
+  return ReportOutsideData("margins", outside, a.allow_outside_data);
+}
+
+int RunScenario(const RunArgs& a) {
+  // Paths and scenario strings (a name, an unknown key) reach the terminal in the messages and
+  // the report: their control characters are escaped on the way.
+  TerminalSafeBuf safe_err_buf(std::cerr.rdbuf());
+  std::ostream safe_err(&safe_err_buf);
+  ScenarioError err;
+  const auto sc = LoadScenario(a.scenario, &err);
+  if (!sc) {
+    safe_err << err.Format() << "\n";
+    return kExitUsage;
+  }
+  InstallStopSignals();
+  RunOptions ro;
+  ro.csv_path = a.csv;
+  ro.summary_path = a.summary;
+  ro.max_output_mb = a.max_output_mb;
+  if (!a.expect.empty()) ro.expect = OutcomeFromName(a.expect);  // the option's check has vetted the name
+  const RunResult res = RunScenarioToFiles(*sc, ro, safe_err);
+  safe_err.flush();
+  std::cout << EscapeForTerminal(res.report, /*keep_newlines=*/true);
+  return res.exit_code;
+}
+
+}  // namespace
+
+struct FlightArgs {
+  TrimArgs trim, lin, margins;
+  RunArgs run;
+};
+
+FlightCommands AddFlightCommands(CLI::App& app) {
+  FlightCommands c;
+  c.args = std::make_shared<FlightArgs>();
+  TrimArgs& g_trim = c.args->trim;
+  TrimArgs& g_lin = c.args->lin;
+  RunArgs& g_run = c.args->run;
+  c.trim = app.add_subcommand("trim", "Trim for steady wings-level or turning flight");
+  AddTrimOptions(c.trim, &g_trim);
+  c.linearize = app.add_subcommand("linearize", "Trim, then linearise: A, B, C, D, eigenvalues and named modes");
+  AddTrimOptions(c.linearize, &g_lin);
+  c.margins = app.add_subcommand("margins", "Trim, linearise, and report the autopilot loops' gain and phase margins");
+  AddTrimOptions(c.margins, &c.args->margins);
+  c.run = app.add_subcommand("run", "Fly a scenario YAML; write a CSV trajectory and a JSON summary");
+  c.run->add_option("scenario", g_run.scenario, "Scenario YAML")->required()->check(CLI::ExistingFile);
+  c.run->add_option("-o,--output", g_run.csv, "CSV output (written as the run goes)");
+  c.run->add_option("--summary", g_run.summary, "JSON summary output");
+  c.run->add_option("--max-output-mb", g_run.max_output_mb,
+                    "Largest CSV the run may write, estimated before it starts [MB, 10^6 bytes] (default: tables/common/run_limits.yaml)")
+      ->default_val(g_run.max_output_mb)
+      ->check(InRange(0.0, 1e9, "MB", "the CSV size limit"));
+  {
+    std::vector<std::string> names(std::begin(kOutcomeNames), std::end(kOutcomeNames));
+    c.run->add_option("--expect", g_run.expect, "Exit 4 unless the run's outcome is this one")->check(CLI::IsMember(names));
+  }
+  return c;
+}
+
+int RunFlightCommand(const FlightCommands& c) {
+  if (c.trim->parsed()) return RunTrim(c.args->trim);
+  if (c.linearize->parsed()) return RunLinearize(c.args->lin);
+  if (c.run->parsed()) return RunScenario(c.args->run);
+  if (c.margins->parsed()) return RunMargins(c.args->margins);
+  return -1;
+}
+
+}  // namespace b720::cli

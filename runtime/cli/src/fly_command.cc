@@ -1,0 +1,296 @@
+// SPDX-License-Identifier: MIT
+#include "b720/cli/fly_command.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "b720/cli/exit_status.h"
+#include "b720/cli/host_port.h"
+#include "b720/cli/terminal_text.h"
+#include "b720/output/output_file.h"
+#include "b720/panel/panel_server.h"
+#include "b720/realtime/session.h"
+#include "b720/output/csv_row.h"
+#include "b720/output/json.h"
+#include "b720/output/run_files.h"
+#include "b720/run/runner.h"
+#include "b720/tables/common/realtime_constants.h"
+#include "b720/core/units.h"
+
+namespace b720::cli {
+
+struct FlyArgs {
+  std::string scenario, csv, summary, fdm_out, bind = "127.0.0.1", panel_bind = "127.0.0.1", site, vertical = "height";
+  double time_scale = 1.0, fdm_rate_hz = tables::common::kFdmRateDefaultHz;
+  int ctrls_in = 0, controls_in = 0, panel = -1;
+  bool hold = true;
+};
+
+namespace {
+
+volatile std::sig_atomic_t g_fly_stop = 0;
+extern "C" void OnFlySignal(int) { g_fly_stop = 1; }
+
+/// LAT,LON,ELEVATION_FT,TRUE_HEADING_DEG: a runway threshold the user surveyed.
+bool ParseSite(const std::string& s, realtime::RunwaySite* site, std::string* why) {
+  double v[4];
+  std::size_t at = 0;
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t end = k < 3 ? s.find(',', at) : s.size();
+    if (end == std::string::npos) {
+      *why = "--site is LAT_DEG,LON_DEG,ELEVATION_FT,TRUE_HEADING_DEG";
+      return false;
+    }
+    const auto r = std::from_chars(s.data() + at, s.data() + end, v[k]);
+    if (r.ec != std::errc() || r.ptr != s.data() + end || !std::isfinite(v[k])) {
+      *why = "--site: '" + s.substr(at, end - at) + "' is not a number";
+      return false;
+    }
+    at = end + 1;
+  }
+  if (std::fabs(v[0]) > 90.0 || std::fabs(v[1]) > 180.0 || v[3] < 0.0 || v[3] >= 360.0 || v[2] < -1500.0 || v[2] > 15000.0) {
+    *why = "--site: latitude within +-90, longitude within +-180, elevation -1,500 .. 15,000 ft, heading 0 .. 360 deg";
+    return false;
+  }
+  site->latitude_deg = v[0];
+  site->longitude_deg = v[1];
+  site->elevation_ft = v[2];
+  site->true_heading_deg = v[3];
+  return true;
+}
+
+/// The scenario moved to a reposition point: trimmed there on the extended centreline with the
+/// autopilot on LOCALIZER, ALT HOLD and GS AUTO, the scenario's loading, weather and runway kept,
+/// its events replaced (they were written for its own start).
+std::optional<sim::Scenario> Repositioned(const std::string& text, const std::string& path, const sim::Scenario& original,
+                                          const panel::RepositionPoint& p, std::string* why) {
+  YAML::Node root = YAML::Load(text);
+  const ils::Runway& r = original.runway;
+  const double hdg = units::DegToRad(r.heading_deg);
+  YAML::Node trim;
+  trim["altitude_ft"] = sim::FormatNumber(r.elevation_ft + p.height_ft);
+  trim["keas"] = sim::FormatNumber(p.keas);
+  trim["flaps_deg"] = sim::FormatNumber(p.flaps_deg);
+  trim["gear"] = "down";
+  trim["heading_deg"] = sim::FormatNumber(r.heading_deg);
+  trim["weight_lbf"] = sim::FormatNumber(original.options.mass.weight_lbf);
+  trim["cg_mac"] = sim::FormatNumber(original.options.mass.cg_mac);
+  YAML::Node ini;
+  ini["trim"] = trim;
+  ini["north_ft"] = sim::FormatNumber(r.threshold_north_ft - p.range_ft * std::cos(hdg));
+  ini["east_ft"] = sim::FormatNumber(r.threshold_east_ft - p.range_ft * std::sin(hdg));
+  root["initial"] = ini;
+  YAML::Node ev = YAML::Load("[{when: {t_s: 0}, do: [{engage: [pitch, roll, yaw]}, {select: localizer}, {select: alt_hold}, {select: gs_auto}]}]");
+  root["events"] = ev;
+  YAML::Node pilot = root["pilot"] ? root["pilot"] : YAML::Node(YAML::NodeType::Map);
+  pilot["speed_hold_keas"] = sim::FormatNumber(p.keas);
+  root["pilot"] = pilot;
+  root["simulation"]["controls"] = "cockpit";
+  root.remove("inputs");
+  // Plain scalars, as typed in a file (numbers set from code carry no tag).
+  std::function<void(YAML::Node)> plain = [&](YAML::Node n) {
+    if (n.IsScalar()) n.SetTag("?");
+    else if (n.IsMap())
+      for (auto kv : n) plain(kv.second);
+    else if (n.IsSequence())
+      for (auto x : n) plain(x);
+  };
+  plain(root);
+  sim::ScenarioError err;
+  auto sc = sim::LoadScenarioNode(root, path, &err);
+  if (!sc) *why = "reposition " + p.name + ": " + err.Format();
+  return sc;
+}
+
+std::string RealtimeJson(const realtime::PacingStats& s, double time_scale) {
+  sim::JsonWriter w;
+  w.BeginObject().Key("frames").Value(s.frames).Key("overruns").Value(s.overruns).Key("slips").Value(s.slips);
+  w.Key("slipped_s").Value(s.slipped_s).Key("max_late_ms").Value(s.max_late_ms).Key("frame_p50_ms").Value(s.frame_p50_ms);
+  w.Key("frame_p99_ms").Value(s.frame_p99_ms).Key("compute_p50_ms").Value(s.compute_p50_ms).Key("compute_p99_ms").Value(s.compute_p99_ms);
+  w.Key("sim_minus_wall_s").Value(s.sim_minus_wall_s).Key("time_scale").Value(time_scale).EndObject();
+  return w.str();
+}
+
+}  // namespace
+
+FlyCommand AddFlyCommand(CLI::App& app) {
+  FlyCommand cmd;
+  cmd.args = std::make_shared<FlyArgs>();
+  FlyArgs& a = *cmd.args;
+  CLI::App* c = app.add_subcommand("fly", "Fly a scenario in real time: FlightGear visuals, controls in, the browser panel (docs/flightgear.md, docs/panel-protocol.md)");
+  c->add_option("scenario", a.scenario, "Scenario YAML")->required()->check(CLI::ExistingFile);
+  c->add_option("--time-scale", a.time_scale, "Simulated seconds per wall second (default 1)")->check(CLI::Range(tables::common::kTimeScaleMin, tables::common::kTimeScaleMax));
+  c->add_option("--fdm-out", a.fdm_out, "Send FlightGear's native FDM packet (v24) to HOST:PORT over UDP");
+  c->add_option("--fdm-rate-hz", a.fdm_rate_hz, "FDM packets per second (default: tables/common/realtime.yaml)")->check(CLI::Range(1.0, tables::common::kFdmRateMaxHz));
+  c->add_option("--ctrls-in", a.ctrls_in, "Take FlightGear's native controls packet (v27) on this UDP port")->check(CLI::Range(1, 65535));
+  c->add_option("--controls-in", a.controls_in, "Take JSON controls (docs/panel-protocol.md) on this UDP port")->check(CLI::Range(1, 65535));
+  c->add_option("--bind", a.bind, "Address the control ports listen on (default 127.0.0.1)");
+  c->add_option("--panel", a.panel, "Serve the instrument panel on this port (0: any free port)")->check(CLI::Range(0, 65535));
+  c->add_option("--panel-bind", a.panel_bind, "Address the panel listens on (default 127.0.0.1)");
+  c->add_option("--site", a.site, "Runway threshold for FlightGear: LAT_DEG,LON_DEG,ELEVATION_FT,TRUE_HEADING_DEG (default KACY 13)");
+  c->add_option("--vertical", a.vertical, "FDM heights: height (above the runway, default) or tangent (the tangent plane)")
+      ->check(CLI::IsMember({"height", "tangent"}));
+  c->add_option("-o,--output", a.csv, "Record: the CSV of the whole session (every segment, time running on)");
+  c->add_option("--summary", a.summary, "JSON summary of the last segment, with its realtime figures");
+  c->add_flag("!--no-hold", a.hold, "With a panel, end when the run ends (default: hold the last state for a reset or reposition)");
+  cmd.app = c;
+  return cmd;
+}
+
+int RunFly(const FlyArgs& a) {
+  TerminalSafeBuf safe_err_buf(std::cerr.rdbuf());
+  std::ostream err(&safe_err_buf);
+  std::string text;
+  {
+    std::ifstream f(a.scenario, std::ios::binary);
+    std::ostringstream ss;
+    ss << f.rdbuf();
+    text = ss.str();
+  }
+  sim::ScenarioError se;
+  const std::optional<sim::Scenario> original = sim::LoadScenario(a.scenario, &se);
+  if (!original) {
+    err << se.Format() << "\n";
+    return kExitUsage;
+  }
+  if (!original->cockpit && (a.panel >= 0 || a.ctrls_in != 0 || a.controls_in != 0)) {
+    err << "b720 fly: note: " << a.scenario << " flies simulation.controls: direct: the column, wheel and pedals of the panel or a controls "
+        << "port move no surface (give controls: cockpit to fly it by hand)\n";
+  }
+  realtime::SessionOptions so;
+  so.time_scale = a.time_scale;
+  so.max_catchup_steps = static_cast<int>(tables::common::kMaxCatchupSteps);
+  so.fdm_rate_hz = a.fdm_rate_hz;
+  so.ctrls_in_port = static_cast<std::uint16_t>(a.ctrls_in);
+  so.controls_in_port = static_cast<std::uint16_t>(a.controls_in);
+  so.bind_address = a.bind;
+  so.stale_timeout_s = tables::common::kStaleInputTimeoutS;
+  so.panel_rate_hz = tables::common::kPanelRateHz;
+  so.site = realtime::KacyRunway13();
+  so.vertical = a.vertical == "tangent" ? realtime::VerticalReference::kTangentPlane : realtime::VerticalReference::kHeightAboveRunway;
+  so.stop = reinterpret_cast<const volatile int*>(&g_fly_stop);
+  std::string why;
+  if (!a.site.empty() && !ParseSite(a.site, &so.site, &why)) {
+    err << "b720 fly: error: " << why << "\n";
+    return kExitUsage;
+  }
+  if (!a.fdm_out.empty() && !SplitHostPort(a.fdm_out, &so.fdm_host, &so.fdm_port)) {
+    err << "b720 fly: error: --fdm-out " << a.fdm_out << ": give HOST:PORT (port 1 .. 65535)\n";
+    return kExitUsage;
+  }
+  if (const std::string w = output::CheckTargets({a.scenario}, {{"-o", a.csv}, {"--summary", a.summary}}); !w.empty()) {
+    err << "b720 fly: error: " << w << "\n";
+    return kExitUsage;
+  }
+  std::unique_ptr<realtime::Session> session = realtime::Session::Open(so, &why);
+  if (!session) {
+    err << "b720 fly: error: " << why << "\n";
+    return kExitUsage;
+  }
+  std::unique_ptr<panel::PanelServer> server;
+  if (a.panel >= 0) {
+    server = panel::PanelServer::Start(session.get(), a.panel_bind, a.panel, &why);
+    if (!server) {
+      err << "b720 fly: error: " << why << "\n";
+      return kExitUsage;
+    }
+    // The address first, on its own line, so that a script can read it.
+    std::cout << "panel: http://" << a.panel_bind << ":" << server->port() << "/" << std::endl;
+  }
+  std::optional<output::OutputFile> csv;
+  if (!a.csv.empty()) {
+    std::optional<output::OutputFile> f = output::OutputFile::Open(a.csv, &why);
+    if (f) csv.emplace(std::move(*f));
+    if (!csv) {
+      err << "b720 fly: error: -o " << a.csv << ": " << why << "\n";
+      return kExitUsage;
+    }
+  }
+  {
+    struct sigaction sa {};
+    sa.sa_handler = OnFlySignal;
+    sigemptyset(&sa.sa_mask);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaction(sig, &sa, nullptr);
+    signal(SIGPIPE, SIG_IGN);  // a browser closing its stream is not the end of the session
+  }
+  // The record: every segment's rows, its time running on from the segment before.
+  std::string row = sim::CsvHeader();
+  bool write_ok = !csv || csv->Write(row.data(), row.size());
+  sim::CsvRowFormatter fmt;
+  double t_offset = 0.0;
+  const auto sink = [&](double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const sim::RowExtras& e) {
+    if (!csv || !write_ok) return;
+    row.clear();
+    fmt.Append(&row, t_offset + t, x, u, y, e);
+    write_ok = csv->Write(row.data(), row.size());
+  };
+  sim::Scenario sc = *original;
+  sim::RunOutcome out;
+  int segments = 0;
+  for (;;) {
+    session->BeginSegment(sc);
+    ++segments;
+    out = sim::Simulate(sc, sink, reinterpret_cast<const volatile int*>(&g_fly_stop), session.get());
+    realtime::Session::Next next = session->next();
+    if (next == realtime::Session::Next::kEnd && g_fly_stop == 0 && server && a.hold && out.status != sim::RunStatus::kInterrupted) {
+      // The run ended by itself (touchdown, a crash): the panel shows it until the instructor
+      // resets or repositions, or Ctrl-C.
+      session->Hold(sim::OutcomeName(out.outcome));
+      next = session->next();
+    }
+    if (g_fly_stop != 0 || next == realtime::Session::Next::kEnd) break;
+    t_offset += out.t_end_s;
+    if (next == realtime::Session::Next::kReset) {
+      sc = *original;
+      continue;
+    }
+    const std::string point = session->reposition_point();
+    for (const auto& p : panel::RepositionPoints()) {
+      if (p.name != point) continue;
+      std::optional<sim::Scenario> moved = Repositioned(text, original->path, *original, p, &why);
+      if (moved) sc = std::move(*moved);
+      else err << "b720 fly: " << why << "\n";
+    }
+  }
+  session->Quit();
+  server.reset();  // stops serving before the session goes
+  const realtime::PacingStats ps = session->Pacing();
+  std::string output_error;
+  if (csv) {
+    std::string cerr_why;
+    if (!write_ok) output_error = "-o " + a.csv + ": " + std::strerror(csv->error());
+    else if (!csv->Commit(&cerr_why)) output_error = "-o " + a.csv + ": " + cerr_why;
+  }
+  if (!a.summary.empty()) {
+    std::string j = sim::SummaryJson(sc, out, output_error);
+    const auto close = j.rfind('}');
+    j = j.substr(0, close) + ",\"segments\":" + std::to_string(segments) + ",\"realtime\":" + RealtimeJson(ps, session->time_scale()) + "}\n";
+    std::optional<output::OutputFile> f = output::OutputFile::Open(a.summary, &why);
+    if (!f || !f->Write(j.data(), j.size()) || !f->Commit(&why)) {
+      err << "b720 fly: error: --summary " << a.summary << ": " << why << "\n";
+      return kExitUsage;
+    }
+  }
+  char line[300];
+  std::snprintf(line, sizeof line,
+                "%s: %s at t = %.2f s; %ld frames, %ld overruns, %ld slips, max late %.2f ms, frame p50 %.2f / p99 %.2f ms, compute p99 %.3f ms\n",
+                sc.name.c_str(), sim::OutcomeName(out.outcome), out.t_end_s, ps.frames, ps.overruns, ps.slips, ps.max_late_ms, ps.frame_p50_ms,
+                ps.frame_p99_ms, ps.compute_p99_ms);
+  std::cout << EscapeForTerminal(line, true);
+  if (!output_error.empty()) {
+    err << "b720 fly: error: " << output_error << "\n";
+    return kExitUsage;
+  }
+  return g_fly_stop != 0 ? kExitInterrupted : kExitSuccess;
+}
+
+}  // namespace b720::cli

@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: MIT
+# Landing-gear reactions and airframe strikes.
+b720_floor(ground
+  SOURCES src/airframe.cc src/gear.cc
+  DEPENDS b720_core b720_tables)

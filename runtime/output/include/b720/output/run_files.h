@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// A scenario run to its files (b720 run): the CSV written as the run goes, the JSON summary at the
+// end (or at the failure point), the end-of-run report and the exit status. The loop itself is
+// run/runner.h's; this is what it writes.
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "b720/run/runner.h"
+#include "b720/scenario/scenario.h"
+#include "b720/tables/common/run_limits_constants.h"
+
+namespace b720::sim {
+
+/// Installs handlers for SIGINT (unless ignored), SIGTERM, SIGHUP, SIGQUIT, SIGUSR1/2, SIGALRM and
+/// SIGPIPE that set the flag RunScenarioToFiles watches.
+void InstallStopSignals();
+
+struct RunOptions {
+  std::string csv_path;      ///< empty: no CSV
+  std::string summary_path;  ///< empty: no summary file
+  std::optional<Outcome> expect;  ///< --expect: exit 4 unless the outcome is this
+  /// --max-output-mb: a CSV estimated larger than this [MB, 10^6 bytes] is refused before the run.
+  double max_output_mb = tables::common::kCsvOutputMaxMb;
+};
+
+struct RunResult {
+  int exit_code = 0;
+  std::string report;  ///< human-readable end-of-run report
+  RunOutcome outcome;
+};
+
+RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ostream& err);
+
+/// The summary JSON text (end state, envelope events, touchdown); `output_error` says which
+/// output could not be written (empty: none).
+std::string SummaryJson(const Scenario& sc, const RunOutcome& out, const std::string& output_error = "");
+
+}  // namespace b720::sim

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: MIT
+#include "b720/panel/panel_server.h"
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "b720/panel/panel_assets.h"
+#include "b720/output/json.h"
+#include "b720/tables/common/realtime_constants.h"
+#include "b720/tables/common/scenario_limits_constants.h"
+
+namespace b720::panel {
+namespace {
+
+namespace tr = tables::common;
+
+void Reply(httplib::Response& res, const realtime::CommandResult& r) {
+  sim::JsonWriter w;
+  w.BeginObject().Key("ok").Value(r.ok);
+  if (!r.why.empty()) w.Key("why").Value(r.why);
+  w.EndObject();
+  res.status = r.ok ? 200 : 409;  // 409: the simulation refused it (the why says so)
+  res.set_content(w.str(), "application/json");
+}
+
+void BadRequest(httplib::Response& res, const std::string& why) {
+  sim::JsonWriter w;
+  w.BeginObject().Key("ok").Value(false).Key("why").Value(why).EndObject();
+  res.status = 400;
+  res.set_content(w.str(), "application/json");
+}
+
+/// A text field, or "" when it is absent or not text (j.value() throws on a number: a 500).
+std::string Word(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+/// The body as a JSON object, or a 400 naming what is wrong.
+bool Body(const httplib::Request& req, httplib::Response& res, nlohmann::json* j) {
+  *j = nlohmann::json::parse(req.body, nullptr, false);
+  if (j->is_discarded() || !j->is_object()) {
+    BadRequest(res, "the body must be a JSON object");
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+const std::vector<RepositionPoint>& RepositionPoints() {
+  static const std::vector<RepositionPoint> kPoints = {
+      {"final_10nmi", "10 nmi final at 3,000 ft, 160 KEAS, flaps 30, gear down; LOCALIZER, ALT HOLD and GS AUTO", tr::kRepositionFinal10RangeFt,
+       tr::kRepositionFinal10HeightFt, tr::kRepositionFinal10SpeedKt, tr::kRepositionFinal10FlapsDeg},
+      {"final_5nmi", "5.5 nmi final at 1,500 ft, 150 KEAS, flaps 30, gear down; LOCALIZER, ALT HOLD and GS AUTO", tr::kRepositionFinal5RangeFt,
+       tr::kRepositionFinal5HeightFt, tr::kRepositionFinal5SpeedKt, tr::kRepositionFinal5FlapsDeg},
+  };
+  return kPoints;
+}
+
+// cpp-httplib holds a pool thread for each open connection: every SSE stream, and each kept-alive
+// POST connection of a browser (Chromium keeps up to five a tab). Its default pool of 8 was
+// exhausted by 8 streams (eight tabs, or eight curl -N): every request after them, commands
+// included, waited forever. A larger pool, and streams capped below it, keep commands served.
+constexpr auto kPoolThreads = static_cast<std::size_t>(tables::common::kPanelThreads);
+constexpr auto kMaxStreams = static_cast<int>(tables::common::kPanelStreamsMax);
+
+struct PanelServer::Impl {
+  std::atomic<int> streams{0};
+  realtime::Session* session = nullptr;
+  httplib::Server server;
+  std::thread thread;
+  int port = 0;
+};
+
+PanelServer::PanelServer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+PanelServer::~PanelServer() {
+  impl_->server.stop();
+  if (impl_->thread.joinable()) impl_->thread.join();
+}
+
+int PanelServer::port() const { return impl_->port; }
+
+std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, const std::string& address, int port, std::string* err) {
+  auto impl = std::make_unique<Impl>();
+  impl->session = session;
+  httplib::Server& s = impl->server;
+  realtime::Session* ss = session;
+  s.set_payload_max_length(static_cast<std::size_t>(tables::common::kPanelPayloadMaxBytes));  // a command is a line of JSON
+  Impl* self = impl.get();
+  s.new_task_queue = [] { return new httplib::ThreadPool(kPoolThreads); };
+  s.set_keep_alive_timeout(static_cast<time_t>(tables::common::kPanelKeepAliveS));  // an idle browser connection gives its thread back soon
+  // Only this machine's pages: a POST must be JSON (a cross-origin page can send text/plain
+  // without asking; JSON needs a preflight, which is never answered), and the Host header must
+  // name the address served (a DNS-rebinding page names its own).
+  const std::string bound = address;
+  s.set_pre_routing_handler([bound](const httplib::Request& req, httplib::Response& res) {
+    const std::string host = req.get_header_value("Host");
+    const std::string name = host.substr(0, host.rfind(':'));
+    const bool local = name == bound || name == "localhost" || name == "127.0.0.1" || name == "[::1]" || bound == "0.0.0.0";
+    if (!host.empty() && !local) {
+      BadRequest(res, "Host '" + host + "' is not this panel's address");
+      res.status = 403;
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (req.method == "POST" && req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
+      BadRequest(res, "a command is JSON: Content-Type: application/json");
+      res.status = 415;
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second b720 fly (or
+  // replay) on the same port binds too and the kernel shares the connections between the two.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<void*>(&yes), sizeof(yes));
+  });
+  for (const Asset& a : PanelAssets()) {
+    const std::string path = std::string(a.name) == "index.html" ? "/" : std::string("/") + a.name;
+    s.Get(path, [a](const httplib::Request&, httplib::Response& res) {
+      res.set_content(reinterpret_cast<const char*>(a.data), a.size, a.mime);
+      res.set_header("Cache-Control", "no-store");
+    });
+  }
+  s.Get("/api/state", [ss](const httplib::Request&, httplib::Response& res) {
+    std::string st = ss->State(nullptr);
+    res.set_content(st.empty() ? "{}" : st, "application/json");
+  });
+  s.Get("/api/limits", [ss](const httplib::Request&, httplib::Response& res) { res.set_content(ss->LimitsJson(), "application/json"); });
+  s.Get("/api/reposition", [](const httplib::Request&, httplib::Response& res) {
+    sim::JsonWriter w;
+    w.BeginObject().Key("points").BeginArray();
+    for (const auto& p : RepositionPoints()) w.BeginObject().Key("name").Value(p.name).Key("description").Value(p.description).EndObject();
+    w.EndArray().EndObject();
+    res.set_content(w.str(), "application/json");
+  });
+  // The state stream: one event per published state (tables/common/realtime.yaml panel_rate).
+  s.Get("/events", [ss, self](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Cache-Control", "no-store");
+    if (self->streams.fetch_add(1) >= kMaxStreams) {
+      self->streams.fetch_sub(1);
+      res.status = 503;
+      res.set_content("too many state streams open (" + std::to_string(kMaxStreams) + "): close a panel tab\n", "text/plain");
+      return;
+    }
+    auto version = std::make_shared<std::uint64_t>(0);
+    res.set_chunked_content_provider("text/event-stream", [ss, version](std::size_t, httplib::DataSink& sink) {
+      if (!ss->WaitForState(*version, std::chrono::milliseconds(1000))) {
+        // No new state within a second (frozen, or ended): a comment keeps the stream open and
+        // finds a closed browser tab.
+        std::uint64_t v = 0;
+        ss->State(&v);
+        if (v == *version) return sink.write(": idle\n\n", 8);
+      }
+      const std::string st = ss->State(version.get());
+      const std::string msg = "event: state\ndata: " + st + "\n\n";
+      return sink.write(msg.data(), msg.size());
+    }, [self](bool) { self->streams.fetch_sub(1); });  // called once, when the response goes
+  });
+  s.Post("/api/controls", [ss](const httplib::Request& req, httplib::Response& res) {
+    std::string why;
+    const auto c = realtime::ParseControlInput(req.body, &why);
+    if (!c) return BadRequest(res, why);
+    Reply(res, ss->Controls(*c));
+  });
+  s.Post("/api/autopilot", [ss](const httplib::Request& req, httplib::Response& res) {
+    nlohmann::json j;
+    if (!Body(req, res, &j)) return;
+    const std::string action = Word(j, "action");
+    sim::EventAction a{};
+    if (action == "engage" || action == "disengage") {
+      const std::string ch = Word(j, "channel");
+      if (ch != "pitch" && ch != "roll" && ch != "yaw") return BadRequest(res, "'channel' is pitch, roll or yaw");
+      a.kind = action == "engage" ? sim::EventAction::kEngage : sim::EventAction::kDisengage;
+      a.arg = ch;
+    } else if (action == "select" || action == "deselect") {
+      const std::string sel = Word(j, "selector");
+      if (sel != "manual" && sel != "localizer" && sel != "alt_hold" && sel != "gs_auto" && sel != "gs_man") {
+        return BadRequest(res, "'selector' is manual, localizer, alt_hold, gs_auto or gs_man");
+      }
+      a.kind = action == "select" ? sim::EventAction::kSelect : sim::EventAction::kDeselect;
+      a.arg = sel;
+    } else if (action == "go_around") {
+      a.kind = sim::EventAction::kGoAround;
+    } else if (action == "disconnect") {
+      // The A/P disconnect: every channel off in one step of the simulation.
+      std::vector<sim::EventAction> all;
+      for (const char* ch : {"pitch", "roll", "yaw"}) all.push_back(sim::EventAction{sim::EventAction::kDisengage, ch, 0.0, 0.0});
+      return Reply(res, ss->Autopilot(all));
+    } else {
+      return BadRequest(res, "'action' is engage, disengage, select, deselect, go_around or disconnect");
+    }
+    Reply(res, ss->Autopilot(a));
+  });
+  s.Post("/api/freeze", [ss](const httplib::Request& req, httplib::Response& res) {
+    nlohmann::json j;
+    if (!Body(req, res, &j)) return;
+    if (!j.contains("frozen") || !j["frozen"].is_boolean()) return BadRequest(res, "'frozen' is true or false");
+    Reply(res, ss->Freeze(j["frozen"].get<bool>()));
+  });
+  s.Post("/api/reset", [ss](const httplib::Request&, httplib::Response& res) { Reply(res, ss->Reset()); });
+  s.Post("/api/reposition", [ss](const httplib::Request& req, httplib::Response& res) {
+    nlohmann::json j;
+    if (!Body(req, res, &j)) return;
+    const std::string p = Word(j, "point");
+    for (const auto& r : RepositionPoints()) {
+      if (r.name == p) return Reply(res, ss->Reposition(p));
+    }
+    BadRequest(res, "no reposition point '" + p + "' (GET /api/reposition lists them)");
+  });
+  s.Post("/api/environment", [ss](const httplib::Request& req, httplib::Response& res) {
+    nlohmann::json j;
+    if (!Body(req, res, &j)) return;
+    for (const auto& [k, v] : j.items()) {
+      if (k != "wind_from_deg" && k != "wind_speed_kt" && k != "isa_deviation_degC" && k != "turbulence") {
+        return BadRequest(res, "unknown field '" + k + "' (wind_from_deg, wind_speed_kt, isa_deviation_degC, turbulence)");
+      }
+    }
+    sim::LiveChanges::Weather w = ss->CurrentWeather();
+    auto num = [&](const char* k, double lo, double hi, double* v) {
+      if (!j.contains(k)) return true;
+      if (!j[k].is_number() || !(j[k].get<double>() >= lo && j[k].get<double>() <= hi)) {
+        BadRequest(res, std::string("'") + k + "' is a number in [" + sim::FormatNumber(lo) + ", " + sim::FormatNumber(hi) + "]");
+        return false;
+      }
+      *v = j[k].get<double>();
+      return true;
+    };
+    // The scenario's own ranges (runtime/scenario/src/scenario.cc).
+    namespace lim = tables::common;  // tables/common/scenario_limits.yaml
+    if (!num("wind_from_deg", -lim::kScenarioHeadingMaxDeg, lim::kScenarioHeadingMaxDeg, &w.wind_from_deg) ||
+        !num("wind_speed_kt", 0.0, lim::kScenarioWindSpeedMaxKt, &w.wind_speed_kt) ||
+        !num("isa_deviation_degC", -lim::kScenarioIsaDeviationMaxDegC, lim::kScenarioIsaDeviationMaxDegC, &w.isa_deviation_degC)) {
+      return;
+    }
+    if (j.contains("turbulence")) {
+      const std::string t = j["turbulence"].is_string() ? j["turbulence"].get<std::string>() : "";
+      using I = environment::TurbulenceSpec::Intensity;
+      if (t == "off") {
+        w.turbulence.on = false;
+      } else if (t == "light" || t == "moderate" || t == "severe") {
+        w.turbulence = environment::TurbulenceSpec{};
+        w.turbulence.on = true;
+        w.turbulence.intensity = t == "light" ? I::kLight : (t == "moderate" ? I::kModerate : I::kSevere);
+      } else {
+        return BadRequest(res, "'turbulence' is off, light, moderate or severe");
+      }
+    }
+    Reply(res, ss->Weather(w));
+  });
+  s.Post("/api/fail_engine", [ss](const httplib::Request& req, httplib::Response& res) {
+    nlohmann::json j;
+    if (!Body(req, res, &j)) return;
+    if (!j.contains("engine") || !j["engine"].is_number_integer()) return BadRequest(res, "'engine' is 1 .. 4");
+    const double e = j["engine"].get<double>();  // range first: get<int>() wraps 4294967297 to 1
+    Reply(res, ss->FailEngine(e >= 1.0 && e <= tables::common::kScenarioEngineCount ? static_cast<int>(e) : 0));
+  });
+  s.Post("/api/time_scale", [ss](const httplib::Request& req, httplib::Response& res) {
+    nlohmann::json j;
+    if (!Body(req, res, &j)) return;
+    if (!j.contains("time_scale") || !j["time_scale"].is_number()) return BadRequest(res, "'time_scale' is a number");
+    Reply(res, ss->SetTimeScale(j["time_scale"].get<double>()));
+  });
+  if (port == 0) {
+    impl->port = s.bind_to_any_port(address);
+  } else {
+    impl->port = s.bind_to_port(address, port) ? port : -1;
+  }
+  if (impl->port < 0) {
+    *err = "the panel cannot listen on " + address + ":" + std::to_string(port) + " (in use, or not this machine's address)";
+    return nullptr;
+  }
+  Impl* raw = impl.get();
+  impl->thread = std::thread([raw] { raw->server.listen_after_bind(); });
+  return std::unique_ptr<PanelServer>(new PanelServer(std::move(impl)));
+}
+
+}  // namespace b720::panel
