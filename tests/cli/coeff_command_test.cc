@@ -2,6 +2,7 @@
 // b720 coeff / data: evaluation by id, argument errors, listing, provenance summary.
 
 #include "b720/cli/coeff_command.h"
+#include "b720/core/format.h"
 
 #include <sstream>
 
@@ -77,7 +78,7 @@ TEST(CoeffCommandTest, EscapesControlCharactersInEchoedText) {
 TEST(CoeffCommandTest, EveryIdAnswersAtTheMiddleOfItsRange) {
   for (const auto& e : b720::tables::AllEntries()) {
     std::vector<std::string> args;
-    for (const auto& in : e.inputs) args.push_back(std::string(in.name) + "=" + b720::cli::FormatDouble(0.5 * (in.lo + in.hi)));
+    for (const auto& in : e.inputs) args.push_back(std::string(in.name) + "=" + b720::core::FormatShortest(0.5 * (in.lo + in.hi)));
     std::ostringstream out, err;
     EXPECT_EQ(RunCoeff(e.id, args, out, err), 0) << e.id << ": " << err.str();
   }

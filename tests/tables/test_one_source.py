@@ -58,7 +58,7 @@ ALLOWED = {
     ("analysis/src/margins.cc", "10.0"): "decades: the sweep's base",
     ("analysis/src/margins.cc", "20.0"): "decibels: 20 log10 of a gain",
     ("campaign/src/campaign.cc", "100.0"): "fraction to percent",
-    ("campaign/src/campaign.cc", "1e-4"): "the smallest magnitude a number is printed without an exponent",
+    ("core/src/format.cc", "1e-4"): "the smallest magnitude a message prints a number without an exponent",
     ("campaign/src/statistics.cc", "100.0"): "percentile to fraction",
     ("campaign/src/statistics.cc", "4.0"): "the Wilson score interval's z^2 / 4n^2 term",
     ("campaign/include/b720/campaign/statistics.h", "5.0"): "the 5th percentile reported",

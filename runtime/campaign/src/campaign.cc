@@ -15,13 +15,16 @@
 #include <map>
 #include <set>
 
+#include "b720/core/format.h"
+#include "b720/core/read_file.h"
+#include "b720/core/utf8.h"
 #include "b720/output/json.h"
 #include "b720/tables/common/run_limits_constants.h"
 
 namespace b720::campaign {
 namespace {
 
-using sim::FormatNumber;
+using core::FormatNumber;
 
 struct Fail {
   YAML::Mark mark;
@@ -86,15 +89,6 @@ std::uint64_t WholeNumber(const YAML::Node& n, const std::string& what, std::uin
   return v;
 }
 
-/// A number as a message shows it: 300000, not the shortest round-trip 3e+05.
-std::string Shown(double v) {
-  char b[64];
-  if (v == 0.0 || (std::fabs(v) >= 1e-4 && std::fabs(v) < 1e15)) {
-    const auto r = std::to_chars(b, b + sizeof b, v, std::chars_format::fixed);
-    return std::string(b, r.ptr);
-  }
-  return FormatNumber(v);
-}
 
 /// "environment.turbulence.w20_kt", "events[3].when.t_s": keys are [A-Za-z_][A-Za-z0-9_]*.
 std::vector<PathStep> ParsePath(const std::string& p, const YAML::Node& at) {
@@ -230,7 +224,7 @@ Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const
     d.kind = K::kUniform;
     d.lo = Num(u[0], what + " uniform lo");
     d.hi = Num(u[1], what + " uniform hi");
-    if (!(d.lo < d.hi)) Throw(u, what + " uniform needs lo < hi (got [" + Shown(d.lo) + ", " + Shown(d.hi) + "]); a single value is {fixed: V}");
+    if (!(d.lo < d.hi)) Throw(u, what + " uniform needs lo < hi (got [" + core::FormatForMessage(d.lo) + ", " + core::FormatForMessage(d.hi) + "]); a single value is {fixed: V}");
   } else if (n["normal"]) {
     Keys(n, what, {"normal"});
     const YAML::Node m = n["normal"];
@@ -240,18 +234,18 @@ Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const
     d.kind = K::kNormal;
     d.mean = Num(m["mean"], what + " mean");
     d.sd = Num(m["sd"], what + " sd");
-    if (!(d.sd > 0.0)) Throw(m["sd"], what + " sd must be above 0 (got " + Shown(d.sd) + "); a single value is {fixed: V}");
+    if (!(d.sd > 0.0)) Throw(m["sd"], what + " sd must be above 0 (got " + core::FormatForMessage(d.sd) + "); a single value is {fixed: V}");
     if (m["min"] || m["max"]) {
       d.truncated = true;
       d.min = m["min"] ? Num(m["min"], what + " min") : -INFINITY;
       d.max = m["max"] ? Num(m["max"], what + " max") : INFINITY;
-      if (!(d.min < d.max)) Throw(m["min"], what + " normal needs min < max (got min " + Shown(d.min) + ", max " + Shown(d.max) + ")");
+      if (!(d.min < d.max)) Throw(m["min"], what + " normal needs min < max (got min " + core::FormatForMessage(d.min) + ", max " + core::FormatForMessage(d.max) + ")");
       const double kept = NormalMass(d.mean, d.sd, d.min, d.max);
       if (!(kept >= tables::common::kCampaignTruncationMinMass)) {
         char pct[32];
         std::snprintf(pct, sizeof pct, "%.3g", kept * 100.0);
-        Throw(m, what + ": [min, max] = [" + Shown(d.min) + ", " + Shown(d.max) + "] keeps " + pct + " % of normal(mean " + Shown(d.mean) + ", sd " +
-                     Shown(d.sd) + "), at least " + Shown(tables::common::kCampaignTruncationMinMass * 100.0) + " % is needed; the truncation is far from the mean, give a uniform instead");
+        Throw(m, what + ": [min, max] = [" + core::FormatForMessage(d.min) + ", " + core::FormatForMessage(d.max) + "] keeps " + pct + " % of normal(mean " + core::FormatForMessage(d.mean) + ", sd " +
+                     core::FormatForMessage(d.sd) + "), at least " + core::FormatForMessage(tables::common::kCampaignTruncationMinMass * 100.0) + " % is needed; the truncation is far from the mean, give a uniform instead");
       }
     }
   } else {
@@ -270,7 +264,7 @@ Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const
       }
       for (const auto& x : w) {
         const double v = Num(x, what + " weight");
-        if (!(v > 0.0)) Throw(x, what + " weights must be above 0 (got " + Shown(v) + "); leave the value out instead");
+        if (!(v > 0.0)) Throw(x, what + " weights must be above 0 (got " + core::FormatForMessage(v) + "); leave the value out instead");
         d.weights.push_back(v);
       }
     } else {
@@ -297,7 +291,7 @@ constexpr double kInside = 0.3819660112501051;  // 2 - the golden ratio: no roun
 /// base scenario).
 std::vector<End> Extremes(const Distribution& d) {
   using K = Distribution::Kind;
-  auto num = [](double v, const std::string& name) { return End{FormatNumber(v), Shown(v), name}; };
+  auto num = [](double v, const std::string& name) { return End{FormatNumber(v), core::FormatForMessage(v), name}; };
   switch (d.kind) {
     case K::kFixed: return {{d.values[0], d.values[0], "the fixed value"}};
     // And a value inside, off any round grid: a key the loader takes only on steps (an event's
@@ -311,7 +305,7 @@ std::vector<End> Extremes(const Distribution& d) {
       const double lo = has_min ? d.min : d.mean - kCheckSd * d.sd, hi = has_max ? d.max : d.mean + kCheckSd * d.sd;
       double inside = d.mean + kInside * d.sd;
       if (!(inside >= lo && inside <= hi)) inside = lo + kInside * (hi - lo);
-      const std::string sds = Shown(kCheckSd) + " sd";
+      const std::string sds = core::FormatForMessage(kCheckSd) + " sd";
       return {num(lo, has_min ? "min" : "mean - " + sds + "; bound the draws with min"), num(hi, has_max ? "max" : "mean + " + sds + "; bound the draws with max"),
               num(inside, "a value inside the range")};
     }
@@ -327,28 +321,14 @@ std::vector<End> Extremes(const Distribution& d) {
 /// Reads at most kMaxFileBytes + 1 bytes: a larger file (or /dev/zero) is refused without being
 /// held in memory.
 bool ReadFile(const std::string& path, std::string* text, std::string* why) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    *why = "is a directory";
-    return false;
+  const core::ReadResult r = core::ReadFileBounded(path, kMaxFileBytes, text);
+  switch (r.status) {
+    case core::ReadStatus::kOk: return true;
+    case core::ReadStatus::kDirectory: *why = "is a directory"; break;
+    case core::ReadStatus::kUnreadable: *why = std::string("cannot be read: ") + std::strerror(r.error_number); break;
+    case core::ReadStatus::kTooLarge: *why = "is larger than 4 MiB"; break;
   }
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    *why = std::string("cannot be read: ") + std::strerror(errno);
-    return false;
-  }
-  text->clear();
-  char buf[65536];
-  while (text->size() <= kMaxFileBytes && (f.read(buf, sizeof buf) || f.gcount() > 0)) text->append(buf, static_cast<std::size_t>(f.gcount()));
-  if (f.bad()) {
-    *why = std::string("cannot be read: ") + std::strerror(errno);
-    return false;
-  }
-  if (text->size() > kMaxFileBytes) {
-    *why = "is larger than 4 MiB";
-    return false;
-  }
-  return true;
+  return false;
 }
 
 /// Line and column (from 1) of byte `at` of `text`.
@@ -363,7 +343,7 @@ YAML::Mark MarkOf(const std::string& text, std::size_t at) {
 /// The campaign as text: well-formed UTF-8 (as a scenario) and no control character YAML does
 /// not allow (C0 but tab, line feed and carriage return; DEL): yaml-cpp misreads a NUL.
 void CheckText(const std::string& text) {
-  if (const std::size_t bad = sim::FirstInvalidUtf8(text); bad != std::string::npos) {
+  if (const std::size_t bad = core::FirstInvalidUtf8(text); bad != std::string::npos) {
     throw Fail{MarkOf(text, bad), "the campaign is not valid UTF-8 (byte " + std::to_string(static_cast<unsigned char>(text[bad])) + ")"};
   }
   for (std::size_t i = 0; i < text.size(); ++i) {

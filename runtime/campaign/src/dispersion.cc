@@ -25,7 +25,7 @@ constexpr auto kMaxAttempts = static_cast<std::uint32_t>(tables::common::kCampai
 Draw Number(double v) {
   Draw d;
   d.number = v;
-  d.text = sim::FormatNumber(v);
+  d.text = core::FormatNumber(v);
   return d;
 }
 

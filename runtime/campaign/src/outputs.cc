@@ -26,13 +26,6 @@ void Field(std::string* out, const std::string& s) {
   out->push_back('"');
 }
 
-/// Shortest round-trip text; "not applicable" (NaN) is an empty field, as in a run's CSV.
-void Number(std::string* out, double v) {
-  if (!std::isfinite(v)) return;
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  out->append(buf, r.ptr);
-}
 
 void MomentsJson(sim::JsonWriter* w, const Moments& m) {
   w->BeginObject().Key("n").Value(m.n).Key("mean").Value(m.mean).Key("sd").Value(m.sd).Key("min").Value(m.min).Key("max").Value(m.max);
@@ -62,7 +55,7 @@ void AppendRunsCsvRow(const Campaign& c, const RunRecord& r, std::string* out) {
   for (const Draw& d : r.draws.values) Field(&(*out += ','), d.text);
   if (c.turbulence) (*out += ',') += std::to_string(r.draws.turbulence_seed);
   (*out += ',') += CampaignOutcomeName(r.outcome);
-  for (const double m : r.metrics) Number(&(*out += ','), m);
+  for (const double m : r.metrics) core::AppendNumberOrEmpty(&(*out += ','), m);
   (*out += ',') += r.touchdown ? (r.nose_gear_first ? "true" : "false") : "";
   out->push_back(',');
   std::string failed;
@@ -176,20 +169,20 @@ std::string ResolvedCampaignYaml(const Campaign& c, const std::string& scenario_
       switch (x.kind) {
         case K::kFixed: e << YAML::Key << "fixed" << YAML::Value << x.values[0]; break;
         case K::kUniform:
-          e << YAML::Key << "uniform" << YAML::Value << YAML::Flow << YAML::BeginSeq << sim::FormatNumber(x.lo) << sim::FormatNumber(x.hi) << YAML::EndSeq;
+          e << YAML::Key << "uniform" << YAML::Value << YAML::Flow << YAML::BeginSeq << core::FormatNumber(x.lo) << core::FormatNumber(x.hi) << YAML::EndSeq;
           break;
         case K::kNormal:
-          e << YAML::Key << "normal" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mean" << YAML::Value << sim::FormatNumber(x.mean)
-            << YAML::Key << "sd" << YAML::Value << sim::FormatNumber(x.sd);
-          if (x.truncated && std::isfinite(x.min)) e << YAML::Key << "min" << YAML::Value << sim::FormatNumber(x.min);
-          if (x.truncated && std::isfinite(x.max)) e << YAML::Key << "max" << YAML::Value << sim::FormatNumber(x.max);
+          e << YAML::Key << "normal" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mean" << YAML::Value << core::FormatNumber(x.mean)
+            << YAML::Key << "sd" << YAML::Value << core::FormatNumber(x.sd);
+          if (x.truncated && std::isfinite(x.min)) e << YAML::Key << "min" << YAML::Value << core::FormatNumber(x.min);
+          if (x.truncated && std::isfinite(x.max)) e << YAML::Key << "max" << YAML::Value << core::FormatNumber(x.max);
           e << YAML::EndMap;
           break;
         case K::kChoice:
           e << YAML::Key << "choice" << YAML::Value << YAML::Flow << YAML::BeginSeq;
           for (const auto& v : x.values) e << v;
           e << YAML::EndSeq << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-          for (const double v : x.weights) e << sim::FormatNumber(v);
+          for (const double v : x.weights) e << core::FormatNumber(v);
           e << YAML::EndSeq;
           break;
       }

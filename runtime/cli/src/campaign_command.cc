@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "b720/cli/campaign_command.h"
 
+#include "b720/core/signals.h"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -34,26 +36,6 @@ struct CampaignArgs {
 namespace {
 
 using namespace b720::campaign;
-
-// The first interrupt lets the runs in flight finish (their results are kept); a second one cuts
-// them short too. Either way the outputs are written, complete for the runs done.
-volatile std::sig_atomic_t g_signals = 0;
-volatile int g_stop_now = 0;
-extern "C" void OnCampaignSignal(int) {
-  g_signals = g_signals + 1;
-  if (g_signals >= 2) g_stop_now = 1;
-}
-
-void InstallCampaignSignals() {
-  struct sigaction sa {};
-  sa.sa_handler = OnCampaignSignal;
-  sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) {
-    struct sigaction old {};
-    if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN && sig != SIGPIPE) continue;
-    sigaction(sig, &sa, nullptr);
-  }
-}
 
 std::string Clock(double s) {
   if (!std::isfinite(s) || s < 0) return "--:--";
@@ -140,7 +122,7 @@ int RunSingle(const Campaign& c, const CampaignArgs& a, std::ostream& err) {
   const RunBuilder builder(c);
   const RunDraws draws = DrawRun(c, a.run);
   if (!a.scenario_out.empty() && !WriteFile(a.scenario_out, builder.Text(draws), err)) return kExitUsage;
-  sim::InstallStopSignals();
+  core::InstallStopSignals(core::StopSignalSet::kRun);
   const RunRecord rec = RunOne(c, builder, a.run);
   std::string row = RunsCsvHeader(c);
   AppendRunsCsvRow(c, rec, &row);
@@ -234,18 +216,20 @@ int RunCampaign(const CampaignArgs& a) {
     }
   }
   if (cluster.Any(bad_output)) return kExitUsage;  // every rank stops, not only rank 0
-  InstallCampaignSignals();
+  // The first interrupt lets the runs in flight finish (their results are kept); a second one cuts
+  // them short too. Either way the outputs are written, complete for the runs done.
+  core::InstallStopSignals(core::StopSignalSet::kCampaign);
   ExecuteOptions opt;
   opt.threads = a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
-  opt.stop_taking = &g_signals;
-  opt.stop_now = &g_stop_now;
+  opt.stop_taking = core::StopSignalCount();
+  opt.stop_now = core::StopNowRequested();
   ProgressReport progress(c->name + (cluster.size() > 1 ? " (rank 0 of " + std::to_string(cluster.size()) + ")" : ""), a.quiet || !root);
   opt.progress = [&](const Progress& p) { progress(p); };
   const std::vector<long> mine = cluster.MyRuns(c->runs);
   const std::vector<RunRecord> records = Execute(*c, mine, opt);
   progress.End();
   const std::vector<RunRecord> done = cluster.Gather(records, c->dispersions.size());
-  const bool interrupted = cluster.Any(g_signals != 0);
+  const bool interrupted = cluster.Any(*core::StopSignalCount() != 0);
   if (!root) return interrupted ? kExitInterrupted : kExitSuccess;
   std::string csv = RunsCsvHeader(*c);
   for (const RunRecord& r : done) AppendRunsCsvRow(*c, r, &csv);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "b720/cli/coeff_command.h"
 
+#include "b720/core/format.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -32,11 +34,6 @@ std::string InputList(const tables::RegistryEntry& e) {
 
 }  // namespace
 
-std::string FormatDouble(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, res.ptr);
-}
 
 int RunCoeff(std::string_view id, const std::vector<std::string>& assignments, std::ostream& out,
              std::ostream& err) {
@@ -72,8 +69,8 @@ int RunCoeff(std::string_view id, const std::vector<std::string>& assignments, s
       return kExitUsage;
     }
     if (it->second < in.lo || it->second > in.hi) {
-      err << "b720 coeff: warning: " << in.name << "=" << FormatDouble(it->second)
-          << " is outside [" << FormatDouble(in.lo) << ", " << FormatDouble(in.hi) << "] "
+      err << "b720 coeff: warning: " << in.name << "=" << core::FormatShortest(it->second)
+          << " is outside [" << core::FormatShortest(in.lo) << ", " << core::FormatShortest(in.hi) << "] "
           << in.unit << "; the entry's out-of-range policy applies\n";
     }
     args.push_back(it->second);
@@ -88,12 +85,12 @@ int RunCoeff(std::string_view id, const std::vector<std::string>& assignments, s
   if (!std::isfinite(v)) {
     // No number to print: an infinity is as much a failure as a NaN (e.g. a division by ve=0).
     std::string at;
-    for (std::size_t i = 0; i < args.size(); ++i) at += std::string(i ? " " : "") + e->inputs[i].name + "=" + FormatDouble(args[i]);
+    for (std::size_t i = 0; i < args.size(); ++i) at += std::string(i ? " " : "") + e->inputs[i].name + "=" + core::FormatShortest(args[i]);
     err << "b720 coeff: error: " << e->id << " is not finite (" << (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf") << ") at "
         << (at.empty() ? "(no inputs)" : at) << "\n";
     return kExitNotFinite;
   }
-  out << e->id << " = " << FormatDouble(v) << " [" << e->unit << "]\n";
+  out << e->id << " = " << core::FormatShortest(v) << " [" << e->unit << "]\n";
   return kExitSuccess;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "b720/cli/flight_commands.h"
 
+#include "b720/core/signals.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -56,7 +58,7 @@ struct RunArgs {
 // An inclusive range check that names the range as the YAML gives it (CLI::Range prints its
 // ends with six decimals) and refuses NaN (which CLI::Range lets through).
 CLI::Validator InRange(double lo, double hi, const std::string& unit, const std::string& why) {
-  const std::string range = "[" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]";
+  const std::string range = "[" + core::FormatNumber(lo) + ", " + core::FormatNumber(hi) + "]";
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         double v = 0.0;
@@ -190,7 +192,7 @@ std::string ViolationList(const std::vector<EnvelopeViolation>& v) {
   char buf[160];
   for (const auto& e : v) {
     std::snprintf(buf, sizeof(buf), "%s%s = %.6g outside [%s, %s]", s.empty() ? "" : ", ", e.variable.c_str(), e.value,
-                  FormatNumber(e.min).c_str(), FormatNumber(e.max).c_str());
+                  core::FormatNumber(e.min).c_str(), core::FormatNumber(e.max).c_str());
     s += buf;
   }
   return s;
@@ -352,7 +354,7 @@ int RunScenario(const RunArgs& a) {
     safe_err << err.Format() << "\n";
     return kExitUsage;
   }
-  InstallStopSignals();
+  core::InstallStopSignals(core::StopSignalSet::kRun);
   RunOptions ro;
   ro.csv_path = a.csv;
   ro.summary_path = a.summary;

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "b720/cli/fly_command.h"
 
+#include "b720/core/read_file.h"
+#include "b720/core/signals.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
@@ -36,9 +39,6 @@ struct FlyArgs {
 };
 
 namespace {
-
-volatile std::sig_atomic_t g_fly_stop = 0;
-extern "C" void OnFlySignal(int) { g_fly_stop = 1; }
 
 /// LAT,LON,ELEVATION_FT,TRUE_HEADING_DEG: a runway threshold the user surveyed.
 bool ParseSite(const std::string& s, realtime::RunwaySite* site, std::string* why) {
@@ -77,22 +77,22 @@ std::optional<sim::Scenario> Repositioned(const std::string& text, const std::st
   const ils::Runway& r = original.runway;
   const double hdg = units::DegToRad(r.heading_deg);
   YAML::Node trim;
-  trim["altitude_ft"] = sim::FormatNumber(r.elevation_ft + p.height_ft);
-  trim["keas"] = sim::FormatNumber(p.keas);
-  trim["flaps_deg"] = sim::FormatNumber(p.flaps_deg);
+  trim["altitude_ft"] = core::FormatNumber(r.elevation_ft + p.height_ft);
+  trim["keas"] = core::FormatNumber(p.keas);
+  trim["flaps_deg"] = core::FormatNumber(p.flaps_deg);
   trim["gear"] = "down";
-  trim["heading_deg"] = sim::FormatNumber(r.heading_deg);
-  trim["weight_lbf"] = sim::FormatNumber(original.options.mass.weight_lbf);
-  trim["cg_mac"] = sim::FormatNumber(original.options.mass.cg_mac);
+  trim["heading_deg"] = core::FormatNumber(r.heading_deg);
+  trim["weight_lbf"] = core::FormatNumber(original.options.mass.weight_lbf);
+  trim["cg_mac"] = core::FormatNumber(original.options.mass.cg_mac);
   YAML::Node ini;
   ini["trim"] = trim;
-  ini["north_ft"] = sim::FormatNumber(r.threshold_north_ft - p.range_ft * std::cos(hdg));
-  ini["east_ft"] = sim::FormatNumber(r.threshold_east_ft - p.range_ft * std::sin(hdg));
+  ini["north_ft"] = core::FormatNumber(r.threshold_north_ft - p.range_ft * std::cos(hdg));
+  ini["east_ft"] = core::FormatNumber(r.threshold_east_ft - p.range_ft * std::sin(hdg));
   root["initial"] = ini;
   YAML::Node ev = YAML::Load("[{when: {t_s: 0}, do: [{engage: [pitch, roll, yaw]}, {select: localizer}, {select: alt_hold}, {select: gs_auto}]}]");
   root["events"] = ev;
   YAML::Node pilot = root["pilot"] ? root["pilot"] : YAML::Node(YAML::NodeType::Map);
-  pilot["speed_hold_keas"] = sim::FormatNumber(p.keas);
+  pilot["speed_hold_keas"] = core::FormatNumber(p.keas);
   root["pilot"] = pilot;
   root["simulation"]["controls"] = "cockpit";
   root.remove("inputs");
@@ -149,13 +149,10 @@ FlyCommand AddFlyCommand(CLI::App& app) {
 int RunFly(const FlyArgs& a) {
   TerminalSafeBuf safe_err_buf(std::cerr.rdbuf());
   std::ostream err(&safe_err_buf);
+  // The scenario's text, for the record's copy; bounded as the loader reads it (which refuses a
+  // file past the bound), so /dev/zero is not read into memory.
   std::string text;
-  {
-    std::ifstream f(a.scenario, std::ios::binary);
-    std::ostringstream ss;
-    ss << f.rdbuf();
-    text = ss.str();
-  }
+  (void)core::ReadFileBounded(a.scenario, sim::kMaxScenarioBytes, &text);
   sim::ScenarioError se;
   const std::optional<sim::Scenario> original = sim::LoadScenario(a.scenario, &se);
   if (!original) {
@@ -177,7 +174,7 @@ int RunFly(const FlyArgs& a) {
   so.panel_rate_hz = tables::common::kPanelRateHz;
   so.site = realtime::KacyRunway13();
   so.vertical = a.vertical == "tangent" ? realtime::VerticalReference::kTangentPlane : realtime::VerticalReference::kHeightAboveRunway;
-  so.stop = reinterpret_cast<const volatile int*>(&g_fly_stop);
+  so.stop = core::StopRequested();
   std::string why;
   if (!a.site.empty() && !ParseSite(a.site, &so.site, &why)) {
     err << "b720 fly: error: " << why << "\n";
@@ -215,13 +212,7 @@ int RunFly(const FlyArgs& a) {
       return kExitUsage;
     }
   }
-  {
-    struct sigaction sa {};
-    sa.sa_handler = OnFlySignal;
-    sigemptyset(&sa.sa_mask);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaction(sig, &sa, nullptr);
-    signal(SIGPIPE, SIG_IGN);  // a browser closing its stream is not the end of the session
-  }
+  core::InstallStopSignals(core::StopSignalSet::kLive);
   // The record: every segment's rows, its time running on from the segment before.
   std::string row = sim::CsvHeader();
   bool write_ok = !csv || csv->Write(row.data(), row.size());
@@ -239,15 +230,15 @@ int RunFly(const FlyArgs& a) {
   for (;;) {
     session->BeginSegment(sc);
     ++segments;
-    out = sim::Simulate(sc, sink, reinterpret_cast<const volatile int*>(&g_fly_stop), session.get());
+    out = sim::Simulate(sc, sink, core::StopRequested(), session.get());
     realtime::Session::Next next = session->next();
-    if (next == realtime::Session::Next::kEnd && g_fly_stop == 0 && server && a.hold && out.status != sim::RunStatus::kInterrupted) {
+    if (next == realtime::Session::Next::kEnd && *core::StopRequested() == 0 && server && a.hold && out.status != sim::RunStatus::kInterrupted) {
       // The run ended by itself (touchdown, a crash): the panel shows it until the instructor
       // resets or repositions, or Ctrl-C.
       session->Hold(sim::OutcomeName(out.outcome));
       next = session->next();
     }
-    if (g_fly_stop != 0 || next == realtime::Session::Next::kEnd) break;
+    if (*core::StopRequested() != 0 || next == realtime::Session::Next::kEnd) break;
     t_offset += out.t_end_s;
     if (next == realtime::Session::Next::kReset) {
       sc = *original;
@@ -290,7 +281,7 @@ int RunFly(const FlyArgs& a) {
     err << "b720 fly: error: " << output_error << "\n";
     return kExitUsage;
   }
-  return g_fly_stop != 0 ? kExitInterrupted : kExitSuccess;
+  return *core::StopRequested() != 0 ? kExitInterrupted : kExitSuccess;
 }
 
 }  // namespace b720::cli

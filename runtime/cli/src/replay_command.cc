@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "b720/cli/replay_command.h"
 
+#include "b720/core/signals.h"
+
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -29,9 +31,6 @@ struct ReplayArgs {
 };
 
 namespace {
-
-volatile std::sig_atomic_t g_replay_stop = 0;
-extern "C" void OnReplaySignal(int) { g_replay_stop = 1; }
 
 /// A record (b720 run -o, b720 fly -o): its header's columns by name, its rows as numbers
 /// (an empty field, "not applicable", is NaN).
@@ -252,7 +251,7 @@ int RunReplay(const ReplayArgs& a) {
   so.time_scale = a.time_scale;
   so.site = realtime::KacyRunway13();
   so.vertical = a.vertical == "tangent" ? realtime::VerticalReference::kTangentPlane : realtime::VerticalReference::kHeightAboveRunway;
-  so.stop = reinterpret_cast<const volatile int*>(&g_replay_stop);
+  so.stop = core::StopRequested();
   if (!a.fdm_out.empty() && !SplitHostPort(a.fdm_out, &so.fdm_host, &so.fdm_port)) {
     err << "b720 replay: error: --fdm-out " << a.fdm_out << ": give HOST:PORT (port 1 .. 65535)\n";
     return kExitUsage;
@@ -272,13 +271,7 @@ int RunReplay(const ReplayArgs& a) {
     }
     std::cout << "panel: http://" << a.panel_bind << ":" << server->port() << "/" << std::endl;
   }
-  {
-    struct sigaction sa {};
-    sa.sa_handler = OnReplaySignal;
-    sigemptyset(&sa.sa_mask);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaction(sig, &sa, nullptr);
-    signal(SIGPIPE, SIG_IGN);
-  }
+  core::InstallStopSignals(core::StopSignalSet::kLive);
   // Frames at the FDM rate on an absolute schedule; each shows the record blended at its time.
   using Clock = std::chrono::steady_clock;
   const double t0 = rec.At(0, "t_s"), t1 = rec.At(rec.rows.size() - 1, "t_s");
@@ -289,10 +282,10 @@ int RunReplay(const ReplayArgs& a) {
   long frames = 0;
   double shown_to = t0;  // the last record time shown
   const std::vector<autopilot::ModeEvent> no_log;
-  for (long k = 0; g_replay_stop == 0; ++k) {
+  for (long k = 0; *core::StopRequested() == 0; ++k) {
     if (session->frozen()) {
       const double held = shown_from + static_cast<double>(k) * frame_s * a.time_scale;
-      while (session->frozen() && g_replay_stop == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      while (session->frozen() && *core::StopRequested() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
       start = Clock::now();
       shown_from = held;
       k = 0;
@@ -315,8 +308,8 @@ int RunReplay(const ReplayArgs& a) {
   }
   server.reset();
   std::cout << EscapeForTerminal(a.record) << ": replayed " << frames << " frames, t = " << t0 << " .. " << shown_to << " s"
-            << (g_replay_stop != 0 ? " (interrupted)" : "") << "\n";
-  return g_replay_stop != 0 ? kExitInterrupted : kExitSuccess;
+            << (*core::StopRequested() != 0 ? " (interrupted)" : "") << "\n";
+  return *core::StopRequested() != 0 ? kExitInterrupted : kExitSuccess;
 }
 
 }  // namespace b720::cli

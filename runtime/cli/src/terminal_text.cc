@@ -1,40 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "b720/cli/terminal_text.h"
 
+#include "b720/core/utf8.h"
+
 namespace b720::cli {
 namespace {
-
-enum class Seq { kValid, kInvalid, kUnfinished };
-
-struct Decoded {
-  Seq seq;
-  std::size_t len;  ///< bytes of a valid sequence
-};
-
-// Well-formed UTF-8 (Unicode 15, table 3-7): the second byte's range depends on the first, which
-// rules out overlong forms, surrogates and code points above U+10FFFF.
-Decoded Decode(std::string_view s, std::size_t i) {
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned c = b(i);
-  if (c < 0x80) return {Seq::kValid, 1};
-  std::size_t len = 0;
-  unsigned lo = 0x80, hi = 0xBF;
-  if (c >= 0xC2 && c <= 0xDF) len = 2;
-  else if (c == 0xE0) len = 3, lo = 0xA0;
-  else if (c >= 0xE1 && c <= 0xEC) len = 3;
-  else if (c == 0xED) len = 3, hi = 0x9F;
-  else if (c >= 0xEE && c <= 0xEF) len = 3;
-  else if (c == 0xF0) len = 4, lo = 0x90;
-  else if (c >= 0xF1 && c <= 0xF3) len = 4;
-  else if (c == 0xF4) len = 4, hi = 0x8F;
-  else return {Seq::kInvalid, 0};
-  for (std::size_t k = 1; k < len; ++k) {
-    if (i + k >= s.size()) return {Seq::kUnfinished, 0};
-    const unsigned t = b(i + k);
-    if (t < (k == 1 ? lo : 0x80) || t > (k == 1 ? hi : 0xBF)) return {Seq::kInvalid, 0};
-  }
-  return {Seq::kValid, len};
-}
 
 void AppendHex(std::string* out, unsigned char c) {
   static constexpr char kHex[] = "0123456789abcdef";
@@ -48,9 +18,9 @@ std::size_t Escape(std::string_view text, bool keep_newlines, bool finish, std::
   std::size_t i = 0;
   while (i < text.size()) {
     const auto c = static_cast<unsigned char>(text[i]);
-    const Decoded d = Decode(text, i);
-    if (d.seq == Seq::kUnfinished && !finish) return i;
-    if (d.seq != Seq::kValid) {
+    const core::Utf8Sequence d = core::DecodeUtf8(text, i);
+    if (d.kind == core::Utf8::kUnfinished && !finish) return i;
+    if (d.kind != core::Utf8::kValid) {
       AppendHex(out, c);
       ++i;
     } else if (d.len == 1) {

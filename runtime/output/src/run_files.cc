@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "b720/output/run_files.h"
 
+#include "b720/core/signals.h"
+
 #include <algorithm>
 #include <csignal>
 #include <cerrno>
@@ -49,23 +51,8 @@ const char* const kStateNames[kStateCount] = {"V", "alpha", "beta", "p", "q", "r
                                               "elevator", "elevator_rate", "aileron", "aileron_rate", "rudder", "servo_elevator",
                                               "servo_aileron", "servo_rudder"};
 
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void OnStopSignal(int) { g_stop = 1; }
 }  // namespace
 
-void InstallStopSignals() {
-  // Every signal that would end the process ends the run instead, after the current step, with
-  // its outputs complete and in place (no temporary file survives). A SIGINT the shell set to
-  // ignored (a background job) stays ignored.
-  struct sigaction sa {};
-  sa.sa_handler = OnStopSignal;
-  sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE}) {
-    struct sigaction old {};
-    if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN && sig != SIGPIPE) continue;
-    sigaction(sig, &sa, nullptr);
-  }
-}
 
 
 std::string SummaryJson(const Scenario& sc, const RunOutcome& o, const std::string& output_error) {
@@ -171,8 +158,8 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     EnvelopeMonitor m;
     if (m.Check(0.0, sc.x0, y)) {
       const auto& e = m.events().front();
-      err << "b720 run: error: initial state is outside the model envelope: " << e.variable << " = " << FormatNumber(e.value)
-          << " (limit " << FormatNumber(e.limit) << "); nothing was written\n";
+      err << "b720 run: error: initial state is outside the model envelope: " << e.variable << " = " << core::FormatNumber(e.value)
+          << " (limit " << core::FormatNumber(e.limit) << "); nothing was written\n";
       res.exit_code = 2;
       return res;
     }
@@ -186,9 +173,9 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
     const double mb = (static_cast<double>(CsvHeader().size()) + static_cast<double>(rows) * tl::kCsvRowTypicalBytes) / 1e6;
     if (mb > opt.max_output_mb) {
       err << sc.path << ":" << sc.output_rate_line << ":" << sc.output_rate_column << ": error: the CSV would be about "
-          << FormatNumber(std::round(mb * 10.0) / 10.0) << " MB (" << rows << " rows of about " << FormatNumber(tl::kCsvRowTypicalBytes)
-          << " bytes: duration_s " << FormatNumber(sc.duration_s) << " at output_rate_hz " << FormatNumber(sc.output_rate_hz)
-          << "), more than the " << FormatNumber(opt.max_output_mb)
+          << core::FormatNumber(std::round(mb * 10.0) / 10.0) << " MB (" << rows << " rows of about " << core::FormatNumber(tl::kCsvRowTypicalBytes)
+          << " bytes: duration_s " << core::FormatNumber(sc.duration_s) << " at output_rate_hz " << core::FormatNumber(sc.output_rate_hz)
+          << "), more than the " << core::FormatNumber(opt.max_output_mb)
           << " MB limit (tables/common/run_limits.yaml csv_output_max); lower output_rate_hz or duration_s, or raise the limit with "
              "--max-output-mb; nothing was written\n";
       res.exit_code = 2;
@@ -235,7 +222,7 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
       if (buf.size() > (1 << 20)) flush();
     };
   }
-  res.outcome = Simulate(sc, sink, &g_stop);
+  res.outcome = Simulate(sc, sink, core::StopRequested());
   flush();
   // A failed output write takes precedence over how the run ended (exit 2), and the summary,
   // if it can still be written, says so.

@@ -226,7 +226,7 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
     auto num = [&](const char* k, double lo, double hi, double* v) {
       if (!j.contains(k)) return true;
       if (!j[k].is_number() || !(j[k].get<double>() >= lo && j[k].get<double>() <= hi)) {
-        BadRequest(res, std::string("'") + k + "' is a number in [" + sim::FormatNumber(lo) + ", " + sim::FormatNumber(hi) + "]");
+        BadRequest(res, std::string("'") + k + "' is a number in [" + core::FormatNumber(lo) + ", " + core::FormatNumber(hi) + "]");
         return false;
       }
       *v = j[k].get<double>();

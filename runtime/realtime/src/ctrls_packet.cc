@@ -4,6 +4,8 @@
 // statements of the layout meet in the round-trip tests.
 #include "b720/realtime/ctrls_packet.h"
 
+#include "b720/core/format.h"
+
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -105,12 +107,6 @@ class Writer {
   std::size_t at_;
 };
 
-/// Shortest round-trip text, whatever the locale.
-std::string Number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 /// Reads one double and checks it: finite and within [lo, hi] (FlightGear clamps its controls
 /// there, so anything else is a garbled packet). False with `err` naming the field.
@@ -118,12 +114,12 @@ bool Read(const std::uint8_t* b, std::size_t at, const char* name, double lo, do
           std::string* err) {
   const double v = LoadF64(b, at);
   if (!std::isfinite(v)) {
-    *err = std::string("FGNetCtrls ") + name + " = " + Number(v) + " is not a finite number (garbled packet?)";
+    *err = std::string("FGNetCtrls ") + name + " = " + core::FormatShortest(v) + " is not a finite number (garbled packet?)";
     return false;
   }
   // A hair of slack for a sender that rounds.
   if (v < lo - 1e-9 || v > hi + 1e-9) {
-    *err = std::string("FGNetCtrls ") + name + " = " + Number(v) + " outside [" + Number(lo) + ", " + Number(hi) +
+    *err = std::string("FGNetCtrls ") + name + " = " + core::FormatShortest(v) + " outside [" + core::FormatShortest(lo) + ", " + core::FormatShortest(hi) +
            "] (garbled packet?)";
     return false;
   }

@@ -18,7 +18,7 @@
 namespace b720::realtime {
 namespace {
 
-using sim::FormatNumber;
+using core::FormatNumber;
 using sim::JsonWriter;
 
 double Seconds(std::chrono::steady_clock::duration d) { return std::chrono::duration<double>(d).count(); }
@@ -304,7 +304,7 @@ CommandResult Session::FailEngine(int engine) {
 CommandResult Session::SetTimeScale(double s) {
   namespace tr = tables::common;
   if (!(s >= tr::kTimeScaleMin && s <= tr::kTimeScaleMax)) {
-    return {false, "the time scale is " + sim::FormatNumber(tr::kTimeScaleMin) + " .. " + sim::FormatNumber(tr::kTimeScaleMax)};
+    return {false, "the time scale is " + core::FormatNumber(tr::kTimeScaleMin) + " .. " + core::FormatNumber(tr::kTimeScaleMax)};
   }
   const std::lock_guard<std::mutex> lock(m_);
   if (replay_) return {false, kReplayRefusal};

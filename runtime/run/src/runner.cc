@@ -107,7 +107,7 @@ class Crew {
     pilot_.Disengage();
     base_.throttle.fill(0.0);
     base_.airbrake_cmd_deg = tg::kRolloutSpeedBrakeDeg;
-    log_.push_back(autopilot::ModeEvent{t, "rollout: autopilot off, throttles idle, speed brakes " + FormatNumber(tg::kRolloutSpeedBrakeDeg)});
+    log_.push_back(autopilot::ModeEvent{t, "rollout: autopilot off, throttles idle, speed brakes " + core::FormatNumber(tg::kRolloutSpeedBrakeDeg)});
   }
 
   /// Every rollout step: brakes once the nose gear has been down for the delay, nose-wheel
@@ -121,7 +121,7 @@ class Crew {
     if (!brakes_on_ && !std::isnan(t_nose_s_) && t >= t_nose_s_ + tg::kRolloutBrakeDelayS) {
       brakes_on_ = true;
       base_.brake_left = base_.brake_right = tg::kRolloutBrakeFraction;
-      log_.push_back(autopilot::ModeEvent{t, "brakes " + FormatNumber(tg::kRolloutBrakeFraction)});
+      log_.push_back(autopilot::ModeEvent{t, "brakes " + core::FormatNumber(tg::kRolloutBrakeFraction)});
     }
     const double heading_error_deg = std::remainder(RadToDeg(x[kPsiRad]) - sc_.runway.heading_deg, 360.0);
     // A heading to regain the centreline, at most the intercept limit, then steering onto it.
@@ -225,7 +225,7 @@ class Crew {
     }
     if (c.flaps_deg && *c.flaps_deg != base_.flap_cmd_deg) {
       base_.flap_cmd_deg = held(*c.flaps_deg, Channel::kFlaps);
-      Note(t, "pilot: flaps " + FormatNumber(base_.flap_cmd_deg));
+      Note(t, "pilot: flaps " + core::FormatNumber(base_.flap_cmd_deg));
     }
     if (c.gear && (*c.gear > 0.5) != (base_.gear_cmd > 0.5)) {
       base_.gear_cmd = *c.gear > 0.5 ? 1.0 : 0.0;
@@ -345,7 +345,7 @@ class Crew {
         if (descent_.Levelled(x[kAltitudeFt], y.h_dot_fps, range_ft)) {
           descent_.Stop();
           ap_.SetPitchCommand(0.0);
-          Note(t, "pilot: descent complete at " + FormatNumber(std::round(x[kAltitudeFt])) + " ft, ALT HOLD selected");
+          Note(t, "pilot: descent complete at " + core::FormatNumber(std::round(x[kAltitudeFt])) + " ft, ALT HOLD selected");
           ap_.Select(autopilot::Selector::kAltHold, true, s);
         }
       }
@@ -376,7 +376,7 @@ class Crew {
       decrab_pedal0_in_ = base_.pedal_in;  // an engine-out pedal stays in under the decrab's
       ap_.Engage(ap_.pitch_engaged(), false, false, s);
       base_.servo_aileron_cmd_deg = base_.servo_rudder_cmd_deg = 0.0;
-      Note(t, "pilot: decrab at " + FormatNumber(po.decrab.height_ft) + " ft: roll and yaw channels off, rudder to align, wing down to hold the track");
+      Note(t, "pilot: decrab at " + core::FormatNumber(po.decrab.height_ft) + " ft: roll and yaw channels off, rudder to align, wing down to hold the track");
     }
     if (engine_out_.active() && !decrabbing_) base_.pedal_in = engine_out_.Update(t, RadToDeg(x[kBetaRad]), dt);
     if (decrabbing_) {
@@ -403,7 +403,7 @@ class Crew {
     // The throttles go up at the pilot's throttle rate, not in one step: the thrust's nose-up
     // moment then builds no faster than the pitch loop holds the attitude.
     throttle_target_ = tables::autopilot::kGoAroundThrottle;
-    Note(t, "pilot: go-around thrust, throttles to " + FormatNumber(tables::autopilot::kGoAroundThrottle));
+    Note(t, "pilot: go-around thrust, throttles to " + core::FormatNumber(tables::autopilot::kGoAroundThrottle));
   }
 
   bool Holds(const EventCondition& c, Mode mode, double t, const StateVector& x, const ils::IlsSignals& il) const {
@@ -447,38 +447,38 @@ class Crew {
         ap_.Select(kSel.at(a.arg), a.kind == K::kSelect, s);
         return;
       }
-      case K::kFlaps: base_.flap_cmd_deg = a.value; what = "flaps " + FormatNumber(a.value); break;
+      case K::kFlaps: base_.flap_cmd_deg = a.value; what = "flaps " + core::FormatNumber(a.value); break;
       case K::kGear: base_.gear_cmd = a.value; what = a.value > 0.5 ? "gear down" : "gear up"; break;
-      case K::kAirbrake: base_.airbrake_cmd_deg = a.value; what = "speed brakes " + FormatNumber(a.value); break;
+      case K::kAirbrake: base_.airbrake_cmd_deg = a.value; what = "speed brakes " + core::FormatNumber(a.value); break;
       case K::kThrottle:
         pilot_.Disengage();
         throttle_target_ = -1.0;
         base_.throttle.fill(a.value);
-        what = "pilot: throttles " + FormatNumber(a.value);
+        what = "pilot: throttles " + core::FormatNumber(a.value);
         break;
       case K::kSpeed: {
         throttle_target_ = -1.0;  // the speed hold has the throttles now
         const double keas = SpeedFor(a.value);
         if (!pilot_.active()) pilot_.Engage(keas, base_.throttle[0]);
         pilot_.SetSpeed(keas);
-        what = "pilot: speed " + FormatNumber(std::round(keas * 10.0) / 10.0) + " KEAS";
-        if (keas != a.value) what += " (" + FormatNumber(a.value) + " at " + FormatNumber(sc_.pilot.speeds_at_weight_lbf) + " lbf)";
+        what = "pilot: speed " + core::FormatNumber(std::round(keas * 10.0) / 10.0) + " KEAS";
+        if (keas != a.value) what += " (" + core::FormatNumber(a.value) + " at " + core::FormatNumber(sc_.pilot.speeds_at_weight_lbf) + " lbf)";
         break;
       }
       case K::kSpeedHoldOff: pilot_.Disengage(); what = "pilot: speed hold off"; break;
-      case K::kPitchSwitch: ap_.SetPitchSwitch(static_cast<int>(a.value)); what = "pitch command switch " + FormatNumber(a.value); break;
-      case K::kRollSwitch: ap_.SetRollSwitch(static_cast<int>(a.value)); what = "roll command switch " + FormatNumber(a.value); break;
-      case K::kColumn: base_.column_in = a.value; what = "column " + FormatNumber(a.value) + " in"; break;
-      case K::kWheel: base_.wheel_deg = a.value; what = "wheel " + FormatNumber(a.value) + " deg"; break;
-      case K::kPedal: base_.pedal_in = a.value; what = "pedal " + FormatNumber(a.value) + " in"; break;
-      case K::kStabilizer: base_.stabilizer_cmd_deg = a.value; what = "stabilizer trim to " + FormatNumber(a.value); break;
+      case K::kPitchSwitch: ap_.SetPitchSwitch(static_cast<int>(a.value)); what = "pitch command switch " + core::FormatNumber(a.value); break;
+      case K::kRollSwitch: ap_.SetRollSwitch(static_cast<int>(a.value)); what = "roll command switch " + core::FormatNumber(a.value); break;
+      case K::kColumn: base_.column_in = a.value; what = "column " + core::FormatNumber(a.value) + " in"; break;
+      case K::kWheel: base_.wheel_deg = a.value; what = "wheel " + core::FormatNumber(a.value) + " deg"; break;
+      case K::kPedal: base_.pedal_in = a.value; what = "pedal " + core::FormatNumber(a.value) + " in"; break;
+      case K::kStabilizer: base_.stabilizer_cmd_deg = a.value; what = "stabilizer trim to " + core::FormatNumber(a.value); break;
       case K::kEngineFail:
         base_.engine_failed[static_cast<int>(a.value) - 1] = true;
-        what = "engine " + FormatNumber(a.value) + " failed";
+        what = "engine " + core::FormatNumber(a.value) + " failed";
         if (base_.cockpit && sc_.pilot.engine_out_rudder && !rollout_ && !engine_out_.active()) {
           engine_out_.Start(s.t_s, base_.pedal_in);
           log_.push_back(autopilot::ModeEvent{s.t_s, what});
-          what = "pilot: rudder to centre the slip from " + FormatNumber(s.t_s + tables::autopilot::kEngineOutReactionTimeS) + " s";
+          what = "pilot: rudder to centre the slip from " + core::FormatNumber(s.t_s + tables::autopilot::kEngineOutReactionTimeS) + " s";
         }
         break;
       case K::kGoAround: GoAround(s.t_s, s); return;
@@ -489,7 +489,7 @@ class Crew {
         }
         if (ap_.selection().alt_hold) ap_.Select(autopilot::Selector::kAltHold, false, s);
         descent_.Start(x[kAltitudeFt], -il.along_ft, a.value, a.value2);
-        what = "pilot: planned descent to " + FormatNumber(a.value) + " ft at " + FormatNumber(a.value2) + " ft from the threshold";
+        what = "pilot: planned descent to " + core::FormatNumber(a.value) + " ft at " + core::FormatNumber(a.value2) + " ft from the threshold";
         break;
     }
     log_.push_back(autopilot::ModeEvent{s.t_s, what});
@@ -530,7 +530,7 @@ class Crew {
 namespace {
 
 /// Two decimals for a figure in a message ("1.53 ft"), three when that would hide a limit.
-std::string Ft(double v) { return FormatNumber(std::round(v * 1000.0) / 1000.0); }
+std::string Ft(double v) { return core::FormatNumber(std::round(v * 1000.0) / 1000.0); }
 
 /// What ends a run in the ground at this state, or empty: an airframe point below the runway,
 /// or (once a wheel can touch, `y` holding the full outputs) a strut beyond its stroke.
@@ -730,7 +730,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
     const double t = k * dt;
     if (stop != nullptr && *stop != 0) {
       out.status = RunStatus::kInterrupted;
-      out.message = "interrupted by a signal at t = " + FormatNumber(t) + " s";
+      out.message = "interrupted by a signal at t = " + core::FormatNumber(t) + " s";
       break;
     }
     if (live) {
@@ -745,8 +745,8 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
         env.delta_t_degR = units::DegCToDegR(w.isa_deviation_degC);
         turbulence_spec = w.turbulence;
         turbulence = environment::DrydenTurbulence(turbulence_spec, tables::aircraft::kWingSpanFt, dt);
-        crew.Note(t, "instructor: wind " + FormatNumber(w.wind_from_deg) + "/" + FormatNumber(w.wind_speed_kt) + " kt, ISA " +
-                         FormatNumber(w.isa_deviation_degC) + " degC, turbulence " + (turbulence_spec.on ? "on" : "off"));
+        crew.Note(t, "instructor: wind " + core::FormatNumber(w.wind_from_deg) + "/" + core::FormatNumber(w.wind_speed_kt) + " kt, ISA " +
+                         core::FormatNumber(w.isa_deviation_degC) + " degC, turbulence " + (turbulence_spec.on ? "on" : "off"));
       }
       crew.ApplyLive(t, dt, live_changes, x, y, il, &live_reply);
       live->Replied(live_reply);
@@ -765,8 +765,8 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
     for (std::size_t i = 0; !std::isfinite(state_sum) && i < kStateCount; ++i) {
       if (!std::isfinite(x[i])) {
         out.status = RunStatus::kDiverged;
-        out.message = std::string("state '") + kStateNames[i] + "' became non-finite at t = " + FormatNumber(t1) +
-                      " s; the last good state (t = " + FormatNumber(t) + " s) is in the summary";
+        out.message = std::string("state '") + kStateNames[i] + "' became non-finite at t = " + core::FormatNumber(t1) +
+                      " s; the last good state (t = " + core::FormatNumber(t) + " s) is in the summary";
         x = x_prev;
         out.t_end_s = t;
         break;
@@ -776,7 +776,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
     sample(t1, x);
     if (env_mon.Check(t1, x, y) && sc.envelope_is_error) {
       out.status = RunStatus::kEnvelopeError;
-      out.message = "left the model envelope (" + env_mon.events().back().variable + ") at t = " + FormatNumber(t1) + " s";
+      out.message = "left the model envelope (" + env_mon.events().back().variable + ") at t = " + core::FormatNumber(t1) + " s";
     }
     // Near the runway every step has the full outputs: gear loads and compressions for the
     // contact bookkeeping, the crew and the crash checks.
@@ -821,7 +821,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
         if (!la.what.empty()) {
           // The landing breaks the aircraft a moment after the contact: that is the run's end.
           out.crash = MakeCrash(sc, t1 + la.dt_s,
-                                la.what + ", " + FormatNumber(std::round(la.dt_s * 100.0) / 100.0) + " s after the touchdown (flown on with the controls held)",
+                                la.what + ", " + core::FormatNumber(std::round(la.dt_s * 100.0) / 100.0) + " s after the touchdown (flown on with the controls held)",
                                 la.x_crash, la.y_crash);
         }
         out.status = RunStatus::kTouchdown;
@@ -844,7 +844,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
         if (!wheels_can_touch) full_outputs(x);  // ground speed for the record
         out.crash = MakeCrash(sc, t1, what, x, y);
         out.status = RunStatus::kCrashed;
-        out.message = "crashed: " + what + " at t = " + FormatNumber(std::round(t1 * 1000.0) / 1000.0) + " s";
+        out.message = "crashed: " + what + " at t = " + core::FormatNumber(std::round(t1 * 1000.0) / 1000.0) + " s";
       }
     }
     if (out.rollout && out.status == RunStatus::kCompleted) {
@@ -876,14 +876,14 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
       if (out.status == RunStatus::kCompleted && y.airspeed_fps < units::KtToFps(tg::kRolloutMinAirspeedKt)) {
         // The air-relative states are singular at zero airspeed: the run cannot go on.
         out.status = RunStatus::kLowAirspeed;
-        out.message = "airspeed below " + FormatNumber(tg::kRolloutMinAirspeedKt) + " kt on the ground while still rolling at " +
-                      FormatNumber(std::round(units::FpsToKt(y.ground_speed_fps) * 10.0) / 10.0) +
+        out.message = "airspeed below " + core::FormatNumber(tg::kRolloutMinAirspeedKt) + " kt on the ground while still rolling at " +
+                      core::FormatNumber(std::round(units::FpsToKt(y.ground_speed_fps) * 10.0) / 10.0) +
                       " kt: the model's air-relative states end the run here, before the requested stop";
         if (ro.stopped) {
           // At rest the run is over: the air-relative states cannot carry it further in calm air.
           out.status = RunStatus::kStopped;
           out.message = std::string(ro.stopped_on_runway ? "stopped on the runway" : "stopped after a runway excursion") +
-                        "; at rest the air-relative states (airspeed below " + FormatNumber(tg::kRolloutMinAirspeedKt) +
+                        "; at rest the air-relative states (airspeed below " + core::FormatNumber(tg::kRolloutMinAirspeedKt) +
                         " kt) end the run before duration_s";
         }
       }
@@ -895,7 +895,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
       const std::string why = aircraft::OutsideModelDomain(x, y, loads_known);
       if (!why.empty()) {
         out.status = RunStatus::kLeftModel;
-        out.message = "left the model's domain (tables/aircraft/domain.yaml): " + why + " at t = " + FormatNumber(t1) + " s";
+        out.message = "left the model's domain (tables/aircraft/domain.yaml): " + why + " at t = " + core::FormatNumber(t1) + " s";
       }
     }
     if (sink && (((k + 1) % out_every) == 0 || out.status != RunStatus::kCompleted)) {
@@ -908,7 +908,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
         out.status = RunStatus::kInterrupted;
         // The live link ends the run on the stop signal too (a Ctrl-C while frozen, or between
         // two steps): that is not the panel's doing.
-        out.message = (stop != nullptr && *stop != 0 ? "interrupted by a signal at t = " : "ended from the panel at t = ") + FormatNumber(t1) + " s";
+        out.message = (stop != nullptr && *stop != 0 ? "interrupted by a signal at t = " : "ended from the panel at t = ") + core::FormatNumber(t1) + " s";
       }
     }
     h_gear_prev = y.h_gear_ft;

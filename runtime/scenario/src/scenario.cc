@@ -18,6 +18,9 @@
 #include "b720/engine/engines.h"
 #include "b720/model/aircraft_model.h"
 #include "b720/core/rigid_body.h"
+#include "b720/core/format.h"
+#include "b720/core/read_file.h"
+#include "b720/core/utf8.h"
 #include "b720/tables/aircraft/envelope_constants.h"
 #include "b720/tables/aircraft/mass_constants.h"
 #include "b720/tables/aero/lift_constants.h"
@@ -82,11 +85,6 @@ bool ParseNumber(const std::string& text, double* v) {
   return r.ec == std::errc() && r.ptr == last;
 }
 
-std::string Fmt(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
-}
 
 double Num(const YAML::Node& parent, const std::string& key, double lo, double hi, std::optional<double> def = std::nullopt) {
   const YAML::Node n = parent[key];
@@ -101,7 +99,7 @@ double Num(const YAML::Node& parent, const std::string& key, double lo, double h
   // A number is a plain YAML scalar: "5" or !!str 5 is text that merely looks like one.
   if (n.Tag() != "?") Throw(n, key, "'" + key + "' must be a plain YAML number, not quoted or tagged (got '" + n.Scalar() + "')");
   if (!std::isfinite(v) || v < lo || v > hi) {
-    Throw(n, key, "'" + key + "' = " + n.as<std::string>() + " is outside [" + Fmt(lo) + ", " + Fmt(hi) + "]");
+    Throw(n, key, "'" + key + "' = " + n.as<std::string>() + " is outside [" + core::FormatShortest(lo) + ", " + core::FormatShortest(hi) + "]");
   }
   return v;
 }
@@ -122,14 +120,14 @@ constexpr double kOnStepTolerance = 1e-6;
 void OnStep(const YAML::Node& n, const std::string& key, double t_s, const Scenario& sc) {
   const double steps = t_s * sc.rate_hz;
   if (std::fabs(steps - std::round(steps)) <= kOnStepTolerance) return;
-  Throw(n, key, "'" + key + "' = " + n.Scalar() + " s falls between integration steps (rate_hz " + Fmt(sc.rate_hz) + ": one every " +
-                    Fmt(1.0 / sc.rate_hz) + " s); give " + Fmt(std::floor(steps) / sc.rate_hz) + " or " + Fmt(std::ceil(steps) / sc.rate_hz));
+  Throw(n, key, "'" + key + "' = " + n.Scalar() + " s falls between integration steps (rate_hz " + core::FormatShortest(sc.rate_hz) + ": one every " +
+                    core::FormatShortest(1.0 / sc.rate_hz) + " s); give " + core::FormatShortest(std::floor(steps) / sc.rate_hz) + " or " + core::FormatShortest(std::ceil(steps) / sc.rate_hz));
 }
 
 /// Refuses a list longer than its tables/common/run_limits.yaml bound.
 void AtMost(const YAML::Node& n, const std::string& what, double max, const char* id) {
   if (static_cast<double>(n.size()) <= max) return;
-  Throw(n, what, what + " lists " + std::to_string(n.size()) + " entries, more than the " + Fmt(max) + " allowed (tables/common/run_limits.yaml " +
+  Throw(n, what, what + " lists " + std::to_string(n.size()) + " entries, more than the " + core::FormatShortest(max) + " allowed (tables/common/run_limits.yaml " +
                      id + ")");
 }
 
@@ -238,7 +236,7 @@ void ParseState(const YAML::Node& n, Scenario* sc) {
   }
   Controls& u = sc->u0;
   for (int i = 0; i < 4; ++i) {
-    if (!(thr[i] >= 0.0 && thr[i] <= lim::kScenarioThrustMaxLbf)) Throw(t, "thrust_lbf", "thrust must be within [0, " + Fmt(lim::kScenarioThrustMaxLbf) + "] lbf");
+    if (!(thr[i] >= 0.0 && thr[i] <= lim::kScenarioThrustMaxLbf)) Throw(t, "thrust_lbf", "thrust must be within [0, " + core::FormatShortest(lim::kScenarioThrustMaxLbf) + "] lbf");
     x[kThrust1Lbf + i] = thr[i];
   }
   u.elevator_deg = Num(n, "elevator_deg", tc::kElevatorUpLimitDeg, tc::kElevatorDownLimitDeg, 0.0);
@@ -519,41 +517,14 @@ std::string ScenarioError::Format() const {
   return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message + (key.empty() ? "" : " [key: " + key + "]");
 }
 
-namespace {
-
-
-}  // namespace
-
-std::size_t FirstInvalidUtf8(const std::string& s) noexcept {
-  // RFC 3629 strictly: no overlong forms (C0, C1; E0 80-9F; F0 80-8F), no surrogates (ED A0-BF),
-  // nothing above U+10FFFF (F4 90-BF, F5-FF).
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    const int n = c < 0x80 ? 0 : (c >= 0xC2 && c <= 0xDF) ? 1 : (c >> 4) == 0xE ? 2 : (c >= 0xF0 && c <= 0xF4) ? 3 : -1;
-    if (n < 0 || i + n >= s.size() + (n == 0 ? 1 : 0)) return i;
-    for (int k = 1; k <= n; ++k) {
-      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return i;
-    }
-    const unsigned char c1 = n > 0 ? static_cast<unsigned char>(s[i + 1]) : 0;
-    if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 >= 0xA0) || (c == 0xF0 && c1 < 0x90) || (c == 0xF4 && c1 >= 0x90)) return i;
-    i += n + 1;
-  }
-  return std::string::npos;
-}
-
 std::optional<Scenario> LoadScenario(const std::string& path, ScenarioError* err) {
   err->file = path;
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    err->message = "cannot read the file";
-    return std::nullopt;
-  }
+  // Bounded: a file past kMaxScenarioBytes is read one byte past it, which LoadScenarioText refuses.
   std::string text;
-  char buf[65536];
-  while (f.read(buf, sizeof(buf)) || f.gcount() > 0) {
-    text.append(buf, static_cast<std::size_t>(f.gcount()));
-    if (text.size() > kMaxScenarioBytes) break;
+  const core::ReadResult r = core::ReadFileBounded(path, kMaxScenarioBytes, &text);
+  if (r.status == core::ReadStatus::kUnreadable || r.status == core::ReadStatus::kDirectory) {
+    err->message = r.status == core::ReadStatus::kDirectory ? "is a directory" : "cannot read the file";
+    return std::nullopt;
   }
   return LoadScenarioText(text, path, err);
 }
@@ -565,7 +536,7 @@ std::optional<Scenario> LoadScenarioText(const std::string& text, const std::str
     err->message = "scenario is larger than 4 MiB";
     return std::nullopt;
   }
-  if (const std::size_t bad = FirstInvalidUtf8(text); bad != std::string::npos) {
+  if (const std::size_t bad = core::FirstInvalidUtf8(text); bad != std::string::npos) {
     err->line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(bad), '\n'));
     const std::size_t nl = text.rfind('\n', bad == 0 ? 0 : bad - 1);
     err->column = static_cast<int>(bad - (nl == std::string::npos || bad == 0 ? 0 : nl + 1)) + 1;
@@ -613,12 +584,12 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
       const YAML::Node dn = s["duration_s"] ? s["duration_s"] : s["rate_hz"];
       const std::string dkey = s["duration_s"] ? "duration_s" : "rate_hz";
       if (sc.duration_s * sc.rate_hz < 1.0 - kOnStepTolerance) {
-        Throw(dn, dkey, "duration_s = " + Fmt(sc.duration_s) + " s is shorter than one integration step (" + Fmt(1.0 / sc.rate_hz) + " s at rate_hz " +
-                            Fmt(sc.rate_hz) + ")");
+        Throw(dn, dkey, "duration_s = " + core::FormatShortest(sc.duration_s) + " s is shorter than one integration step (" + core::FormatShortest(1.0 / sc.rate_hz) + " s at rate_hz " +
+                            core::FormatShortest(sc.rate_hz) + ")");
       }
       if (s["duration_s"]) OnStep(dn, dkey, sc.duration_s, sc);
       else if (const double steps = sc.duration_s * sc.rate_hz; std::fabs(steps - std::round(steps)) > kOnStepTolerance) {
-        Throw(dn, dkey, "the default duration_s = " + Fmt(sc.duration_s) + " s is not a whole number of steps at rate_hz " + Fmt(sc.rate_hz) + "; give duration_s");
+        Throw(dn, dkey, "the default duration_s = " + core::FormatShortest(sc.duration_s) + " s is not a whole number of steps at rate_hz " + core::FormatShortest(sc.rate_hz) + "; give duration_s");
       }
       sc.output_rate_line = (s["output_rate_hz"] ? s["output_rate_hz"] : s).Mark().line + 1;
       sc.output_rate_column = (s["output_rate_hz"] ? s["output_rate_hz"] : s).Mark().column + 1;
@@ -720,8 +691,8 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
       }
       if (sc.pilot.decrab.on && sc.pilot.decision_height.on && sc.pilot.decision_height.height_ft <= sc.pilot.decrab.height_ft) {
         Throw(p["decision_height"]["height_ft"], "height_ft",
-              "the decision height (" + Fmt(sc.pilot.decision_height.height_ft) + " ft) must be above the decrab height (" +
-                  Fmt(sc.pilot.decrab.height_ft) + " ft): under the decrab the autopilot no longer tracks the localizer");
+              "the decision height (" + core::FormatShortest(sc.pilot.decision_height.height_ft) + " ft) must be above the decrab height (" +
+                  core::FormatShortest(sc.pilot.decrab.height_ft) + " ft): under the decrab the autopilot no longer tracks the localizer");
       }
     }
     if (root["events"]) ParseEvents(root["events"], &sc);
@@ -733,8 +704,8 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
       if (wheels_ft < 0.0) {
         const YAML::Node a = ini["trim"]["altitude_ft"];
         Throw(a ? a : ini["trim"], "altitude_ft",
-              "a trim is steady flight, but at altitude " + Fmt(sc.trim.altitude_ft) + " ft the main gear would be " + Fmt(-wheels_ft) +
-                  " ft below the runway (elevation " + Fmt(sc.env.runway_elevation_ft) + " ft)");
+              "a trim is steady flight, but at altitude " + core::FormatShortest(sc.trim.altitude_ft) + " ft the main gear would be " + core::FormatShortest(-wheels_ft) +
+                  " ft below the runway (elevation " + core::FormatShortest(sc.env.runway_elevation_ft) + " ft)");
       }
       sc.trim.env = sc.env;
       sc.trim.north_ft = north;
@@ -777,11 +748,11 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
       const ground::AirframeClearance c0 = ground::LowestAirframePoint(e0, h_ref, sc.options.mass.cg_aft_of_reference_ft);
       std::string why;
       if (h_ref < 0.0) {
-        why = "the cg is " + Fmt(std::round(-h_ref * 100.0) / 100.0) + " ft below it";
+        why = "the cg is " + core::FormatShortest(std::round(-h_ref * 100.0) / 100.0) + " ft below it";
       } else if (c0.height_ft < 0.0) {
-        why = std::string("the ") + ground::AirframePointName(c0.lowest) + " is " + Fmt(std::round(-c0.height_ft * 100.0) / 100.0) + " ft below it";
+        why = std::string("the ") + ground::AirframePointName(c0.lowest) + " is " + core::FormatShortest(std::round(-c0.height_ft * 100.0) / 100.0) + " ft below it";
       } else if (y0.h_gear_ft < 0.0) {
-        why = "the main-gear contact point is " + Fmt(std::round(-y0.h_gear_ft * 100.0) / 100.0) + " ft below it" + (down ? "" : " (gear up)");
+        why = "the main-gear contact point is " + core::FormatShortest(std::round(-y0.h_gear_ft * 100.0) / 100.0) + " ft below it" + (down ? "" : " (gear up)");
       } else if (down) {
         ground::GearInput gi{};
         gi.h_ref_ft = h_ref;
@@ -791,7 +762,7 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
         gi.gear_extension = xc[kGear];
         const ground::GearOutput g0 = ground::GearForces(gi);
         if (g0.compression_ft[ground::kNose] > 0.0) {
-          why = "the nose gear contact point is " + Fmt(std::round(g0.compression_ft[ground::kNose] * 100.0) / 100.0) + " ft below it";
+          why = "the nose gear contact point is " + core::FormatShortest(std::round(g0.compression_ft[ground::kNose] * 100.0) / 100.0) + " ft below it";
         }
       }
       if (!why.empty()) {
@@ -801,7 +772,7 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
                                      ? ini["disturbance"]
                                      : (ini["trim"] ? ini["trim"] : ini["state"]);
         Throw(where["altitude_ft"] ? where["altitude_ft"] : where, "altitude_ft",
-              "the initial state is on or below the runway surface (elevation " + Fmt(sc.env.runway_elevation_ft) + " ft): " + why +
+              "the initial state is on or below the runway surface (elevation " + core::FormatShortest(sc.env.runway_elevation_ft) + " ft): " + why +
                   "; runs start in the air");
       }
     }

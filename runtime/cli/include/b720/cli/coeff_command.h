@@ -23,7 +23,4 @@ void ListEntries(std::ostream& out);
 /// Counts of report / erratum / estimated entries and where the data sheet is.
 void PrintDataSummary(std::ostream& out);
 
-/// Shortest decimal text that reads back as exactly `v`.
-std::string FormatDouble(double v);
-
 }  // namespace b720::cli

@@ -15,9 +15,8 @@
 
 namespace b720::sim {
 
-/// Installs handlers for SIGINT (unless ignored), SIGTERM, SIGHUP, SIGQUIT, SIGUSR1/2, SIGALRM and
-/// SIGPIPE that set the flag RunScenarioToFiles watches.
-void InstallStopSignals();
+/// The run ends after its current step when a stop signal arrives (core/signals.h; the caller
+/// installs the set it wants).
 
 struct RunOptions {
   std::string csv_path;      ///< empty: no CSV

@@ -161,10 +161,6 @@ inline constexpr std::size_t kMaxScenarioBytes = 4u << 20;
 /// UTF-8 or larger than 4 MiB before parsing.
 [[nodiscard]] std::optional<Scenario> LoadScenarioText(const std::string& text, const std::string& name, ScenarioError* err);
 
-/// Offset of the first byte of `s` that is not well-formed UTF-8 (RFC 3629: no overlong forms,
-/// surrogates or code points above U+10FFFF, nothing cut short), or npos. The scenario loader's
-/// check, shared with the campaign loader.
-[[nodiscard]] std::size_t FirstInvalidUtf8(const std::string& s) noexcept;
 
 /// The same from a parsed document (a campaign's run: the base scenario with its dispersed
 /// values set). Errors name `path` and the node's mark (a value set in code has none: line 1).
