@@ -29,7 +29,7 @@ def main(argv=None):
     ds, errors = schema.load(tables)
     if errors:
         print(errors.render(), file=sys.stderr)
-        n = len(errors.items)
+        n = len(errors)
         print(f"b720gen: {n} error{'s' if n != 1 else ''}; nothing was written", file=sys.stderr)
         return 1
     if args.validate:

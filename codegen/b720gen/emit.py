@@ -12,9 +12,8 @@ import tempfile
 
 import jinja2
 
-from . import GENERATOR_VERSION, SCHEMA_VERSION, buildup, interp
+from . import GENERATOR_VERSION, SCHEMA_VERSION, buildup, deps, interp
 from .model import SCALAR_KINDS, camel, cpp_float, position_type
-from .units import suffix_for
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -41,7 +40,6 @@ def _env():
     env.filters["cstr"] = cstr
     env.filters["camel"] = camel
     env.filters["buildup_text"] = buildup.term_text
-    env.globals["unit_sfx"] = suffix_for
     return env
 
 
@@ -89,8 +87,7 @@ def _axis_info(entry):
         if a.shared_id:
             locate = f"{a.shared_cpp}({a.arg})"
         elif a.search == "uniform":
-            d = a.breakpoints[1] - a.breakpoints[0]
-            locate = f"LocateUniform<{a.n}>({a.arg}, {bp_name}, {cpp_float(a.breakpoints[0])}, {cpp_float(1.0 / d)})"
+            locate = f"LocateUniform<{a.n}>({a.arg}, {bp_name}, {cpp_float(a.lo)}, {cpp_float(1.0 / a.spacing)})"
         elif a.search == "unrolled":
             locate = f"LocateUnrolled<{a.n}>({a.arg}, {bp_name})"
         else:
@@ -101,7 +98,7 @@ def _axis_info(entry):
 
 
 def _range_doc(a):
-    lo, hi = cpp_float(a.breakpoints[0]), cpp_float(a.breakpoints[-1])
+    lo, hi = cpp_float(a.lo), cpp_float(a.hi)
     how = {"clamp": "clamped outside", "linear": "extrapolated linearly outside", "error": "NaN outside"}[a.extrapolation]
     return f"[{lo}, {hi}] {a.unit}, {how}"
 
@@ -132,9 +129,9 @@ def header_for(tf, ds):
             h = ds.by_id[c].include
             if h != tf.header and h != tf.constants_header:
                 includes.add(h)
-        for f in e.fields:
-            if f[0] == "position" and f[8] != tf.header:
-                includes.add(f[8])
+        for f in e.position_fields:
+            if f.header != tf.header:
+                includes.add(f.header)
     if tf.constants_header:
         includes.add(tf.constants_header)
     return sorted(includes)
@@ -151,11 +148,8 @@ def render_all(ds, root):
     files["generated/include/b720/tables/support.h"] = env.get_template("cpp/support.h.jinja").render(**common)
     for tf in ds.files:
         entries = []
-        for e in buildup.ordered(tf.entries):
+        for e in deps.ordered(tf.entries):
             d = dict(e=e)
-            if e.kind == "buildup_inputs":
-                cpp_of = {f[1]: f[5] for f in e.scalar_fields}
-                d["locates"] = [(f[5], f[7], cpp_of[f[4]]) for f in e.fields if f[0] == "position"]
             if e.kind == "buildup":
                 d["terms"] = [dict(cpp=buildup.term_cpp(t, cpp_float, e.area), text=buildup.term_text(t)) for t in e.terms]
                 d["inputs"] = ds.by_id[e.inputs_id]
@@ -169,7 +163,7 @@ def render_all(ds, root):
             if e.kind == "axis":
                 a = e.axis
                 d["uniform"] = a.search
-                d["inv_dx"] = cpp_float(1.0 / (a.breakpoints[1] - a.breakpoints[0]))
+                d["inv_dx"] = cpp_float(1.0 / a.spacing)
                 d["position_type"] = position_type(e.id)
             entries.append(d)
         files[f"generated/include/{tf.header}"] = env.get_template("cpp/concern.h.jinja").render(
@@ -226,8 +220,8 @@ def _check_cases(ds, tf):
         case = dict(e=e, pts=pts)
         if e.kind == "buildup":
             inp = ds.by_id[e.inputs_id]
-            case["assign"] = [f"c.{f[5]} = p[{k}];" for k, f in enumerate(inp.scalar_fields)]
-            case["locate"] = f"b720::tables::{inp.area}::Locate{inp.cpp}" if any(f[0] == "position" for f in inp.fields) else None
+            case["assign"] = [f"c.{f.cpp} = p[{k}];" for k, f in enumerate(inp.scalar_fields)]
+            case["locate"] = f"b720::tables::{inp.area}::Locate{inp.cpp}" if inp.position_fields else None
         cases.append(case)
     return cases
 

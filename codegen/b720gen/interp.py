@@ -49,53 +49,51 @@ def table(entry, xs):
 
 def formula(entry, ds, xs):
     env = {}
-    for (name, _u, _lo, _hi), x in zip(entry.inputs, xs):
-        env[name] = x
+    for i, x in zip(entry.inputs, xs):
+        env[i.name] = x
     for cid in entry.const_refs:
         env[cid] = ds.by_id[cid].value
     if entry.expr_py is not None:
         return fm.evaluate(fm.parse(entry.expr_py), env)
-    on, ex, branches = entry.piecewise
-    x = env[on]
-    lo, hi = branches[0][0], branches[-1][1]
-    if ex == "error" and not (lo <= x <= hi):
+    pw = entry.piecewise
+    x = env[pw.on]
+    lo, hi = pw.lo, pw.hi
+    if pw.extrapolation == "error" and not (lo <= x <= hi):
         return NAN
-    if ex == "clamp":
+    if pw.extrapolation == "clamp":
         x = min(max(x, lo), hi)
-        env[on] = x
-    for b in branches[:-1]:
-        if x < b[1]:
-            return fm.evaluate(fm.parse(b[3]), env)
-    return fm.evaluate(fm.parse(branches[-1][3]), env)
+        env[pw.on] = x
+    for b in pw.branches[:-1]:
+        if x < b.hi:
+            return fm.evaluate(fm.parse(b.py), env)
+    return fm.evaluate(fm.parse(pw.branches[-1].py), env)
 
 
 def buildup(entry, ds, env):
     """env: scalar field name -> value. Positions are their 'of' field's value; terms summed in order."""
     inp = ds.by_id[entry.inputs_id]
-    of = {f[1]: f[4] for f in inp.fields if f[0] == "position"}
+    of = {f.name: f.of for f in inp.position_fields}
 
     def value(f):
-        kind = f[0]
-        if kind == "field":
-            return env[f[2]]
-        if kind == "value":
-            return ds.by_id[f[2]].value
-        if kind == "buildup":
-            return buildup(ds.by_id[f[2]], ds, env)
-        callee = ds.by_id[f[2]]
-        xs = [env[of[name]] if fk == "position" else env[name] for _p, fk, name, _cpp in f[3]]
+        if f.kind == "field":
+            return env[f.name]
+        if f.kind == "value":
+            return ds.by_id[f.name].value
+        if f.kind == "buildup":
+            return buildup(ds.by_id[f.name], ds, env)
+        callee = ds.by_id[f.name]
+        xs = [env[of[a.field]] if a.kind == "position" else env[a.field] for a in f.args]
         return evaluate(callee, ds, xs)
 
     def holds(c):
-        _cpp, op, rhs, name = c
-        a, b = env[name], rhs[-1]
-        return {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b, "==": a == b, "!=": a != b}[op]
+        a, b = env[c.field], c.value
+        return {"<": a < b, "<=": a <= b, ">": a > b, ">=": a >= b, "==": a == b, "!=": a != b}[c.op]
 
     total = None
-    for factors, when, when_any in entry.terms:
-        if all(holds(c) for c in when) and (not when_any or any(holds(c) for c in when_any)):
+    for term in entry.terms:
+        if all(holds(c) for c in term.when) and (not term.when_any or any(holds(c) for c in term.when_any)):
             t = None
-            for f in factors:
+            for f in term.factors:
                 v = value(f)
                 t = v if t is None else t * v
         else:
@@ -106,7 +104,7 @@ def buildup(entry, ds, env):
 
 def evaluate(entry, ds, xs):
     if entry.kind == "buildup":
-        return buildup(entry, ds, {f[1]: x for f, x in zip(ds.by_id[entry.inputs_id].scalar_fields, xs)})
+        return buildup(entry, ds, {f.name: x for f, x in zip(ds.by_id[entry.inputs_id].scalar_fields, xs)})
     if entry.kind == "table":
         return table(entry, xs)
     if entry.kind == "formula":
@@ -121,7 +119,7 @@ def check_points(entry, ds=None):
         # Every scalar field of the inputs at its low end, high end, middle and 0.3 of its range
         # (conditions on fields go both ways across these), and each field alone at each end.
         fs = ds.by_id[entry.inputs_id].scalar_fields
-        lows, highs = [f[3] for f in fs], [f[4] for f in fs]
+        lows, highs = [f.lo for f in fs], [f.hi for f in fs]
         mids = [(l + h) / 2 for l, h in zip(lows, highs)]
         pts += [lows, highs, mids, [l + 0.3 * (h - l) for l, h in zip(lows, highs)]]
         for k in range(len(fs)):
@@ -145,26 +143,25 @@ def check_points(entry, ds=None):
         pts += product(mids)
         center = [m[len(m) // 2] for m in mids]
         for k, a in enumerate(axes):
-            span = a.breakpoints[-1] - a.breakpoints[0]
-            for x in (a.breakpoints[0] - 0.25 * span, a.breakpoints[-1] + 0.25 * span):
+            span = a.hi - a.lo
+            for x in (a.lo - 0.25 * span, a.hi + 0.25 * span):
                 p = list(center)
                 p[k] = x
                 pts.append(p)
         return pts[:400]
     if entry.kind == "formula":
         ins = entry.inputs
-        lows = [i[2] for i in ins]
-        highs = [i[3] for i in ins]
+        lows = [i.lo for i in ins]
+        highs = [i.hi for i in ins]
         pts.append(lows)
         pts.append(highs)
         pts.append([(l + h) / 2 for l, h in zip(lows, highs)])
         pts.append([l + 0.3 * (h - l) for l, h in zip(lows, highs)])
         if entry.piecewise:
-            on = entry.piecewise[0]
-            k = [i[0] for i in ins].index(on)
+            k = [i.name for i in ins].index(entry.piecewise.on)
             base = [(l + h) / 2 for l, h in zip(lows, highs)]
-            for lo, hi, _c, _p in entry.piecewise[2]:
-                for x in (lo, (lo + hi) / 2, hi):
+            for b in entry.piecewise.branches:
+                for x in (b.lo, (b.lo + b.hi) / 2, b.hi):
                     p = list(base)
                     p[k] = x
                     pts.append(p)

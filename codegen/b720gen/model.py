@@ -1,22 +1,14 @@
-"""Frozen, validated data model. schema.py builds it; emit.py and interp.py read it.
+"""Frozen, validated data model, typed records throughout. schema.py and the kind modules
+(kinds.py, formula_kind.py, buildup.py) build it; emit.py, interp.py and the templates read it.
 
 Everything the templates need is worked out here (C++ names, strides, search
 strategy), so the Jinja templates only loop and branch.
 """
 from dataclasses import dataclass, field
-from typing import Optional, Tuple
+from typing import ClassVar, Optional, Tuple, Union
 
+from .errors import Mark
 from .units import suffix_for
-
-
-@dataclass(frozen=True)
-class Mark:
-    path: str  # repo-relative
-    line: int  # 1-based
-    col: int  # 1-based
-
-    def __str__(self):
-        return f"{self.path}:{self.line}:{self.col}"
 
 
 def camel(snake):
@@ -71,9 +63,17 @@ def arg_name(name, unit):
 
 
 @dataclass(frozen=True)
+class SourceItem:
+    """One key of an entry's `source:` (document, table, figure, ...) and its text."""
+
+    key: str
+    text: str
+
+
+@dataclass(frozen=True)
 class Provenance:
     kind: str  # report | erratum | estimated
-    source: Tuple[Tuple[str, str], ...]  # ordered (key, text) pairs from the YAML
+    source: Tuple[SourceItem, ...]  # in SOURCE_KEYS order
     basis: Optional[str] = None
     reference: Optional[str] = None
     erratum_readings: Tuple[str, ...] = ()
@@ -83,10 +83,10 @@ class Provenance:
     @property
     def source_text(self):
         parts = []
-        for k, v in self.source:
-            if k == "document":
+        for item in self.source:
+            if item.key == "document":
                 continue
-            parts.append(f"{k.capitalize()} {v}")
+            parts.append(f"{item.key.capitalize()} {item.text}")
         return "; ".join(parts) if parts else "b720b-model-report"
 
 
@@ -115,11 +115,24 @@ class Axis:
         return len(self.breakpoints)
 
     @property
+    def lo(self):
+        return self.breakpoints[0]
+
+    @property
+    def hi(self):
+        return self.breakpoints[-1]
+
+    @property
+    def spacing(self):
+        """The first segment's width: a uniform axis's spacing."""
+        return self.breakpoints[1] - self.breakpoints[0]
+
+    @property
     def uniform(self):
         bp = self.breakpoints
         if len(bp) < 3:
             return True
-        d = bp[1] - bp[0]
+        d = self.spacing
         return all(abs((bp[i + 1] - bp[i]) - d) <= 1e-12 * max(1.0, abs(d)) for i in range(len(bp) - 1))
 
     @property
@@ -132,6 +145,124 @@ class Axis:
             # mispredicted branches when the input sits near a breakpoint (beta at 0).
             return "unrolled"
         return "binary"
+
+
+@dataclass(frozen=True)
+class FormulaInput:
+    """An argument with its unit and the domain it is valid on: a formula's declared input, or a
+    table's axis as b720 coeff passes it (the domain is then the breakpoints' span)."""
+
+    name: str  # bare, as in the YAML
+    unit: str
+    lo: float
+    hi: float
+
+    @property
+    def arg(self):
+        """The C++ parameter name (the unit's suffix appended)."""
+        return arg_name(self.name, self.unit)
+
+
+@dataclass(frozen=True)
+class Branch:
+    """One piece of a piecewise formula, on [lo, hi) of its `on` input."""
+
+    lo: float
+    hi: float
+    cpp: str  # the expression as C++
+    py: str  # the expression as written in the YAML
+
+
+@dataclass(frozen=True)
+class Piecewise:
+    on: str  # the input the branches split
+    extrapolation: str  # clamp | linear | error, outside [lo, hi]
+    branches: Tuple[Branch, ...]  # contiguous and increasing
+
+    @property
+    def lo(self):
+        return self.branches[0].lo
+
+    @property
+    def hi(self):
+        return self.branches[-1].hi
+
+
+@dataclass(frozen=True)
+class ScalarField:
+    """A number a build-up's inputs struct holds, with the range its check points cover."""
+
+    kind: ClassVar[str] = "scalar"
+    name: str
+    unit: str
+    lo: float
+    hi: float
+    cpp: str  # the C++ member (unit suffix appended)
+
+
+@dataclass(frozen=True)
+class PositionField:
+    """A position on a shared axis, located from one of the struct's scalar fields."""
+
+    kind: ClassVar[str] = "position"
+    name: str
+    axis: str  # the shared axis entry's id
+    area: str  # the shared axis's area
+    of: str  # the scalar field it is located from
+    of_cpp: str  # that field's C++ member
+    cpp: str  # the C++ member
+    type: str  # qualified C++ position type
+    locate: str  # qualified C++ Locate function of the axis
+    header: str  # the header declaring the axis
+
+
+Field = Union[ScalarField, PositionField]
+
+
+@dataclass(frozen=True)
+class Binding:
+    """One argument of a call factor: the callee's parameter and the inputs field that feeds it."""
+
+    param: str  # the table's axis or formula's input
+    kind: str  # "scalar" | "position": the field's kind
+    field: str  # the field's YAML name
+    cpp: str  # the field's C++ member
+
+
+@dataclass(frozen=True)
+class Factor:
+    """One factor of a build-up term."""
+
+    kind: str  # field | value (a constant or linkage) | buildup | call (a table or formula)
+    cpp: str  # the qualified C++ name; a field's is its member, "c.<member>"
+    name: str  # the YAML name: the field's name or the entry's id
+    args: Tuple[Binding, ...] = ()  # a call's arguments, in the callee's order
+
+
+@dataclass(frozen=True)
+class Condition:
+    """`<field> <op> <number or constant>`: part of a term's `when` or `when_any`."""
+
+    field: str  # the scalar field's YAML name
+    field_cpp: str  # its C++ member
+    op: str  # < <= > >= == !=
+    value: float  # the right side: the number, or the constant's value
+    const_id: Optional[str] = None  # the constant the right side names, if any
+    const_cpp: Optional[str] = None  # its qualified C++ name
+
+    @property
+    def rhs_text(self):
+        """The right side as the YAML writes it (a constant by its id)."""
+        return self.const_id if self.const_id is not None else self.value
+
+
+@dataclass(frozen=True)
+class Term:
+    """A product of factors, counted when every `when` and (if any) one `when_any` condition holds."""
+
+    factors: Tuple[Factor, ...]
+    when: Tuple[Condition, ...] = ()
+    when_any: Tuple[Condition, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -150,8 +281,8 @@ class Entry:
     vmin: Optional[float] = None
     vmax: Optional[float] = None
     # linkage
-    numerator: Tuple = ()  # items: float or entry id (str)
-    denominator: Tuple = ()
+    numerator: Tuple[Union[float, str], ...] = ()  # a number, or the id of a constant or linkage
+    denominator: Tuple[Union[float, str], ...] = ()
     stated_text: Optional[str] = None
     computed: Optional[float] = None
     # axis
@@ -161,17 +292,17 @@ class Entry:
     out_unit: Optional[str] = None
     axes: Tuple[Axis, ...] = ()
     data: Tuple[float, ...] = ()
-    inputs: Tuple = ()  # tuple of (name, unit, lo, hi)
+    inputs: Tuple[FormulaInput, ...] = ()
     expr_cpp: Optional[str] = None
     expr_py: Optional[str] = None
-    piecewise: Optional[Tuple] = None  # (on, extrapolation, ((lo, hi, cpp, py), ...))
+    piecewise: Optional[Piecewise] = None
     const_refs: Tuple[str, ...] = ()
-    # buildup_inputs: ("scalar", name, unit, lo, hi, cpp) | ("position", name, axis, area, of, cpp, type, locate, header)
-    fields: Tuple = ()
-    # buildup: the inputs entry and the terms (factors, when, when_any), resolved by buildup.py
+    # buildup_inputs
+    fields: Tuple[Field, ...] = ()
+    # buildup: the inputs entry and the terms, resolved by buildup.py
     inputs_id: Optional[str] = None
     inputs_area: Optional[str] = None
-    terms: Tuple = ()
+    terms: Tuple[Term, ...] = ()
     documentation_only: Optional[str] = None  # the reason, when no code reads the entry
 
     @property
@@ -199,9 +330,9 @@ class Entry:
 
     @property
     def eval_inputs(self):
-        """(name, unit, lo, hi) of what b720 coeff passes, in argument order."""
+        """What b720 coeff passes, in argument order."""
         if self.kind == "table":
-            return tuple((a.name, a.unit, a.breakpoints[0], a.breakpoints[-1]) for a in self.axes)
+            return tuple(FormulaInput(a.name, a.unit, a.lo, a.hi) for a in self.axes)
         if self.kind == "formula":
             return self.inputs
         return ()
@@ -213,7 +344,16 @@ class Entry:
 
     @property
     def scalar_fields(self):
-        return tuple(f for f in self.fields if f[0] == "scalar")
+        return tuple(f for f in self.fields if f.kind == "scalar")
+
+    @property
+    def position_fields(self):
+        return tuple(f for f in self.fields if f.kind == "position")
+
+    @property
+    def on_input(self):
+        """The input a piecewise formula's branches split."""
+        return next(i for i in self.inputs if i.name == self.piecewise.on)
 
     @property
     def result_unit(self):
