@@ -55,6 +55,10 @@ target_link_libraries(buildup_edit_trim PRIVATE b720_sim)
 add_test(NAME buildup_edit_changes_trim
          COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/tables/test_buildup_edit.py $<TARGET_FILE:b720>
                  $<TARGET_FILE:buildup_edit_trim> ${B720_EDIT_ROOT} ${PROJECT_SOURCE_DIR})
+# add_lift_term.py edits lift.yaml by its structure: a reformatted (YAML round-tripped) lift.yaml
+# takes the same edit.
+add_test(NAME buildup_edit_any_format
+         COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/tables/test_add_lift_term.py)
 # One source of truth: every generated name is read (or documentation_only), and no number in
 # runtime/ re-types a YAML datum (tests/tables/test_one_source.py).
 add_test(NAME one_source

@@ -1,46 +1,25 @@
 """Adding a term to a build-up changes the flying with no C++ edit (issue 14 item 1).
 
-The build (tests/CMakeLists.txt) ran add_lift_term.py, which appended `- [buildup_edit_increment]`
+The build (tests/CMakeLists.txt) ran add_lift_term.py, which added the term `[buildup_edit_increment]`
 (a 0.05 constant) to lift_coefficient in a copy of tables/ and generated it, and compiled the
 unchanged runtime/src/aero/coefficients.cc against that generated code into buildup_edit_trim.
 
     test_buildup_edit.py B720 BUILDUP_EDIT_TRIM EDIT_ROOT SOURCE_ROOT
 """
-import difflib
 import json
-import os
 import subprocess
 import sys
+
+import add_lift_term
 
 B720, EDIT_TRIM, EDIT_ROOT, ROOT = sys.argv[1:5] if len(sys.argv) >= 5 else (None,) * 4
 
 
-def read(p):
-    with open(p) as f:
-        return f.read()
-
-
-def generated_files(root):
-    out = {}
-    base = os.path.join(root, "generated")
-    for d, _dirs, files in os.walk(base):
-        for fn in files:
-            p = os.path.join(d, fn)
-            out[os.path.relpath(p, base)] = read(p)
-    return out
-
-
 def test_the_generated_diff_is_the_new_term_and_its_constant():
-    old, new = generated_files(ROOT), generated_files(EDIT_ROOT)
-    changed = sorted(p for p in set(old) | set(new) if old.get(p) != new.get(p))
-    assert changed == ["MANIFEST.txt", "include/b720/tables/aero/lift.h", "src/aero/lift_registry.cc", "src/registry.cc",
-                       "tests/aero/lift_check_points_test.cc"], changed
-    diff = [l for l in difflib.unified_diff(old["include/b720/tables/aero/lift.h"].splitlines(),
-                                            new["include/b720/tables/aero/lift.h"].splitlines(), lineterm="", n=0)
-            if l[:1] in "+-" and not l.startswith(("+++", "---"))]
-    code = [l for l in diff if l[1:].strip() and not l[1:].lstrip().startswith("//")]
-    # One summand in LiftCoefficient and the constant it names; nothing else moves.
-    assert sorted(code) == ["+         + kBuildupEditIncrement", "+inline constexpr double kBuildupEditIncrement = 0.05;"], diff
+    changed, code = add_lift_term.changed_code(ROOT, EDIT_ROOT)
+    assert changed == add_lift_term.CHANGED, changed
+    # One summand in LiftCoefficient and the constant it names (in lift_constants.h); nothing else moves.
+    assert code == add_lift_term.CODE, code
 
 
 def trim(cmd):
