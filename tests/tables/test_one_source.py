@@ -177,7 +177,7 @@ def _users(ds):
     for e in ds.entries():
         # A table is read as Name(...) or, on located shared axes, NameAt(...); Name calls NameAt once.
         names = [(e.cpp, 1)] + ([(e.cpp + "At", 2)] if e.kind == "table" else [])
-        own = os.path.join("generated", "include", e.header)
+        own = os.path.join("generated", "include", e.include)  # where it is declared (a constant: its constants header)
         n = 0
         for name, own_refs in names:
             pat = re.compile(r"\b" + re.escape(name) + r"\b")
