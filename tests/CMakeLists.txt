@@ -64,6 +64,10 @@ add_test(NAME buildup_edit_changes_trim
 # the b720 objects that read lift's tables, as the built objects' dependency files say.
 add_test(NAME yaml_edit_recompiles
          COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/tables/test_edit_rebuild.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# add_lift_term.py edits lift.yaml by its structure: a reformatted (YAML round-tripped) lift.yaml
+# takes the same edit.
+add_test(NAME buildup_edit_any_format
+         COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/tables/test_add_lift_term.py)
 # One source of truth: every generated name is read (or documentation_only), and no number in
 # runtime/ re-types a YAML datum (tests/tables/test_one_source.py).
 add_test(NAME one_source
