@@ -19,6 +19,7 @@
 #include "b720/core/read_file.h"
 #include "b720/core/utf8.h"
 #include "b720/output/json.h"
+#include "b720/scenario/yaml_read.h"
 #include "b720/tables/common/run_limits_constants.h"
 
 namespace b720::campaign {
@@ -26,51 +27,22 @@ namespace {
 
 using core::FormatNumber;
 
-struct Fail {
-  YAML::Mark mark;
-  std::string message;
-};
-[[noreturn]] void Throw(const YAML::Node& n, const std::string& msg) { throw Fail{n.Mark(), msg}; }
+using yamlread::Fail;
+using yamlread::Got;
+// The campaign shows no key beside its messages.
+[[noreturn]] void Throw(const YAML::Node& n, const std::string& msg) { yamlread::Throw(n, "", msg); }
 
 constexpr std::size_t kMaxFileBytes = sim::kMaxScenarioBytes;  // as a scenario: a campaign is a page of text
 constexpr double kCheckSd = tables::common::kCampaignNormalCheckSd;
 
-/// "a list", "a mapping", "'text'": what a node is, for messages.
-std::string Got(const YAML::Node& n) {
-  if (n.IsSequence()) return "a list";
-  if (n.IsMap()) return "a mapping";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  return "nothing";
-}
 
-void Keys(const YAML::Node& n, const std::string& what, const std::set<std::string>& allowed) {
-  if (!n.IsMap()) Throw(n, what + " must be a mapping (got " + Got(n) + ")");
-  std::map<std::string, YAML::Mark> seen;
-  for (const auto& kv : n) {
-    if (!kv.first.IsScalar()) Throw(kv.first, "a key of " + what + " must be a word (got " + Got(kv.first) + ")");
-    const std::string k = kv.first.Scalar();
-    if (const auto it = seen.find(k); it != seen.end()) {
-      throw Fail{kv.first.Mark(), "duplicate key '" + k + "' in " + what + " (first at line " + std::to_string(it->second.line + 1) + ")"};
-    }
-    seen.emplace(k, kv.first.Mark());
-    if (!allowed.count(k)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw Fail{kv.first.Mark(), "unknown key '" + k + "' in " + what + " (allowed: " + list + ")"};
-    }
-    if (kv.second.IsNull()) throw Fail{kv.first.Mark(), "'" + k + "' in " + what + " has no value"};
-  }
-}
 
 /// A plain YAML number, read without the locale (yaml-cpp's conversion follows it).
 double Num(const YAML::Node& n, const std::string& what) {
   double v = 0.0;
   bool ok = n.IsScalar() && n.Tag() == "?";
   if (ok) {
-    const std::string& t = n.Scalar();
-    const char* first = t.data() + (!t.empty() && t[0] == '+' ? 1 : 0);
-    const auto r = std::from_chars(first, t.data() + t.size(), v);
-    ok = r.ec == std::errc() && r.ptr == t.data() + t.size() && std::isfinite(v);
+    ok = yamlread::ParseNumber(n.Scalar(), &v) && std::isfinite(v);
   }
   if (!ok && n.IsScalar() && n.Tag() != "?") Throw(n, what + " must be a plain number, not quoted or tagged (got '" + n.Scalar() + "')");
   if (!ok) Throw(n, what + " must be a finite plain number (got " + Got(n) + ")");
@@ -197,7 +169,7 @@ const char* const kForms = "{fixed: V}, {uniform: [lo, hi]}, {normal: {mean, sd[
 /// `key` is the dispersion's path in the campaign file (an empty distribution is reported there).
 Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const std::string& path) {
   const std::string what = "dispersion '" + path + "'";
-  if (n.IsNull()) throw Fail{key.Mark(), what + " has no distribution: give one of " + kForms};
+  if (n.IsNull()) throw Fail{key.Mark(), "", what + " has no distribution: give one of " + kForms};
   if (!n.IsMap()) Throw(n, what + " must be one of " + kForms + " (got " + Got(n) + ")");
   std::vector<std::string> forms;
   for (const auto& kv : n) {
@@ -211,11 +183,11 @@ Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const
   Distribution d;
   using K = Distribution::Kind;
   if (n["fixed"]) {
-    Keys(n, what, {"fixed"});
+    yamlread::Keys(n, what, {"fixed"}, yamlread::Values::kPresent);
     d.kind = K::kFixed;
     d.values = {ScalarText(n["fixed"], what + " fixed")};
   } else if (n["uniform"]) {
-    Keys(n, what, {"uniform"});
+    yamlread::Keys(n, what, {"uniform"}, yamlread::Values::kPresent);
     const YAML::Node u = n["uniform"];
     if (!u.IsSequence() || u.size() != 2) {
       const std::string got = u.IsSequence() ? std::to_string(u.size()) + (u.size() == 1 ? " number" : " numbers") : Got(u);
@@ -226,9 +198,9 @@ Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const
     d.hi = Num(u[1], what + " uniform hi");
     if (!(d.lo < d.hi)) Throw(u, what + " uniform needs lo < hi (got [" + core::FormatForMessage(d.lo) + ", " + core::FormatForMessage(d.hi) + "]); a single value is {fixed: V}");
   } else if (n["normal"]) {
-    Keys(n, what, {"normal"});
+    yamlread::Keys(n, what, {"normal"}, yamlread::Values::kPresent);
     const YAML::Node m = n["normal"];
-    Keys(m, what + " normal", {"mean", "sd", "min", "max"});
+    yamlread::Keys(m, what + " normal", {"mean", "sd", "min", "max"}, yamlread::Values::kPresent);
     if (!m["mean"]) Throw(m, what + " normal needs mean");
     if (!m["sd"]) Throw(m, what + " normal needs sd (the standard deviation)");
     d.kind = K::kNormal;
@@ -249,7 +221,7 @@ Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const
       }
     }
   } else {
-    Keys(n, what, {"choice", "weights"});
+    yamlread::Keys(n, what, {"choice", "weights"}, yamlread::Values::kPresent);
     const YAML::Node c = n["choice"];
     if (!c.IsSequence()) Throw(c, what + " choice is a list of values (got " + Got(c) + ")");
     if (c.size() == 0) Throw(c, what + " choice is empty: list at least one value");
@@ -344,12 +316,12 @@ YAML::Mark MarkOf(const std::string& text, std::size_t at) {
 /// not allow (C0 but tab, line feed and carriage return; DEL): yaml-cpp misreads a NUL.
 void CheckText(const std::string& text) {
   if (const std::size_t bad = core::FirstInvalidUtf8(text); bad != std::string::npos) {
-    throw Fail{MarkOf(text, bad), "the campaign is not valid UTF-8 (byte " + std::to_string(static_cast<unsigned char>(text[bad])) + ")"};
+    throw Fail{MarkOf(text, bad), "", "the campaign is not valid UTF-8 (byte " + std::to_string(static_cast<unsigned char>(text[bad])) + ")"};
   }
   for (std::size_t i = 0; i < text.size(); ++i) {
     const unsigned char ch = static_cast<unsigned char>(text[i]);
     if ((ch < 0x20 && ch != '\t' && ch != '\n' && ch != '\r') || ch == 0x7F) {
-      throw Fail{MarkOf(text, i), "the campaign holds control character " + std::to_string(ch) + ", which YAML text does not allow"};
+      throw Fail{MarkOf(text, i), "", "the campaign holds control character " + std::to_string(ch) + ", which YAML text does not allow"};
     }
   }
 }
@@ -377,9 +349,9 @@ std::optional<Campaign> LoadCampaign(const std::string& path, CampaignError* err
       if (first < docs.size()) Throw(docs[k], "a second YAML document: a campaign file holds one");
       first = k;
     }
-    if (first == docs.size()) throw Fail{YAML::Mark(), "the campaign is empty: it needs scenario, runs and seed"};
+    if (first == docs.size()) throw Fail{YAML::Mark(), "", "the campaign is empty: it needs scenario, runs and seed"};
     const YAML::Node root = docs[first];
-    Keys(root, "the campaign", {"name", "description", "scenario", "runs", "seed", "dispersions"});
+    yamlread::Keys(root, "the campaign", {"name", "description", "scenario", "runs", "seed", "dispersions"}, yamlread::Values::kPresent);
     const double max_runs = tables::common::kCampaignRunsMax;
     const std::map<std::string, std::string> needs = {
         {"scenario", "the base scenario's file, from the campaign's folder"},

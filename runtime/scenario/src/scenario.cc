@@ -14,6 +14,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "b720/scenario/yaml_read.h"
+
 #include "b720/aircraft/mass_properties.h"
 #include "b720/engine/engines.h"
 #include "b720/model/aircraft_model.h"
@@ -47,43 +49,11 @@ namespace tc = b720::tables::controls;
 namespace te = b720::tables::aircraft;
 using units::DegToRad;
 
-struct Fail {
-  YAML::Mark mark;
-  std::string key, message;
-};
+using yamlread::Fail;
+using yamlread::Keys;
+using yamlread::ParseNumber;
+using yamlread::Throw;
 
-[[noreturn]] void Throw(const YAML::Node& n, const std::string& key, const std::string& msg) { throw Fail{n.Mark(), key, msg}; }
-
-void Keys(const YAML::Node& n, const std::string& what, const std::set<std::string>& allowed) {
-  if (!n.IsMap()) Throw(n, what, what + " must be a mapping");
-  // yaml-cpp keeps the first of two equal keys and drops the second without a word: a second
-  // wind_speed_kt must not be silently ignored.
-  std::map<std::string, YAML::Mark> seen;
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    if (const auto it = seen.find(k); it != seen.end()) {
-      throw Fail{kv.first.Mark(), k, "duplicate key '" + k + "' in " + what + " (first at line " + std::to_string(it->second.line + 1) +
-                                         ", column " + std::to_string(it->second.column + 1) + ")"};
-    }
-    seen.emplace(k, kv.first.Mark());
-    if (!allowed.count(k)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw Fail{kv.first.Mark(), k, "unknown key '" + k + "' in " + what + " (allowed: " + list + ")"};
-    }
-  }
-}
-
-/// Locale-independent number parsing (yaml-cpp's own conversion follows the global C++
-/// locale, so a host program with a decimal-comma locale would misread "0.4").
-bool ParseNumber(const std::string& text, double* v) {
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  if (first != last && *first == '+') ++first;
-  if (first != last && (*first == '+' || *first == '-') && first != text.data()) return false;  // "+-5" is not a number
-  const auto r = std::from_chars(first, last, *v);
-  return r.ec == std::errc() && r.ptr == last;
-}
 
 
 double Num(const YAML::Node& parent, const std::string& key, double lo, double hi, std::optional<double> def = std::nullopt) {
