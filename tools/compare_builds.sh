@@ -8,7 +8,8 @@
 # (off-nominal cases: airbrakes and spoilers, the rudder past its boost limit, the wheel past its
 # tab stop, flaps moving with the brakes out, crosswinds from both sides, engine failures, the cg
 # at both ends) and the extra scenarios (CSV, summary and exit status each), the 40-run campaign
-# tests/campaign/forty.yaml, and trim, linearize and margins at cruise and on the approach. Prints each output that differs
+# tests/campaign/forty.yaml, a b720 fly record of tests/golden/elevator_doublet.yaml and its replay,
+# and trim, linearize and margins at cruise and on the approach. Prints each output that differs
 # and exits 1 if any does; `b720 data` is compared too but only reported (its entry counts move
 # whenever a YAML entry is added).
 set -uo pipefail
@@ -28,6 +29,15 @@ outputs() {  # outputs B720 DIR
     "$b" run "$s" -o "$out/$n.csv" --summary "$out/$n.json" >"$out/$n.stdout" 2>"$out/$n.stderr"
     echo "exit $?" >"$out/$n.exit"
   done
+  # b720 fly at the top time scale: the record and the summary but its wall-clock "realtime"
+  # figures; then that record replayed (its stdout but the frame count, which follows the clock).
+  "$b" fly tests/golden/elevator_doublet.yaml --time-scale 100 -o "$out/fly.csv" --summary "$work/fly_$(basename "$out").json" \
+    >/dev/null 2>"$out/fly.stderr"
+  echo "exit $?" >"$out/fly.exit"
+  /usr/bin/python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); d.pop("realtime", None); print(json.dumps(d))' \
+    "$work/fly_$(basename "$out").json" >"$out/fly_summary.json" 2>&1
+  "$b" replay "$out/fly.csv" --time-scale 100 2>&1 | sed -E "s|^.*: replayed [0-9]+ frames|replayed N frames|" >"$out/replay.stdout"
+  echo "exit ${PIPESTATUS[0]}" >"$out/replay.exit"
   "$b" campaign tests/campaign/forty.yaml -o "$out/forty" -j 2 -q >/dev/null 2>&1
   echo "exit $?" >"$out/forty.exit"
   "$b" trim --mach 0.4 --altitude-ft 20000 --json >"$out/trim_cruise.json" 2>&1

@@ -111,13 +111,12 @@ std::optional<sim::Scenario> Repositioned(const std::string& text, const std::st
   return sc;
 }
 
-std::string RealtimeJson(const realtime::PacingStats& s, double time_scale) {
-  sim::JsonWriter w;
+void WriteRealtime(const realtime::PacingStats& s, double time_scale, sim::JsonWriter* wp) {
+  sim::JsonWriter& w = *wp;
   w.BeginObject().Key("frames").Value(s.frames).Key("overruns").Value(s.overruns).Key("slips").Value(s.slips);
   w.Key("slipped_s").Value(s.slipped_s).Key("max_late_ms").Value(s.max_late_ms).Key("frame_p50_ms").Value(s.frame_p50_ms);
   w.Key("frame_p99_ms").Value(s.frame_p99_ms).Key("compute_p50_ms").Value(s.compute_p50_ms).Key("compute_p99_ms").Value(s.compute_p99_ms);
   w.Key("sim_minus_wall_s").Value(s.sim_minus_wall_s).Key("time_scale").Value(time_scale).EndObject();
-  return w.str();
 }
 
 }  // namespace
@@ -262,9 +261,14 @@ int RunFly(const FlyArgs& a) {
     else if (!csv->Commit(&cerr_why)) output_error = "-o " + a.csv + ": " + cerr_why;
   }
   if (!a.summary.empty()) {
-    std::string j = sim::SummaryJson(sc, out, output_error);
-    const auto close = j.rfind('}');
-    j = j.substr(0, close) + ",\"segments\":" + std::to_string(segments) + ",\"realtime\":" + RealtimeJson(ps, session->time_scale()) + "}\n";
+    // The run's summary, and what real time adds to it: its segments and its pacing.
+    sim::JsonWriter w;
+    w.BeginObject();
+    sim::WriteSummaryFields(sc, out, output_error, &w);
+    w.Key("segments").Value(segments).Key("realtime");
+    WriteRealtime(ps, session->time_scale(), &w);
+    w.EndObject();
+    const std::string j = w.str() + "\n";
     std::optional<output::OutputFile> f = output::OutputFile::Open(a.summary, &why);
     if (!f || !f->Write(j.data(), j.size()) || !f->Commit(&why)) {
       err << "b720 fly: error: --summary " << a.summary << ": " << why << "\n";

@@ -58,6 +58,13 @@ const char* const kStateNames[kStateCount] = {"V", "alpha", "beta", "p", "q", "r
 std::string SummaryJson(const Scenario& sc, const RunOutcome& o, const std::string& output_error) {
   JsonWriter j;
   j.BeginObject();
+  WriteSummaryFields(sc, o, output_error, &j);
+  j.EndObject();
+  return j.str() + "\n";
+}
+
+void WriteSummaryFields(const Scenario& sc, const RunOutcome& o, const std::string& output_error, JsonWriter* jw) {
+  JsonWriter& j = *jw;
   j.Key("scenario").Value(sc.name);
   j.Key("output_error");
   if (output_error.empty()) j.Null();
@@ -143,8 +150,6 @@ std::string SummaryJson(const Scenario& sc, const RunOutcome& o, const std::stri
   } else {
     j.Null();
   }
-  j.EndObject();
-  return j.str() + "\n";
 }
 
 RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ostream& err) {

@@ -315,13 +315,20 @@ CommandResult Session::SetTimeScale(double s) {
 void Session::Hold(const std::string& outcome) {
   std::unique_lock<std::mutex> lock(m_);
   outcome_ = outcome;
-  const std::string tail = "\"outcome\":null}";
-  if (state_.size() >= tail.size() && state_.compare(state_.size() - tail.size(), tail.size(), tail) == 0) {
-    state_.replace(state_.size() - tail.size(), tail.size(), "\"outcome\":\"" + outcome + "\"}");
+  if (!state_.empty()) {
+    state_ = StateWithOutcome();
     ++state_version_;
   }
   state_cv_.notify_all();
   while (next_ == Next::kEnd && !quit_ && !(opt_.stop && *opt_.stop != 0)) reply_cv_.wait_for(lock, std::chrono::milliseconds(100));
+}
+
+std::string Session::StateWithOutcome() const {
+  sim::JsonWriter w = state_head_;
+  if (outcome_.empty()) w.Key("outcome").Null();
+  else w.Key("outcome").Value(outcome_);
+  w.EndObject();
+  return w.str();
 }
 
 void Session::Quit() {
@@ -633,14 +640,11 @@ void Session::Publish(double t, const eom::StateVector& x, const eom::Controls& 
   w.Key("realtime").BeginObject().Key("frames").Value(ps.frames).Key("overruns").Value(ps.overruns).Key("slips").Value(ps.slips);
   w.Key("max_late_ms").Value(ps.max_late_ms).EndObject();
   {
+    // The state without its outcome is kept as a writer, so that Hold can give the last state its
+    // outcome by writing the value, not by editing the text.
     const std::lock_guard<std::mutex> lock(m_);
-    if (outcome_.empty()) w.Key("outcome").Null();
-    else w.Key("outcome").Value(outcome_);
-  }
-  w.EndObject();
-  {
-    const std::lock_guard<std::mutex> lock(m_);
-    state_ = w.str();
+    state_head_ = w;
+    state_ = StateWithOutcome();
     ++state_version_;
   }
   state_cv_.notify_all();

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <string>
 
+#include "b720/output/json.h"
 #include "b720/run/runner.h"
 #include "b720/scenario/scenario.h"
 #include "b720/tables/common/run_limits_constants.h"
@@ -37,5 +38,9 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
 /// The summary JSON text (end state, envelope events, touchdown); `output_error` says which
 /// output could not be written (empty: none).
 std::string SummaryJson(const Scenario& sc, const RunOutcome& out, const std::string& output_error = "");
+
+/// The summary's fields, written into an open object (a caller with more to say, `b720 fly`,
+/// adds its own fields and closes it).
+void WriteSummaryFields(const Scenario& sc, const RunOutcome& out, const std::string& output_error, JsonWriter* j);
 
 }  // namespace b720::sim

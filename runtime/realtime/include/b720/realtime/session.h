@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "b720/output/json.h"
 #include "b720/realtime/ctrls_packet.h"
 #include "b720/realtime/geodetic.h"
 #include "b720/realtime/pacer.h"
@@ -188,9 +189,13 @@ class Session final : public sim::LiveLink {
   std::chrono::steady_clock::time_point wall0_;
   // The published state, under m_.
   std::string state_;
+  sim::JsonWriter state_head_;  ///< the last state's object, open, without its outcome
   std::uint64_t state_version_ = 0;
   std::string outcome_;  ///< the segment's judged outcome once it ended (the state's "outcome")
   sim::LiveChanges* changes_ = nullptr;  ///< this step's, while BeforeStep fills it
+
+  /// The published state: state_head_ closed with the outcome (under m_).
+  std::string StateWithOutcome() const;
 };
 
 }  // namespace b720::realtime
