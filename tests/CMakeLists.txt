@@ -82,6 +82,10 @@ set_tests_properties(bad_input_scenarios PROPERTIES ENVIRONMENT "B720_BIN=$<TARG
 add_test(NAME cli_exit_status
          COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/cli/test_exit_status.py)
 set_tests_properties(cli_exit_status PROPERTIES ENVIRONMENT "B720_BIN=$<TARGET_FILE:b720>")
+# The README's quick-start example output is what the default approach prints.
+add_test(NAME readme_quickstart
+         COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/cli/test_readme_quickstart.py)
+set_tests_properties(readme_quickstart PROPERTIES ENVIRONMENT "B720_BIN=$<TARGET_FILE:b720>")
 
 # The run plotter and the autopilot-matrix table on synthetic runs (tools/plot_run.py,
 # tools/autopilot_matrix.py). The plot tests skip without python3-matplotlib, which
