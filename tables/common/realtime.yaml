@@ -189,6 +189,37 @@ entries:
     value: 30.0
     unit: deg
 
+  - id: panel_thrust_full_scale
+    kind: constant
+    doc: >-
+      Full scale of the panel's thrust bars (GET /api/config thrust_full_scale_lbf): a bar is full
+      at this net thrust per engine.
+    source: {document: "b720 fly", text: "--panel: engine thrust bars"}
+    provenance: estimated
+    basis: >-
+      A round figure above the JT3D-1's 17,000 lb dry take-off thrust (tables/engine/engine.yaml
+      engine_thrust at sea level, throttle 1), so that take-off thrust shows as a nearly full bar
+      and never runs off the scale.
+    reference: design value; tables/engine/engine.yaml engine_thrust
+    value: 20000.0
+    unit: lbf
+
+  - id: panel_flap_detent_step
+    kind: constant
+    doc: >-
+      Spacing of the panel's flap-lever detents (GET /api/config flap_detents_deg): the lever stops
+      every this many degrees from envelope_flap_min to envelope_flap_max (the F keys, the
+      gamepad's buttons and the flap list step through them).
+    source: {document: "b720 fly", text: "--panel: flap lever"}
+    provenance: estimated
+    basis: >-
+      10 deg gives the report's flap configurations 0, 20, 30, 40 and 50 deg (tables/common/axes.yaml
+      flap_five) and 10 deg between them; b720 takes any flap angle in the envelope, the detents
+      are the panel's lever only.
+    reference: design value; tables/common/axes.yaml flap_five, tables/aircraft/envelope.yaml
+    value: 10.0
+    unit: deg
+
   - id: stab_trim_hold_timeout
     kind: constant
     doc: >-

@@ -100,6 +100,16 @@ TEST(RealtimeCheckPoints, RepositionFinal5Flaps) {
   ExpectClose(kRepositionFinal5FlapsDeg, 30.0);
 }
 
+TEST(RealtimeCheckPoints, PanelThrustFullScale) {
+  using namespace b720::tables::common;
+  ExpectClose(kPanelThrustFullScaleLbf, 20000.0);
+}
+
+TEST(RealtimeCheckPoints, PanelFlapDetentStep) {
+  using namespace b720::tables::common;
+  ExpectClose(kPanelFlapDetentStepDeg, 10.0);
+}
+
 TEST(RealtimeCheckPoints, StabTrimHoldTimeout) {
   using namespace b720::tables::common;
   ExpectClose(kStabTrimHoldTimeoutS, 1.0);

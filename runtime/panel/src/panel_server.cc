@@ -8,6 +8,7 @@
 #include <cmath>
 #include <thread>
 
+#include "b720/panel/page_config.h"
 #include "b720/panel/panel_assets.h"
 #include "b720/output/json.h"
 #include "b720/tables/common/realtime_constants.h"
@@ -48,6 +49,21 @@ bool Body(const httplib::Request& req, httplib::Response& res, nlohmann::json* j
     return false;
   }
   return true;
+}
+
+/// The page's files (GET /, GET /<name>) and the data it draws with (GET /api/config): the page
+/// holds no aircraft or airport datum of its own (b720/panel/page_config.h).
+void ServePage(httplib::Server& s) {
+  for (const Asset& a : PanelAssets()) {
+    const std::string path = std::string(a.name) == "index.html" ? "/" : std::string("/") + a.name;
+    s.Get(path, [a](const httplib::Request&, httplib::Response& res) {
+      res.set_content(reinterpret_cast<const char*>(a.data), a.size, a.mime);
+      res.set_header("Cache-Control", "no-store");
+    });
+  }
+  s.Get("/api/config", [config = PageConfigJson()](const httplib::Request&, httplib::Response& res) {
+    res.set_content(config, "application/json");
+  });
 }
 
 }  // namespace
@@ -121,13 +137,7 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
     int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<void*>(&yes), sizeof(yes));
   });
-  for (const Asset& a : PanelAssets()) {
-    const std::string path = std::string(a.name) == "index.html" ? "/" : std::string("/") + a.name;
-    s.Get(path, [a](const httplib::Request&, httplib::Response& res) {
-      res.set_content(reinterpret_cast<const char*>(a.data), a.size, a.mime);
-      res.set_header("Cache-Control", "no-store");
-    });
-  }
+  ServePage(s);
   s.Get("/api/state", [ss](const httplib::Request&, httplib::Response& res) {
     std::string st = ss->State(nullptr);
     res.set_content(st.empty() ? "{}" : st, "application/json");

@@ -78,6 +78,14 @@ inline constexpr double kRepositionFinal10FlapsDeg = 30.0;
 /// Text reposition (estimated)
 inline constexpr double kRepositionFinal5FlapsDeg = 30.0;
 
+/// Full scale of the panel's thrust bars (GET /api/config thrust_full_scale_lbf): a bar is full at this net thrust per engine. [lbf]
+/// Text --panel: engine thrust bars (estimated)
+inline constexpr double kPanelThrustFullScaleLbf = 20000.0;
+
+/// Spacing of the panel's flap-lever detents (GET /api/config flap_detents_deg): the lever stops every this many degrees from envelope_flap_min to envelope_flap_max (the F keys, the gamepad's buttons and the flap list step through them). [deg]
+/// Text --panel: flap lever (estimated)
+inline constexpr double kPanelFlapDetentStepDeg = 10.0;
+
 /// A held stabilizer-trim switch (the panel's Home/End, JSON stab_trim +-1) is let go when no message has renewed it for this long: a page that died with the key held does not trim to the stop. [s]
 /// Text stab_trim (estimated)
 inline constexpr double kStabTrimHoldTimeoutS = 1.0;

@@ -10,7 +10,7 @@
 namespace b720::panel {
 
 struct Asset {
-  const char* name;  ///< "index.html", "panel.js", "panel.css"
+  const char* name;  ///< its path below src/page/: "index.html", "main.js", "panel.css"
   const char* mime;
   const unsigned char* data;
   std::size_t size;
