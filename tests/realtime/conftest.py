@@ -1,22 +1,16 @@
-"""Fixtures for the panel tests: the mock server (tools/panel_mock_server.py) on a free port of
-127.0.0.1, and a headless Chromium (skipped when none is installed: apt-get install chromium).
-Every subprocess is bounded in time; the server also stops itself after --seconds.
+"""Fixtures for the panel tests: a headless Chromium (skipped when none is installed: apt-get install
+chromium) loading the page the b720 binary serves (`b720 fly ... --panel 0`, test_fly.Fly), with
+two test hooks injected before the page's own scripts: a log of every POST the page sends with the
+binary's reply (window.__posts), and an optional filter of the states the page receives (to show
+it a server that sends null). Every subprocess is bounded in time; 127.0.0.1 only.
 """
 import html.parser
-import json
 import os
-import queue
 import shutil
-import subprocess
-import sys
-import threading
-import urllib.error
-import urllib.request
 
 import pytest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-MOCK = os.path.join(ROOT, "tools", "panel_mock_server.py")
 PANEL_DIR = os.path.join(ROOT, "runtime", "panel", "src", "page")
 
 
@@ -26,59 +20,6 @@ def find_chromium():
         if path:
             return path
     return None
-
-
-class MockServer:
-    def __init__(self, seconds=120, time_scale=5.0):
-        self.proc = subprocess.Popen(
-            [sys.executable, "-B", MOCK, "--port", "0", "--seconds", str(seconds), "--time-scale", str(time_scale)],
-            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        lines = queue.Queue()
-        threading.Thread(target=lambda: lines.put(self.proc.stdout.readline()), daemon=True).start()
-        # drain stderr (the POST log) so the pipe never fills
-        threading.Thread(target=self.proc.stderr.read, daemon=True).start()
-        try:
-            first = lines.get(timeout=15)
-        except queue.Empty:
-            self.stop()
-            raise RuntimeError("the mock server did not start within 15 s")
-        if not first.startswith("listening on http://127.0.0.1:"):
-            self.stop()
-            raise RuntimeError("unexpected first line from the mock server: %r" % first)
-        self.url = first.split("listening on ", 1)[1].strip()
-        assert self.url.startswith("http://127.0.0.1:")
-
-    def get(self, path):
-        with urllib.request.urlopen(self.url + path.lstrip("/"), timeout=10) as r:
-            return json.loads(r.read())
-
-    def post(self, path, body):
-        """The reply object (whatever the HTTP status); the status in self.last_status."""
-        req = urllib.request.Request(self.url + path.lstrip("/"), data=json.dumps(body).encode(),
-                                     headers={"Content-Type": "application/json"}, method="POST")
-        try:
-            with urllib.request.urlopen(req, timeout=10) as r:
-                self.last_status = r.status
-                return json.loads(r.read())
-        except urllib.error.HTTPError as e:
-            self.last_status = e.code
-            return json.loads(e.read())
-
-    def stop(self):
-        if self.proc.poll() is None:
-            self.proc.terminate()
-            try:
-                self.proc.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait(timeout=5)
-
-
-@pytest.fixture
-def mock_server():
-    server = MockServer()
-    yield server
-    server.stop()
 
 
 @pytest.fixture(scope="session")
@@ -95,13 +36,68 @@ def chromium_args(chrome, profile_dir):
             "--window-size=1280,800", "--hide-scrollbars"]
 
 
-def dump_dom(chrome, url, profile_dir, budget_ms=3000, timeout_s=90):
-    """The DOM after `budget_ms` of virtual time (the stream must end: use count=N)."""
-    r = subprocess.run(chromium_args(chrome, profile_dir) + ["--virtual-time-budget=%d" % budget_ms, "--dump-dom", url],
-                       capture_output=True, text=True, timeout=timeout_s)
-    assert r.returncode == 0, r.stderr[-2000:]
-    assert "<html" in r.stdout, r.stderr[-2000:]
-    return r.stdout
+# Injected before the page's scripts: every POST the page makes, its body, when it was sent (wall_s,
+# the page's clock) and the server's reply; and, when window.__filter is set, each state passed
+# through it before the page sees it.
+HOOKS = r"""
+window.__posts = [];
+(() => {
+  const realFetch = window.fetch.bind(window);
+  window.fetch = async (path, opt) => {
+    if (!opt || opt.method !== 'POST') return realFetch(path, opt);
+    const rec = { path: String(path), body: JSON.parse(opt.body), wall_s: performance.now() / 1000, status: null, reply: null };
+    window.__posts.push(rec);
+    const r = await realFetch(path, opt);
+    rec.status = r.status;
+    try { rec.reply = await r.clone().json(); } catch (e) { rec.reply = null; }
+    return r;
+  };
+  const RealES = window.EventSource;
+  window.EventSource = class extends RealES {
+    addEventListener(type, fn, o) {
+      if (type !== 'state') return super.addEventListener(type, fn, o);
+      return super.addEventListener(type, (ev) => fn(window.__filter ? { data: JSON.stringify(window.__filter(JSON.parse(ev.data))) } : ev), o);
+    }
+  };
+})();
+"""
+
+
+class Page:
+    """Headless Chromium on a page of a running b720's panel (port), over the DevTools protocol."""
+
+    def __init__(self, chrome, profile_dir, port, query="", state_filter=None):
+        from cdp import Browser
+        self.port = port
+        self.browser = Browser(chromium_args(chrome, profile_dir), profile_dir)
+        self.mark = 0
+        try:
+            self.browser.call("Page.enable")
+            self.browser.call("Emulation.setFocusEmulationEnabled", enabled=True)
+            hooks = HOOKS + ("window.__filter = %s;" % state_filter if state_filter else "")
+            self.browser.call("Page.addScriptToEvaluateOnNewDocument", source=hooks)
+            self.browser.call("Page.navigate", url="http://127.0.0.1:%d/%s" % (port, ("?" + query) if query else ""))
+        except Exception:
+            self.close()
+            raise
+
+    def wait_for(self, expr, timeout=20.0):
+        return self.browser.wait_for(expr, timeout=timeout)
+
+    def eval(self, expr):
+        return self.browser.eval(expr)
+
+    def dom(self):
+        return DomIndex(self.browser.eval("document.documentElement.outerHTML"))
+
+    def posts(self, path=None):
+        """The POSTs the page sent since the last call (of one path, if given), with the binary's replies."""
+        allp = self.browser.eval("JSON.parse(JSON.stringify(window.__posts))")
+        out, self.mark = allp[self.mark:], len(allp)
+        return [p for p in out if path is None or p["path"] == path]
+
+    def close(self):
+        self.browser.close()
 
 
 class DomIndex(html.parser.HTMLParser):

@@ -1,44 +1,67 @@
 """Flying the panel from the keyboard and a gamepad: headless Chromium driven over the DevTools
-protocol (tests/realtime/cdp.py) against the mock server's live stream; the POSTs the page sends are
-read back from the mock's log (/mock/posts). Checks the mapping of docs/panel-protocol.md: held
-keys ramp and a released yoke self-centres, at most ~30 packets a second and none when nothing
-changes, the travel of GET /api/limits, the discrete keys, and the gamepad axes and buttons.
-Skipped without chromium; every wait bounded.
+protocol (tests/realtime/cdp.py) on the page a running `b720 fly --panel` serves; the POSTs the
+page sends, and the binary's replies, are read back from the page's POST log (conftest.Page).
+Checks the mapping of docs/panel-protocol.md: held keys ramp and a released yoke self-centres, at
+most ~30 packets a second and none when nothing changes, the travel of GET /api/limits, the
+discrete keys, the gamepad axes and buttons, the instructor's form, and a frozen stream held.
+The scenario is the approach's cruise with the autopilot engaged and no scenario pilot or later
+events, so that nothing but the page moves the levers. Skipped without chromium; every wait bounded.
 """
 import time
 
 import pytest
 
-from cdp import Browser
-from conftest import MockServer, chromium_args
+from conftest import Page
+from test_fly import Fly
+
+# scenarios/approach.yaml's start (cruise at 20,000 ft, Mach 0.4, 50 nmi out; all three channels
+# engaged, LOCALIZER), for 10 minutes, without its pilot and later events.
+CRUISE = """name: panel_keys
+initial:
+  trim: {altitude_ft: 20000, mach: 0.4, flaps_deg: 0, gear: up, heading_deg: 0}
+  north_ft: -303805.0
+environment:
+  runway: {threshold_north_ft: 0, threshold_east_ft: 0, heading_deg: 0, length_ft: 10000, elevation_ft: 0}
+simulation: {duration_s: 600, rate_hz: 100, output_rate_hz: 10, controls: cockpit}
+events:
+  - when: {t_s: 0}
+    do: [{engage: [pitch, roll, yaw]}, {select: localizer}]
+"""
+
+
+class Server:
+    """What the tests ask the binary directly: its limits and its state."""
+
+    def __init__(self, fly):
+        self.fly = fly
+
+    def get(self, path):
+        return self.fly.api(path)
 
 
 @pytest.fixture
 def flying(chromium, tmp_path):
-    server = MockServer(seconds=120, time_scale=1.0)   # sim time slow: gear up, flaps 30 throughout
-    browser = None
+    (tmp_path / "cruise.yaml").write_text(CRUISE)
+    fly = Fly(tmp_path, "--panel", "0", "--time-scale", "1", scenario=str(tmp_path / "cruise.yaml"))
+    page = None
     try:
-        browser = Browser(chromium_args(chromium, tmp_path / "profile"), tmp_path / "profile")
-        browser.call("Emulation.setFocusEmulationEnabled", enabled=True)
-        browser.call("Page.navigate", url=server.url)
-        browser.wait_for("window.b720panel && b720panel.state() && b720panel.limits() && true")
-        yield server, browser
+        fly.wait_for(lambda s: s["t_s"] > 0.2)
+        page = Page(chromium, tmp_path / "profile", fly.port)
+        page.wait_for("window.b720panel && b720panel.state() && b720panel.limits() && true")
+        yield Server(fly), page.browser, page
     finally:
-        if browser:
-            browser.close()
-        server.stop()
+        if page:
+            page.close()
+        fly.stop()
 
 
 class Posts:
-    def __init__(self, server):
-        self.server = server
-        self.mark = 0
+    def __init__(self, page):
+        self.page = page
 
     def new(self, path=None):
-        """The POSTs since the last call (of one path, if given)."""
-        posts = self.server.get("/mock/posts")
-        out, self.mark = posts[self.mark:], len(posts)
-        return [p for p in out if path is None or p["path"] == path]
+        """The POSTs the page sent since the last call (of one path, if given), with the binary's replies."""
+        return self.page.posts(path)
 
 
 def settle(seconds):
@@ -46,9 +69,9 @@ def settle(seconds):
 
 
 def test_keyboard_yoke_ramps_and_self_centres(flying):
-    server, b = flying
+    server, b, page = flying
     lim = server.get("/api/limits")
-    posts = Posts(server)
+    posts = Posts(page)
     posts.new()
     b.key("down", "ArrowUp")
     settle(0.6)
@@ -93,11 +116,11 @@ def test_keyboard_yoke_ramps_and_self_centres(flying):
 
 
 def test_keyboard_discrete_keys(flying):
-    server, b = flying
-    posts = Posts(server)
+    server, b, page = flying
+    posts = Posts(page)
     posts.new()
-    st = server.get("/mock/state")
-    assert st["config"]["flap_cmd_deg"] == 30 and st["config"]["gear_cmd"] == 0
+    st = server.get("/api/state")
+    assert st["config"]["flap_cmd_deg"] == 0 and st["config"]["gear_cmd"] == 0 and st["config"]["speed_brake_deg"] == 0
 
     def press(code, shift=False):
         if shift:
@@ -113,7 +136,8 @@ def test_keyboard_discrete_keys(flying):
     press("KeyG")
     press("KeyB")
     bodies = [p["body"] for p in posts.new("/api/controls")]
-    assert bodies == [{"flaps_deg": 40}, {"flaps_deg": 30}, {"gear": "down"}, {"speed_brake_deg": 15}], bodies
+    sb = server.get("/api/limits")["speed_brake_deg"][1]
+    assert bodies == [{"flaps_deg": 10}, {"flaps_deg": 0}, {"gear": "down"}, {"speed_brake_deg": sb / 4}], bodies
 
     b.key("down", "Home")
     settle(0.2)
@@ -145,9 +169,9 @@ def test_keyboard_discrete_keys(flying):
 
 
 def test_gamepad_axes_and_buttons(flying):
-    server, b = flying
+    server, b, page = flying
     lim = server.get("/api/limits")
-    posts = Posts(server)
+    posts = Posts(page)
     posts.new()
     b.eval("""window.__pad = {axes: [0, 0, 0, 0], buttons: Array.from({length: 17}, () => ({pressed: false, value: 0}))};
               navigator.getGamepads = () => [window.__pad]; true""")
@@ -172,8 +196,8 @@ def test_gamepad_axes_and_buttons(flying):
 
 
 def test_instructor_form(flying):
-    server, b = flying
-    posts = Posts(server)
+    server, b, page = flying
+    posts = Posts(page)
     posts.new()
     b.eval("""document.getElementById('env-wind-from').value = '270';
               document.getElementById('env-wind-speed').value = '15';
@@ -191,25 +215,27 @@ def test_instructor_form(flying):
     b.eval("document.querySelector('.fail-eng[data-engine=\"2\"]').click(); true")
     b.wait_for("document.getElementById('eng2').getAttribute('data-failed') === 'true'", timeout=5)
     assert [p["body"] for p in posts.new("/api/fail_engine")] == [{"engine": 2}]
-    b.eval("""const s = document.getElementById('repo-select'); s.value = 'outer_marker';
+    b.eval("""const s = document.getElementById('repo-select'); s.value = 'final_5nmi';
               s.dispatchEvent(new Event('change')); document.getElementById('repo-button').click(); true""")
-    b.wait_for("Math.abs(b720panel.state().t_s - 115) < 3", timeout=5)
-    assert [p["body"] for p in posts.new("/api/reposition")] == [{"point": "outer_marker"}]
-    assert "10 s before the outer marker" in b.eval("document.getElementById('repo-desc').textContent")
+    # the binary trims the aircraft 5.5 nmi out at 1,500 ft on the localizer, time starting again
+    b.wait_for("(() => { const s = b720panel.state(); return s.t_s < 2 && Math.abs(s.ils.along_ft + 5.5 * 6076.1) < 2000 && Math.abs(s.alt_ft - 1500) < 50; })()", timeout=10)
+    assert [p["body"] for p in posts.new("/api/reposition")] == [{"point": "final_5nmi"}]
+    assert "5.5 nmi final at 1,500 ft" in b.eval("document.getElementById('repo-desc').textContent")
     b.eval("""const t = document.getElementById('time-scale-select'); t.value = '2';
               t.dispatchEvent(new Event('change')); true""")
     b.wait_for("document.getElementById('time-scale-value').getAttribute('data-value') === '2'", timeout=5)
     assert [p["body"] for p in posts.new("/api/time_scale")] == [{"time_scale": 2}]
 
 
-def test_frozen_stream_is_held_not_lost(flying):
-    """While frozen the binary publishes no state (only comments): the panel holds the last one."""
-    server, b = flying
+def test_frozen_stream_is_not_lost(flying):
+    """Frozen, the binary republishes the frozen state (every 0.1 s): the panel shows it, not stale.
+    (A stream with no new state, after the run's end, is held: test_panel_dom's crash.)"""
+    server, b, page = flying
     b.key("down", "KeyP")
     b.key("up", "KeyP")
     b.wait_for("b720panel.state().frozen === true", timeout=5)
     settle(2.5)
-    assert b.eval("document.getElementById('link-status').getAttribute('data-link')") == "held"
+    assert b.eval("document.getElementById('link-status').getAttribute('data-link')") in ("live", "held")
     assert b.eval("document.getElementById('panel').getAttribute('data-stale')") == "false"
     assert b.eval("document.getElementById('frozen-indicator').getAttribute('data-frozen')") == "true"
     b.key("down", "KeyP")
