@@ -54,10 +54,10 @@ OUTCOMES = ["landed", "landed_outside_criteria", "no_touchdown", "crashed", "lef
 OUTCOME_COLOURS = {"landed": "#2e7d32", "landed_outside_criteria": "#ef8f00", "no_touchdown": "#1e88e5",
                    "crashed": "#c62828", "left_model": "#8e24aa", "diverged": "#6d4c41", "interrupted": "#9e9e9e",
                    "scenario_refused": "#263238"}
-# The README's defaults for a scenario's runway and the touchdown box of tables/ground/landing.yaml,
-# used when the scenario or the summary does not give them.
-DEFAULT_RUNWAY = {"length_ft": 10000.0, "width_ft": 150.0}
-DEFAULT_BOX_FT = (200.0, 2700.0, -27.0, 27.0)   # along min, max; lateral min, max
+# The defaults of a scenario's runway (tables/common/scenario_limits.yaml) and the touchdown box
+# (tables/ground/landing.yaml), used when the scenario or the summary does not give them.
+DEFAULT_RUNWAY = dict(zip(("length_ft", "width_ft"), plot_common.default_runway_ft()))
+DEFAULT_BOX_FT = plot_common.default_touchdown_box_ft()   # along min, max; lateral min, max
 REQUIRED_COLUMNS = ["run", "outcome", "distance_past_threshold_ft", "lateral_offset_ft", "sink_rate_fps"]
 NUMERIC_COLUMNS = ["distance_past_threshold_ft", "lateral_offset_ft", "sink_rate_fps"]
 HISTOGRAMS = [("distance_past_threshold_ft", "Distance past the threshold", "ft", 0),   # key, title, unit, decimals

@@ -8,6 +8,28 @@ import sys
 import tempfile
 from pathlib import Path
 
+TABLES = Path(__file__).resolve().parent.parent / "tables"
+
+
+def table_constants(relpath):
+    """{id: value} of the constants of tables/<relpath>: the plots draw the model's data from the one
+    source (tests/tables/test_one_source.py), not from numbers typed again here."""
+    import yaml  # Debian python3-yaml; only the tools that draw table data need it
+    entries = yaml.safe_load((TABLES / relpath).read_text(encoding="utf-8"))["entries"]
+    return {e["id"]: float(e["value"]) for e in entries if e.get("kind") == "constant"}
+
+
+def default_runway_ft():
+    """(length, width) of a scenario's runway when it does not say (tables/common/scenario_limits.yaml)."""
+    sc = table_constants("common/scenario_limits.yaml")
+    return sc["scenario_runway_length_default"], sc["scenario_runway_width_default"]
+
+
+def default_touchdown_box_ft():
+    """(along min, max, lateral min, max) of the touchdown box (tables/ground/landing.yaml, issue 11)."""
+    td = table_constants("ground/landing.yaml")
+    return (td["touchdown_distance_min"], td["touchdown_distance_max"], -td["touchdown_lateral_max"], td["touchdown_lateral_max"])
+
 
 class Errors:
     """Every error across all inputs, printed together before exiting `exit_code` (house style, section 4)."""

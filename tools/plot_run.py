@@ -48,11 +48,13 @@ FPS_PER_KT = 1852.0 / 3600.0 / 0.3048
 ROOT = Path(__file__).resolve().parent.parent
 ILS_YAML = ROOT / "tables" / "autopilot" / "ils.yaml"
 
-# Defaults the README gives for a scenario's runway (environment.runway) and the touchdown box of
-# issue 11, used when a summary does not carry "runway" or "touchdown.criteria".
+# A scenario's default runway (environment.runway: tables/common/scenario_limits.yaml) and the
+# touchdown box of issue 11 (tables/ground/landing.yaml), used when a summary does not carry
+# "runway" or "touchdown.criteria".
+_LENGTH_FT, _WIDTH_FT = plot_common.default_runway_ft()
 DEFAULT_RUNWAY = {"threshold_north_ft": 0.0, "threshold_east_ft": 0.0, "heading_deg": 0.0,
-                  "length_ft": 10000.0, "width_ft": 150.0, "elevation_ft": 0.0}
-DEFAULT_BOX_FT = (200.0, 2700.0, -27.0, 27.0)   # along min, max; lateral min, max
+                  "length_ft": _LENGTH_FT, "width_ft": _WIDTH_FT, "elevation_ft": 0.0}
+DEFAULT_BOX_FT = plot_common.default_touchdown_box_ft()   # along min, max; lateral min, max
 
 PITCH_MODES = ["attitude", "alt hold", "GS track", "flare", "go-around"]   # ap_pitch_mode 0..4
 ROLL_MODES = ["attitude", "heading", "LOC armed", "LOC track"]             # ap_roll_mode 0..3

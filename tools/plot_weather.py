@@ -10,11 +10,16 @@ ground speed and airspeed. The ground panels cover the last --last-s seconds of 
 import argparse
 import csv
 import math
+import os
+import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # tools/plot_common.py beside
+import plot_common  # noqa: E402
 
 FPS_PER_KT = 1852.0 / 3600.0 / 0.3048
 
@@ -35,8 +40,9 @@ def main():
     ap.add_argument("csv")
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--last-s", type=float, default=120.0, help="seconds at the end shown in the ground panels")
-    ap.add_argument("--runway-length-ft", type=float, default=10000.0)
-    ap.add_argument("--runway-width-ft", type=float, default=150.0)
+    length_ft, width_ft = plot_common.default_runway_ft()   # a scenario's default runway
+    ap.add_argument("--runway-length-ft", type=float, default=length_ft)
+    ap.add_argument("--runway-width-ft", type=float, default=width_ft)
     a = ap.parse_args()
     c = load(a.csv)
     t = c["t_s"]

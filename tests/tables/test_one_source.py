@@ -7,6 +7,13 @@
 2. No number in runtime/ (code, not comments or strings) equals a YAML constant or linkage
    value, except the trivial ones (TRIVIAL) and the listed coincidences (ALLOWED, each with its
    reason). A limit re-typed in C++ instead of read from its generated constant fails here.
+3. The same for the panel's page (runtime/panel/src/page/*.js, which reads its data from
+   GET /api/config) and the tools (tools/*.py, which read tables/ through plot_common): PAGE_ALLOWED
+   and TOOLS_ALLOWED list their coincidences with the reason. JavaScript has one number type, so
+   every literal of the page is read, except a number given as an SVG attribute in an object
+   literal (`{x: 22, 'font-size': 12}`: a coordinate in the drawing's viewBox); in Python, as in
+   C++, floating literals only (an int is a count, index or size), except the value of a
+   matplotlib style keyword (`alpha=0.3`, `lw=1.5`).
 
 Run: /usr/bin/python3 -B -m pytest -q tests/tables/test_one_source.py (ctest: one_source).
 """
@@ -82,6 +89,55 @@ ALLOWED = {
 }
 
 
+def _each(path, literals, reason):
+    return {(path, lit): reason for lit in literals.split()}
+
+
+_PAGE = "panel/src/page/"
+_LAYOUT = "SVG layout in the viewBox (offsets, sizes, tick lengths and spacings, scale factors, font sizes)"
+# (file under runtime/, literal as written, sign included) -> why it is not a re-typed datum.
+PAGE_ALLOWED = {
+    **_each(_PAGE + "pfd.js", "3 4 5 6 7 8 10 12 13 15 16 20 25 30 35 40 45 60 80 100 200 500 700 1000 1500 2000 0.04",
+            _LAYOUT + "; the tapes' and the vertical-speed scale's steps and labels (kt, ft, ft/min), the command "
+            "bars' and the drift's display clamps (deg), toFixed digits"),
+    **_each(_PAGE + "pfd.js", "-60 -45 -30 -20 -10 -2000 -1500 -1000 -500 -15 -12 -25",
+            "the bank scale's ticks (deg), the vertical-speed scale's ticks (ft/min), the drift's and the command bars' "
+            "display clamps (deg): the negative halves of symmetric scales"),
+    **_each(_PAGE + "map.js", "0.12 0.3 0.9 1.2 3 4 5 6 7 8 10 16 20 40 50 60 80 100 120 200 250 500 1000 1500 2000 5000 10000",
+            _LAYOUT + "; the map's ranges and tick spacings (nmi), the profile's height steps (ft), the trail's "
+            "sampling (s, points) and the ground-speed window (3 s), the 60 s track vector"),
+    **_each(_PAGE + "systems.js", "4 6 8 12 15 30 50 60 75 80 100 102 160",
+            _LAYOUT + "; four engines"),
+    (_PAGE + "systems.js", "0.001"): "the gear's display thresholds: up below 0.001, down above 0.999",
+    **_each(_PAGE + "input.js", "4 8 120", "the keyboard's ramp and self-centring rates (in/s, deg/s), docs/panel-protocol.md"),
+    **_each(_PAGE + "input.js", "0.01 0.1", "the resolution the page rounds the column, wheel and pedals to"),
+    **_each(_PAGE + "input.js", "0.05 0.95", "the gamepad's dead band and the rescaling past it"),
+    (_PAGE + "input.js", "0.25"): "the throttle keys' rate (per s) and Shift's quarter rate",
+    **_each(_PAGE + "input.js", "3 5 12 13", "gamepad axis and button indices (standard mapping)"),
+    **_each(_PAGE + "input.js", "16 30", "the tick (ms) and the least spacing of two packets (ms)"),
+    (_PAGE + "input.js", "1000"): "ms per s",
+    **_each(_PAGE + "main.js", "200 250 300 1500 2000", "page timings (ms): map redraw, link check, click hook, link lost, retry"),
+    **_each(_PAGE + "commands.js", "2000 3000 5000", "how long a reply is shown (ms)"),
+    (_PAGE + "panels.js", "7"): "the event log's time column width (characters)",
+    (_PAGE + "util.js", "3"): "a heading's three digits",
+}
+
+# (file under tools/, literal as written, sign included) -> why it is not a re-typed datum.
+_PLOT = "plot layout: axis headroom and margins, marker and label offsets, legend line widths"
+TOOLS_ALLOWED = {
+    **_each("plot_run.py", "0.01 0.02 -0.05 0.12 0.75 0.8 0.9 1.2 1.25 1.4 1.5 500.0 -1500.0", _PLOT + ", the zoom's margins (ft)"),
+    ("plot_run.py", "10.0"): "the zoom panel's time window (s) and the symlog scale's decades",
+    ("plot_run.py", "100.0"): "a position jump (ft) that marks a reset or reposition in the record",
+    ("plot_run.py", "1000.0"): "lbf to thousands of lbf",
+    ("plot_run.py", "60.0"): "--last-s's default: seconds before touchdown in the zoom panels",
+    **_each("plot_campaign.py", "0.004 0.04 0.05 0.9 0.95 1.2 1.25 1.4 1.5 8.5", _PLOT + ", table column widths, font size"),
+    **_each("plot_campaign.py", "300.0 500.0 1000.0 -1000.0 2000.0", "the footprint's margins around the touchdowns and the runway (ft)"),
+    ("plot_campaign.py", "100.0"): "--dpi's default",
+    ("plot_weather.py", "1.2"): _PLOT,
+    ("plot_weather.py", "120.0"): "--last-s's default: seconds at the end in the ground panels",
+}
+
+
 def _scan(text):
     """[(line, literal with its sign, value)] for the floating literals of C++ text."""
     out = []
@@ -100,6 +156,50 @@ def _scan(text):
 def _strip(text):
     """C++ text with comments and string literals blanked (identifiers kept)."""
     return _TOKEN.sub(lambda m: m.group(0) if m.group("num") or m.group("ident") else " ", text)
+
+
+_JS_TOKEN = re.compile(
+    r"""//[^\n]*|/\*.*?\*/|`(?:\\.|[^`\\])*`|"(?:\\.|[^"\\\n])*"|'(?:\\.|[^'\\\n])*'"""
+    r"""|(?P<num>(?<![\w.$])(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?(?![\w.$]))|(?P<ident>[A-Za-z_$][\w$]*)""",
+    re.S,
+)
+_SVG_ATTR = re.compile(r"""(?:\b(?:x|y|x1|y1|x2|y2|cx|cy|r|rx|ry|dx|dy|width|height|opacity)|'(?:font-size|stroke-width|stroke-opacity|fill-opacity)')\s*:\s*$""")
+_PY_TOKEN = re.compile(
+    r"""#[^\n]*|'\'\'.*?'\'\'|\"\"\".*?\"\"\"|"(?:\\.|[^"\\\n])*"|'(?:\\.|[^'\\\n])*'"""
+    r"""|(?P<num>(?<![\w.])(?:\d[\d_]*\.[\d_]*|\.\d[\d_]*|\d[\d_]*(?=[eE][+-]?\d))(?:[eE][+-]?\d+)?(?![\w.]))|(?P<ident>[A-Za-z_]\w*)""",
+    re.S,
+)
+_PY_STYLE = re.compile(r"\b(?:alpha|lw|linewidth|linewidths|fontsize|s|ms|markersize|width|height|dpi|figsize|pad|wspace|hspace|"
+                       r"fraction|shrink|zorder|labelsize|size|bottom|top|left|right|capsize|elinewidth|framealpha|"
+                       r"borderpad|x|y|rotation|length)\s*=\s*[\[(]?\s*$")
+
+
+def _scan_js(text):
+    """[(line, literal with its sign, value)] for the page's numbers, SVG attribute values skipped."""
+    out = []
+    for m in _JS_TOKEN.finditer(text):
+        lit = m.group("num")
+        if lit is None or _SVG_ATTR.search(text[max(0, m.start() - 30) : m.start()]):
+            continue
+        clean = lit
+        if text[m.start() - 1 : m.start()] == "-" and re.search(r"(?:[=(,?:{<>+\-*/!&|\[]|\breturn)\s*$", text[max(0, m.start() - 40) : m.start() - 1]):
+            clean = "-" + clean
+        out.append((text.count("\n", 0, m.start()) + 1, clean, float(clean)))
+    return out
+
+
+def _scan_py(text):
+    """[(line, literal with its sign, value)] for a tool's floating literals, style keywords skipped."""
+    out = []
+    for m in _PY_TOKEN.finditer(text):
+        lit = m.group("num")
+        if lit is None or _PY_STYLE.search(text[max(0, m.start() - 30) : m.start()]):
+            continue
+        clean = lit.replace("_", "")
+        if text[m.start() - 1 : m.start()] == "-" and re.search(r"(?:[=(,:{<>+\-*/\[]|\breturn)\s*$", text[max(0, m.start() - 40) : m.start() - 1]):
+            clean = "-" + clean
+        out.append((text.count("\n", 0, m.start()) + 1, clean, float(clean)))
+    return out
 
 
 @pytest.fixture(scope="module")
@@ -124,24 +224,81 @@ def _cpp_files(base):
                 yield os.path.join(dp, fn)
 
 
-def _retyped(ds, files):
+def _retyped(ds, files, scan=None, allowed=None, prefix="runtime/"):
     """'path:line: literal equals id, ...' for every non-trivial, non-allowed match."""
+    scan, allowed = scan or _scan, ALLOWED if allowed is None else allowed
     vals = _datum_values(ds)
     found, used_allowances = [], set()
     for path, text in files:
-        for line, lit, v in _scan(text):
+        for line, lit, v in scan(text):
             if abs(v) in TRIVIAL or abs(v) not in vals:
                 continue
-            if (path, lit) in ALLOWED:
+            if (path, lit) in allowed:
                 used_allowances.add((path, lit))
                 continue
-            found.append(f"runtime/{path}:{line}: {lit} equals tables/ {', '.join(vals[abs(v)][:4])}")
+            found.append(f"{prefix}{path}:{line}: {lit} equals tables/ {', '.join(vals[abs(v)][:4])}")
     return found, used_allowances
 
 
 def _runtime_files():
     base = os.path.join(REPO, "runtime")
     return [(os.path.relpath(p, base), open(p, encoding="utf-8").read()) for p in _cpp_files(base)]
+
+
+def _page_files():
+    base = os.path.join(REPO, "runtime")
+    page = os.path.join(base, "panel", "src", "page")
+    out = []
+    for dp, _dn, fns in os.walk(page):
+        for fn in sorted(fns):
+            if fn.endswith((".js", ".mjs")):
+                p = os.path.join(dp, fn)
+                out.append((os.path.relpath(p, base), open(p, encoding="utf-8").read()))
+    return sorted(out)
+
+
+def _tool_files():
+    base = os.path.join(REPO, "tools")
+    return [(fn, open(os.path.join(base, fn), encoding="utf-8").read()) for fn in sorted(os.listdir(base)) if fn.endswith(".py")]
+
+
+def _page_retyped(ds, files=None):
+    return _retyped(ds, _page_files() if files is None else files, _scan_js, PAGE_ALLOWED)
+
+
+def _tools_retyped(ds, files=None):
+    return _retyped(ds, _tool_files() if files is None else files, _scan_py, TOOLS_ALLOWED, prefix="tools/")
+
+
+def test_no_number_in_the_page_is_a_yaml_datum(dataset):
+    found, _ = _page_retyped(dataset)
+    assert not found, ("numbers in the panel's page that tables/ already holds; serve them from GET /api/config "
+                       "(runtime/panel/src/page_config.cc) or add the coincidence to PAGE_ALLOWED with its reason:\n  "
+                       + "\n  ".join(found))
+
+
+def test_no_number_in_the_tools_is_a_yaml_datum(dataset):
+    found, _ = _tools_retyped(dataset)
+    assert not found, ("numbers in tools/*.py that tables/ already holds; read them (plot_common.table_constants) "
+                       "or add the coincidence to TOOLS_ALLOWED with its reason:\n  " + "\n  ".join(found))
+
+
+def test_every_page_and_tools_allowance_is_still_needed(dataset):
+    stale = sorted(set(PAGE_ALLOWED) - _page_retyped(dataset)[1]) + sorted(set(TOOLS_ALLOWED) - _tools_retyped(dataset)[1])
+    assert not stale, f"PAGE_ALLOWED / TOOLS_ALLOWED entries that match nothing any more (remove them): {stale}"
+
+
+def test_a_retyped_page_or_tool_datum_is_caught(dataset):
+    # The ILS siting typed into the page, and the touchdown box typed into a tool (as they were).
+    js = "const GS_ANTENNA_FT = 1000, LOC = 350;\nel('rect', { x: 1000, width: 30380 });\nconst MK = [['outer', -30380]];\n"
+    found, _ = _page_retyped(dataset, [("panel/src/page/ils.js", js)])
+    assert [f.split(" equals ")[0] for f in found] == ["runtime/panel/src/page/ils.js:1: 1000", "runtime/panel/src/page/ils.js:1: 350",
+                                                       "runtime/panel/src/page/ils.js:3: -30380"]
+    # an allowance is per file: in map.js, where 1000 is also a layout figure, a re-typed 1000 would pass
+    assert _page_retyped(dataset, [("panel/src/page/map.js", "const A = 1000;\n")])[0] == []
+    py = "BOX = (200.0, 2700.0, -27.0, 27.0)  # 10000.0 in a comment\nplt.plot(x, y, lw=1.5)\nn = 2700\n"
+    found, _ = _tools_retyped(dataset, [("plot_x.py", py)])
+    assert [f.split(" equals ")[0] for f in found] == ["tools/plot_x.py:1: 200.0", "tools/plot_x.py:1: 2700.0", "tools/plot_x.py:1: -27.0", "tools/plot_x.py:1: 27.0"]
 
 
 def test_no_number_in_runtime_is_a_yaml_datum(dataset):
