@@ -46,11 +46,6 @@ namespace {
 using namespace b720::eom;
 using units::RadToDeg;
 
-const char* const kStateNames[kStateCount] = {"V", "alpha", "beta", "p", "q", "r", "phi", "theta", "psi", "north", "east", "h",
-                                              "thrust1", "thrust2", "thrust3", "thrust4", "flap", "gear", "airbrake", "le_flap", "stabilizer",
-                                              "elevator", "elevator_rate", "aileron", "aileron_rate", "rudder", "servo_elevator",
-                                              "servo_aileron", "servo_rudder"};
-
 }  // namespace
 
 

@@ -74,7 +74,8 @@ std::optional<ControlInput> ParseControlInput(const std::string& text, std::stri
     return std::nullopt;
   }
   static const char* const kKeys[] = {"column_in", "wheel_deg", "pedal_in", "throttle", "flaps_deg", "speed_brake_deg", "gear", "stab_trim"};
-  for (const auto& [k, v] : j.items()) {
+  for (const auto& item : j.items()) {
+    const std::string& k = item.key();  // not a structured binding: clang 14 cannot capture one
     if (std::find_if(std::begin(kKeys), std::end(kKeys), [&](const char* x) { return k == x; }) == std::end(kKeys)) {
       *err = "unknown field '" + k + "' (column_in, wheel_deg, pedal_in, throttle, flaps_deg, speed_brake_deg, gear, stab_trim)";
       return std::nullopt;
