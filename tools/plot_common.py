@@ -1,6 +1,7 @@
-"""What the plotters share (tools/plot_run.py, tools/plot_campaign.py): every input error collected
-and printed together before exiting, a JSON summary read with located errors, the axes' finish,
-and the PNG written beside its target and renamed (a failed plot leaves an earlier one whole)."""
+"""What the plotters share (tools/plot_run.py and its plot_run_*.py parts, tools/plot_campaign.py,
+tools/plot_weather.py): the defaults read from tables/, every input error collected and printed
+together before exiting, a JSON summary read with located errors, the axes' finish, and the PNG
+written beside its target and renamed (a failed plot leaves an earlier one whole)."""
 import json
 import math
 import os

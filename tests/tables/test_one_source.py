@@ -125,11 +125,15 @@ PAGE_ALLOWED = {
 # (file under tools/, literal as written, sign included) -> why it is not a re-typed datum.
 _PLOT = "plot layout: axis headroom and margins, marker and label offsets, legend line widths"
 TOOLS_ALLOWED = {
-    **_each("plot_run.py", "0.01 0.02 -0.05 0.12 0.75 0.8 0.9 1.2 1.25 1.4 1.5 500.0 -1500.0", _PLOT + ", the zoom's margins (ft)"),
-    ("plot_run.py", "10.0"): "the zoom panel's time window (s) and the symlog scale's decades",
-    ("plot_run.py", "100.0"): "a position jump (ft) that marks a reset or reposition in the record",
-    ("plot_run.py", "1000.0"): "lbf to thousands of lbf",
     ("plot_run.py", "60.0"): "--last-s's default: seconds before touchdown in the zoom panels",
+    ("plot_run_derived.py", "100.0"): "the least distance (ft) between the first and last rows for the track to fix the runway heading",
+    **_each("plot_run_approach.py", "0.02 0.8 1.2 1.4", _PLOT),
+    ("plot_run_figure.py", "0.8"): _PLOT + ", the extra width of the earlier runs",
+    **_each("plot_run_touchdown.py", "0.01 0.75 1.4 1.5 500.0 -1500.0", _PLOT + ", the plan view's margins (ft)"),
+    **_each("plot_run_zoom.py", "0.9 1.25 1.5", _PLOT),
+    ("plot_run_zoom.py", "10.0"): "the zoom panel's time window (s) and the symlog scale's decades",
+    **_each("plot_run_whole.py", "-0.05 0.12 1.2", _PLOT),
+    ("plot_run_whole.py", "1000.0"): "lbf to thousands of lbf",
     **_each("plot_campaign.py", "0.004 0.04 0.05 0.9 0.95 1.2 1.25 1.4 1.5 8.5", _PLOT + ", table column widths, font size"),
     **_each("plot_campaign.py", "300.0 500.0 1000.0 -1000.0 2000.0", "the footprint's margins around the touchdowns and the runway (ft)"),
     ("plot_campaign.py", "100.0"): "--dpi's default",

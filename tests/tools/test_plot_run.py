@@ -1,5 +1,6 @@
-"""tools/plot_run.py on small synthetic runs: one run, overlaid runs with summaries old and new, and
-the errors that name their file. Skipped when matplotlib is missing (apt-get install python3-matplotlib).
+"""tools/plot_run.py and its parts (tools/plot_run_*.py) on small synthetic runs: one run, overlaid runs
+with summaries old and new, and the errors that name their file. Skipped when matplotlib is missing
+(apt-get install python3-matplotlib).
 """
 import importlib.util
 import json
@@ -17,6 +18,9 @@ TOOL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "too
 _spec = importlib.util.spec_from_file_location("plot_run", TOOL)
 plot_run = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(plot_run)
+# Its parts, importable once plot_run.py has put tools/ on sys.path.
+import plot_run_derived  # noqa: E402
+import plot_run_read  # noqa: E402
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
@@ -26,7 +30,7 @@ def synthetic_run(path, cross_wind_kt=0.0, touch_down=True, drop=(), path_column
     with path_columns, the CSV's ground_speed_kt, track_deg and crab_deg (else computed)."""
     extra = ["V_aero_fps", "turb_u_fps", "weight_lbf", "cg_mac"]
     extra += ["ground_speed_kt", "track_deg", "crab_deg"] if path_columns else []
-    columns = [c for c in plot_run.REQUIRED + extra if c not in drop]
+    columns = [c for c in plot_run_read.REQUIRED + extra if c not in drop]
     v_fps, tan_gs = 230.0, math.tan(math.radians(3.0))
     t_end = 70.0 if touch_down else 40.0
     lines = [",".join(columns)]
@@ -35,17 +39,17 @@ def synthetic_run(path, cross_wind_kt=0.0, touch_down=True, drop=(), path_column
         along = -11000.0 + v_fps * t
         h = max(0.0, (1000.0 - along) * tan_gs)
         on_ground = h == 0.0
-        crab = -math.degrees(math.atan2(cross_wind_kt * plot_run.FPS_PER_KT, v_fps))
+        crab = -math.degrees(math.atan2(cross_wind_kt * plot_run_derived.FPS_PER_KT, v_fps))
         values = dict(t_s=t, north_ft=along, east_ft=5.0 * math.sin(t / 10.0), h_ft=h + 8.0, h_gear_ft=h,
-                      V_fps=v_fps, V_aero_fps=v_fps, ve_kt=v_fps / plot_run.FPS_PER_KT, along_runway_ft=along,
+                      V_fps=v_fps, V_aero_fps=v_fps, ve_kt=v_fps / plot_run_derived.FPS_PER_KT, along_runway_ft=along,
                       cross_runway_ft=5.0 * math.sin(t / 10.0), h_dot_fps=0.0 if on_ground else -v_fps * tan_gs,
                       theta_deg=2.5, psi_deg=crab, gamma_deg=0.0 if on_ground else -3.0, flap_deg=50.0, gear=1.0,
                       ap_roll_mode=3, ap_pitch_mode=3 if h < 50.0 else 2,
                       pilot_speed_cmd_kt=140.0 if t <= 60.0 else "",   # "not applicable" is an empty field
-                      wind_east_fps=cross_wind_kt * plot_run.FPS_PER_KT, weight_on_wheels=1.0 if on_ground else 0.0,
+                      wind_east_fps=cross_wind_kt * plot_run_derived.FPS_PER_KT, weight_on_wheels=1.0 if on_ground else 0.0,
                       thrust1_lbf=3000.0, thrust2_lbf=3000.0, thrust3_lbf=3000.0, thrust4_lbf=3000.0,
                       weight_lbf=185000.0, cg_mac=0.25, turb_u_fps=0.5 * math.sin(3.0 * t),
-                      ground_speed_kt=v_fps / plot_run.FPS_PER_KT, track_deg=0.0, crab_deg=crab)
+                      ground_speed_kt=v_fps / plot_run_derived.FPS_PER_KT, track_deg=0.0, crab_deg=crab)
         row = {c: values.get(c, 0.0) for c in columns}
         lines.append(",".join(str(row[c]) for c in columns))
     path.write_text("\n".join(lines) + "\n")
@@ -114,15 +118,15 @@ def test_runs_overlaid_with_summaries_beside_and_given(tmp_path):
 
 def test_touchdown_falls_back_to_weight_on_wheels_then_to_the_last_row(tmp_path):
     np = pytest.importorskip("numpy")
-    errors = plot_run.Errors()
-    cols = plot_run.read_csv(synthetic_run(tmp_path / "a.csv"), errors, np)
-    run = plot_run.Run(tmp_path / "a.csv", cols, None, np)
+    errors = plot_run_read.Errors()
+    cols = plot_run_read.read_csv(synthetic_run(tmp_path / "a.csv"), errors, np)
+    run = plot_run_derived.Run(tmp_path / "a.csv", cols, None, np)
     assert run.td_kind == "weight on wheels"
     assert run.td_x == pytest.approx(1000.0, abs=230.0 * 0.1)
-    assert run.box() == plot_run.DEFAULT_BOX_FT
+    assert run.box() == plot_run_derived.DEFAULT_BOX_FT
     assert run.runway["width_ft"] == 150.0 and run.runway["heading_deg"] == pytest.approx(0.0, abs=0.5)
-    cols = plot_run.read_csv(synthetic_run(tmp_path / "b.csv", touch_down=False), errors, np)
-    run = plot_run.Run(tmp_path / "b.csv", cols, None, np)
+    cols = plot_run_read.read_csv(synthetic_run(tmp_path / "b.csv", touch_down=False), errors, np)
+    run = plot_run_derived.Run(tmp_path / "b.csv", cols, None, np)
     assert run.td_kind == "end of run" and run.td_t == 40.0
     assert run.touchdown_value("sink_rate_fps") is None
     assert not errors.lines
@@ -130,15 +134,15 @@ def test_touchdown_falls_back_to_weight_on_wheels_then_to_the_last_row(tmp_path)
 
 def test_summary_criteria_set_the_box_and_the_wind_components(tmp_path):
     np = pytest.importorskip("numpy")
-    errors = plot_run.Errors()
-    cols = plot_run.read_csv(synthetic_run(tmp_path / "x.csv", cross_wind_kt=10.0), errors, np)
-    run = plot_run.Run(tmp_path / "x.csv", cols, new_summary("x", 30.0), np)
+    errors = plot_run_read.Errors()
+    cols = plot_run_read.read_csv(synthetic_run(tmp_path / "x.csv", cross_wind_kt=10.0), errors, np)
+    run = plot_run_derived.Run(tmp_path / "x.csv", cols, new_summary("x", 30.0), np)
     assert run.td_kind == "summary" and (run.td_x, run.td_y) == (1000.0, 30.0)
     assert run.box() == (200.0, 2700.0, -27.0, 27.0)
     assert run.runway["length_ft"] == 9000.0
     assert run.cross_kt[0] == pytest.approx(10.0)      # from 270 onto runway 0: from the left
     assert run.head_kt[0] == pytest.approx(0.0, abs=1e-9)
-    assert run.crab_deg[100] == pytest.approx(-math.degrees(math.atan2(10.0 * plot_run.FPS_PER_KT, 230.0)), abs=0.2)
+    assert run.crab_deg[100] == pytest.approx(-math.degrees(math.atan2(10.0 * plot_run_derived.FPS_PER_KT, 230.0)), abs=0.2)
 
 
 def test_missing_file_column_and_bad_value_are_all_reported(tmp_path):
