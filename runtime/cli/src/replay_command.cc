@@ -2,6 +2,7 @@
 #include "b720/cli/replay_command.h"
 
 #include "b720/core/signals.h"
+#include "b720/model/aircraft_model.h"
 
 #include <charconv>
 #include <chrono>
@@ -301,7 +302,12 @@ int RunReplay(const ReplayArgs& a) {
     sim::RowExtras e;
     realtime::ApView ap;
     StateAt(rec, i, std::clamp(f, 0.0, 1.0), &x, &u, &y, &e, &ap);
-    session->Show(t, x, u, y, e, ap, no_log);
+    // The record holds no accelerations: the FDM packet's come from the model at the recorded
+    // state, in the scenario's environment.
+    eom::StateVector xdot;
+    eom::Outputs unused;
+    eom::Derivatives(x, u, sc.env, sc.options, &xdot, &unused);
+    session->Show(t, x, xdot, u, y, e, ap, no_log);
     shown_to = t;
     ++frames;
     std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>((k + 1) * frame_s)));

@@ -13,6 +13,19 @@
 
 namespace b720::environment {
 
+SteadyWind SteadyWindFrom(double from_deg, double speed_kt) noexcept {
+  const double from = units::DegToRad(from_deg), spd = units::KtToFps(speed_kt);
+  // "+ 0.0" turns a calm wind's -0 into +0: a zero wind prints as 0 whatever the direction.
+  return {-spd * std::cos(from) + 0.0, -spd * std::sin(from) + 0.0};
+}
+
+double WindSpeedKt(const SteadyWind& w) noexcept { return units::FpsToKt(std::hypot(w.north_fps, w.east_fps)); }
+
+double WindFromDeg(const SteadyWind& w) noexcept {
+  // The wind blows from the direction opposite its velocity.
+  return WindSpeedKt(w) > 0.0 ? std::fmod(units::RadToDeg(std::atan2(-w.east_fps, -w.north_fps)) + 360.0, 360.0) : 0.0;
+}
+
 namespace detail_wind_field {
 
 constexpr int kDown = 2;

@@ -153,15 +153,14 @@ void Session::BeginSegment(const sim::Scenario& sc) {
   fdm_every_ = std::max(1L, std::lround(sc.rate_hz / opt_.fdm_rate_hz));
   panel_every_ = std::max(1L, std::lround(sc.rate_hz / opt_.panel_rate_hz));
   steps_ = 0;
-  env_ = sc.env;
   {
     const std::lock_guard<std::mutex> lock(m_);
     next_ = Next::kEnd;
     reposition_.clear();
     outcome_.clear();
-    const double n = sc.env.wind.steady_north_fps, e = sc.env.wind.steady_east_fps;
-    weather_.wind_speed_kt = units::FpsToKt(std::hypot(n, e));
-    weather_.wind_from_deg = weather_.wind_speed_kt > 0.0 ? std::fmod(units::RadToDeg(std::atan2(-e, -n)) + 360.0, 360.0) : 0.0;
+    const environment::SteadyWind wind{sc.env.wind.steady_north_fps, sc.env.wind.steady_east_fps};
+    weather_.wind_speed_kt = environment::WindSpeedKt(wind);
+    weather_.wind_from_deg = environment::WindFromDeg(wind);
     weather_.isa_deviation_degC = sc.env.delta_t_degR / 1.8;
     weather_.turbulence = sc.turbulence;
     pending_ = ControlInput{};
@@ -188,7 +187,6 @@ void Session::BeginReplay(const sim::Scenario& sc) {
   }
   sc_ = &sc;
   placement_.emplace(opt_.site, sc.runway.threshold_north_ft, sc.runway.threshold_east_ft, sc.runway.heading_deg, sc.runway.elevation_ft);
-  env_ = sc.env;
 }
 
 Session::Next Session::next() const {
@@ -471,9 +469,6 @@ void Session::BeforeStep(double t, sim::LiveChanges* c) {
   pending_tickets_.clear();
   if (pending_weather_) {
     c->weather = *pending_weather_;
-    env_.wind.steady_north_fps = -units::KtToFps(pending_weather_->wind_speed_kt) * std::cos(units::DegToRad(pending_weather_->wind_from_deg));
-    env_.wind.steady_east_fps = -units::KtToFps(pending_weather_->wind_speed_kt) * std::sin(units::DegToRad(pending_weather_->wind_from_deg));
-    env_.delta_t_degR = pending_weather_->isa_deviation_degC * 1.8;
     pending_weather_.reset();
   }
   c->notes.insert(c->notes.end(), notes_.begin(), notes_.end());
@@ -497,10 +492,7 @@ void Session::Replied(const sim::LiveReply& r) {
   reply_cv_.notify_all();
 }
 
-void Session::SendFdm(const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y) {
-  eom::StateVector xdot;
-  eom::Outputs unused;
-  eom::Derivatives(x, u, env_, sc_->options, &xdot, &unused);
+void Session::SendFdm(const eom::StateVector& x, const eom::StateVector& xdot, const eom::Controls& u, const eom::Outputs& y) {
   FdmPacket p;
   EncodeFdm(FdmFrameFromState(x, xdot, u, y, *placement_, opt_.vertical), &p);
   if (fdm_->Send(p)) {
@@ -510,10 +502,11 @@ void Session::SendFdm(const eom::StateVector& x, const eom::Controls& u, const e
   }
 }
 
-bool Session::AfterStep(double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const sim::RowExtras& e,
+bool Session::AfterStep(double t, const eom::StateVector& x, const eom::StateVector& xdot, const eom::Controls& u, const eom::Outputs& y,
+                        const sim::RowExtras& e,
                         const autopilot::Autopilot& ap, const std::vector<autopilot::ModeEvent>& log) {
   ++steps_;
-  if (fdm_ && steps_ % fdm_every_ == 0) SendFdm(x, u, y);
+  if (fdm_ && steps_ % fdm_every_ == 0) SendFdm(x, xdot, u, y);
   if (steps_ % panel_every_ == 0) Publish(t, x, u, y, e, ViewOf(ap), log);
   pacer_->EndStep();
   auto ended = [&] { return quit_ || next_ != Next::kEnd || (opt_.stop && *opt_.stop != 0); };
@@ -532,9 +525,9 @@ bool Session::AfterStep(double t, const eom::StateVector& x, const eom::Controls
   return !ended();
 }
 
-void Session::Show(double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const sim::RowExtras& e, const ApView& ap,
-                   const std::vector<autopilot::ModeEvent>& log) {
-  if (fdm_) SendFdm(x, u, y);
+void Session::Show(double t, const eom::StateVector& x, const eom::StateVector& xdot, const eom::Controls& u, const eom::Outputs& y,
+                   const sim::RowExtras& e, const ApView& ap, const std::vector<autopilot::ModeEvent>& log) {
+  if (fdm_) SendFdm(x, xdot, u, y);
   Publish(t, x, u, y, e, ap, log);
 }
 

@@ -686,9 +686,9 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
   };
   long full_at_step = -1;  // the step whose full outputs `y` holds (k + 1 after step k)
   long step_now = 0;
+  StateVector xdot{};  // with `y`: the derivative the full outputs came with (the live link's FDM)
   auto full_outputs = [&](const StateVector& xs) {
-    StateVector d;
-    Derivatives(xs, u, env, sc.options, &d, &y);
+    Derivatives(xs, u, env, sc.options, &xdot, &y);
     full_at_step = step_now;
   };
   // The load factor needs the aerodynamic forces: the domain checks it every
@@ -739,9 +739,9 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
       live->BeforeStep(t, &live_changes);
       if (live_changes.weather) {
         const LiveChanges::Weather& w = *live_changes.weather;
-        const double from = units::DegToRad(w.wind_from_deg), spd = units::KtToFps(w.wind_speed_kt);
-        env.wind.steady_north_fps = -spd * std::cos(from) + 0.0;
-        env.wind.steady_east_fps = -spd * std::sin(from) + 0.0;
+        const environment::SteadyWind wind = environment::SteadyWindFrom(w.wind_from_deg, w.wind_speed_kt);
+        env.wind.steady_north_fps = wind.north_fps;
+        env.wind.steady_east_fps = wind.east_fps;
         env.delta_t_degR = units::DegCToDegR(w.isa_deviation_degC);
         turbulence_spec = w.turbulence;
         turbulence = environment::DrydenTurbulence(turbulence_spec, tables::aircraft::kWingSpanFt, dt);
@@ -904,7 +904,7 @@ RunOutcome Simulate(const Scenario& sc, const RowSink& sink, const volatile int*
     }
     if (live) {
       if (full_at_step != k + 1) full_outputs(x);  // the panel reads forces and thrusts every step
-      if (!live->AfterStep(t1, x, u, y, extras(), crew.ap(), crew.log()) && out.status == RunStatus::kCompleted) {
+      if (!live->AfterStep(t1, x, xdot, u, y, extras(), crew.ap(), crew.log()) && out.status == RunStatus::kCompleted) {
         out.status = RunStatus::kInterrupted;
         // The live link ends the run on the stop signal too (a Ctrl-C while frozen, or between
         // two steps): that is not the panel's doing.

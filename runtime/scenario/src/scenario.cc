@@ -593,12 +593,10 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
       }
       sc.env.delta_t_degR = e["isa_deviation_degC"] ? units::DegCToDegR(Num(e, "isa_deviation_degC", -lim::kScenarioIsaDeviationMaxDegC, lim::kScenarioIsaDeviationMaxDegC))
                                                     : Num(e, "delta_t_degR", -lim::kScenarioDeltaTMaxDegR, lim::kScenarioDeltaTMaxDegR, 0.0);
-      const double from = DegToRad(Num(e, "wind_from_deg", -lim::kScenarioHeadingMaxDeg, lim::kScenarioHeadingMaxDeg, 0.0));
-      const double spd = units::KtToFps(Num(e, "wind_speed_kt", 0.0, lim::kScenarioWindSpeedMaxKt, 0.0));
-      // Wind blows from `from`: the air moves toward from + 180 deg.
-      // "+ 0.0" turns a calm wind's -0 into +0: a zero wind prints as 0 whatever the direction.
-      sc.env.wind.steady_north_fps = -spd * std::cos(from) + 0.0;
-      sc.env.wind.steady_east_fps = -spd * std::sin(from) + 0.0;
+      const double from_deg = Num(e, "wind_from_deg", -lim::kScenarioHeadingMaxDeg, lim::kScenarioHeadingMaxDeg, 0.0);
+      const environment::SteadyWind wind = environment::SteadyWindFrom(from_deg, Num(e, "wind_speed_kt", 0.0, lim::kScenarioWindSpeedMaxKt, 0.0));
+      sc.env.wind.steady_north_fps = wind.north_fps;
+      sc.env.wind.steady_east_fps = wind.east_fps;
       // + up (an updraft), as a person states it; the field is NED.
       sc.env.wind.steady_down_fps = -Num(e, "vertical_wind_fps", -lim::kScenarioVerticalWindMaxFps, lim::kScenarioVerticalWindMaxFps, 0.0) + 0.0;
       if (e["wind_shear"]) ParseShear(e["wind_shear"], &sc.env.wind.shear);
@@ -859,10 +857,10 @@ std::string ConditionsText(const Scenario& sc) {
   char b[160];
   auto add = [&](const char* text) { s += (s.empty() ? "" : ", ") + std::string(text); };
   const environment::WindField& w = sc.env.wind;
-  const double speed_kt = units::FpsToKt(std::hypot(w.steady_north_fps, w.steady_east_fps));
+  const environment::SteadyWind steady{w.steady_north_fps, w.steady_east_fps};
+  const double speed_kt = environment::WindSpeedKt(steady);
   if (speed_kt > 0.0) {
-    // The wind blows from the direction opposite its velocity.
-    const double from_deg = std::fmod(units::RadToDeg(std::atan2(-w.steady_east_fps, -w.steady_north_fps)) + 360.0, 360.0);
+    const double from_deg = environment::WindFromDeg(steady);
     std::snprintf(b, sizeof(b), "wind %03.0f/%.0f kt", from_deg, speed_kt);
     add(b);
     if (w.shear.model != environment::WindShear::Model::kNone) add(w.shear.model == environment::WindShear::Model::kLog ? "log shear" : "power-law shear");

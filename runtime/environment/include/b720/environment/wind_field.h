@@ -52,6 +52,21 @@ struct WindField {
   Microburst microburst;
 };
 
+/// The steady horizontal wind as the equations hold it: the air's velocity over the ground, NED
+/// [ft/s]. Knots and the direction it blows from are the interfaces' form (scenario YAML, the
+/// panel, the log), converted here and only here.
+struct SteadyWind {
+  double north_fps = 0.0, east_fps = 0.0;
+};
+
+/// The wind blowing from `from_deg` at `speed_kt`: the air moves toward from + 180 deg. A calm
+/// wind is +0 in both axes whatever its direction (prints as 0).
+[[nodiscard]] SteadyWind SteadyWindFrom(double from_deg, double speed_kt) noexcept;
+/// Its speed [kt].
+[[nodiscard]] double WindSpeedKt(const SteadyWind& w) noexcept;
+/// The direction it blows from, 0 .. 360 deg (0 when calm).
+[[nodiscard]] double WindFromDeg(const SteadyWind& w) noexcept;
+
 struct WindSample {
   double north_fps, east_fps, down_fps;  ///< air velocity over the ground, NED
   /// d wind_i / d x_j, i, j in (north, east, down), 1/s; x_down = -height. The equations of

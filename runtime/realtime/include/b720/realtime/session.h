@@ -123,17 +123,18 @@ class Session final : public sim::LiveLink {
   /// A replay of `sc`'s record: the site placement and the panel's runway, no pacer.
   void BeginReplay(const sim::Scenario& sc);
   /// A recorded state shown as a live one is (b720 replay): the panel's state and the FDM
-  /// packet, no pacing (the caller paces), no inputs taken.
-  void Show(double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const sim::RowExtras& e, const ApView& ap,
-            const std::vector<autopilot::ModeEvent>& log);
+  /// packet, no pacing (the caller paces), no inputs taken. `xdot` is the state's derivative
+  /// (the packet's accelerations).
+  void Show(double t, const eom::StateVector& x, const eom::StateVector& xdot, const eom::Controls& u, const eom::Outputs& y,
+            const sim::RowExtras& e, const ApView& ap, const std::vector<autopilot::ModeEvent>& log);
   /// Whether the panel asked to freeze (a replay pauses).
   bool frozen() const;
 
   // --- sim::LiveLink, on the run's thread. ---
   void BeforeStep(double t, sim::LiveChanges* c) override;
   void Replied(const sim::LiveReply& r) override;
-  bool AfterStep(double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const sim::RowExtras& e,
-                 const autopilot::Autopilot& ap, const std::vector<autopilot::ModeEvent>& log) override;
+  bool AfterStep(double t, const eom::StateVector& x, const eom::StateVector& xdot, const eom::Controls& u, const eom::Outputs& y,
+                 const sim::RowExtras& e, const autopilot::Autopilot& ap, const std::vector<autopilot::ModeEvent>& log) override;
 
  private:
   explicit Session(const SessionOptions& o);
@@ -141,7 +142,7 @@ class Session final : public sim::LiveLink {
   void MergeControls(const ControlInput& c);
   void Publish(double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const sim::RowExtras& e, const ApView& ap,
                const std::vector<autopilot::ModeEvent>& log);
-  void SendFdm(const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y);
+  void SendFdm(const eom::StateVector& x, const eom::StateVector& xdot, const eom::Controls& u, const eom::Outputs& y);
 
   SessionOptions opt_;
   const sim::Scenario* sc_ = nullptr;
@@ -157,7 +158,6 @@ class Session final : public sim::LiveLink {
   std::optional<double> last_fg_stab_deg_;  ///< FlightGear's trim as last seen (its first value is not a command)
   int stab_switch_ = 0;
   double stab_renewed_s_ = 0.0;  ///< when the held trim switch was last renewed (s since the session started)
-  eom::Environment env_;  ///< the run's environment as the instructor set it (the FDM's derivative)
 
   mutable std::mutex m_;
   mutable std::condition_variable state_cv_, reply_cv_;

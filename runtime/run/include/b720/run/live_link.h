@@ -68,10 +68,11 @@ class LiveLink {
   virtual void BeforeStep(double t, LiveChanges* c) = 0;
   /// The refusals of the actions just applied.
   virtual void Replied(const LiveReply& r) = 0;
-  /// After the step to t: the new state (the link paces the run and streams it). `log` is the
-  /// run's event log so far. Returning false ends the run after this step (reset, quit).
-  virtual bool AfterStep(double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const RowExtras& e,
-                         const autopilot::Autopilot& ap, const std::vector<autopilot::ModeEvent>& log) = 0;
+  /// After the step to t: the new state and its derivative in the run's environment (the link
+  /// paces the run and streams it). `log` is the run's event log so far. Returning false ends the
+  /// run after this step (reset, quit).
+  virtual bool AfterStep(double t, const eom::StateVector& x, const eom::StateVector& xdot, const eom::Controls& u, const eom::Outputs& y,
+                         const RowExtras& e, const autopilot::Autopilot& ap, const std::vector<autopilot::ModeEvent>& log) = 0;
 };
 
 }  // namespace b720::sim
