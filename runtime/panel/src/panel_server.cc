@@ -11,6 +11,7 @@
 #include "b720/panel/page_config.h"
 #include "b720/panel/panel_assets.h"
 #include "b720/output/json.h"
+#include "b720/scenario/event_names.h"
 #include "b720/tables/common/realtime_constants.h"
 #include "b720/tables/common/scenario_limits_constants.h"
 
@@ -184,24 +185,27 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
     if (!Body(req, res, &j)) return;
     const std::string action = Word(j, "action");
     sim::EventAction a{};
+    // The channel and selector names are the scenario's (scenario/event_names.h).
     if (action == "engage" || action == "disengage") {
-      const std::string ch = Word(j, "channel");
-      if (ch != "pitch" && ch != "roll" && ch != "yaw") return BadRequest(res, "'channel' is pitch, roll or yaw");
+      const auto ch = sim::FromName(sim::kApChannelNames, Word(j, "channel"));
+      if (!ch) return BadRequest(res, "'channel' is " + sim::NamesText(sim::kApChannelNames));
       a.kind = action == "engage" ? sim::EventAction::kEngage : sim::EventAction::kDisengage;
-      a.arg = ch;
+      a.channel = *ch;
     } else if (action == "select" || action == "deselect") {
-      const std::string sel = Word(j, "selector");
-      if (sel != "manual" && sel != "localizer" && sel != "alt_hold" && sel != "gs_auto" && sel != "gs_man") {
-        return BadRequest(res, "'selector' is manual, localizer, alt_hold, gs_auto or gs_man");
-      }
+      const auto sel = sim::FromName(sim::kSelectorNames, Word(j, "selector"));
+      if (!sel) return BadRequest(res, "'selector' is " + sim::NamesText(sim::kSelectorNames));
       a.kind = action == "select" ? sim::EventAction::kSelect : sim::EventAction::kDeselect;
-      a.arg = sel;
+      a.selector = *sel;
     } else if (action == "go_around") {
       a.kind = sim::EventAction::kGoAround;
     } else if (action == "disconnect") {
       // The A/P disconnect: every channel off in one step of the simulation.
       std::vector<sim::EventAction> all;
-      for (const char* ch : {"pitch", "roll", "yaw"}) all.push_back(sim::EventAction{sim::EventAction::kDisengage, ch, 0.0, 0.0});
+      for (const auto& ch : sim::kApChannelNames) {
+        sim::EventAction off{sim::EventAction::kDisengage};
+        off.channel = ch.value;
+        all.push_back(off);
+      }
       return Reply(res, ss->Autopilot(all));
     } else {
       return BadRequest(res, "'action' is engage, disengage, select, deselect, go_around or disconnect");

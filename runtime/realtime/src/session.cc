@@ -293,7 +293,7 @@ sim::LiveChanges::Weather Session::CurrentWeather() const {
 
 CommandResult Session::FailEngine(int engine) {
   if (engine < 1 || engine > 4) return {false, "engines are 1 (left outboard) .. 4 (right outboard)"};
-  sim::EventAction a{sim::EventAction::kEngineFail, "", static_cast<double>(engine), 0.0};
+  sim::EventAction a{sim::EventAction::kEngineFail, static_cast<double>(engine), 0.0};
   const std::lock_guard<std::mutex> lock(m_);
   if (replay_) return {false, kReplayRefusal};
   pending_actions_.push_back(a);
@@ -413,7 +413,7 @@ void Session::PollSockets(double) {
         last_fg_stab_deg_ = stab;
       } else if (std::fabs(stab - *last_fg_stab_deg_) > 1e-9) {
         last_fg_stab_deg_ = stab;
-        pending_actions_.push_back(sim::EventAction{sim::EventAction::kStabilizer, "", stab, 0.0});
+        pending_actions_.push_back(sim::EventAction{sim::EventAction::kStabilizer, stab, 0.0});
         pending_tickets_.push_back(next_ticket_++);
       }
     }

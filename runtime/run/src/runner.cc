@@ -7,7 +7,6 @@
 #include <cstring>
 #include <unistd.h>
 #include <charconv>
-#include <map>
 #include <queue>
 #include <cmath>
 #include <cstdio>
@@ -75,14 +74,9 @@ namespace {
 class Crew {
  public:
   explicit Crew(const Scenario& sc)
-      : sc_(sc), base_(sc.u0), fired_(sc.events.size(), false), was_(sc.events.size(), -1), modes_(sc.events.size(), kFlare),
-        followers_(sc.events.size()) {
+      : sc_(sc), base_(sc.u0), fired_(sc.events.size(), false), was_(sc.events.size(), -1), followers_(sc.events.size()) {
     if (sc.speed_hold_keas) pilot_.Engage(SpeedFor(*sc.speed_hold_keas), sc.u0.throttle[0]);
-    // Mode names resolved once, not compared as strings every step.
     for (std::size_t i = 0; i < sc.events.size(); ++i) {
-      const std::string& m = sc.events[i].when.mode;
-      modes_[i] = m == "localizer" ? kLocalizer : m == "altitude_hold" ? kAltitudeHold : m == "glideslope" ? kGlideslope
-                : m == "go_around" ? kGoAround : kFlare;
       const bool armed = sc.events[i].after < 0;
       // No mode is engaged before the run starts: one that engages at t = 0 has crossed.
       if (armed && sc.events[i].has_when && sc.events[i].when.kind == EventCondition::kModeEngaged) was_[i] = 0;
@@ -144,7 +138,7 @@ class Crew {
     for (const int i : watched_) {  // the armed, unfired conditions (a later-armed one has had no look yet)
       const ScenarioEvent& ev = sc_.events[i];
       if (ev.when.kind == EventCondition::kModeEngaged) continue;
-      if (was_[i] != -1) was_[i] = Holds(ev.when, modes_[i], t, x, il) ? 1 : 0;
+      if (was_[i] != -1) was_[i] = Holds(ev.when, t, x, il) ? 1 : 0;
     }
   }
   void Note(double t, const std::string& what) { log_.push_back(autopilot::ModeEvent{t, what}); }
@@ -243,13 +237,7 @@ class Crew {
     for (const EventAction& a : c.actions) {
       std::string why;
       if (a.kind == EventAction::kSelect || a.kind == EventAction::kDeselect) {
-        static const std::map<std::string, autopilot::Selector> kSel = {{"manual", autopilot::Selector::kManual},
-                                                                        {"localizer", autopilot::Selector::kLocalizer},
-                                                                        {"alt_hold", autopilot::Selector::kAltHold},
-                                                                        {"gs_auto", autopilot::Selector::kGsAuto},
-                                                                        {"gs_man", autopilot::Selector::kGsMan}};
-        const auto it = kSel.find(a.arg);
-        why = it == kSel.end() ? "no selector '" + a.arg + "'" : ap_.Select(it->second, a.kind == EventAction::kSelect, s);
+        why = ap_.Select(a.selector, a.kind == EventAction::kSelect, s);
       } else if (a.kind == EventAction::kGoAround) {
         why = ap_.GoAround(s);
         if (why.empty()) GoAround(t, s);
@@ -262,8 +250,6 @@ class Crew {
   }
 
  private:
-  enum Mode { kLocalizer, kAltitudeHold, kGlideslope, kFlare, kGoAround };
-
   static bool Timed(const ScenarioEvent& ev) { return !ev.has_when || ev.when.kind == EventCondition::kTime; }
 
   /// Arms event i from t_armed_s: a timed one (t_s, or none: at arming) is due at the later of
@@ -309,7 +295,7 @@ class Crew {
       const ScenarioEvent& ev = sc_.events[i];
       if (!Timed(ev)) {
         // On crossing: true now, and seen false since the event was armed.
-        const bool now = Holds(ev.when, modes_[i], t, x, il);
+        const bool now = Holds(ev.when, t, x, il);
         const bool fire = now && was_[i] == 0;
         was_[i] = now ? 1 : 0;
         if (!fire) continue;
@@ -406,7 +392,7 @@ class Crew {
     Note(t, "pilot: go-around thrust, throttles to " + core::FormatNumber(tables::autopilot::kGoAroundThrottle));
   }
 
-  bool Holds(const EventCondition& c, Mode mode, double t, const StateVector& x, const ils::IlsSignals& il) const {
+  bool Holds(const EventCondition& c, double t, const StateVector& x, const ils::IlsSignals& il) const {
     switch (c.kind) {
       case EventCondition::kTime: return t >= c.value - 1e-9;
       case EventCondition::kAltitudeBelow: return x[kAltitudeFt] < c.value;
@@ -414,12 +400,12 @@ class Crew {
       case EventCondition::kRangeBelow: return -il.along_ft < c.value;
       case EventCondition::kMarker: return static_cast<int>(il.last_marker_passed) >= static_cast<int>(c.marker);
       case EventCondition::kModeEngaged:
-        switch (mode) {
-          case kLocalizer: return ap_.roll_mode() == autopilot::RollMode::kLocalizer;
-          case kAltitudeHold: return ap_.pitch_mode() == autopilot::PitchMode::kAltitudeHold;
-          case kGlideslope: return ap_.pitch_mode() == autopilot::PitchMode::kGlideslope;
-          case kFlare: return ap_.pitch_mode() == autopilot::PitchMode::kFlare;
-          case kGoAround: return ap_.pitch_mode() == autopilot::PitchMode::kGoAround;
+        switch (c.mode) {
+          case EngagedMode::kLocalizer: return ap_.roll_mode() == autopilot::RollMode::kLocalizer;
+          case EngagedMode::kAltitudeHold: return ap_.pitch_mode() == autopilot::PitchMode::kAltitudeHold;
+          case EngagedMode::kGlideslope: return ap_.pitch_mode() == autopilot::PitchMode::kGlideslope;
+          case EngagedMode::kFlare: return ap_.pitch_mode() == autopilot::PitchMode::kFlare;
+          case EngagedMode::kGoAround: return ap_.pitch_mode() == autopilot::PitchMode::kGoAround;
         }
         return false;
     }
@@ -433,20 +419,12 @@ class Crew {
       case K::kEngage:
       case K::kDisengage: {
         const bool on = a.kind == K::kEngage;
-        ap_.Engage(a.arg == "pitch" ? on : ap_.pitch_engaged(), a.arg == "roll" ? on : ap_.roll_engaged(),
-                   a.arg == "yaw" ? on : ap_.yaw_engaged(), s);
+        ap_.Engage(a.channel == ApChannel::kPitch ? on : ap_.pitch_engaged(), a.channel == ApChannel::kRoll ? on : ap_.roll_engaged(),
+                   a.channel == ApChannel::kYaw ? on : ap_.yaw_engaged(), s);
         return;
       }
       case K::kSelect:
-      case K::kDeselect: {
-        static const std::map<std::string, autopilot::Selector> kSel = {{"manual", autopilot::Selector::kManual},
-                                                                        {"localizer", autopilot::Selector::kLocalizer},
-                                                                        {"alt_hold", autopilot::Selector::kAltHold},
-                                                                        {"gs_auto", autopilot::Selector::kGsAuto},
-                                                                        {"gs_man", autopilot::Selector::kGsMan}};
-        ap_.Select(kSel.at(a.arg), a.kind == K::kSelect, s);
-        return;
-      }
+      case K::kDeselect: ap_.Select(a.selector, a.kind == K::kSelect, s); return;
       case K::kFlaps: base_.flap_cmd_deg = a.value; what = "flaps " + core::FormatNumber(a.value); break;
       case K::kGear: base_.gear_cmd = a.value; what = a.value > 0.5 ? "gear down" : "gear up"; break;
       case K::kAirbrake: base_.airbrake_cmd_deg = a.value; what = "speed brakes " + core::FormatNumber(a.value); break;
@@ -501,7 +479,6 @@ class Crew {
   PilotSpeedHold pilot_;
   std::vector<bool> fired_;
   std::vector<int> was_;  ///< the condition at the last look: -1 not yet looked at, 0 false, 1 true
-  std::vector<Mode> modes_;
   std::vector<std::vector<int>> followers_;  ///< the `after` events of each event
   struct At {
     double t_s;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "b720/scenario/scenario.h"
+#include "b720/scenario/event_names.h"
 
 #include <algorithm>
 #include <charconv>
@@ -312,19 +313,20 @@ void ParseEvents(const YAML::Node& n, Scenario* sc) {
     Keys(w, "event.when", {"t_s", "altitude_below_ft", "altitude_above_ft", "range_to_threshold_below_ft", "marker", "mode_engaged"});
     if (w.size() != 1) Throw(w, "when", "event.when takes exactly one condition");
     if (w["t_s"]) {
-      ev.when = {EventCondition::kTime, Num(w, "t_s", 0.0, sc->duration_s), ils::Marker::kNone, ""};
+      ev.when = {EventCondition::kTime, Num(w, "t_s", 0.0, sc->duration_s)};
       OnStep(w["t_s"], "t_s", ev.when.value, *sc);
     }
-    else if (w["altitude_below_ft"]) ev.when = {EventCondition::kAltitudeBelow, Num(w, "altitude_below_ft", lim::kScenarioAltitudeMinFt, lim::kScenarioAltitudeMaxFt), ils::Marker::kNone, ""};
-    else if (w["altitude_above_ft"]) ev.when = {EventCondition::kAltitudeAbove, Num(w, "altitude_above_ft", lim::kScenarioAltitudeMinFt, lim::kScenarioAltitudeMaxFt), ils::Marker::kNone, ""};
-    else if (w["range_to_threshold_below_ft"]) ev.when = {EventCondition::kRangeBelow, Num(w, "range_to_threshold_below_ft", 0.0, lim::kScenarioRangeMaxFt), ils::Marker::kNone, ""};
+    else if (w["altitude_below_ft"]) ev.when = {EventCondition::kAltitudeBelow, Num(w, "altitude_below_ft", lim::kScenarioAltitudeMinFt, lim::kScenarioAltitudeMaxFt)};
+    else if (w["altitude_above_ft"]) ev.when = {EventCondition::kAltitudeAbove, Num(w, "altitude_above_ft", lim::kScenarioAltitudeMinFt, lim::kScenarioAltitudeMaxFt)};
+    else if (w["range_to_threshold_below_ft"]) ev.when = {EventCondition::kRangeBelow, Num(w, "range_to_threshold_below_ft", 0.0, lim::kScenarioRangeMaxFt)};
     else if (w["marker"]) {
       const std::string m = Str(w, "marker", {"outer", "middle", "inner"}, "");
       ev.when.kind = EventCondition::kMarker;
       ev.when.marker = m == "outer" ? ils::Marker::kOuter : (m == "middle" ? ils::Marker::kMiddle : ils::Marker::kInner);
     } else {
       ev.when.kind = EventCondition::kModeEngaged;
-      ev.when.mode = Str(w, "mode_engaged", {"localizer", "altitude_hold", "glideslope", "flare", "go_around"}, "");
+      // Str refuses a name the table lacks, with the file, line and the names it takes.
+      ev.when.mode = *FromName(kEngagedModeNames, Str(w, "mode_engaged", NameSet(kEngagedModeNames), ""));
     }
     }
     const YAML::Node d = e["do"];
@@ -346,44 +348,51 @@ void ParseEvents(const YAML::Node& n, Scenario* sc) {
         }
         return out;
       };
+      // names() refuses a name the table lacks, located: what remains resolves.
       if (k == "engage" || k == "disengage") {
-        for (const auto& c : names({"pitch", "roll", "yaw"})) ev.actions.push_back({k == "engage" ? EventAction::kEngage : EventAction::kDisengage, c, 0.0});
+        for (const auto& c : names(NameSet(kApChannelNames))) {
+          EventAction ea{k == "engage" ? EventAction::kEngage : EventAction::kDisengage};
+          ea.channel = *FromName(kApChannelNames, c);
+          ev.actions.push_back(ea);
+        }
         continue;
       }
       if (k == "select" || k == "deselect") {
-        for (const auto& c : names({"manual", "localizer", "alt_hold", "gs_auto", "gs_man"})) {
-          ev.actions.push_back({k == "select" ? EventAction::kSelect : EventAction::kDeselect, c, 0.0});
+        for (const auto& c : names(NameSet(kSelectorNames))) {
+          EventAction ea{k == "select" ? EventAction::kSelect : EventAction::kDeselect};
+          ea.selector = *FromName(kSelectorNames, c);
+          ev.actions.push_back(ea);
         }
         continue;
       }
       if (k == "go_around") {
         if (!a[k].IsScalar() || a[k].as<std::string>() != "true") Throw(a[k], k, "go_around takes true");
-        act = {EventAction::kGoAround, "", 0.0};
+        act = {EventAction::kGoAround, 0.0};
       } else if (k == "descent") {
         const YAML::Node dn = a[k];
         Keys(dn, "descent", {"to_altitude_ft", "at_range_ft"});
         if (!dn["to_altitude_ft"] || !dn["at_range_ft"]) Throw(dn, k, "descent needs to_altitude_ft and at_range_ft");
-        act = {EventAction::kDescent, "", Num(dn, "to_altitude_ft", lim::kScenarioAltitudeMinFt, lim::kScenarioAltitudeMaxFt), Num(dn, "at_range_ft", 0.0, lim::kScenarioRangeMaxFt)};
+        act = {EventAction::kDescent, Num(dn, "to_altitude_ft", lim::kScenarioAltitudeMinFt, lim::kScenarioAltitudeMaxFt), Num(dn, "at_range_ft", 0.0, lim::kScenarioRangeMaxFt)};
       } else if (k == "gear") {
-        act = {EventAction::kGear, "", Str(a, "gear", {"up", "down"}, "") == "down" ? 1.0 : 0.0};
+        act = {EventAction::kGear, Str(a, "gear", {"up", "down"}, "") == "down" ? 1.0 : 0.0};
       } else if (k == "speed_hold") {
         Str(a, "speed_hold", {"off"}, "");
-        act = {EventAction::kSpeedHoldOff, "", 0.0};
-      } else if (k == "flaps_deg") act = {EventAction::kFlaps, "", NumIn(a, k, Channel::kFlaps)};
-      else if (k == "airbrake_deg") act = {EventAction::kAirbrake, "", NumIn(a, k, Channel::kAirbrake)};
-      else if (k == "throttle") act = {EventAction::kThrottle, "", NumIn(a, k, Channel::kThrottle)};
-      else if (k == "speed_keas") act = {EventAction::kSpeed, "", Num(a, k, lim::kScenarioSpeedCommandMinKt, lim::kScenarioSpeedCommandMaxKt)};
-      else if (k == "pitch_switch") act = {EventAction::kPitchSwitch, "", static_cast<double>(Int(a, k, -1, 1))};  // -1, 0, +1
-      else if (k == "roll_switch") act = {EventAction::kRollSwitch, "", static_cast<double>(Int(a, k, -1, 1))};
-      else if (k == "column_in") act = {EventAction::kColumn, "", NumIn(a, k, Channel::kColumn)};
-      else if (k == "wheel_deg") act = {EventAction::kWheel, "", NumIn(a, k, Channel::kWheel)};
-      else if (k == "pedal_in") act = {EventAction::kPedal, "", NumIn(a, k, Channel::kPedal)};
+        act = {EventAction::kSpeedHoldOff, 0.0};
+      } else if (k == "flaps_deg") act = {EventAction::kFlaps, NumIn(a, k, Channel::kFlaps)};
+      else if (k == "airbrake_deg") act = {EventAction::kAirbrake, NumIn(a, k, Channel::kAirbrake)};
+      else if (k == "throttle") act = {EventAction::kThrottle, NumIn(a, k, Channel::kThrottle)};
+      else if (k == "speed_keas") act = {EventAction::kSpeed, Num(a, k, lim::kScenarioSpeedCommandMinKt, lim::kScenarioSpeedCommandMaxKt)};
+      else if (k == "pitch_switch") act = {EventAction::kPitchSwitch, static_cast<double>(Int(a, k, -1, 1))};  // -1, 0, +1
+      else if (k == "roll_switch") act = {EventAction::kRollSwitch, static_cast<double>(Int(a, k, -1, 1))};
+      else if (k == "column_in") act = {EventAction::kColumn, NumIn(a, k, Channel::kColumn)};
+      else if (k == "wheel_deg") act = {EventAction::kWheel, NumIn(a, k, Channel::kWheel)};
+      else if (k == "pedal_in") act = {EventAction::kPedal, NumIn(a, k, Channel::kPedal)};
       else if (k == "engine_fail") {
         const double n_eng = Num(a, k, 1.0, lim::kScenarioEngineCount);
         if (n_eng != std::floor(n_eng)) Throw(a[k], k, "engine_fail takes an engine number 1..4");
-        act = {EventAction::kEngineFail, "", n_eng};
+        act = {EventAction::kEngineFail, n_eng};
       }
-      else act = {EventAction::kStabilizer, "", NumIn(a, k, Channel::kStabilizer)};
+      else act = {EventAction::kStabilizer, NumIn(a, k, Channel::kStabilizer)};
       ev.actions.push_back(act);
     }
     sc->events.push_back(ev);

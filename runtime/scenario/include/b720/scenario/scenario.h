@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "b720/autopilot/mode_logic.h"
 #include "b720/environment/gust.h"
 #include "b720/environment/turbulence.h"
 #include "b720/model/environment.h"
@@ -52,21 +53,30 @@ struct InputEvent {
 /// reached (t_s: 0 at the start); the other conditions fire on crossing: a condition already
 /// true when the event is armed (t = 0, or when the event it follows fired) waits until it has
 /// been false and becomes true again.
+/// The autopilot mode a `mode_engaged` condition waits for (its name: event_names.h).
+enum class EngagedMode { kLocalizer, kAltitudeHold, kGlideslope, kFlare, kGoAround };
+
 struct EventCondition {
   enum Kind { kTime, kAltitudeBelow, kAltitudeAbove, kRangeBelow, kMarker, kModeEngaged } kind;
   double value = 0.0;  ///< s, ft, or ft to the threshold
   ils::Marker marker = ils::Marker::kNone;
-  std::string mode;    ///< localizer, altitude_hold, glideslope, flare
+  EngagedMode mode = EngagedMode::kFlare;  ///< kModeEngaged: the mode
 };
 
+/// An autopilot channel that `engage` and `disengage` name (event_names.h).
+enum class ApChannel { kPitch, kRoll, kYaw };
+
+/// One action of an event (or of the panel). Names were resolved when it was read: the run
+/// switches on enums and never looks a name up.
 struct EventAction {
   enum Kind {
     kEngage, kDisengage, kSelect, kDeselect, kFlaps, kGear, kAirbrake, kThrottle, kSpeed, kSpeedHoldOff, kPitchSwitch,
     kRollSwitch, kColumn, kWheel, kPedal, kStabilizer, kEngineFail, kGoAround, kDescent
   } kind;
-  std::string arg;  ///< channel or selector name
   double value = 0.0;
   double value2 = 0.0;  ///< kDescent: the range to the threshold (ft) where the path ends at `value` ft
+  ApChannel channel = ApChannel::kPitch;                         ///< kEngage, kDisengage
+  autopilot::Selector selector = autopilot::Selector::kManual;  ///< kSelect, kDeselect
 };
 
 struct ScenarioEvent {
