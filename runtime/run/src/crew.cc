@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+#include "b720/run/crew.h"
+
+#include <cmath>
+
+#include "b720/core/units.h"
+#include "b720/run/actions.h"
+#include "b720/tables/autopilot/pilot_aid_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
+
+namespace b720::sim {
+
+using namespace b720::eom;
+using units::RadToDeg;
+
+Vec3 GroundVelocity(const StateVector& x, const Outputs& y) noexcept {
+  const Vec3 v = BodyToNed(x[kPhiRad], x[kThetaRad], x[kPsiRad], Vec3{y.u_fps, y.v_fps, y.w_fps});
+  return Vec3{v.x + y.wind_north_fps, v.y + y.wind_east_fps, v.z + y.wind_down_fps};
+}
+
+autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il,
+                         const Vec3& v_ned) noexcept {
+  const double track_deg = RadToDeg(std::atan2(v_ned.y, v_ned.x));
+  return autopilot::Sensors{t, RadToDeg(x[kThetaRad]), RadToDeg(x[kPhiRad]), RadToDeg(x[kPsiRad]), RadToDeg(x[kPRadps]), RadToDeg(x[kQRadps]),
+                            RadToDeg(x[kRRadps]), x[kAltitudeFt], y.h_gear_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
+                            std::remainder(track_deg - runway.heading_deg, 360.0), RadToDeg(x[kBetaRad])};
+}
+
+Crew::Crew(const Scenario& sc) : sc_(sc), state_(sc), events_(sc.events), pilot_(sc) {
+  if (sc.speed_hold_keas) state_.speed_hold.Engage(SpeedFor(sc, *sc.speed_hold_keas), sc.u0.throttle[0]);
+}
+
+autopilot::Sensors Crew::Sense(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) const {
+  return sim::Sense(sc_.runway, t, x, y, il, GroundVelocity(x, y));
+}
+
+void Crew::Events(double t, const autopilot::Sensors& s, const StateVector& x, const ils::IlsSignals& il) {
+  const EventScheduler::Look look{x, il, state_.ap};
+  events_.Begin(t);
+  for (int i = events_.Next(look); i >= 0; i = events_.Next(look)) {
+    for (const EventAction& a : sc_.events[i].actions) ApplyAction(a, s, x, il, &state_, &pilot_);
+  }
+}
+
+void Crew::Act(double t, double dt, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
+  const Vec3 v_ground = GroundVelocity(x, y);  // once a step: the autopilot's track and the pilot's closing speed
+  const autopilot::Sensors s = sim::Sense(sc_.runway, t, x, y, il, v_ground);
+  Events(t, s, x, il);
+  Controls& base = state_.base;
+  if (rollout_.active()) {
+    rollout_.Step(t, x, y, il, &state_);
+  } else {
+    pilot_.Fly(t, dt, x, y, il, s, v_ground, &state_);
+    if (state_.any_channel_engaged()) {
+      const autopilot::ServoCommands c = state_.ap.Update(s, dt);
+      base.servo_elevator_cmd_deg = c.elevator_deg;
+      base.servo_aileron_cmd_deg = c.aileron_deg;
+      base.servo_rudder_cmd_deg = c.rudder_deg;
+      namespace tc = b720::tables::controls;
+      base.stabilizer_cmd_deg = std::fmin(tc::kStabilizerMaxDeg, std::fmax(tc::kStabilizerMinDeg, base.stabilizer_cmd_deg + c.stabilizer_trim_degps * dt));
+    }
+  }
+  if (state_.throttle_target >= 0.0) {
+    const double step = tables::autopilot::kThrottleRateLimitPerS * dt;
+    bool reached = true;
+    for (double& th : base.throttle) {
+      if (std::fabs(state_.throttle_target - th) <= step) {
+        th = state_.throttle_target;
+      } else {
+        th += state_.throttle_target > th ? step : -step;
+        reached = false;
+      }
+    }
+    if (reached) state_.throttle_target = -1.0;
+  }
+  if (state_.speed_hold.active()) {
+    const double ve_dot = have_ve_ ? (y.ve_kt - last_ve_) / dt : 0.0;
+    base.throttle.fill(state_.speed_hold.Update(y.ve_kt, ve_dot, dt));
+  }
+  last_ve_ = y.ve_kt;
+  have_ve_ = true;
+}
+
+void Crew::Relook(double t, const StateVector& x, const ils::IlsSignals& il) { events_.Relook(t, EventScheduler::Look{x, il, state_.ap}); }
+
+void Crew::FinalEvents(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) { Events(t, Sense(t, x, y, il), x, il); }
+
+void Crew::BeginRollout(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
+  pilot_.HandOver(&state_);
+  rollout_.Begin(t, Sense(t, x, y, il), &state_);
+}
+
+void Crew::ApplyLive(double t, double dt, const LiveChanges& c, const StateVector& x, const Outputs& y, const ils::IlsSignals& il, LiveReply* r) {
+  ApplyLiveControls(t, dt, c, &state_);
+  r->refusals.clear();
+  if (c.actions.empty()) return;
+  const autopilot::Sensors s = Sense(t, x, y, il);
+  for (const EventAction& a : c.actions) r->refusals.push_back(ApplyLiveAction(t, a, s, x, il, &state_, &pilot_));
+}
+
+}  // namespace b720::sim
