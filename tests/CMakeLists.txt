@@ -121,6 +121,16 @@ target_link_libraries(runtime_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(runtime_test PRIVATE B720_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(runtime_test DISCOVERY_MODE PRE_TEST)
 
+# The crew without flying: the event scheduler, the scenario pilot, the rollout crew and the
+# actions driven from hand-built events and synthetic state sequences (no trim, no integration).
+add_executable(crew_test
+  runtime/run/event_scheduler_test.cc
+  runtime/run/scenario_pilot_test.cc
+  runtime/run/rollout_crew_test.cc
+  runtime/run/actions_test.cc)
+target_link_libraries(crew_test PRIVATE b720_run GTest::gtest_main)
+gtest_discover_tests(crew_test DISCOVERY_MODE PRE_TEST)
+
 # Mean wind field (shear, microburst) and discrete 1-cosine gusts.
 add_executable(wind_test runtime/environment/wind_field_test.cc runtime/environment/gust_test.cc)
 target_link_libraries(wind_test PRIVATE b720_model GTest::gtest_main)
