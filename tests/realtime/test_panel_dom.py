@@ -166,7 +166,9 @@ def test_lights_buttons_lists(outer_marker, chromium, tmp_path):
     assert len(log) == len(want) > 0
     for node, entry in zip(log, want):
         assert node["text"].split(None, 1)[1] == entry["what"]
-        assert float(node["text"].split()[0]) == pytest.approx(entry["t_s"], abs=0.05)
+        # One decimal: at most half a tenth off, and a time on the half (25.05, stored a hair above)
+        # rounds up, so the bound carries the NUMBERS check's relative slack (a flaky 25.1 vs 25.05).
+        assert float(node["text"].split()[0]) == pytest.approx(entry["t_s"], abs=0.05 * 1.0001)
     # FMA: the engaged roll and pitch modes, FLARE armed under G/S, the channels
     assert dom.ids["fma-roll"]["text"] == "LOC" and dom.ids["fma-pitch"]["text"] == "G/S"
     assert dom.ids["fma-pitch-armed"]["text"] == "FLARE"
