@@ -84,7 +84,7 @@ ALLOWED = {
     ("realtime/src/pacer.cc", "100.0"): "the histogram's upper end, ms",
     ("realtime/src/pacer.cc", "1e3"): "ms per s",
     ("realtime/src/pacer.cc", "0.99"): "the 99th percentile",
-    ("realtime/src/session.cc", "60.0"): "s per min (vertical speed in ft/min)",
+    ("realtime/src/session_state.cc", "60.0"): "s per min (vertical speed in ft/min)",
     ("realtime/src/fdm_packet.cc", "10.0"): "FlightGear's FDM packet field scaling",
     ("cli/src/fly_command.cc", "-1500.0"): "--site elevation's lower bound, written with its message (-1,500 ft)",
 }

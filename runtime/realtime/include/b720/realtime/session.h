@@ -140,6 +140,7 @@ class Session final : public sim::LiveLink {
   explicit Session(const SessionOptions& o);
   void PollSockets(double t);
   void MergeControls(const ControlInput& c);
+  double WallSeconds() const;  ///< since the session started
   void Publish(double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const sim::RowExtras& e, const ApView& ap,
                const std::vector<autopilot::ModeEvent>& log);
   void SendFdm(const eom::StateVector& x, const eom::StateVector& xdot, const eom::Controls& u, const eom::Outputs& y);
