@@ -251,4 +251,5 @@ endif()
 # lists them as the build does; and the check fails on an upward include (tests/architecture/).
 add_test(NAME architecture_layers
          COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/architecture/test_layers.py
+                 ${PROJECT_SOURCE_DIR}/tests/architecture/test_file_sizes.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/architecture)
