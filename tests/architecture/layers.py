@@ -66,6 +66,12 @@ def check(repo):
             deps[f] = []
             continue
         deps[f] = []
+        text = path.read_text()
+        sm = re.search(r"b720_floor\(\s*" + re.escape(f) + r"\b.*?\bSOURCES\b(.*?)(?:\bDEPENDS\b|\))", text, re.S)
+        for src in (sm.group(1).split() if sm else []):
+            # Its own src/, or a file the build generates into its binary directory.
+            if not (src.startswith("src/") and ".." not in src) and not src.startswith("${CMAKE_CURRENT_BINARY_DIR}") and not src.startswith("${B720_"):
+                problems.append(f"{rel}: b720_{f} compiles {src}, which is not in runtime/{f}/src/")
         for dep, line in d:
             if dep == "tables":
                 continue

@@ -48,6 +48,13 @@ def test_a_floor_depending_on_one_above_is_a_cycle_refused(tmp_path):
     assert any("b720_state depends on b720_model, a floor listed at or above it" in p for p in problems), problems
 
 
+def test_a_floor_compiling_another_floors_source_is_refused(tmp_path):
+    root = copy_repo(tmp_path)
+    cm = root / "runtime" / "ils" / "CMakeLists.txt"
+    cm.write_text(cm.read_text().replace("SOURCES src/ils.cc", "SOURCES src/ils.cc ../aero/src/coefficients.cc"))
+    assert "runtime/ils/CMakeLists.txt: b720_ils compiles ../aero/src/coefficients.cc, which is not in runtime/ils/src/" in layers.check(root)
+
+
 def test_a_folder_that_is_no_floor_is_refused(tmp_path):
     root = copy_repo(tmp_path)
     (root / "runtime" / "misc" / "src").mkdir(parents=True)

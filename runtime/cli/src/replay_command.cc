@@ -304,9 +304,11 @@ int RunReplay(const ReplayArgs& a) {
     StateAt(rec, i, std::clamp(f, 0.0, 1.0), &x, &u, &y, &e, &ap);
     // The record holds no accelerations: the FDM packet's come from the model at the recorded
     // state, in the scenario's environment.
-    eom::StateVector xdot;
-    eom::Outputs unused;
-    eom::Derivatives(x, u, sc.env, sc.options, &xdot, &unused);
+    eom::StateVector xdot{};
+    if (!a.fdm_out.empty()) {
+      eom::Outputs unused;
+      eom::Derivatives(x, u, sc.env, sc.options, &xdot, &unused);
+    }
     session->Show(t, x, xdot, u, y, e, ap, no_log);
     shown_to = t;
     ++frames;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Frames and signs as in gear.h: body x fwd, y right, z down; runway frame NED with psi = 0;
-// rotations by the Euler angles (eom/rigid_body.h). Equations in docs/ground.md; the
+// rotations by the Euler angles (core/rigid_body.h). Equations in docs/ground.md; the
 // spring-damper and friction conventions follow JSBSim's FGLGear (compression along the local
 // vertical, F = k s + c s-dot, no negative normal force, friction resolved along and across
 // the wheel), with friction regularised linearly below a slip speed instead of JSBSim's

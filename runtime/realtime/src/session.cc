@@ -59,6 +59,7 @@ void Session::BeginSegment(const sim::Scenario& sc) {
     next_ = Next::kEnd;
     reposition_.clear();
     outcome_.clear();
+    state_head_fresh_ = false;
     const environment::SteadyWind wind{sc.env.wind.steady_north_fps, sc.env.wind.steady_east_fps};
     weather_.wind_speed_kt = environment::WindSpeedKt(wind);
     weather_.wind_from_deg = environment::WindFromDeg(wind);
@@ -215,7 +216,7 @@ CommandResult Session::SetTimeScale(double s) {
 void Session::Hold(const std::string& outcome) {
   std::unique_lock<std::mutex> lock(m_);
   outcome_ = outcome;
-  if (!state_.empty()) {
+  if (state_head_fresh_) {  // this segment's last state (not the one before's)
     state_ = StateWithOutcome();
     ++state_version_;
   }

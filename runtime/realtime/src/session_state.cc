@@ -183,7 +183,8 @@ void Session::Publish(double t, const eom::StateVector& x, const eom::Controls& 
     // The state without its outcome is kept as a writer, so that Hold can give the last state its
     // outcome by writing the value, not by editing the text.
     const std::lock_guard<std::mutex> lock(m_);
-    state_head_ = w;
+    state_head_ = std::move(w);
+    state_head_fresh_ = true;
     state_ = StateWithOutcome();
     ++state_version_;
   }

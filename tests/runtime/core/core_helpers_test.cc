@@ -15,6 +15,7 @@
 #include "b720/core/format.h"
 #include "b720/core/read_file.h"
 #include "b720/core/signals.h"
+#include "b720/core/units.h"
 #include "b720/core/utf8.h"
 #include "b720/environment/wind_field.h"
 
@@ -107,6 +108,35 @@ TEST(SignalsTest, TheFirstSignalRequestsAStopTheSecondAStopNow) {
   std::signal(SIGHUP, SIG_DFL);
 }
 
+TEST(SignalsTest, TheRunSetTakesUsr1AndKeepsAnIgnoredSigint) {
+  std::signal(SIGINT, SIG_IGN);  // a background job's
+  InstallStopSignals(StopSignalSet::kRun);
+  struct sigaction now {};
+  sigaction(SIGINT, nullptr, &now);
+  EXPECT_EQ(now.sa_handler, SIG_IGN);
+  sigaction(SIGUSR1, nullptr, &now);
+  EXPECT_NE(now.sa_handler, SIG_DFL);
+  EXPECT_NE(now.sa_handler, SIG_IGN);
+  const int before = *StopSignalCount();
+  std::raise(SIGUSR1);
+  EXPECT_EQ(*StopSignalCount(), before + 1);
+  EXPECT_NE(*StopRequested(), 0);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE}) std::signal(s, SIG_DFL);
+}
+
+TEST(SignalsTest, TheLiveSetTakesAnIgnoredSigintAndIgnoresSigpipe) {
+  std::signal(SIGINT, SIG_IGN);
+  InstallStopSignals(StopSignalSet::kLive);
+  struct sigaction now {};
+  sigaction(SIGINT, nullptr, &now);
+  EXPECT_NE(now.sa_handler, SIG_IGN);
+  sigaction(SIGPIPE, nullptr, &now);
+  EXPECT_EQ(now.sa_handler, SIG_IGN);
+  sigaction(SIGUSR1, nullptr, &now);
+  EXPECT_EQ(now.sa_handler, SIG_DFL);  // not the live set's
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) std::signal(s, SIG_DFL);
+}
+
 }  // namespace
 }  // namespace b720::core
 
@@ -116,7 +146,7 @@ namespace {
 TEST(SteadyWindTest, AWindFromTheWestBlowsEastAndComesBack) {
   const SteadyWind w = SteadyWindFrom(270.0, 25.0);
   EXPECT_NEAR(w.north_fps, 0.0, 1e-12);
-  EXPECT_NEAR(w.east_fps, 25.0 * 6076.12 / 3600.0, 1e-2);  // toward the east
+  EXPECT_NEAR(w.east_fps, units::KtToFps(25.0), 1e-12);  // toward the east
   EXPECT_NEAR(WindSpeedKt(w), 25.0, 1e-12);
   EXPECT_NEAR(WindFromDeg(w), 270.0, 1e-9);
 }

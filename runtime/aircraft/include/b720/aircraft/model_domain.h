@@ -3,7 +3,7 @@
 
 // The model's physical domain (tables/aircraft/domain.yaml): bounds on alpha, beta, airspeed,
 // load factor and attitude that no flyable 720B state reaches. Leaving them ends a run with
-// outcome left_model; the envelope monitor (sim/envelope.h) keeps warning for the data's ranges.
+// outcome left_model; the envelope monitor (run/envelope.h) keeps warning for the data's ranges.
 
 #include <string>
 

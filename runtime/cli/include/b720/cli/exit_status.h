@@ -17,7 +17,7 @@ inline constexpr int kExitNotFinite = 3;
 /// --allow-outside-data, a run that left the envelope with `envelope: error`.
 inline constexpr int kExitExpectationFailed = 4;
 /// SIGINT or SIGTERM (128 + SIGINT, the shell's convention). Documentation only for now: the
-/// runner (runtime/run/src/runner.cc) sets 3, 4 and 130 for a run itself; the values agree.
+/// run to its files (runtime/output/src/run_files.cc) sets 3, 4 and 130 for a run itself; the values agree.
 inline constexpr int kExitInterrupted = 130;
 
 }  // namespace b720::cli

@@ -16,9 +16,6 @@
 
 namespace b720::sim {
 
-/// The run ends after its current step when a stop signal arrives (core/signals.h; the caller
-/// installs the set it wants).
-
 struct RunOptions {
   std::string csv_path;      ///< empty: no CSV
   std::string summary_path;  ///< empty: no summary file
@@ -33,6 +30,8 @@ struct RunResult {
   RunOutcome outcome;
 };
 
+/// The run ends after its current step when a stop signal arrives (core/signals.h; the caller
+/// installs the set it wants).
 RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ostream& err);
 
 /// The summary JSON text (end state, envelope events, touchdown); `output_error` says which

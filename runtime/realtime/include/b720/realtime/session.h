@@ -191,6 +191,7 @@ class Session final : public sim::LiveLink {
   // The published state, under m_.
   std::string state_;
   sim::JsonWriter state_head_;  ///< the last state's object, open, without its outcome
+  bool state_head_fresh_ = false;  ///< state_head_ is this segment's (Hold closes only that one)
   std::uint64_t state_version_ = 0;
   std::string outcome_;  ///< the segment's judged outcome once it ended (the state's "outcome")
   sim::LiveChanges* changes_ = nullptr;  ///< this step's, while BeforeStep fills it

@@ -2,8 +2,8 @@
 #pragma once
 
 // Runs a scenario: fixed-step integration, output sampling, NaN guard, touchdown
-// detection on the main-gear height, envelope monitor; CSV written as the run goes and
-// a JSON summary at the end (or at the failure point).
+// detection on the main-gear height, envelope monitor. What a run writes (the CSV as it goes,
+// the summary at the end) is output/run_files.h's.
 
 #include <cmath>
 #include <functional>
