@@ -37,7 +37,7 @@ struct Bench {
     for (const auto& e : crew.log) out.push_back(e.what);
     return out;
   }
-  const Scenario& sc;
+  const Scenario sc;  // a copy: a Bench is often built from a temporary scenario
   CrewState crew;
   ScenarioPilot pilot;
   eom::StateVector x{};

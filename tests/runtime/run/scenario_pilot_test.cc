@@ -52,7 +52,7 @@ struct Bench {
     }
     return false;
   }
-  const Scenario& sc;
+  const Scenario sc;  // a copy: a Bench is often built from a temporary scenario
   CrewState crew;
   ScenarioPilot pilot;
 };
