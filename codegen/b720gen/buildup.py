@@ -127,19 +127,10 @@ def load_inputs(ctx, raw, m):
             if missing:
                 ctx.err(n, f"field has no '{missing}'", "a scalar field is {name, unit, range: [lo, hi]}; a position is {name, axis, of}")
                 return False
-            name = yn.bare_name(ctx, fm_["name"].value, "field name")
-            unit = yn.unit(ctx, fm_["unit"].value, "field")
-            rs = yn.seq(ctx, fm_["range"].value, "range")
-            if rs is None or len(rs) != 2:
-                if rs is not None:
-                    ctx.err(fm_["range"].value, "range is [lo, hi]")
+            read = yn.name_unit_range(ctx, fm_, "field", ok)
+            if read is None:
                 return False
-            lo, hi = yn.num(ctx, rs[0], "range lo"), yn.num(ctx, rs[1], "range hi")
-            if None in (name, unit, lo, hi) or not ok:
-                return False
-            if not lo < hi:
-                ctx.err(fm_["range"].value, f"range of field '{name}' must have lo < hi")
-                return False
+            name, unit, lo, hi = read
             f = ScalarDecl(name=name, unit=unit, lo=lo, hi=hi, cpp=arg_name(name, unit), node=n)
         if f.cpp in names:
             ctx.err(n, f"field '{name}' is declared twice (C++ member '{f.cpp}')", f"first at line {names[f.cpp]}")

@@ -58,19 +58,10 @@ def _load_inputs(ctx, raw, node):
         if missing:
             ctx.err(n, f"input has no '{missing}'", "inputs need name, unit and range: [lo, hi] (the domain the formula is valid on)")
             return None
-        name = yn.bare_name(ctx, im["name"].value, "input name")
-        unit = yn.unit(ctx, im["unit"].value, "input")
-        rs = yn.seq(ctx, im["range"].value, "range")
-        if rs is None or len(rs) != 2:
-            if rs is not None:
-                ctx.err(im["range"].value, "range is [lo, hi]")
+        read = yn.name_unit_range(ctx, im, "input", okk)
+        if read is None:
             return None
-        lo, hi = yn.num(ctx, rs[0], "range lo"), yn.num(ctx, rs[1], "range hi")
-        if None in (name, unit, lo, hi) or not okk:
-            return None
-        if not lo < hi:
-            ctx.err(im["range"].value, f"range of input '{name}' must have lo < hi")
-            return None
+        name, unit, lo, hi = read
         if any(o.name == name for o in out):
             ctx.err(n, f"input '{name}' is declared twice")
             return None

@@ -312,3 +312,22 @@ def read(tables_dir, relpath, ctx):
         ctx.err_file("file is empty")
         return None
     return root_node
+
+
+def name_unit_range(ctx, m, noun, ok=True):
+    """(name, unit, lo, hi) of a {name, unit, range: [lo, hi]} mapping (a formula's input, a
+    build-up's scalar field), or None after the located error; `ok`: the keys' check passed."""
+    name = bare_name(ctx, m["name"].value, f"{noun} name")
+    u = unit(ctx, m["unit"].value, noun)
+    rs = seq(ctx, m["range"].value, "range")
+    if rs is None or len(rs) != 2:
+        if rs is not None:
+            ctx.err(m["range"].value, "range is [lo, hi]")
+        return None
+    lo, hi = num(ctx, rs[0], "range lo"), num(ctx, rs[1], "range hi")
+    if None in (name, u, lo, hi) or not ok:
+        return None
+    if not lo < hi:
+        ctx.err(m["range"].value, f"range of {noun} '{name}' must have lo < hi")
+        return None
+    return name, u, lo, hi
