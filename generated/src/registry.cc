@@ -69,7 +69,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 386};
+  return ProvenanceCounts{149, 20, 393};
 }
 
 }  // namespace b720::tables

@@ -13,5 +13,5 @@ add_custom_command(OUTPUT ${B720_PANEL_ASSETS_CC}
   COMMENT "Embedding the panel's page"
   VERBATIM)
 b720_floor(panel
-  SOURCES src/panel_server.cc src/page_config.cc ${B720_PANEL_ASSETS_CC}
+  SOURCES src/panel_server.cc src/http_gate.cc src/host_check.cc src/page_config.cc ${B720_PANEL_ASSETS_CC}
   DEPENDS b720_realtime b720_output PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)

@@ -276,3 +276,94 @@ entries:
     reference: docs/panel-protocol.md
     value: 65536
     unit: byte
+
+  - id: panel_request_deadline
+    kind: constant
+    doc: >-
+      A panel request (its line, headers and body) must arrive whole within this long of its
+      first byte; a slower one is closed, giving its thread back.
+    source: {document: "b720 fly", text: "--panel"}
+    provenance: estimated
+    basis: >-
+      A command is under 200 bytes and arrives in one packet on the loopback or a LAN; 2 s is
+      thousands of times that, and bounds how long a client sending a byte at a time holds a
+      thread (200 such clients held all 48 threads with no deadline).
+    reference: docs/panel-protocol.md
+    value: 2.0
+    unit: s
+
+  - id: panel_write_timeout
+    kind: constant
+    doc: A response (a state event included) the client does not take within this long closes its connection.
+    source: {document: "b720 fly", text: "--panel"}
+    provenance: estimated
+    basis: "A state event is a few KiB, read by a browser within milliseconds; a reader stalled 2 s is gone or hostile."
+    reference: docs/panel-protocol.md
+    value: 2.0
+    unit: s
+
+  - id: panel_connections_per_client
+    kind: constant
+    doc: >-
+      Most connections one client address holds at once. Past it, the client's oldest connection
+      still waiting for its request is closed for the new one; when none waits, the new one is
+      refused (503).
+    source: {document: "b720 fly", text: "--panel"}
+    provenance: estimated
+    basis: >-
+      Every state stream (panel_streams_max, 16) and as many command connections (a browser opens
+      six a host per tab) from one machine: 32, two thirds of panel_threads, so that no one
+      address holds the whole pool.
+    reference: docs/panel-protocol.md
+    value: 32
+    unit: "1"
+
+  - id: live_packets_per_step
+    kind: constant
+    doc: >-
+      Most packets one live input (--ctrls-in, --controls-in) gives the run in one step; the
+      newest are kept, older ones waiting in the socket are read and counted as dropped.
+    source: {document: "b720 fly", text: "--ctrls-in, --controls-in"}
+    provenance: estimated
+    basis: >-
+      FlightGear sends its controls at its frame rate (60 Hz), below the run's 100 Hz: one packet
+      a step. 8 absorbs bursts; a flood (10^5 packets a second) parsed whole made steps 1-2.7 s late.
+    reference: docs/flightgear.md
+    value: 8
+    unit: "1"
+
+  - id: live_packets_drained_per_step
+    kind: constant
+    doc: >-
+      Most packets read from one live input's socket in one step (the newest
+      live_packets_per_step of them taken); the rest wait in the kernel, whose buffer bounds them.
+    source: {document: "b720 fly", text: "--ctrls-in, --controls-in"}
+    provenance: estimated
+    basis: "A receive is about a microsecond: 256 bound a step's reading to well under a millisecond."
+    reference: docs/flightgear.md
+    value: 256
+    unit: "1"
+
+  - id: live_pending_commands
+    kind: constant
+    doc: >-
+      Most autopilot, engine and trim commands waiting for the run at once (while frozen they
+      wait; each kind keeps only its last). Past it, a command is refused, not dropped.
+    source: {document: "b720 fly", text: "--panel"}
+    provenance: estimated
+    basis: "Every kind of command once (3 channels, 9 selectors, 4 engines, go-around, trim) is under 32; 64 leaves room."
+    reference: docs/panel-protocol.md
+    value: 64
+    unit: "1"
+
+  - id: live_log_interval
+    kind: constant
+    doc: >-
+      A repeated live-input note (a refused packet, the trim wheel moving, packets dropped) is
+      logged at most once in this long, with the count of those not logged.
+    source: {document: "b720 fly", text: "the run's log"}
+    provenance: estimated
+    basis: "A moving FlightGear trim wheel logged 28k entries in 3 s; one a second reads as a trace and keeps the log bounded."
+    reference: docs/flightgear.md
+    value: 1.0
+    unit: s

@@ -5,8 +5,10 @@ binary's reply (window.__posts), and an optional filter of the states the page r
 it a server that sends null). Every subprocess is bounded in time; 127.0.0.1 only.
 """
 import html.parser
+import json
 import os
 import shutil
+import time
 
 import pytest
 
@@ -86,6 +88,16 @@ class Page:
 
     def eval(self, expr):
         return self.browser.eval(expr)
+
+    def click_when_live(self, *ids):
+        """Once the page shows the live state, clicks each element (its DOM click, through the
+        DevTools protocol), a person's 300 ms apart."""
+        self.wait_for("(() => { const e = document.getElementById('link-status'); return !!e && e.dataset.link === 'live'; })()")
+        for i, el in enumerate(ids):
+            if i:
+                time.sleep(0.3)
+            assert self.eval("(() => { const e = document.getElementById(%s); if (!e) return false; e.click(); return true; })()"
+                             % json.dumps(el)), el
 
     def dom(self):
         return DomIndex(self.browser.eval("document.documentElement.outerHTML"))

@@ -19,6 +19,8 @@ import urllib.request
 
 import pytest
 
+from panel_http import request
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 B720 = os.environ.get("B720_BIN", os.path.join(ROOT, "build", "b720"))
@@ -52,15 +54,7 @@ class Fly:
             self.port = int(line.strip().rstrip("/").rsplit(":", 1)[1])
 
     def api(self, path, body=None, timeout=5):
-        url = f"http://127.0.0.1:{self.port}{path}"
-        data = None if body is None else json.dumps(body).encode()
-        req = urllib.request.Request(url, data=data, method="GET" if body is None else "POST",
-                                     headers={} if body is None else {"Content-Type": "application/json"})
-        try:
-            with urllib.request.urlopen(req, timeout=timeout) as r:
-                return json.loads(r.read())
-        except urllib.error.HTTPError as e:
-            return json.loads(e.read())
+        return request(self.port, path, body, timeout)[1]
 
     def state(self):
         return self.api("/api/state")
@@ -296,13 +290,7 @@ def test_malformed_commands_are_refused_with_a_reason(fly_factory):
         ("/api/controls", {"stab_trim": 18446744073709551615}, 400, "'stab_trim' is -1"),
         ("/api/environment", {"wind_speed": 5}, 400, "unknown field 'wind_speed'"),
     ):
-        req = urllib.request.Request(f"http://127.0.0.1:{f.port}{path}", data=json.dumps(body).encode(), method="POST",
-                                     headers={"Content-Type": "application/json"})
-        try:
-            with urllib.request.urlopen(req, timeout=5) as r:
-                got, reply = r.status, json.loads(r.read())
-        except urllib.error.HTTPError as e:
-            got, reply = e.code, json.loads(e.read())
+        got, reply = request(f.port, path, body)
         assert got == code and reply["ok"] is False and why in reply["why"], (path, body, got, reply)
     s = f.state()
     assert not any(e["failed"] for e in s["engines"])
@@ -362,13 +350,7 @@ def test_summary_gives_the_time_scale_last_set(fly_factory):
 
 
 def post(port, path, body):
-    req = urllib.request.Request(f"http://127.0.0.1:{port}{path}", data=json.dumps(body).encode(), method="POST",
-                                 headers={"Content-Type": "application/json"})
-    try:
-        with urllib.request.urlopen(req, timeout=5) as r:
-            return r.status, json.loads(r.read())
-    except urllib.error.HTTPError as e:
-        return e.code, json.loads(e.read())
+    return request(port, path, body)
 
 
 def test_replay_refuses_the_commands_it_cannot_take(tmp_path):

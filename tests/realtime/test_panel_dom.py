@@ -10,7 +10,7 @@ marker must sit where the state puts them; the lights, buttons, FMA and lists mu
 state whose numbers are all null (the page's filter hook: the binary itself sends null only for
 some) must show dashes and hide the pointers; a crash (a gear-up scenario) must show its outcome;
 the ground speed estimated from positions, without the state's ground_speed_kt, must match the
-binary's. A selection the autopilot refuses (?click=sel-manual, live) must show the binary's
+binary's. A selection the autopilot refuses (sel-manual clicked through DevTools, live) must show the binary's
 refusal; the instructor's buttons must post. Every page file must be served with its type.
 Skipped without chromium; every step bounded in time.
 """
@@ -25,6 +25,7 @@ import pytest
 
 from conftest import PANEL_DIR, Page
 from test_fly import Fly
+from panel_http import token
 
 # id -> (path in the state, tolerance of the displayed text)
 NUMBERS = {
@@ -304,8 +305,9 @@ def live(tmp_path):
 
 
 def test_refused_selection_is_shown_with_its_reason(live, chromium, tmp_path):
-    page = Page(chromium, tmp_path / "profile", live.port, "click=sel-manual")
+    page = Page(chromium, tmp_path / "profile", live.port)
     try:
+        page.click_when_live("sel-manual")
         why = page.wait_for("(() => { const m = document.getElementById('ap-message'); "
                             "return m && m.dataset.state === 'refused' ? m.textContent : null; })()")
         posts = page.posts("/api/autopilot")
@@ -318,8 +320,9 @@ def test_refused_selection_is_shown_with_its_reason(live, chromium, tmp_path):
 
 
 def test_instructor_buttons_post(live, chromium, tmp_path):
-    page = Page(chromium, tmp_path / "profile", live.port, "click=freeze-button,reset-button")
+    page = Page(chromium, tmp_path / "profile", live.port)
     try:
+        page.click_when_live("freeze-button", "reset-button")
         page.wait_for("window.__posts.length >= 2 && window.__posts.every((p) => p.reply)", timeout=10)
         page.wait_for("document.getElementById('instr-message').dataset.state === 'ok'", timeout=5)
         posts = page.posts()
@@ -351,7 +354,10 @@ def test_every_page_file_is_served_with_its_type(outer_marker):
             body = r.read()
             assert r.headers["Content-Type"] == CONTENT_TYPES[os.path.splitext(name)[1]], name
         with open(os.path.join(PANEL_DIR, name), "rb") as src:
-            assert body == src.read(), name
+            want = src.read()
+        if name == "index.html":  # the served page carries the process's secret in its placeholder
+            want = want.replace(b"@B720_PANEL_TOKEN@", token(f.port).encode())
+        assert body == want, name
     # GET /api/config: the data the page draws with, from the tables
     cfg = f.api("/api/config")
     assert [m["name"] for m in cfg["ils"]["markers"]] == ["outer", "middle", "inner"]

@@ -134,3 +134,38 @@ TEST(RealtimeCheckPoints, PanelPayloadMax) {
   using namespace b720::tables::common;
   ExpectClose(kPanelPayloadMaxBytes, 65536.0);
 }
+
+TEST(RealtimeCheckPoints, PanelRequestDeadline) {
+  using namespace b720::tables::common;
+  ExpectClose(kPanelRequestDeadlineS, 2.0);
+}
+
+TEST(RealtimeCheckPoints, PanelWriteTimeout) {
+  using namespace b720::tables::common;
+  ExpectClose(kPanelWriteTimeoutS, 2.0);
+}
+
+TEST(RealtimeCheckPoints, PanelConnectionsPerClient) {
+  using namespace b720::tables::common;
+  ExpectClose(kPanelConnectionsPerClient, 32.0);
+}
+
+TEST(RealtimeCheckPoints, LivePacketsPerStep) {
+  using namespace b720::tables::common;
+  ExpectClose(kLivePacketsPerStep, 8.0);
+}
+
+TEST(RealtimeCheckPoints, LivePacketsDrainedPerStep) {
+  using namespace b720::tables::common;
+  ExpectClose(kLivePacketsDrainedPerStep, 256.0);
+}
+
+TEST(RealtimeCheckPoints, LivePendingCommands) {
+  using namespace b720::tables::common;
+  ExpectClose(kLivePendingCommands, 64.0);
+}
+
+TEST(RealtimeCheckPoints, LiveLogInterval) {
+  using namespace b720::tables::common;
+  ExpectClose(kLiveLogIntervalS, 1.0);
+}

@@ -35,6 +35,7 @@ struct FlyArgs {
   std::string scenario, csv, summary, fdm_out, bind = "127.0.0.1", panel_bind = "127.0.0.1", site, vertical = "height";
   double time_scale = 1.0, fdm_rate_hz = tables::common::kFdmRateDefaultHz;
   int ctrls_in = 0, controls_in = 0, panel = -1;
+  std::vector<std::string> panel_allow_host;
   bool hold = true;
 };
 
@@ -134,7 +135,9 @@ FlyCommand AddFlyCommand(CLI::App& app) {
   c->add_option("--controls-in", a.controls_in, "Take JSON controls (docs/panel-protocol.md) on this UDP port")->check(CLI::Range(1, 65535));
   c->add_option("--bind", a.bind, "Address the control ports listen on (default 127.0.0.1)");
   c->add_option("--panel", a.panel, "Serve the instrument panel on this port (0: any free port)")->check(CLI::Range(0, 65535));
-  c->add_option("--panel-bind", a.panel_bind, "Address the panel listens on (default 127.0.0.1)");
+  c->add_option("--panel-bind", a.panel_bind, "Address the panel listens on (default 127.0.0.1; 0.0.0.0 or :: every address)");
+  c->add_option("--panel-allow-host", a.panel_allow_host,
+                "A host name the panel answers besides localhost and IP addresses (repeatable; for a panel opened by name across a network)");
   c->add_option("--site", a.site, "Runway threshold for FlightGear: LAT_DEG,LON_DEG,ELEVATION_FT,TRUE_HEADING_DEG (default KACY 13)");
   c->add_option("--vertical", a.vertical, "FDM heights: height (above the runway, default) or tangent (the tangent plane)")
       ->check(CLI::IsMember({"height", "tangent"}));
@@ -194,13 +197,14 @@ int RunFly(const FlyArgs& a) {
   }
   std::unique_ptr<panel::PanelServer> server;
   if (a.panel >= 0) {
-    server = panel::PanelServer::Start(session.get(), a.panel_bind, a.panel, &why);
+    server = panel::PanelServer::Start(session.get(), panel::PanelOptions{a.panel_bind, a.panel, a.panel_allow_host}, &why);
     if (!server) {
       err << "b720 fly: error: " << why << "\n";
       return kExitUsage;
     }
     // The address first, on its own line, so that a script can read it.
-    std::cout << "panel: http://" << a.panel_bind << ":" << server->port() << "/" << std::endl;
+    std::cout << "panel: " << server->url() << std::endl;
+    if (server->everywhere()) err << "b720 fly: note: the panel listens on every address: anyone who can reach this machine can open it and fly\n";
   }
   std::optional<output::OutputFile> csv;
   if (!a.csv.empty()) {

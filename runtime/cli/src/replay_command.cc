@@ -29,6 +29,7 @@ struct ReplayArgs {
   std::string record, scenario, fdm_out, panel_bind = "127.0.0.1", site, vertical = "height";
   double time_scale = 1.0, fdm_rate_hz = tables::common::kFdmRateDefaultHz;
   int panel = -1;
+  std::vector<std::string> panel_allow_host;
 };
 
 namespace {
@@ -222,7 +223,9 @@ ReplayCommand AddReplayCommand(CLI::App& app) {
   c->add_option("--fdm-out", a.fdm_out, "Send FlightGear's native FDM packet (v24) to HOST:PORT over UDP");
   c->add_option("--fdm-rate-hz", a.fdm_rate_hz, "FDM packets per second, the record blended between its rows")->check(CLI::Range(1.0, tables::common::kFdmRateMaxHz));
   c->add_option("--panel", a.panel, "Serve the instrument panel on this port (0: any free port)")->check(CLI::Range(0, 65535));
-  c->add_option("--panel-bind", a.panel_bind, "Address the panel listens on (default 127.0.0.1)");
+  c->add_option("--panel-bind", a.panel_bind, "Address the panel listens on (default 127.0.0.1; 0.0.0.0 or :: every address)");
+  c->add_option("--panel-allow-host", a.panel_allow_host,
+                "A host name the panel answers besides localhost and IP addresses (repeatable; for a panel opened by name across a network)");
   c->add_option("--vertical", a.vertical, "FDM heights: height (default) or tangent")->check(CLI::IsMember({"height", "tangent"}));
   cmd.app = c;
   return cmd;
@@ -265,12 +268,13 @@ int RunReplay(const ReplayArgs& a) {
   session->BeginReplay(sc);  // before the panel answers: its commands are a replay's from the first
   std::unique_ptr<panel::PanelServer> server;
   if (a.panel >= 0) {
-    server = panel::PanelServer::Start(session.get(), a.panel_bind, a.panel, &why);
+    server = panel::PanelServer::Start(session.get(), panel::PanelOptions{a.panel_bind, a.panel, a.panel_allow_host}, &why);
     if (!server) {
       err << "b720 replay: error: " << why << "\n";
       return kExitUsage;
     }
-    std::cout << "panel: http://" << a.panel_bind << ":" << server->port() << "/" << std::endl;
+    std::cout << "panel: " << server->url() << std::endl;
+    if (server->everywhere()) err << "b720 replay: note: the panel listens on every address: anyone who can reach this machine can open it and fly\n";
   }
   core::InstallStopSignals(core::StopSignalSet::kLive);
   // Frames at the FDM rate on an absolute schedule; each shows the record blended at its time.

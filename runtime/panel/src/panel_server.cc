@@ -6,7 +6,11 @@
 
 #include <atomic>
 #include <cmath>
+#include <random>
 #include <thread>
+
+#include "host_check.h"
+#include "http_gate.h"
 
 #include "b720/panel/page_config.h"
 #include "b720/panel/panel_assets.h"
@@ -19,6 +23,8 @@ namespace b720::panel {
 namespace {
 
 namespace tr = tables::common;
+
+constexpr const char* kTokenPlaceholder = "@B720_PANEL_TOKEN@";
 
 void Reply(httplib::Response& res, const realtime::CommandResult& r) {
   sim::JsonWriter w;
@@ -52,19 +58,58 @@ bool Body(const httplib::Request& req, httplib::Response& res, nlohmann::json* j
   return true;
 }
 
-/// The page's files (GET /, GET /<name>) and the data it draws with (GET /api/config): the page
-/// holds no aircraft or airport datum of its own (b720/panel/page_config.h).
-void ServePage(httplib::Server& s) {
+/// The page's files (GET /, GET /index.html, GET /<name>) and the data it draws with (GET
+/// /api/config): the page holds no aircraft or airport datum of its own (b720/panel/page_config.h).
+/// index.html carries the process's secret (the commands' X-B720-Token), written into its
+/// placeholder here.
+void ServePage(httplib::Server& s, const std::string& token) {
   for (const Asset& a : PanelAssets()) {
-    const std::string path = std::string(a.name) == "index.html" ? "/" : std::string("/") + a.name;
-    s.Get(path, [a](const httplib::Request&, httplib::Response& res) {
-      res.set_content(reinterpret_cast<const char*>(a.data), a.size, a.mime);
+    std::string body(reinterpret_cast<const char*>(a.data), a.size);
+    const bool index = std::string(a.name) == "index.html";
+    if (index) {
+      const auto at = body.find(kTokenPlaceholder);
+      if (at != std::string::npos) body.replace(at, std::string(kTokenPlaceholder).size(), token);
+    }
+    auto serve = [body, mime = std::string(a.mime)](const httplib::Request&, httplib::Response& res) {
+      res.set_content(body, mime.c_str());
       res.set_header("Cache-Control", "no-store");
-    });
+    };
+    s.Get(std::string("/") + a.name, serve);
+    if (index) s.Get("/", serve);
   }
   s.Get("/api/config", [config = PageConfigJson()](const httplib::Request&, httplib::Response& res) {
     res.set_content(config, "application/json");
   });
+}
+
+/// 128 bits from the system's random source, as hex: the commands' secret for this process.
+std::string NewToken() {
+  std::random_device rd;  // getrandom(2) on Linux
+  std::string t;
+  static constexpr char kHex[] = "0123456789abcdef";
+  for (int i = 0; i < 4; ++i) {
+    std::uint32_t v = rd();
+    for (int k = 0; k < 8; ++k, v >>= 4) t.push_back(kHex[v & 0xf]);
+  }
+  return t;
+}
+
+/// Equal in time independent of where they differ (the secret is not guessed a byte at a time).
+bool SameSecret(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  unsigned char d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d |= static_cast<unsigned char>(a[i] ^ b[i]);
+  return d == 0;
+}
+
+/// A refusal whose body (if any) is not read: the connection closes after it, so that the body
+/// is never taken for a request of its own.
+httplib::Server::HandlerResponse Refuse(httplib::Response& res, int status, const std::string& why) {
+  BadRequest(res, why);
+  res.status = status;
+  res.set_header("Connection", "close");
+  GatedServer::CloseAfterResponse();
+  return httplib::Server::HandlerResponse::Handled;
 }
 
 }  // namespace
@@ -89,9 +134,12 @@ constexpr auto kMaxStreams = static_cast<int>(tables::common::kPanelStreamsMax);
 struct PanelServer::Impl {
   std::atomic<int> streams{0};
   realtime::Session* session = nullptr;
-  httplib::Server server;
+  GatedServer server{GateLimits{tr::kPanelRequestDeadlineS, tr::kPanelKeepAliveS, tr::kPanelWriteTimeoutS,
+                                static_cast<int>(tr::kPanelConnectionsPerClient)}};
   std::thread thread;
   int port = 0;
+  std::string url;
+  bool everywhere = false;
 };
 
 PanelServer::PanelServer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -102,8 +150,10 @@ PanelServer::~PanelServer() {
 }
 
 int PanelServer::port() const { return impl_->port; }
+const std::string& PanelServer::url() const { return impl_->url; }
+bool PanelServer::everywhere() const { return impl_->everywhere; }
 
-std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, const std::string& address, int port, std::string* err) {
+std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, const PanelOptions& o, std::string* err) {
   auto impl = std::make_unique<Impl>();
   impl->session = session;
   httplib::Server& s = impl->server;
@@ -111,26 +161,43 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
   s.set_payload_max_length(static_cast<std::size_t>(tables::common::kPanelPayloadMaxBytes));  // a command is a line of JSON
   Impl* self = impl.get();
   s.new_task_queue = [] { return new httplib::ThreadPool(kPoolThreads); };
-  s.set_keep_alive_timeout(static_cast<time_t>(tables::common::kPanelKeepAliveS));  // an idle browser connection gives its thread back soon
-  // Only this machine's pages: a POST must be JSON (a cross-origin page can send text/plain
-  // without asking; JSON needs a preflight, which is never answered), and the Host header must
-  // name the address served (a DNS-rebinding page names its own).
-  const std::string bound = address;
-  s.set_pre_routing_handler([bound](const httplib::Request& req, httplib::Response& res) {
+  s.set_keep_alive_timeout(static_cast<time_t>(tables::common::kPanelKeepAliveS));  // its Keep-Alive header; http_gate.h closes the idle
+  const std::string token = NewToken();
+  // Only this machine's pages, in every bind mode: the Host must be one this panel answers (a
+  // DNS-rebinding page names its own: host_check.h), and a command (any POST) must be JSON and
+  // carry the secret the served page holds (a page of another origin can send text/plain
+  // without asking, but neither read the secret nor add a header without a preflight, which is
+  // never answered).
+  s.set_pre_routing_handler([o, token](const httplib::Request& req, httplib::Response& res) {
+    GatedServer::RequestParsed();
     const std::string host = req.get_header_value("Host");
-    const std::string name = host.substr(0, host.rfind(':'));
-    const bool local = name == bound || name == "localhost" || name == "127.0.0.1" || name == "[::1]" || bound == "0.0.0.0";
-    if (!host.empty() && !local) {
-      BadRequest(res, "Host '" + host + "' is not this panel's address");
-      res.status = 403;
-      return httplib::Server::HandlerResponse::Handled;
+    if (!HostAllowed(host, o.address, o.allow_hosts)) {
+      return Refuse(res, 403, "Host '" + host + "' is not this panel's (b720 fly --panel-allow-host NAME answers a name)");
     }
-    if (req.method == "POST" && req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
-      BadRequest(res, "a command is JSON: Content-Type: application/json");
-      res.status = 415;
-      return httplib::Server::HandlerResponse::Handled;
+    const bool reads_body = req.method == "POST" || req.method == "PUT" || req.method == "PATCH" || req.method == "DELETE";
+    if (!reads_body && (req.has_header("Transfer-Encoding") || (req.has_header("Content-Length") && req.get_header_value("Content-Length") != "0"))) {
+      return Refuse(res, 400, "a " + req.method + " has no body");
+    }
+    if (req.method == "POST") {
+      if (req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
+        return Refuse(res, 415, "a command is JSON: Content-Type: application/json");
+      }
+      if (!SameSecret(req.get_header_value("X-B720-Token"), token)) {
+        return Refuse(res, 403, "a command carries the panel's X-B720-Token (its page has it)");
+      }
     }
     return httplib::Server::HandlerResponse::Unhandled;
+  });
+  // Every response: never framed (clickjacking), never sniffed, never read by another origin's
+  // <script> or <img>, no referrer.
+  s.set_post_routing_handler([](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Content-Security-Policy",
+                   "default-src 'self'; img-src 'self' data:; style-src 'self' 'unsafe-inline'; object-src 'none'; base-uri 'none'; "
+                   "form-action 'none'; frame-ancestors 'none'");
+    res.set_header("X-Frame-Options", "DENY");
+    res.set_header("X-Content-Type-Options", "nosniff");
+    res.set_header("Cross-Origin-Resource-Policy", "same-origin");
+    res.set_header("Referrer-Policy", "no-referrer");
   });
   // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second b720 fly (or
   // replay) on the same port binds too and the kernel shares the connections between the two.
@@ -138,7 +205,7 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
     int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<void*>(&yes), sizeof(yes));
   });
-  ServePage(s);
+  ServePage(s, token);
   s.Get("/api/state", [ss](const httplib::Request&, httplib::Response& res) {
     std::string st = ss->State(nullptr);
     res.set_content(st.empty() ? "{}" : st, "application/json");
@@ -281,15 +348,18 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
     if (!j.contains("time_scale") || !j["time_scale"].is_number()) return BadRequest(res, "'time_scale' is a number");
     Reply(res, ss->SetTimeScale(j["time_scale"].get<double>()));
   });
-  if (port == 0) {
+  const std::string address = o.address == "0" ? "0.0.0.0" : (o.address == "[::]" ? "::" : o.address);
+  if (o.port == 0) {
     impl->port = s.bind_to_any_port(address);
   } else {
-    impl->port = s.bind_to_port(address, port) ? port : -1;
+    impl->port = s.bind_to_port(address, o.port) ? o.port : -1;
   }
   if (impl->port < 0) {
-    *err = "the panel cannot listen on " + address + ":" + std::to_string(port) + " (in use, or not this machine's address)";
+    *err = "the panel cannot listen on " + o.address + ":" + std::to_string(o.port) + " (in use, or not this machine's address)";
     return nullptr;
   }
+  impl->url = PanelUrl(o.address, impl->port);
+  impl->everywhere = ListensEverywhere(o.address);
   Impl* raw = impl.get();
   impl->thread = std::thread([raw] { raw->server.listen_after_bind(); });
   return std::unique_ptr<PanelServer>(new PanelServer(std::move(impl)));

@@ -1,10 +1,10 @@
 // b720 panel: commands to the server (POST /api/...), their replies shown under the mode panel and
 // the instructor panel, and the autopilot's and the instructor's buttons.
-import { $, live } from './util.js';
+import { $, commandHeaders, live } from './util.js';
 
 export async function post(path, body) {
   try {
-    const r = await fetch(path, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) });
+    const r = await fetch(path, { method: 'POST', headers: commandHeaders, body: JSON.stringify(body) });
     let j = null;
     try { j = await r.json(); } catch (e) { j = null; }
     if (!j || typeof j.ok !== 'boolean') return { ok: false, why: `HTTP ${r.status}, no reply object` };

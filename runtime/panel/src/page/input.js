@@ -1,7 +1,7 @@
 // b720 panel: the pilot's inputs, keyboard and gamepad, to POST /api/controls (docs/panel-protocol.md:
 // at most one packet every 30 ms, only what changed, inside GET /api/limits).
 import { apDisconnect, message, post, toggleFreeze } from './commands.js';
-import { $, clamp, isNum, live } from './util.js';
+import { $, clamp, commandHeaders, isNum, live } from './util.js';
 
 // Column, wheel and pedals: held keys ramp at RATE (x 0.25 with Shift); released, they return to
 // centre at CENTRE (a self-centring yoke). An axis is sent only after the pilot has moved it.
@@ -166,7 +166,7 @@ export function startInput() {
   });
   window.addEventListener('blur', () => { held.clear(); if (trim) setTrim(0, null); });
   window.addEventListener('pagehide', () => {
-    if (trim) fetch('/api/controls', { method: 'POST', keepalive: true, headers: { 'Content-Type': 'application/json' }, body: '{"stab_trim":0}' });
+    if (trim) fetch('/api/controls', { method: 'POST', keepalive: true, headers: commandHeaders, body: '{"stab_trim":0}' });
   });
   setInterval(tick, 16);
 }

@@ -25,7 +25,6 @@ function onState(ev) {
   record(s);
   drawHeader(s); drawPfd(s); drawAp(s); drawCtl(s); drawEng(s); drawCfg(s); drawLists(s);
   mapSoon();
-  if (!onState.first) { onState.first = true; runClickHook(); }
 }
 // The map and profile are rebuilt at most 5 times a second, always with the latest state.
 let mapLast = 0, mapTimer = null;
@@ -74,12 +73,6 @@ async function loadPoints() {
   const desc = () => { const pt = pts.find((x) => x.name === sel.value); $('repo-desc').textContent = pt ? pt.description || '' : ''; };
   sel.addEventListener('change', desc);
   desc();
-}
-// test hook: ?click=id1,id2 clicks those elements, 300 ms apart, after the first state
-function runClickHook() {
-  const q = new URLSearchParams(location.search).get('click');
-  if (!q) return;
-  q.split(',').forEach((id, i) => setTimeout(() => { const e = $(id); if (e) e.click(); }, 200 + 300 * i));
 }
 function fit() {
   const k = Math.min(window.innerWidth / 1280, window.innerHeight / 800);

@@ -4,6 +4,10 @@
 
 const NS = 'http://www.w3.org/2000/svg';
 export const $ = (id) => document.getElementById(id);
+// The server's per-process secret, which it writes into the page it serves: every command carries
+// it (X-B720-Token), so that no page of another origin, which cannot read this one, can act.
+const tokenMeta = document.querySelector('meta[name="b720-token"]');
+export const commandHeaders = { 'Content-Type': 'application/json', 'X-B720-Token': tokenMeta ? tokenMeta.content : '' };
 export const isNum = (v) => typeof v === 'number' && isFinite(v);
 export const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
 export const wrap180 = (a) => ((a % 360) + 540) % 360 - 180;

@@ -106,4 +106,32 @@ inline constexpr double kPanelKeepAliveS = 2.0;
 /// Text --panel (estimated)
 inline constexpr double kPanelPayloadMaxBytes = 65536.0;
 
+/// A panel request (its line, headers and body) must arrive whole within this long of its first byte; a slower one is closed, giving its thread back. [s]
+/// Text --panel (estimated)
+inline constexpr double kPanelRequestDeadlineS = 2.0;
+
+/// A response (a state event included) the client does not take within this long closes its connection. [s]
+/// Text --panel (estimated)
+inline constexpr double kPanelWriteTimeoutS = 2.0;
+
+/// Most connections one client address holds at once. Past it, the client's oldest connection still waiting for its request is closed for the new one; when none waits, the new one is refused (503). [1]
+/// Text --panel (estimated)
+inline constexpr double kPanelConnectionsPerClient = 32.0;
+
+/// Most packets one live input (--ctrls-in, --controls-in) gives the run in one step; the newest are kept, older ones waiting in the socket are read and counted as dropped. [1]
+/// Text --ctrls-in, --controls-in (estimated)
+inline constexpr double kLivePacketsPerStep = 8.0;
+
+/// Most packets read from one live input's socket in one step (the newest live_packets_per_step of them taken); the rest wait in the kernel, whose buffer bounds them. [1]
+/// Text --ctrls-in, --controls-in (estimated)
+inline constexpr double kLivePacketsDrainedPerStep = 256.0;
+
+/// Most autopilot, engine and trim commands waiting for the run at once (while frozen they wait; each kind keeps only its last). Past it, a command is refused, not dropped. [1]
+/// Text --panel (estimated)
+inline constexpr double kLivePendingCommands = 64.0;
+
+/// A repeated live-input note (a refused packet, the trim wheel moving, packets dropped) is logged at most once in this long, with the count of those not logged. [s]
+/// Text the run's log (estimated)
+inline constexpr double kLiveLogIntervalS = 1.0;
+
 }  // namespace b720::tables::common
