@@ -27,6 +27,7 @@ std::span<const RegistryEntry> AtmosphereAtmosphereEntries() noexcept;
 std::span<const RegistryEntry> AutopilotAutopilotEntries() noexcept;
 std::span<const RegistryEntry> AutopilotIlsEntries() noexcept;
 std::span<const RegistryEntry> AutopilotPilotAidEntries() noexcept;
+std::span<const RegistryEntry> CommonInputLimitsEntries() noexcept;
 std::span<const RegistryEntry> CommonRealtimeEntries() noexcept;
 std::span<const RegistryEntry> CommonRunLimitsEntries() noexcept;
 std::span<const RegistryEntry> CommonScenarioLimitsEntries() noexcept;
@@ -49,7 +50,7 @@ namespace {
 const std::vector<RegistryEntry>& All() {
   static const std::vector<RegistryEntry> all = [] {
     std::vector<RegistryEntry> v;
-    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAutopilotEntries(), AutopilotIlsEntries(), AutopilotPilotAidEntries(), CommonRealtimeEntries(), CommonRunLimitsEntries(), CommonScenarioLimitsEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentAirportEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
+    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAutopilotEntries(), AutopilotIlsEntries(), AutopilotPilotAidEntries(), CommonInputLimitsEntries(), CommonRealtimeEntries(), CommonRunLimitsEntries(), CommonScenarioLimitsEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentAirportEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
       v.insert(v.end(), part.begin(), part.end());
     }
     return v;
@@ -69,7 +70,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 386};
+  return ProvenanceCounts{149, 20, 391};
 }
 
 }  // namespace b720::tables

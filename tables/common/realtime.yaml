@@ -54,6 +54,18 @@ entries:
     value: 1000.0
     unit: Hz
 
+  - id: fdm_rate_min
+    kind: constant
+    doc: Slowest FDM packet rate b720 fly and b720 replay accept (--fdm-rate-hz).
+    source: {document: "b720 fly", text: "--fdm-rate-hz"}
+    provenance: estimated
+    basis: >-
+      One packet a second: slower, FlightGear shows a slide show and its own FDM input times out
+      between packets; a smaller value is a typo (and 0 would never send the next frame).
+    reference: design value
+    value: 1.0
+    unit: Hz
+
   - id: time_scale_min
     kind: constant
     doc: >-

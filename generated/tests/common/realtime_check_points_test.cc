@@ -40,6 +40,11 @@ TEST(RealtimeCheckPoints, FdmRateMax) {
   ExpectClose(kFdmRateMaxHz, 1000.0);
 }
 
+TEST(RealtimeCheckPoints, FdmRateMin) {
+  using namespace b720::tables::common;
+  ExpectClose(kFdmRateMinHz, 1.0);
+}
+
 TEST(RealtimeCheckPoints, TimeScaleMin) {
   using namespace b720::tables::common;
   ExpectClose(kTimeScaleMin, 0.01);

@@ -13,6 +13,7 @@
 
 #include "b720/aircraft/mass_properties.h"
 #include "b720/cli/exit_status.h"
+#include "b720/cli/option_checks.h"
 #include "b720/cli/terminal_text.h"
 #include "b720/state/state.h"
 #include "b720/run/envelope.h"
@@ -27,6 +28,7 @@
 #include "b720/tables/aircraft/envelope_constants.h"
 #include "b720/tables/common/run_limits_constants.h"
 #include "b720/tables/common/scenario_limits_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
 #include "b720/core/units.h"
 
 namespace b720::cli {
@@ -55,41 +57,34 @@ struct RunArgs {
 };
 
 
-// An inclusive range check that names the range as the YAML gives it (CLI::Range prints its
-// ends with six decimals) and refuses NaN (which CLI::Range lets through).
-CLI::Validator InRange(double lo, double hi, const std::string& unit, const std::string& why) {
-  const std::string range = "[" + core::FormatNumber(lo) + ", " + core::FormatNumber(hi) + "]";
-  return CLI::Validator(
-      [=](std::string& text) -> std::string {
-        double v = 0.0;
-        // CLI11's own conversion, so "+60" or "6e1" are judged as they will be read.
-        if (!CLI::detail::lexical_cast(text, v)) return "";  // the conversion reports it
-        if (v >= lo && v <= hi) return "";
-        return "value " + text + " is outside " + range + " " + unit + ", " + why;
-      },
-      range);
-}
-
 void AddTrimOptions(CLI::App* c, TrimArgs* a) {
-  c->add_option("--altitude-ft", a->req.altitude_ft, "Altitude [ft]")->required();
-  auto* m = c->add_option("--mach", a->mach, "Mach number");
-  auto* k = c->add_option("--keas", a->keas, "Equivalent airspeed [kt]");
+  namespace lim = b720::tables::common;
+  namespace tc = b720::tables::controls;
+  // The ranges the scenario loader gives initial.trim (tables/common/scenario_limits.yaml): a
+  // trim asked for on the command line is the same request.
+  const std::string loader = "the scenario loader's range (tables/common/scenario_limits.yaml)";
+  c->add_option("--altitude-ft", a->req.altitude_ft, "Altitude [ft]")->required()->check(FiniteIn(lim::kScenarioAltitudeMinFt, lim::kScenarioAltitudeMaxFt, "ft", loader));
+  auto* m = c->add_option("--mach", a->mach, "Mach number")->check(FiniteIn(lim::kScenarioMachMin, lim::kScenarioMachMax, "", loader));
+  auto* k = c->add_option("--keas", a->keas, "Equivalent airspeed [kt]")->check(FiniteIn(lim::kScenarioKeasMinKt, lim::kScenarioKeasMaxKt, "kt", loader));
   m->excludes(k);
   // The flap settings the data cover (envelope.yaml); no other flap setting exists to trim at.
   c->add_option("--flaps", a->req.flaps_deg, "Trailing-edge flaps [deg]")
       ->default_val(0.0)
-      ->check(InRange(b720::tables::aircraft::kEnvelopeFlapMinDeg, b720::tables::aircraft::kEnvelopeFlapMaxDeg,
-                      "deg", "the flap settings the data cover (tables/aircraft/envelope.yaml)"));
+      ->check(FiniteIn(b720::tables::aircraft::kEnvelopeFlapMinDeg, b720::tables::aircraft::kEnvelopeFlapMaxDeg,
+                       "deg", "the flap settings the data cover (tables/aircraft/envelope.yaml)"));
   c->add_option("--gear", a->gear, "up or down")->check(CLI::IsMember({"up", "down"}))->default_val("up");
-  c->add_option("--gamma-deg", a->req.gamma_deg, "Flight-path angle [deg]")->default_val(0.0);
-  c->add_option("--bank-deg", a->req.bank_deg, "Bank angle for a steady coordinated turn [deg]")->default_val(0.0);
+  c->add_option("--gamma-deg", a->req.gamma_deg, "Flight-path angle [deg]")->default_val(0.0)->check(FiniteIn(-lim::kScenarioGammaMaxDeg, lim::kScenarioGammaMaxDeg, "deg", loader));
+  c->add_option("--bank-deg", a->req.bank_deg, "Bank angle for a steady coordinated turn [deg]")->default_val(0.0)->check(FiniteIn(-lim::kScenarioBankMaxDeg, lim::kScenarioBankMaxDeg, "deg", loader));
   c->add_option("--trim-with", a->pitch, "stabilizer (elevator held at 0) or elevator (stabilizer held)")
       ->check(CLI::IsMember({"stabilizer", "elevator"}))->default_val("stabilizer");
-  c->add_option("--stabilizer-deg", a->req.fixed_stabilizer_deg, "Stabilizer when trimming with the elevator")->default_val(b720::tables::aero::kStabilizerReferenceDeg);
-  c->add_option("--weight-lbf", a->weight_lbf, "Gross weight [lbf] (tables/aircraft/mass.yaml envelope)")->default_val(a->weight_lbf);
-  c->add_option("--cg-mac", a->cg_mac, "Centre of gravity [fraction of MAC]")->default_val(a->cg_mac);
+  c->add_option("--stabilizer-deg", a->req.fixed_stabilizer_deg, "Stabilizer when trimming with the elevator")
+      ->default_val(b720::tables::aero::kStabilizerReferenceDeg)
+      ->check(FiniteIn(tc::kStabilizerMinDeg, tc::kStabilizerMaxDeg, "deg", "the stabilizer's travel (tables/controls/elevator.yaml)"));
+  // Sanity bounds only: the loading envelope itself is aircraft::CheckLoading's (mass.yaml).
+  c->add_option("--weight-lbf", a->weight_lbf, "Gross weight [lbf] (tables/aircraft/mass.yaml envelope)")->default_val(a->weight_lbf)->check(FiniteIn(0.0, lim::kScenarioWeightMaxLbf, "lbf", loader));
+  c->add_option("--cg-mac", a->cg_mac, "Centre of gravity [fraction of MAC]")->default_val(a->cg_mac)->check(FiniteIn(-lim::kScenarioCgMax, lim::kScenarioCgMax, "", loader));
   c->add_option("--isa-deviation-degC", a->isa_deviation_degC, "Temperature offset from the standard atmosphere [deg C]")
-      ->default_val(0.0)->check(CLI::Range(-b720::tables::common::kScenarioIsaDeviationMaxDegC, b720::tables::common::kScenarioIsaDeviationMaxDegC));
+      ->default_val(0.0)->check(FiniteIn(-lim::kScenarioIsaDeviationMaxDegC, lim::kScenarioIsaDeviationMaxDegC, "deg C", loader));
   c->add_option("--failed-engine", a->failed_engines, "Engine failed (windmilling), 1..4; repeatable")->check(CLI::Range(1, 4));
   c->add_flag("--json", a->json, "Print one JSON object");
   c->add_flag("--allow-outside-data", a->allow_outside_data,
@@ -97,18 +92,7 @@ void AddTrimOptions(CLI::App* c, TrimArgs* a) {
 }
 
 bool Finish(TrimArgs* a) {
-  // CLI11 reads "nan" and "inf" as numbers; no flight condition is made of them.
-  const std::pair<const char*, double> numbers[] = {
-      {"--altitude-ft", a->req.altitude_ft}, {"--mach", a->mach},         {"--keas", a->keas},
-      {"--flaps", a->req.flaps_deg},         {"--gamma-deg", a->req.gamma_deg}, {"--bank-deg", a->req.bank_deg},
-      {"--stabilizer-deg", a->req.fixed_stabilizer_deg}, {"--weight-lbf", a->weight_lbf}, {"--cg-mac", a->cg_mac},
-      {"--isa-deviation-degC", a->isa_deviation_degC}};
-  for (const auto& [name, v] : numbers) {
-    if (!std::isfinite(v)) {
-      std::cerr << "b720: error: " << name << " must be a finite number\n";
-      return false;
-    }
-  }
+  // Each number is finite and in its range: FiniteIn checked it as it was parsed.
   if ((a->mach > 0.0) == (a->keas > 0.0)) {
     std::cerr << "b720: error: give exactly one of --mach or --keas (positive)\n";
     return false;
@@ -392,7 +376,7 @@ FlightCommands AddFlightCommands(CLI::App& app) {
   c.run->add_option("--max-output-mb", g_run.max_output_mb,
                     "Largest CSV the run may write, estimated before it starts [MB, 10^6 bytes] (default: tables/common/run_limits.yaml)")
       ->default_val(g_run.max_output_mb)
-      ->check(InRange(0.0, 1e9, "MB", "the CSV size limit"));
+      ->check(FiniteIn(0.0, 1e9, "MB", "the CSV size limit"));
   {
     std::vector<std::string> names(std::begin(kOutcomeNames), std::end(kOutcomeNames));
     c.run->add_option("--expect", g_run.expect, "Exit 4 unless the run's outcome is this one")->check(CLI::IsMember(names));

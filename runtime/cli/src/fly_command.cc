@@ -18,6 +18,7 @@
 
 #include "b720/cli/exit_status.h"
 #include "b720/cli/host_port.h"
+#include "b720/cli/option_checks.h"
 #include "b720/cli/terminal_text.h"
 #include "b720/output/output_file.h"
 #include "b720/panel/panel_server.h"
@@ -39,34 +40,6 @@ struct FlyArgs {
 };
 
 namespace {
-
-/// LAT,LON,ELEVATION_FT,TRUE_HEADING_DEG: a runway threshold the user surveyed.
-bool ParseSite(const std::string& s, realtime::RunwaySite* site, std::string* why) {
-  double v[4];
-  std::size_t at = 0;
-  for (int k = 0; k < 4; ++k) {
-    const std::size_t end = k < 3 ? s.find(',', at) : s.size();
-    if (end == std::string::npos) {
-      *why = "--site is LAT_DEG,LON_DEG,ELEVATION_FT,TRUE_HEADING_DEG";
-      return false;
-    }
-    const auto r = std::from_chars(s.data() + at, s.data() + end, v[k]);
-    if (r.ec != std::errc() || r.ptr != s.data() + end || !std::isfinite(v[k])) {
-      *why = "--site: '" + s.substr(at, end - at) + "' is not a number";
-      return false;
-    }
-    at = end + 1;
-  }
-  if (std::fabs(v[0]) > 90.0 || std::fabs(v[1]) > 180.0 || v[3] < 0.0 || v[3] >= 360.0 || v[2] < -1500.0 || v[2] > 15000.0) {
-    *why = "--site: latitude within +-90, longitude within +-180, elevation -1,500 .. 15,000 ft, heading 0 .. 360 deg";
-    return false;
-  }
-  site->latitude_deg = v[0];
-  site->longitude_deg = v[1];
-  site->elevation_ft = v[2];
-  site->true_heading_deg = v[3];
-  return true;
-}
 
 /// The scenario moved to a reposition point: trimmed there on the extended centreline with the
 /// autopilot on LOCALIZER, ALT HOLD and GS AUTO, the scenario's loading, weather and runway kept,
@@ -127,15 +100,15 @@ FlyCommand AddFlyCommand(CLI::App& app) {
   FlyArgs& a = *cmd.args;
   CLI::App* c = app.add_subcommand("fly", "Fly a scenario in real time: FlightGear visuals, controls in, the browser panel (docs/flightgear.md, docs/panel-protocol.md)");
   c->add_option("scenario", a.scenario, "Scenario YAML")->required()->check(CLI::ExistingFile);
-  c->add_option("--time-scale", a.time_scale, "Simulated seconds per wall second (default 1)")->check(CLI::Range(tables::common::kTimeScaleMin, tables::common::kTimeScaleMax));
+  c->add_option("--time-scale", a.time_scale, "Simulated seconds per wall second (default 1)")->check(TimeScaleCheck());
   c->add_option("--fdm-out", a.fdm_out, "Send FlightGear's native FDM packet (v24) to HOST:PORT over UDP");
-  c->add_option("--fdm-rate-hz", a.fdm_rate_hz, "FDM packets per second (default: tables/common/realtime.yaml)")->check(CLI::Range(1.0, tables::common::kFdmRateMaxHz));
+  c->add_option("--fdm-rate-hz", a.fdm_rate_hz, "FDM packets per second (default: tables/common/realtime.yaml)")->check(FdmRateCheck());
   c->add_option("--ctrls-in", a.ctrls_in, "Take FlightGear's native controls packet (v27) on this UDP port")->check(CLI::Range(1, 65535));
   c->add_option("--controls-in", a.controls_in, "Take JSON controls (docs/panel-protocol.md) on this UDP port")->check(CLI::Range(1, 65535));
   c->add_option("--bind", a.bind, "Address the control ports listen on (default 127.0.0.1)");
   c->add_option("--panel", a.panel, "Serve the instrument panel on this port (0: any free port)")->check(CLI::Range(0, 65535));
   c->add_option("--panel-bind", a.panel_bind, "Address the panel listens on (default 127.0.0.1)");
-  c->add_option("--site", a.site, "Runway threshold for FlightGear: LAT_DEG,LON_DEG,ELEVATION_FT,TRUE_HEADING_DEG (default KACY 13)");
+  c->add_option("--site", a.site, "Runway threshold for FlightGear: LAT_DEG,LON_DEG,ELEVATION_FT,TRUE_HEADING_DEG (default KACY 13)")->check(SiteCheck());
   c->add_option("--vertical", a.vertical, "FDM heights: height (above the runway, default) or tangent (the tangent plane)")
       ->check(CLI::IsMember({"height", "tangent"}));
   c->add_option("-o,--output", a.csv, "Record: the CSV of the whole session (every segment, time running on)");

@@ -4,18 +4,16 @@
 #include "b720/core/signals.h"
 #include "b720/model/aircraft_model.h"
 
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <fstream>
 #include <iostream>
-#include <map>
-#include <sstream>
 #include <thread>
 
 #include "b720/cli/exit_status.h"
 #include "b720/cli/host_port.h"
+#include "b720/cli/option_checks.h"
+#include "b720/cli/replay_record.h"
 #include "b720/cli/terminal_text.h"
 #include "b720/panel/panel_server.h"
 #include "b720/realtime/session.h"
@@ -33,77 +31,6 @@ struct ReplayArgs {
 
 namespace {
 
-/// A record (b720 run -o, b720 fly -o): its header's columns by name, its rows as numbers
-/// (an empty field, "not applicable", is NaN).
-struct Record {
-  std::map<std::string, int> column;
-  std::vector<std::vector<double>> rows;
-  double At(std::size_t row, const char* name) const {
-    const auto it = column.find(name);
-    return it == column.end() ? NAN : rows[row][it->second];
-  }
-};
-
-bool ReadRecord(const std::string& path, Record* r, std::string* why) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    *why = path + ": cannot be read";
-    return false;
-  }
-  std::string line;
-  if (!std::getline(f, line)) {
-    *why = path + ": empty";
-    return false;
-  }
-  {
-    std::stringstream ss(line);
-    std::string name;
-    int k = 0;
-    while (std::getline(ss, name, ',')) r->column[name] = k++;
-  }
-  for (const char* need : {"t_s", "north_ft", "east_ft", "h_ft", "V_fps", "alpha_deg", "theta_deg", "phi_deg", "psi_deg"}) {
-    if (!r->column.count(need)) {
-      *why = path + ":1: not a b720 record: no column '" + need + "'";
-      return false;
-    }
-  }
-  const std::size_t n = r->column.size();
-  int lineno = 1;
-  while (std::getline(f, line)) {
-    ++lineno;
-    std::vector<double> v(n, NAN);
-    std::size_t at = 0, k = 0;
-    for (; k < n && at <= line.size(); ++k) {
-      std::size_t end = line.find(',', at);
-      if (end == std::string::npos) end = line.size();
-      if (end > at) {
-        double x = 0.0;
-        const auto res = std::from_chars(line.data() + at, line.data() + end, x);
-        if (res.ec != std::errc() || res.ptr != line.data() + end) {
-          *why = path + ":" + std::to_string(lineno) + ": column " + std::to_string(k + 1) + " is not a number";
-          return false;
-        }
-        v[k] = x;
-      }
-      at = end + 1;
-    }
-    if (k != n) {
-      *why = path + ":" + std::to_string(lineno) + ": " + std::to_string(k) + " fields, the header has " + std::to_string(n);
-      return false;
-    }
-    if (!r->rows.empty() && !(v[r->column["t_s"]] > r->rows.back()[r->column["t_s"]])) {
-      *why = path + ":" + std::to_string(lineno) + ": time does not increase";
-      return false;
-    }
-    r->rows.push_back(std::move(v));
-  }
-  if (r->rows.empty()) {
-    *why = path + ": no rows";
-    return false;
-  }
-  return true;
-}
-
 double Or0(double v) { return std::isnan(v) ? 0.0 : v; }
 
 /// The state, controls, outputs and extras of row i, blended a fraction f toward row i + 1 (the
@@ -112,7 +39,7 @@ void StateAt(const Record& r, std::size_t i, double f, eom::StateVector* x, eom:
              realtime::ApView* ap) {
   using namespace eom;
   using units::DegToRad;
-  const std::size_t j = std::min(i + 1, r.rows.size() - 1);
+  const std::size_t j = std::min(i + 1, r.rows() - 1);
   auto at = [&](const char* name) {
     const double a = r.At(i, name), b = r.At(j, name);
     return std::isnan(a) || std::isnan(b) ? a : a + f * (b - a);
@@ -218,9 +145,10 @@ ReplayCommand AddReplayCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand("replay", "Play a record (b720 run -o, b720 fly -o) back in real time to FlightGear and the panel");
   c->add_option("record", a.record, "Record CSV")->required()->check(CLI::ExistingFile);
   c->add_option("--scenario", a.scenario, "The scenario flown (its runway and name; default: the default runway)")->check(CLI::ExistingFile);
-  c->add_option("--time-scale", a.time_scale, "Recorded seconds per wall second (default 1)")->check(CLI::Range(tables::common::kTimeScaleMin, tables::common::kTimeScaleMax));
+  c->add_option("--time-scale", a.time_scale, "Recorded seconds per wall second (default 1)")->check(TimeScaleCheck());
   c->add_option("--fdm-out", a.fdm_out, "Send FlightGear's native FDM packet (v24) to HOST:PORT over UDP");
-  c->add_option("--fdm-rate-hz", a.fdm_rate_hz, "FDM packets per second, the record blended between its rows")->check(CLI::Range(1.0, tables::common::kFdmRateMaxHz));
+  c->add_option("--fdm-rate-hz", a.fdm_rate_hz, "FDM packets per second, the record blended between its rows")->check(FdmRateCheck());
+  c->add_option("--site", a.site, "Runway threshold for FlightGear: LAT_DEG,LON_DEG,ELEVATION_FT,TRUE_HEADING_DEG (default KACY 13)")->check(SiteCheck());
   c->add_option("--panel", a.panel, "Serve the instrument panel on this port (0: any free port)")->check(CLI::Range(0, 65535));
   c->add_option("--panel-bind", a.panel_bind, "Address the panel listens on (default 127.0.0.1)");
   c->add_option("--vertical", a.vertical, "FDM heights: height (default) or tangent")->check(CLI::IsMember({"height", "tangent"}));
@@ -234,7 +162,7 @@ int RunReplay(const ReplayArgs& a) {
   Record rec;
   std::string why;
   if (!ReadRecord(a.record, &rec, &why)) {
-    err << "b720 replay: error: " << why << "\n";
+    err << why << "\n";  // located: PATH:LINE:COLUMN: error: ...
     return kExitUsage;
   }
   sim::Scenario sc;
@@ -251,6 +179,10 @@ int RunReplay(const ReplayArgs& a) {
   realtime::SessionOptions so;
   so.time_scale = a.time_scale;
   so.site = realtime::KacyRunway13();
+  if (!a.site.empty() && !ParseSite(a.site, &so.site, &why)) {  // SiteCheck vetted it as it was parsed
+    err << "b720 replay: error: --site: " << why << "\n";
+    return kExitUsage;
+  }
   so.vertical = a.vertical == "tangent" ? realtime::VerticalReference::kTangentPlane : realtime::VerticalReference::kHeightAboveRunway;
   so.stop = core::StopRequested();
   if (!a.fdm_out.empty() && !SplitHostPort(a.fdm_out, &so.fdm_host, &so.fdm_port)) {
@@ -275,7 +207,7 @@ int RunReplay(const ReplayArgs& a) {
   core::InstallStopSignals(core::StopSignalSet::kLive);
   // Frames at the FDM rate on an absolute schedule; each shows the record blended at its time.
   using Clock = std::chrono::steady_clock;
-  const double t0 = rec.At(0, "t_s"), t1 = rec.At(rec.rows.size() - 1, "t_s");
+  const double t0 = rec.At(0, "t_s"), t1 = rec.At(rec.rows() - 1, "t_s");
   const double frame_s = 1.0 / a.fdm_rate_hz;
   Clock::time_point start = Clock::now();
   double shown_from = t0;  // record time at `start` (moves on when a freeze ends)
@@ -293,8 +225,8 @@ int RunReplay(const ReplayArgs& a) {
     }
     const double t = shown_from + static_cast<double>(k) * frame_s * a.time_scale;
     if (t > t1) break;
-    while (i + 1 < rec.rows.size() && rec.At(i + 1, "t_s") <= t) ++i;
-    const double ta = rec.At(i, "t_s"), tb = rec.At(std::min(i + 1, rec.rows.size() - 1), "t_s");
+    while (i + 1 < rec.rows() && rec.At(i + 1, "t_s") <= t) ++i;
+    const double ta = rec.At(i, "t_s"), tb = rec.At(std::min(i + 1, rec.rows() - 1), "t_s");
     const double f = tb > ta ? (t - ta) / (tb - ta) : 0.0;
     eom::StateVector x;
     eom::Controls u;

@@ -24,6 +24,7 @@
 #include "b720/tables/autopilot/ils.h"
 #include "b720/tables/autopilot/pilot_aid.h"
 #include "b720/tables/common/axes.h"
+#include "b720/tables/common/input_limits.h"
 #include "b720/tables/common/realtime.h"
 #include "b720/tables/common/run_limits.h"
 #include "b720/tables/common/scenario_limits.h"

@@ -30,6 +30,10 @@ inline constexpr double kFdmRateDefaultHz = 60.0;
 /// Text --fdm-rate-hz (estimated)
 inline constexpr double kFdmRateMaxHz = 1000.0;
 
+/// Slowest FDM packet rate b720 fly and b720 replay accept (--fdm-rate-hz). [Hz]
+/// Text --fdm-rate-hz (estimated)
+inline constexpr double kFdmRateMinHz = 1.0;
+
 /// Slowest time scale (simulated seconds per wall second) b720 fly, b720 replay and the panel's time-scale command accept. [1]
 /// Text --time-scale; POST /api/time_scale (estimated)
 inline constexpr double kTimeScaleMin = 0.01;
