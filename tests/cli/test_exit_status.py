@@ -63,8 +63,9 @@ def test_approach_trim_lies_within_the_data():
 
 
 @pytest.mark.parametrize("args, variable, range_", [
-    (["--altitude-ft", "0", "--mach", "0.95"], "mach", (0.1, 0.4)),
-    (["--altitude-ft", "-100000", "--mach", "0.3"], "h_ft", (0, 20000)),
+    # Inside the ranges the options take (the scenario loader's), outside the data.
+    (["--altitude-ft", "0", "--mach", "0.9"], "mach", (0.1, 0.4)),
+    (["--altitude-ft", "-1000", "--mach", "0.3"], "h_ft", (0, 20000)),
 ])
 def test_other_issue_trims_outside_the_data_exit_4(args, variable, range_):
     r = b720("trim", *args, "--json")

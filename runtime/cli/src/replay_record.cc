@@ -129,10 +129,11 @@ bool ReadRecord(const std::string& path, Record* r, std::string* why) {
   // The header: each column one b720 writes, once.
   std::set<std::string, std::less<>> known;
   {
-    const std::string header = sim::CsvHeader();
+    std::string header = sim::CsvHeader();
+    header.pop_back();  // its newline
     std::vector<std::string_view> names;
     std::vector<std::size_t> unused;
-    Split(header.substr(0, header.size() - 1), &names, &unused);
+    Split(header, &names, &unused);
     known.insert(names.begin(), names.end());
   }
   Split(line, &fields, &cols);

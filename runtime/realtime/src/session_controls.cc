@@ -33,6 +33,11 @@ bool Number(const nlohmann::json& j, const char* key, std::optional<double>* out
 }  // namespace
 
 std::optional<ControlInput> ParseControlInput(const std::string& text, std::string* err) {
+  // nlohmann's lexer ends the input at a NUL: "{...}\0garbage" was taken as "{...}".
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    *err = "not JSON: a NUL byte at offset " + std::to_string(nul);
+    return std::nullopt;
+  }
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) {
     *err = "not JSON";
