@@ -53,6 +53,7 @@ ALLOWED = {
     ("run/src/contact.cc", "100.0"): "rounds a printed time to two decimals",
     ("run/src/contact.cc", "1000.0"): "rounds a printed time or length to three decimals",
     ("output/src/run_files.cc", "1e6"): "bytes per MB (10^6), the unit --max-output-mb counts",
+    ("cli/src/replay_record.cc", "1e6"): "bytes per MB (10^6), the unit replay_record_max counts",
     ("output/src/csv_row.cc", "1e4"): "the formatter's range for writing a whole number without an exponent",
     ("output/src/csv_row.cc", "-1e4"): "the formatter's range for writing a whole number without an exponent",
     ("scenario/src/scenario.cc", "100.0"): "rounds a printed height to two decimals",
@@ -86,7 +87,6 @@ ALLOWED = {
     ("realtime/src/pacer.cc", "0.99"): "the 99th percentile",
     ("realtime/src/session_state.cc", "60.0"): "s per min (vertical speed in ft/min)",
     ("realtime/src/fdm_packet.cc", "10.0"): "FlightGear's FDM packet field scaling",
-    ("cli/src/fly_command.cc", "-1500.0"): "--site elevation's lower bound, written with its message (-1,500 ft)",
 }
 
 

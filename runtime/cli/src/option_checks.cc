@@ -15,9 +15,10 @@ CLI::Validator FiniteIn(double lo, double hi, const std::string& unit, const std
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         double v = 0.0;
-        // CLI11's own conversion, so "+60" or "6e1" are judged as they will be read; it takes ""
-        // as 0, which no one means.
-        if (text.empty() || !CLI::detail::lexical_cast(text, v)) return "value '" + text + "' is not a number";
+        // CLI11 takes "" as 0, which no one means.
+        if (text.empty()) return "value '' is not a number";
+        // CLI11's own conversion, so "+60" or "6e1" are judged as they will be read.
+        if (!CLI::detail::lexical_cast(text, v)) return "";  // the conversion reports it
         if (std::isfinite(v) && v >= lo && v <= hi) return "";  // NaN and the infinities are outside every range
         return "value " + text + " is outside " + range + (unit.empty() ? "" : " " + unit) + ", " + why;
       },
