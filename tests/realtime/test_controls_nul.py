@@ -40,4 +40,4 @@ def test_a_nul_then_garbage_is_refused(tmp_path):
     cols = [float(r["column_in"]) for r in csv.DictReader(open(tmp_path / "r.csv"))]
     assert 2.0 not in cols, "the packet before the NUL was taken"
     whats = [e["event"] for e in json.loads((tmp_path / "s.json").read_text())["mode_events"]]
-    assert "JSON controls: packet refused (not JSON: a NUL byte at offset 18)" in whats, whats
+    assert "JSON controls: 1 packet refused (the last: not JSON: a NUL byte at offset 18)" in whats, whats

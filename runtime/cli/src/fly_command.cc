@@ -207,20 +207,20 @@ int RunFly(const FlyArgs& a) {
     session->BeginSegment(sc);
     ++segments;
     out = sim::Simulate(sc, sink, core::StopRequested(), session.get());
-    realtime::Session::Next next = session->next();
-    if (next == realtime::Session::Next::kEnd && *core::StopRequested() == 0 && server && a.hold && out.status != sim::RunStatus::kInterrupted) {
+    realtime::Session::NextSegment next = session->TakeNext();
+    if (next.next == realtime::Session::Next::kEnd && *core::StopRequested() == 0 && server && a.hold && out.status != sim::RunStatus::kInterrupted) {
       // The run ended by itself (touchdown, a crash): the panel shows it until the instructor
       // resets or repositions, or Ctrl-C.
       session->Hold(sim::OutcomeName(out.outcome));
-      next = session->next();
+      next = session->TakeNext();
     }
-    if (*core::StopRequested() != 0 || next == realtime::Session::Next::kEnd) break;
+    if (*core::StopRequested() != 0 || next.next == realtime::Session::Next::kEnd) break;
     t_offset += out.t_end_s;
-    if (next == realtime::Session::Next::kReset) {
+    if (next.next == realtime::Session::Next::kReset) {
       sc = *original;
       continue;
     }
-    const std::string point = session->reposition_point();
+    const std::string& point = next.point;
     for (const auto& p : panel::RepositionPoints()) {
       if (p.name != point) continue;
       std::optional<sim::Scenario> moved = Repositioned(text, original->path, *original, p, &why);

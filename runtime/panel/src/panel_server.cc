@@ -50,6 +50,10 @@ std::string Word(const nlohmann::json& j, const char* key) {
 
 /// The body as a JSON object, or a 400 naming what is wrong.
 bool Body(const httplib::Request& req, httplib::Response& res, nlohmann::json* j) {
+  if (req.body.find('\0') != std::string::npos) {  // nlohmann's lexer ends the input at a NUL
+    BadRequest(res, "the body must be a JSON object (it holds a NUL byte)");
+    return false;
+  }
   *j = nlohmann::json::parse(req.body, nullptr, false);
   if (j->is_discarded() || !j->is_object()) {
     BadRequest(res, "the body must be a JSON object");

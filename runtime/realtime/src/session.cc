@@ -17,7 +17,9 @@ constexpr const char* kReplayRefusal = "a replay: the record plays as flown; onl
 
 }  // namespace
 
-Session::Session(const SessionOptions& o) : opt_(o), rx_(2048), wall0_(std::chrono::steady_clock::now()) {
+Session::Session(const SessionOptions& o)
+    : opt_(o), packets_(static_cast<std::size_t>(tables::common::kLivePacketsPerStep)), wall0_(std::chrono::steady_clock::now()) {
+  for (Packet& p : packets_) p.bytes.resize(2048);
   pending_actions_.reserve(16);
   pending_tickets_.reserve(16);
   applied_tickets_.reserve(16);
@@ -56,19 +58,21 @@ void Session::BeginSegment(const sim::Scenario& sc) {
   steps_ = 0;
   {
     const std::lock_guard<std::mutex> lock(m_);
-    next_ = Next::kEnd;
-    reposition_.clear();
+    // The reset or reposition asked for was taken (TakeNext); one asked for since ends this
+    // segment at its first step. Inputs and commands taken while the segment before ended are
+    // kept for this one: each was answered as taken.
     outcome_.clear();
     state_head_fresh_ = false;
-    const environment::SteadyWind wind{sc.env.wind.steady_north_fps, sc.env.wind.steady_east_fps};
-    weather_.wind_speed_kt = environment::WindSpeedKt(wind);
-    weather_.wind_from_deg = environment::WindFromDeg(wind);
-    weather_.isa_deviation_degC = sc.env.delta_t_degR / 1.8;
-    weather_.turbulence = sc.turbulence;
-    pending_ = ControlInput{};
-    pending_actions_.clear();
-    pending_tickets_.clear();
-    pending_weather_.reset();
+    if (pending_weather_) {
+      weather_ = *pending_weather_;
+    } else {
+      const environment::SteadyWind wind{sc.env.wind.steady_north_fps, sc.env.wind.steady_east_fps};
+      weather_.wind_speed_kt = environment::WindSpeedKt(wind);
+      weather_.wind_from_deg = environment::WindFromDeg(wind);
+      weather_.isa_deviation_degC = sc.env.delta_t_degR / 1.8;
+      weather_.turbulence = sc.turbulence;
+    }
+    cockpit_throttle_ = sc.u0.throttle;
     step_wall_s_ = dt / opt_.time_scale;
     direct_ = !sc.cockpit;
   }
@@ -91,13 +95,40 @@ void Session::BeginReplay(const sim::Scenario& sc) {
   placement_.emplace(opt_.site, sc.runway.threshold_north_ft, sc.runway.threshold_east_ft, sc.runway.heading_deg, sc.runway.elevation_ft);
 }
 
-Session::Next Session::next() const {
+Session::NextSegment Session::TakeNext() {
   const std::lock_guard<std::mutex> lock(m_);
-  return next_;
+  NextSegment n{next_, reposition_};
+  next_ = Next::kEnd;
+  reposition_.clear();
+  return n;
 }
-std::string Session::reposition_point() const {
-  const std::lock_guard<std::mutex> lock(m_);
-  return reposition_;
+
+CommandResult Session::Enqueue(const sim::EventAction& a, std::uint64_t* ticket) {
+  using K = sim::EventAction;
+  // Of one kind: the same channel engaged or not, the same selector, the same engine, go-around.
+  const auto same = [&](const sim::EventAction& b) {
+    const bool ch = [](K::Kind k) { return k == K::kEngage || k == K::kDisengage; }(a.kind);
+    const bool sel = [](K::Kind k) { return k == K::kSelect || k == K::kDeselect; }(a.kind);
+    if (ch) return (b.kind == K::kEngage || b.kind == K::kDisengage) && b.channel == a.channel;
+    if (sel) return (b.kind == K::kSelect || b.kind == K::kDeselect) && b.selector == a.selector;
+    return b.kind == a.kind && b.value == a.value;
+  };
+  if (frozen_) {
+    for (std::size_t i = 0; i < pending_actions_.size(); ++i) {
+      if (!same(pending_actions_[i])) continue;
+      replies_.emplace_back(pending_tickets_[i], "superseded by a later command of its kind, sent while frozen");
+      pending_actions_.erase(pending_actions_.begin() + static_cast<long>(i));
+      pending_tickets_.erase(pending_tickets_.begin() + static_cast<long>(i));
+      break;
+    }
+  }
+  if (pending_actions_.size() >= static_cast<std::size_t>(tables::common::kLivePendingCommands)) {
+    return {false, "too many commands waiting for the run (" + FormatNumber(tables::common::kLivePendingCommands) + "): not taken"};
+  }
+  *ticket = next_ticket_++;
+  pending_actions_.push_back(a);
+  pending_tickets_.push_back(*ticket);
+  return {};
 }
 
 void Session::MergeControls(const ControlInput& c) {
@@ -127,18 +158,30 @@ CommandResult Session::Autopilot(const sim::EventAction& a) { return Autopilot(s
 CommandResult Session::Autopilot(const std::vector<sim::EventAction>& actions) {
   std::unique_lock<std::mutex> lock(m_);
   if (replay_) return {false, kReplayRefusal};
+  if (pending_actions_.size() + actions.size() > static_cast<std::size_t>(tables::common::kLivePendingCommands)) {
+    return {false, "too many commands waiting for the run (" + FormatNumber(tables::common::kLivePendingCommands) + "): not taken"};
+  }
   std::vector<std::uint64_t> tickets;
   for (const sim::EventAction& a : actions) {
-    tickets.push_back(next_ticket_++);
-    pending_actions_.push_back(a);
-    pending_tickets_.push_back(tickets.back());
+    std::uint64_t t = 0;
+    if (const CommandResult r = Enqueue(a, &t); !r.ok) return r;
+    tickets.push_back(t);
   }
   if (frozen_) return {true, "frozen: applied when the simulation resumes"};
   const auto replied = [&](std::uint64_t t) { return std::any_of(replies_.begin(), replies_.end(), [&](const auto& r) { return r.first == t; }); };
   const auto done = [&] { return std::all_of(tickets.begin(), tickets.end(), replied) || quit_; };
   // A step is up to 1 s of wall time at time scale 0.01: the wait is 1 s beyond one step.
   const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(1.0 + step_wall_s_));
-  if (!reply_cv_.wait_for(lock, wait, done)) return {false, "the run did not take the action within a step and 1 s"};
+  if (!reply_cv_.wait_for(lock, wait, done)) {
+    // Withdrawn, so that the refusal is true: what is still pending is never applied.
+    for (const std::uint64_t t : tickets) {
+      const auto it = std::find(pending_tickets_.begin(), pending_tickets_.end(), t);
+      if (it == pending_tickets_.end()) continue;
+      pending_actions_.erase(pending_actions_.begin() + (it - pending_tickets_.begin()));
+      pending_tickets_.erase(it);
+    }
+    return {false, "the run did not take the action within a step and 1 s (withdrawn)"};
+  }
   CommandResult res;
   for (const std::uint64_t t : tickets) {
     const auto it = std::find_if(replies_.begin(), replies_.end(), [&](const auto& r) { return r.first == t; });
@@ -162,6 +205,7 @@ CommandResult Session::Reset() {
   {
     const std::lock_guard<std::mutex> lock(m_);
     if (replay_) return {false, kReplayRefusal};
+    if (next_ != Next::kEnd) return {false, std::string("a ") + (next_ == Next::kReset ? "reset" : "reposition") + " is under way: send it again after"};
     next_ = Next::kReset;
   }
   reply_cv_.notify_all();
@@ -172,6 +216,7 @@ CommandResult Session::Reposition(const std::string& point) {
   {
     const std::lock_guard<std::mutex> lock(m_);
     if (replay_) return {false, kReplayRefusal};
+    if (next_ != Next::kEnd) return {false, std::string("a ") + (next_ == Next::kReset ? "reset" : "reposition") + " is under way: send it again after"};
     next_ = Next::kReposition;
     reposition_ = point;
   }
@@ -197,9 +242,8 @@ CommandResult Session::FailEngine(int engine) {
   sim::EventAction a{sim::EventAction::kEngineFail, static_cast<double>(engine), 0.0};
   const std::lock_guard<std::mutex> lock(m_);
   if (replay_) return {false, kReplayRefusal};
-  pending_actions_.push_back(a);
-  pending_tickets_.push_back(next_ticket_++);
-  return {};
+  std::uint64_t ticket = 0;
+  return Enqueue(a, &ticket);
 }
 
 CommandResult Session::SetTimeScale(double s) {
@@ -260,6 +304,8 @@ void Session::BeforeStep(double t, sim::LiveChanges* c) {
     c->notes.push_back("stabilizer trim switch released: not renewed for " + FormatNumber(tables::common::kStabTrimHoldTimeoutS) + " s");
   }
   c->stab_trim = stab_switch_;
+  c->stabilizer_deg = pending_wheel_stab_deg_;
+  pending_wheel_stab_deg_.reset();
   // Positions are held by the run once set; only what changed is passed again.
   pending_ = ControlInput{};
   c->actions.insert(c->actions.end(), pending_actions_.begin(), pending_actions_.end());
@@ -305,6 +351,7 @@ bool Session::AfterStep(double t, const eom::StateVector& x, const eom::StateVec
                         const sim::RowExtras& e,
                         const autopilot::Autopilot& ap, const std::vector<autopilot::ModeEvent>& log) {
   ++steps_;
+  cockpit_throttle_ = u.throttle;
   if (fdm_ && steps_ % fdm_every_ == 0) SendFdm(x, xdot, u, y);
   if (steps_ % panel_every_ == 0) Publish(t, x, u, y, e, ViewOf(ap), log);
   pacer_->EndStep();

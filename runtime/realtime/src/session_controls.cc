@@ -92,66 +92,99 @@ std::optional<ControlInput> ParseControlInput(const std::string& text, std::stri
   return c;
 }
 
+template <class Take>
+void Session::Drain(UdpReceiver& in, Source& src, Take take) {
+  namespace tr = tables::common;
+  const std::size_t keep = packets_.size();
+  std::size_t n = 0;
+  for (; n < static_cast<std::size_t>(tr::kLivePacketsDrainedPerStep); ++n) {
+    Packet& p = packets_[n % keep];
+    const UdpReceiver::Received r = in.Receive(p.bytes);
+    if (r.status != UdpReceiver::Status::kDatagram) break;
+    p.size = r.bytes;
+    p.truncated = r.truncated;
+  }
+  // A flood parsed whole made steps seconds late: only the newest few are taken.
+  const std::size_t first = n > keep ? n - keep : 0;
+  src.dropped += static_cast<long>(first);
+  for (std::size_t i = first; i < n; ++i) take(packets_[i % keep]);
+}
+
+void Session::LogLimited(Source& s, double now_s) {
+  if ((s.refused == 0 && s.dropped == 0) || now_s - s.logged_s < tables::common::kLiveLogIntervalS) return;
+  if (s.refused > 0) {
+    notes_.push_back(std::string(s.name) + ": " + std::to_string(s.refused) + (s.refused == 1 ? " packet" : " packets") + " refused (the last: " +
+                     s.last_refusal + ")");
+  }
+  if (s.dropped > 0) {
+    notes_.push_back(std::string(s.name) + ": " + std::to_string(s.dropped) + " packets not taken (more than " +
+                     FormatNumber(tables::common::kLivePacketsPerStep) + " a step: the newest are)");
+  }
+  s.refused = s.dropped = 0;
+  s.logged_s = now_s;
+}
+
+void Session::TakeFgControls(const Packet& p, Source& src) {
+  std::string err;
+  const std::optional<FgControls> fg = p.truncated ? std::nullopt : DecodeCtrls(std::span<const std::uint8_t>(p.bytes.data(), p.size), &err);
+  if (!fg) {
+    ++src.refused;
+    src.last_refusal = p.truncated ? "too long" : err;
+    return;
+  }
+  if (src.stale) notes_.push_back(std::string(src.name) + ": input again");
+  src.seen = true;
+  src.stale = false;
+  src.last_t_s = WallSeconds();
+  // Through the cockpit's inputs only: column, wheel, pedals, throttles, flaps, gear, brakes.
+  const std::lock_guard<std::mutex> lock(m_);
+  eom::Controls u;
+  u.cockpit = true;
+  // A packet with fewer engines than four moves only those throttles; with none, no throttle
+  // (the others stayed at a default 0.5 every packet, cancelling the pilot's speed hold).
+  u.throttle = pending_.throttle ? *pending_.throttle : cockpit_throttle_;
+  ApplyFgControls(*fg, &u);
+  pending_.column_in = u.column_in;
+  pending_.wheel_deg = u.wheel_deg;
+  pending_.pedal_in = u.pedal_in;
+  if (fg->num_engines > 0) pending_.throttle = u.throttle;
+  pending_.flaps_deg = u.flap_cmd_deg;
+  pending_.gear_down = u.gear_cmd > 0.5;
+  pending_.speed_brake_deg = u.airbrake_cmd_deg;
+  const double stab = StabilizerDegFromFgTrim(fg->elevator_trim);
+  // FlightGear's trim starts at its own 0 (-5.75 deg here): the first value is taken as where
+  // the trim wheel is, and only its movements trim the stabilizer.
+  if (!last_fg_stab_deg_) {
+    last_fg_stab_deg_ = stab;
+  } else if (std::fabs(stab - *last_fg_stab_deg_) > 1e-9) {
+    last_fg_stab_deg_ = stab;
+    pending_wheel_stab_deg_ = stab;
+  }
+}
+
+void Session::TakeJsonControls(const Packet& p, Source& src) {
+  std::string err = p.truncated ? "longer than 2,048 bytes" : "";
+  const std::optional<ControlInput> c =
+      p.truncated ? std::nullopt : ParseControlInput(std::string(reinterpret_cast<const char*>(p.bytes.data()), p.size), &err);
+  if (!c) {
+    ++src.refused;
+    src.last_refusal = err;
+    return;
+  }
+  if (src.stale) notes_.push_back(std::string(src.name) + ": input again");
+  src.seen = true;
+  src.stale = false;
+  src.last_t_s = WallSeconds();
+  const std::lock_guard<std::mutex> lock(m_);
+  MergeControls(*c);
+}
+
 void Session::PollSockets(double) {
+  if (ctrls_in_) Drain(*ctrls_in_, sources_[0], [&](const Packet& p) { TakeFgControls(p, sources_[0]); });
+  if (controls_in_) Drain(*controls_in_, sources_[1], [&](const Packet& p) { TakeJsonControls(p, sources_[1]); });
   const double now_s = WallSeconds();
-  auto seen = [&](Source& s) {
-    if (s.stale) notes_.push_back(std::string(s.name) + ": input again");
-    s.seen = true;
-    s.stale = false;
-    s.last_t_s = now_s;
-  };
-  if (ctrls_in_) {
-    for (;;) {
-      const UdpReceiver::Received r = ctrls_in_->Receive(rx_);
-      if (r.status != UdpReceiver::Status::kDatagram) break;
-      std::string err;
-      const std::optional<FgControls> fg = r.truncated ? std::nullopt : DecodeCtrls(std::span<const std::uint8_t>(rx_.data(), r.bytes), &err);
-      if (!fg) {
-        if (bad_packets_[0]++ % 1000 == 0) notes_.push_back("FlightGear controls: packet refused (" + (r.truncated ? "too long" : err) + ")");
-        continue;
-      }
-      seen(sources_[0]);
-      // Through the cockpit's inputs only: column, wheel, pedals, throttles, flaps, gear, brakes.
-      eom::Controls u;
-      u.cockpit = true;
-      ApplyFgControls(*fg, &u);
-      const std::lock_guard<std::mutex> lock(m_);
-      pending_.column_in = u.column_in;
-      pending_.wheel_deg = u.wheel_deg;
-      pending_.pedal_in = u.pedal_in;
-      pending_.throttle = u.throttle;
-      pending_.flaps_deg = u.flap_cmd_deg;
-      pending_.gear_down = u.gear_cmd > 0.5;
-      pending_.speed_brake_deg = u.airbrake_cmd_deg;
-      const double stab = StabilizerDegFromFgTrim(fg->elevator_trim);
-      // FlightGear's trim starts at its own 0 (-5.75 deg here): the first value is taken as where
-      // the trim wheel is, and only its movements trim the stabilizer.
-      if (!last_fg_stab_deg_) {
-        last_fg_stab_deg_ = stab;
-      } else if (std::fabs(stab - *last_fg_stab_deg_) > 1e-9) {
-        last_fg_stab_deg_ = stab;
-        pending_actions_.push_back(sim::EventAction{sim::EventAction::kStabilizer, stab, 0.0});
-        pending_tickets_.push_back(next_ticket_++);
-      }
-    }
-  }
-  if (controls_in_) {
-    for (;;) {
-      const UdpReceiver::Received r = controls_in_->Receive(rx_);
-      if (r.status != UdpReceiver::Status::kDatagram) break;
-      std::string err = r.truncated ? "longer than 2,048 bytes" : "";
-      const std::optional<ControlInput> c =
-          r.truncated ? std::nullopt : ParseControlInput(std::string(reinterpret_cast<const char*>(rx_.data()), r.bytes), &err);
-      if (!c) {
-        if (bad_packets_[1]++ % 1000 == 0) notes_.push_back("JSON controls: packet refused (" + err + ")");
-        continue;
-      }
-      seen(sources_[1]);
-      const std::lock_guard<std::mutex> lock(m_);
-      MergeControls(*c);
-    }
-  }
   for (Source& s : sources_) {
+    LogLimited(s, now_s);
     if (s.seen && !s.stale && now_s - s.last_t_s > opt_.stale_timeout_s) {
       s.stale = true;
       notes_.push_back("stale input: " + std::string(s.name) + ", no packet for " + FormatNumber(opt_.stale_timeout_s) + " s; its last values are held");

@@ -5,6 +5,7 @@
 
 #include "b720/core/format.h"
 #include "b720/tables/autopilot/pilot_aid_constants.h"
+#include "b720/tables/common/realtime_constants.h"
 #include "b720/tables/controls/elevator_constants.h"
 #include "b720/tables/support.h"
 
@@ -91,6 +92,19 @@ void ApplyLiveControls(double t, double dt, const LiveChanges& c, CrewState* cre
   if (c.stab_trim != 0) {
     namespace tc = b720::tables::controls;
     base.stabilizer_cmd_deg = held(base.stabilizer_cmd_deg + (c.stab_trim > 0 ? -1.0 : 1.0) * tc::kStabilizerTrimRateDegps * dt, Channel::kStabilizer);
+  }
+  if (c.stabilizer_deg && *c.stabilizer_deg != base.stabilizer_cmd_deg) {
+    base.stabilizer_cmd_deg = held(*c.stabilizer_deg, Channel::kStabilizer);
+    ++crew->trim_wheel_moves_unlogged;
+  }
+  // A moving wheel is a move a packet (28k log lines in 3 s): logged once an interval, the last
+  // position told when it rests.
+  if (crew->trim_wheel_moves_unlogged > 0 && t - crew->trim_wheel_note_t_s >= tables::common::kLiveLogIntervalS) {
+    const long more = crew->trim_wheel_moves_unlogged - 1;
+    crew->Note(t, "pilot: stabilizer trim wheel to " + core::FormatNumber(base.stabilizer_cmd_deg) + " deg" +
+                      (more > 0 ? " (" + std::to_string(more) + " moves before it not logged)" : ""));
+    crew->trim_wheel_note_t_s = t;
+    crew->trim_wheel_moves_unlogged = 0;
   }
   for (const std::string& n : c.notes) crew->Note(t, n);
 }

@@ -66,16 +66,16 @@ TEST(SessionTest, FlightGearControlsReachTheCockpitInputs) {
   EXPECT_EQ((*c.throttle)[2], 0.7);
   EXPECT_NEAR(*c.flaps_deg, 30.0, 1e-9);  // 0.6 of 50 deg
   EXPECT_EQ(*c.gear, 1.0);
-  EXPECT_TRUE(c.actions.empty()) << "the first trim value is where the wheel is, not a command";
+  EXPECT_FALSE(c.stabilizer_deg) << "the first trim value is where the wheel is, not a command";
   fg.elevator_trim = 0.3;  // the trim wheel moves: now it trims
   EncodeCtrls(fg, &p);
   ASSERT_TRUE(tx->Send(p));
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   c.Clear();
   s->BeforeStep(0.01, &c);
-  ASSERT_EQ(c.actions.size(), 1u);
-  EXPECT_EQ(c.actions[0].kind, sim::EventAction::kStabilizer);
-  EXPECT_NEAR(c.actions[0].value, StabilizerDegFromFgTrim(0.3), 1e-12);
+  EXPECT_TRUE(c.actions.empty()) << "a wheel's position, not a queued command";
+  ASSERT_TRUE(c.stabilizer_deg);
+  EXPECT_NEAR(*c.stabilizer_deg, StabilizerDegFromFgTrim(0.3), 1e-12);
   // A garbled packet is refused with a note, the held values stay.
   const std::uint8_t junk[5] = {1, 2, 3, 4, 5};
   ASSERT_TRUE(tx->Send(junk));
@@ -83,7 +83,7 @@ TEST(SessionTest, FlightGearControlsReachTheCockpitInputs) {
   c.Clear();
   s->BeforeStep(0.02, &c);
   ASSERT_FALSE(c.notes.empty());
-  EXPECT_NE(c.notes[0].find("FlightGear controls: packet refused"), std::string::npos) << c.notes[0];
+  EXPECT_NE(c.notes[0].find("FlightGear controls: 1 packet refused (the last: "), std::string::npos) << c.notes[0];
   EXPECT_FALSE(c.column_in);
 }
 
@@ -135,6 +135,134 @@ TEST(SessionTest, JsonControlsAreParsedStrictly) {
   EXPECT_FALSE(ParseControlInput("[1, 2]", &err));
   EXPECT_FALSE(ParseControlInput("{", &err));
   EXPECT_EQ(err, "not JSON");
+}
+
+void SendText(UdpSender& tx, const std::string& msg) {
+  ASSERT_TRUE(tx.Send(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(msg.data()), msg.size())));
+}
+
+TEST(SessionTest, AFloodGivesTheRunOnlyItsNewestPacketsAndANote) {
+  // Every packet of a flood was parsed each step: steps 1-2.7 s late.
+  SessionOptions o;
+  o.controls_in_port = FreePort();
+  std::string err;
+  auto s = Session::Open(o, &err);
+  ASSERT_TRUE(s) << err;
+  const sim::Scenario sc = Approach();
+  s->BeginSegment(sc);
+  auto tx = UdpSender::Open("127.0.0.1", o.controls_in_port, &err);
+  ASSERT_TRUE(tx) << err;
+  for (int i = 0; i < 200; ++i) SendText(*tx, "{\"column_in\": " + std::to_string(i * 0.01) + (i == 150 ? ", \"gear\": \"down\"}" : "}"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  sim::LiveChanges c;
+  s->BeforeStep(0.0, &c);
+  ASSERT_TRUE(c.column_in);
+  EXPECT_DOUBLE_EQ(*c.column_in, 199 * 0.01) << "the newest wins";
+  EXPECT_FALSE(c.gear) << "packet 150 is older than the newest 8: not taken";
+  ASSERT_EQ(c.notes.size(), 1u);
+  EXPECT_EQ(c.notes[0], "JSON controls: 192 packets not taken (more than 8 a step: the newest are)");
+  // The next note of it waits for the log interval: a flood is one line a second, not a line a step.
+  for (int i = 0; i < 50; ++i) SendText(*tx, R"({"column_in": 1})");
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  c.Clear();
+  s->BeforeStep(0.01, &c);
+  EXPECT_TRUE(c.notes.empty());
+}
+
+TEST(SessionTest, APacketsMissingEnginesLeaveThoseThrottles) {
+  SessionOptions o;
+  o.ctrls_in_port = FreePort();
+  std::string err;
+  auto s = Session::Open(o, &err);
+  ASSERT_TRUE(s) << err;
+  const sim::Scenario sc = Approach();
+  s->BeginSegment(sc);
+  auto tx = UdpSender::Open("127.0.0.1", o.ctrls_in_port, &err);
+  ASSERT_TRUE(tx) << err;
+  FgControls fg;
+  fg.num_engines = 2;
+  fg.throttle = {0.9, 0.8, 0.0, 0.0};
+  CtrlsPacket p;
+  EncodeCtrls(fg, &p);
+  ASSERT_TRUE(tx->Send(p));
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  sim::LiveChanges c;
+  s->BeforeStep(0.0, &c);
+  ASSERT_TRUE(c.throttle);
+  EXPECT_EQ(*c.throttle, (std::array<double, 4>{0.9, 0.8, sc.u0.throttle[2], sc.u0.throttle[3]}));
+  fg.num_engines = 0;  // no throttle at all: the speed hold keeps them
+  EncodeCtrls(fg, &p);
+  ASSERT_TRUE(tx->Send(p));
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  c.Clear();
+  s->BeforeStep(0.01, &c);
+  EXPECT_TRUE(c.column_in);
+  EXPECT_FALSE(c.throttle);
+}
+
+TEST(SessionTest, FrozenCommandsCoalesceAndAFullQueueRefuses) {
+  SessionOptions o;
+  std::string err;
+  auto s = Session::Open(o, &err);
+  ASSERT_TRUE(s) << err;
+  const sim::Scenario sc = Approach();
+  s->BeginSegment(sc);
+  ASSERT_TRUE(s->Freeze(true).ok);
+  for (int i = 0; i < 100000; ++i) ASSERT_TRUE(s->FailEngine(2).ok);  // 380k piled up: 97 MB
+  sim::EventAction engage{sim::EventAction::kEngage};
+  sim::EventAction off{sim::EventAction::kDisengage};
+  EXPECT_TRUE(s->Autopilot(engage).ok);
+  EXPECT_TRUE(s->Autopilot(off).ok);
+  ASSERT_TRUE(s->Freeze(false).ok);
+  sim::LiveChanges c;
+  s->BeforeStep(0.0, &c);
+  ASSERT_EQ(c.actions.size(), 2u) << "the last of each kind";
+  EXPECT_EQ(c.actions[0].kind, sim::EventAction::kEngineFail);
+  EXPECT_EQ(c.actions[1].kind, sim::EventAction::kDisengage);
+  s->Replied(sim::LiveReply{{"", ""}});
+  // Not frozen, and no step taking them: past the bound a command is refused, never dropped.
+  int taken = 0;
+  CommandResult last;
+  for (int i = 0; i < 100; ++i) {
+    last = s->FailEngine(1 + i % 4);
+    taken += last.ok;
+  }
+  EXPECT_EQ(taken, 64);
+  EXPECT_FALSE(last.ok);
+  EXPECT_NE(last.why.find("too many commands waiting"), std::string::npos) << last.why;
+}
+
+TEST(SessionTest, CommandsTakenWhileASegmentEndsAreAppliedInTheNext) {
+  // A reset, weather or engine failure answered ok during a reposition was lost.
+  SessionOptions o;
+  std::string err;
+  auto s = Session::Open(o, &err);
+  ASSERT_TRUE(s) << err;
+  const sim::Scenario sc = Approach();
+  s->BeginSegment(sc);
+  ASSERT_TRUE(s->Reposition("final_10nmi").ok);
+  // Between the segment's end and the next's start:
+  sim::LiveChanges::Weather w;
+  w.wind_from_deg = 123.0;
+  w.wind_speed_kt = 32.0;
+  EXPECT_TRUE(s->Weather(w).ok);
+  EXPECT_TRUE(s->FailEngine(3).ok);
+  const CommandResult again = s->Reset();
+  EXPECT_FALSE(again.ok) << "one reset or reposition at a time";
+  EXPECT_EQ(again.why, "a reposition is under way: send it again after");
+  const Session::NextSegment n = s->TakeNext();
+  EXPECT_EQ(n.next, Session::Next::kReposition);
+  EXPECT_EQ(n.point, "final_10nmi");
+  EXPECT_TRUE(s->Reset().ok) << "taken: a reset may be asked for again";
+  s->BeginSegment(sc);
+  EXPECT_EQ(s->CurrentWeather().wind_speed_kt, 32.0);
+  sim::LiveChanges c;
+  s->BeforeStep(0.0, &c);
+  ASSERT_TRUE(c.weather);
+  EXPECT_EQ(c.weather->wind_from_deg, 123.0);
+  ASSERT_EQ(c.actions.size(), 1u);
+  EXPECT_EQ(c.actions[0].value, 3.0);
+  EXPECT_EQ(s->TakeNext().next, Session::Next::kReset) << "the reset asked during the transition ends the new segment";
 }
 
 TEST(PacerTest, AbsoluteDeadlinesDoNotDrift) {

@@ -170,6 +170,26 @@ TEST(ActionsTest, LiveControlsAreHeldToTheirTravelAndTheHandTakesTheThrottles) {
   EXPECT_LT(crew.base.stabilizer_cmd_deg, stab0);
 }
 
+TEST(ActionsTest, AMovingTrimWheelIsLoggedOnceAnIntervalWithTheMovesNotLogged) {
+  // FlightGear's trim wheel sends a position a packet: 28k log lines in 3 s before.
+  Scenario sc;
+  sc.u0.cockpit = true;
+  CrewState crew(sc);
+  for (int i = 0; i < 300; ++i) {  // 3 s of a wheel turning at 100 Hz, then 2 s at rest
+    LiveChanges c;
+    c.stabilizer_deg = -2.0 - 0.01 * i;
+    ApplyLiveControls(0.01 * i, 0.01, c, &crew);
+  }
+  for (int i = 300; i < 500; ++i) ApplyLiveControls(0.01 * i, 0.01, LiveChanges{}, &crew);
+  std::vector<std::string> log;
+  for (const auto& e : crew.log) log.push_back(e.what);
+  ASSERT_EQ(log.size(), 4u) << ::testing::PrintToString(log);  // at 0, 1, 2 and 3 s
+  EXPECT_EQ(log[0], "pilot: stabilizer trim wheel to -2 deg");
+  EXPECT_EQ(log[1], "pilot: stabilizer trim wheel to -3 deg (99 moves before it not logged)");
+  EXPECT_EQ(log[3], "pilot: stabilizer trim wheel to " + core::FormatNumber(-2.0 - 0.01 * 299) + " deg (98 moves before it not logged)");
+  EXPECT_EQ(crew.base.stabilizer_cmd_deg, -2.0 - 0.01 * 299);
+}
+
 TEST(ActionsTest, APanelActionReturnsItsRefusal) {
   const Scenario sc;
   CrewState crew(sc);

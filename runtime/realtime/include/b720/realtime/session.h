@@ -82,12 +82,17 @@ class Session final : public sim::LiveLink {
   static std::unique_ptr<Session> Open(const SessionOptions& o, std::string* err);
   ~Session() override;
 
-  /// A new run segment (the start, a reset, a reposition): the scenario it flies.
+  /// A new run segment (the start, a reset, a reposition): the scenario it flies. Commands taken
+  /// and not yet applied (sent while the segment before ended) are applied in this one.
   void BeginSegment(const sim::Scenario& sc);
   enum class Next { kEnd, kReset, kReposition };
-  /// What the segment that just ended asks for, and the reposition point's name.
-  Next next() const;
-  std::string reposition_point() const;
+  struct NextSegment {
+    Next next = Next::kEnd;
+    std::string point;  ///< kReposition's
+  };
+  /// What the segment that just ended asks for, taken: a reset or reposition asked for from now
+  /// on ends the next segment.
+  NextSegment TakeNext();
 
   // --- From the panel server's threads (and the JSON controls socket). ---
   CommandResult Controls(const ControlInput& c);
@@ -139,6 +144,18 @@ class Session final : public sim::LiveLink {
  private:
   explicit Session(const SessionOptions& o);
   void PollSockets(double t);
+  struct Source;
+  struct Packet;
+  /// Reads up to live_packets_drained_per_step datagrams and hands the newest
+  /// live_packets_per_step of them to `take`, oldest first (session_controls.cc).
+  template <class Take>
+  void Drain(UdpReceiver& in, Source& src, Take take);
+  void LogLimited(Source& s, double now_s);
+  void TakeFgControls(const Packet& p, Source& src);
+  void TakeJsonControls(const Packet& p, Source& src);
+  /// Queues an action for the run (under m_): while frozen, a pending one of its kind is replaced
+  /// (answered as superseded); past live_pending_commands, refused.
+  CommandResult Enqueue(const sim::EventAction& a, std::uint64_t* ticket);
   void MergeControls(const ControlInput& c);
   double WallSeconds() const;  ///< since the session started
   void Publish(double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const sim::RowExtras& e, const ApView& ap,
@@ -152,11 +169,11 @@ class Session final : public sim::LiveLink {
   double pacer_step_s_ = 0.0;
   std::optional<UdpSender> fdm_;
   std::optional<UdpReceiver> ctrls_in_, controls_in_;
-  std::vector<std::uint8_t> rx_;  ///< receive buffer (sized once)
   long steps_ = 0, fdm_every_ = 1, panel_every_ = 1;
   long fdm_sent_ = 0, fdm_errors_ = 0;
   std::array<long, 2> bad_packets_{};
   std::optional<double> last_fg_stab_deg_;  ///< FlightGear's trim as last seen (its first value is not a command)
+  std::array<double, 4> cockpit_throttle_{};  ///< the run's throttles after the last step (a packet's missing engines keep them)
   int stab_switch_ = 0;
   double stab_renewed_s_ = 0.0;  ///< when the held trim switch was last renewed (s since the session started)
 
@@ -170,6 +187,7 @@ class Session final : public sim::LiveLink {
   std::vector<std::pair<std::uint64_t, std::string>> replies_;
   std::uint64_t next_ticket_ = 1;
   std::optional<sim::LiveChanges::Weather> pending_weather_;
+  std::optional<double> pending_wheel_stab_deg_;  ///< FlightGear's trim wheel moved there
   sim::LiveChanges::Weather weather_;
   bool frozen_ = false, quit_ = false;
   Next next_ = Next::kEnd;
@@ -178,12 +196,21 @@ class Session final : public sim::LiveLink {
   double step_wall_s_ = 0.0;
   bool replay_ = false;
   bool direct_ = false;  ///< the segment flies simulation.controls: direct (the column, wheel and pedals move nothing)  ///< a replay: nothing flies, so only freeze is taken  ///< one step's wall time at the present scale (a command waits for a step)
-  // Stale-input watch (run thread).
+  // Stale-input watch and flood accounting (run thread).
   struct Source {
     const char* name;
     bool seen = false, stale = false;
     double last_t_s = 0.0;  ///< wall time of the last packet, s since the session started
+    long refused = 0, dropped = 0;  ///< since the last note of them
+    std::string last_refusal{};
+    double logged_s = -1e300;  ///< when the last such note was made
   };
+  struct Packet {
+    std::vector<std::uint8_t> bytes;  ///< sized once
+    std::size_t size = 0;
+    bool truncated = false;
+  };
+  std::vector<Packet> packets_;  ///< live_packets_per_step of them, reused every step
   std::array<Source, 2> sources_{{{"FlightGear controls"}, {"JSON controls"}}};
   std::vector<std::string> notes_;  ///< for the run's log (stale, fresh again, bad packets)
   std::vector<std::string> alerts_;

@@ -28,6 +28,8 @@ struct CrewState {
   PilotSpeedHold speed_hold;     ///< the scenario pilot on the throttles
   double throttle_target = -1.0;  ///< throttles moving there at the pilot's rate (go-around), or < 0
   std::vector<autopilot::ModeEvent> log;  ///< what the crew did (the autopilot keeps its own)
+  double trim_wheel_note_t_s = -1e300;    ///< when a live trim wheel's move was last logged
+  long trim_wheel_moves_unlogged = 0;      ///< its moves since, not logged
 
   void Note(double t_s, std::string what) { log.push_back(autopilot::ModeEvent{t_s, std::move(what)}); }
   bool any_channel_engaged() const { return ap.pitch_engaged() || ap.roll_engaged() || ap.yaw_engaged(); }

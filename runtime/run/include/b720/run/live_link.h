@@ -29,6 +29,9 @@ struct LiveChanges {
   /// The pilot's stabilizer trim switch: -1 nose down, 0 off, +1 nose up (held; elevator.yaml's
   /// trim rate). Not optional: the switch has a position every step.
   int stab_trim = 0;
+  /// A trim wheel's position (FlightGear's), the stabilizer command it sets; its moves are logged
+  /// at most once a live_log_interval, with how many were not.
+  std::optional<double> stabilizer_deg;
   /// Panel and instructor actions (engage, select, go_around, engine_fail...), applied as
   /// scenario events' actions are.
   std::vector<EventAction> actions;
@@ -49,6 +52,7 @@ struct LiveChanges {
     flaps_deg.reset();
     gear.reset();
     airbrake_deg.reset();
+    stabilizer_deg.reset();
     actions.clear();
     weather.reset();
     notes.clear();
