@@ -26,10 +26,12 @@ bool IsIpv6(const std::string& address) {
 std::string HostName(const std::string& host_header) {
   std::string h = host_header;
   std::transform(h.begin(), h.end(), h.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (!h.empty() && h.front() == '[') {
-    const auto close = h.find(']');
-    h = close == std::string::npos ? h : h.substr(0, close + 1);
-  } else if (const auto colon = h.find(':'); colon != std::string::npos) {
+  // The port: digits after the last ':' outside brackets. Anything else after a name (a
+  // bracket's tail, a second colon) is kept, and matches no name.
+  const auto colon = h.rfind(':');
+  const auto close = h.rfind(']');
+  if (colon != std::string::npos && (close == std::string::npos || colon > close) &&
+      std::all_of(h.begin() + static_cast<long>(colon) + 1, h.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) {
     h.resize(colon);
   }
   if (!h.empty() && h.back() == '.') h.pop_back();
