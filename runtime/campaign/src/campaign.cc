@@ -197,6 +197,10 @@ Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const
     d.lo = Num(u[0], what + " uniform lo");
     d.hi = Num(u[1], what + " uniform hi");
     if (!(d.lo < d.hi)) Throw(u, what + " uniform needs lo < hi (got [" + core::FormatForMessage(d.lo) + ", " + core::FormatForMessage(d.hi) + "]); a single value is {fixed: V}");
+    // lo + (hi - lo) u: a width beyond the largest double draws inf or NaN.
+    if (!std::isfinite(d.hi - d.lo)) {
+      Throw(u, what + " uniform [" + core::FormatForMessage(d.lo) + ", " + core::FormatForMessage(d.hi) + "] is wider than the largest number (hi - lo is not finite): give a narrower range");
+    }
   } else if (n["normal"]) {
     yamlread::Keys(n, what, {"normal"}, yamlread::Values::kPresent);
     const YAML::Node m = n["normal"];
@@ -207,6 +211,10 @@ Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const
     d.mean = Num(m["mean"], what + " mean");
     d.sd = Num(m["sd"], what + " sd");
     if (!(d.sd > 0.0)) Throw(m["sd"], what + " sd must be above 0 (got " + core::FormatForMessage(d.sd) + "); a single value is {fixed: V}");
+    if (!std::isfinite(d.mean - kCheckSd * d.sd) || !std::isfinite(d.mean + kCheckSd * d.sd)) {
+      Throw(m["sd"], what + " normal(mean " + core::FormatForMessage(d.mean) + ", sd " + core::FormatForMessage(d.sd) + ") reaches beyond the largest number within " +
+                         core::FormatForMessage(kCheckSd) + " sd: give a smaller sd");
+    }
     if (m["min"] || m["max"]) {
       d.truncated = true;
       d.min = m["min"] ? Num(m["min"], what + " min") : -INFINITY;
@@ -244,8 +252,17 @@ Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const
     }
     double total = 0.0;
     for (const double v : d.weights) total += v;
+    // [1e308, 1e308] sums to inf: every share would be NaN or 0, the first value never drawn.
+    if (!std::isfinite(total)) Throw(n["weights"], what + " weights sum to " + core::FormatForMessage(total) + ", beyond the largest number: give smaller weights (only their ratios count)");
     double run = 0.0;
-    for (const double v : d.weights) d.cumulative.push_back((run += v) / total);
+    for (std::size_t k = 0; k < d.weights.size(); ++k) {
+      d.cumulative.push_back((run += d.weights[k]) / total);
+      // A share below the double's resolution beside the others is never drawn.
+      if (d.cumulative.back() <= (k == 0 ? 0.0 : d.cumulative[k - 1])) {
+        Throw(n["weights"][k], what + " weight " + core::FormatForMessage(d.weights[k]) + " is too small beside their sum " + core::FormatForMessage(total) +
+                                   " to be ever drawn: give weights closer to each other, or leave the value out");
+      }
+    }
     d.cumulative.back() = 1.0;
   }
   return d;
@@ -399,11 +416,16 @@ std::optional<Campaign> LoadCampaign(const std::string& path, CampaignError* err
         d.path = kv.first.Scalar();
         d.line = kv.first.Mark().line + 1;
         d.column = kv.first.Mark().column + 1;
+        d.steps = ParsePath(d.path, kv.first);
+        // One spelling per path: events[01] is events[1] (both would be set, only the last flown).
+        const std::string written = d.path;
+        d.path = StepsText(d.steps, d.steps.size());
         if (const auto it = seen.find(d.path); it != seen.end()) {
-          Throw(kv.first, "dispersion '" + d.path + "' is given twice (first at line " + std::to_string(it->second.line + 1) + ")");
+          const std::string first = " (first at line " + std::to_string(it->second.line + 1) + ")";
+          Throw(kv.first, written == d.path ? "dispersion '" + d.path + "' is given twice" + first
+                                            : "dispersion '" + written + "' is '" + d.path + "' again" + first + ": a path names each value once");
         }
         seen.emplace(d.path, kv.first.Mark());
-        d.steps = ParsePath(d.path, kv.first);
         if (d.path == "environment.turbulence.seed") {
           Throw(kv.first, "dispersion 'environment.turbulence.seed': the campaign sets each run's turbulence seed itself, drawn from the campaign's seed and "
                           "the run number; leave it out (a different campaign seed gives different turbulence)");

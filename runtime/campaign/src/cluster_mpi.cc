@@ -114,4 +114,8 @@ bool Cluster::Any(bool mine) const {
   return out != 0;
 }
 
+void Cluster::Barrier() const {
+  if (g_mpi) MPI_Barrier(MPI_COMM_WORLD);
+}
+
 }  // namespace b720::campaign

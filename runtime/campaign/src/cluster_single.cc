@@ -28,4 +28,6 @@ std::vector<RunRecord> Cluster::Gather(const std::vector<RunRecord>& mine, std::
 
 bool Cluster::Any(bool mine) const { return mine; }
 
+void Cluster::Barrier() const {}
+
 }  // namespace b720::campaign

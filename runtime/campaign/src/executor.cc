@@ -16,10 +16,19 @@ std::vector<RunRecord> Execute(const Campaign& c, const std::vector<long>& runs,
   std::array<std::atomic<long>, kCampaignOutcomes> outcomes{};
   std::mutex m;
   std::condition_variable cv;
+  // The in-order writer: which runs are done, the first not yet given, and a refused record.
+  std::mutex order_m;
+  std::vector<char> ready(runs.size(), 0);
+  std::size_t given = 0;
+  std::atomic<bool> sink_failed{false};
+  const auto give = [&](std::size_t k) {
+    if (sink_failed.load(std::memory_order_relaxed)) return;
+    if (!opt.in_order(records[k])) sink_failed.store(true, std::memory_order_relaxed);
+  };
   int finished = 0;
   long milestones = 0, reported_milestones = 0;
   const long total = static_cast<long>(std::max<std::size_t>(1, runs.size()));
-  const auto stop_taking = [&] { return opt.stop_taking && *opt.stop_taking != 0; };
+  const auto stop_taking = [&] { return (opt.stop_taking && *opt.stop_taking != 0) || sink_failed.load(std::memory_order_relaxed); };
   const auto stop_now = [&] { return opt.stop_now && *opt.stop_now != 0; };
   const auto worker = [&] {
     const RunBuilder builder(c);
@@ -32,6 +41,11 @@ std::vector<RunRecord> Execute(const Campaign& c, const std::vector<long>& runs,
       if (stop_now() && r.outcome == static_cast<int>(landing::Outcome::kInterrupted)) break;
       outcomes[r.outcome].fetch_add(1, std::memory_order_relaxed);
       records[k] = std::move(r);
+      if (opt.in_order) {
+        const std::lock_guard<std::mutex> lock(order_m);
+        ready[k] = 1;
+        for (; given < runs.size() && ready[given]; ++given) give(given);
+      }
       const long now = done.fetch_add(1, std::memory_order_release) + 1;
       // Each tenth of the campaign is reported as it is reached, not at the next tick.
       if (10 * now / total > 10 * (now - 1) / total) {
@@ -71,6 +85,11 @@ std::vector<RunRecord> Execute(const Campaign& c, const std::vector<long>& runs,
     }
   }
   for (auto& t : threads) t.join();
+  if (opt.in_order) {
+    for (; given < runs.size(); ++given) {
+      if (records[given].run >= 0) give(given);
+    }
+  }
   report();
   return records;
 }

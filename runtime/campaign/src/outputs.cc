@@ -70,11 +70,12 @@ void AppendRunsCsvRow(const Campaign& c, const RunRecord& r, std::string* out) {
   out->push_back('\n');
 }
 
-std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>& done, bool interrupted) {
+std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>& done, bool interrupted, const std::string& output_error) {
   sim::JsonWriter w;
   w.BeginObject();
   w.Key("campaign").Value(c.name).Key("scenario").Value(c.scenario_path).Key("seed").Value(static_cast<unsigned long>(c.seed));
   w.Key("runs").Value(c.runs).Key("runs_done").Value(static_cast<long>(done.size())).Key("interrupted").Value(interrupted);
+  if (!output_error.empty()) w.Key("output_error").Value(output_error);
   std::array<long, kCampaignOutcomes> counts{};
   long touchdowns = 0;
   for (const RunRecord& r : done) {

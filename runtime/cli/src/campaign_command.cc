@@ -5,16 +5,19 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <thread>
 
 #include "b720/campaign/campaign.h"
+#include "b720/campaign/campaign_folder.h"
 #include "b720/campaign/cluster.h"
 #include "b720/campaign/executor.h"
 #include "b720/campaign/outputs.h"
@@ -93,6 +96,16 @@ class ProgressReport {
   int decile_ = 0;
 };
 
+/// A whole number in decimal digits: CLI11 also reads 0x1, 0o7 and 0b1, which no one means here.
+CLI::Validator Decimal() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char ch) { return ch >= '0' && ch <= '9'; });
+        return digits ? "" : "value " + text + " is not a whole number in decimal digits";
+      },
+      "DECIMAL");
+}
+
 bool WriteFile(const std::string& path, const std::string& text, std::ostream& err) {
   std::string why;
   std::optional<output::OutputFile> f = output::OutputFile::Open(path, &why);
@@ -142,6 +155,49 @@ int RunSingle(const Campaign& c, const CampaignArgs& a, std::ostream& err) {
   return res.exit_code;
 }
 
+/// Rank 0's end of a campaign: the rows not yet written (all of them under MPI), the other
+/// outputs, the folder renamed into place; the exit status.
+int FinishOutputs(const Campaign& c, const std::string& out, CampaignFolder& folder, const std::vector<RunRecord>& done, long rows, bool interrupted,
+                  const std::function<bool(const RunRecord&)>& write_row, std::ostream& err) {
+  for (std::size_t k = static_cast<std::size_t>(rows); k < done.size(); ++k) {
+    if (!write_row(done[k])) break;
+    ++rows;
+  }
+  const bool runs_failed = !folder.failed_file().empty();
+  const std::vector<RunRecord> written(done.begin(), done.begin() + rows);
+  const std::string output_error = runs_failed ? "runs.csv: " + std::string(std::strerror(folder.error())) : "";
+  // A failed runs.csv still gets its summary, marking it incomplete (if the disk takes that much).
+  const bool summary_ok = folder.Write("summary.json", CampaignSummaryJson(c, written, (interrupted || runs_failed) && rows < c.runs, output_error));
+  std::string why;
+  const bool ok = !runs_failed && summary_ok && folder.Write("scenario.yaml", c.scenario_text) &&
+                  folder.Write("campaign.yaml", ResolvedCampaignYaml(c, "scenario.yaml")) && folder.Commit(&why);
+  Progress total;
+  total.done = rows;
+  for (const RunRecord& r : written) ++total.outcomes[r.outcome];
+  std::cout << EscapeForTerminal(c.name) << ": " << total.done << " of " << c.runs << " runs" << (total.done < c.runs ? " (interrupted)" : "") << (total.done > 0 ? "," : "")
+            << OutcomeCounts(total) << std::endl;
+  if (!ok) {
+    // What was flown is kept, beside DIR and named partial, never mixed into it.
+    if (why.empty()) why = folder.failed_file() + ": " + std::strerror(folder.error());
+    err << "b720 campaign: error: " << why << "; " << (runs_failed ? "the campaign stopped; " : "") << "the " << rows << " runs written are kept in " << folder.partial()
+        << (summary_ok ? " (its summary.json says what is missing)" : "") << ", and the output folder is as it was\n";
+    return kExitUsage;  // "wrote" would not be true
+  }
+  std::cout << "wrote";
+  for (const char* f : {"runs.csv", "summary.json", "campaign.yaml", "scenario.yaml"}) {
+    std::cout << (*f == 'r' ? " " : ", ") << EscapeForTerminal((std::filesystem::path(out) / f).string());
+  }
+  std::cout << std::endl;
+  if (!folder.note().empty()) err << "b720 campaign: warning: " << EscapeForTerminal(folder.note()) << "\n";
+  if (total.done < c.runs) return kExitInterrupted;
+  if (total.outcomes[kScenarioRefused] == total.done) {
+    // Nothing flew: the dispersions and the base together are a scenario refused at load.
+    err << "b720 campaign: error: no run was flown: the scenario refused every run's draws (outcome scenario_refused; runs.csv gives each message)\n";
+    return kExitUsage;
+  }
+  return kExitSuccess;
+}
+
 }  // namespace
 
 CampaignCommand AddCampaignCommand(CLI::App& app) {
@@ -150,9 +206,9 @@ CampaignCommand AddCampaignCommand(CLI::App& app) {
   CampaignArgs& a = *cmd.args;
   CLI::App* c = app.add_subcommand("campaign", "Fly a Monte Carlo campaign of dispersed runs (CAMPAIGN.yaml); write runs.csv, summary.json");
   c->add_option("campaign", a.campaign, "Campaign YAML")->required()->check(CLI::ExistingFile);
-  c->add_option("-o,--output", a.out, "Output folder (made if missing); with --run, the run's CSV trajectory");
-  c->add_option("-j,--jobs", a.threads, "Threads (default: the machine's hardware concurrency)")->check(CLI::Range(1, 1024));
-  c->add_option("--run", a.run, "Fly run I alone: its runs.csv row on stdout, -o/--summary as b720 run writes them")->check(CLI::Range(0L, 999999999L));
+  c->add_option("-o,--output", a.out, "Output folder (made if missing, an earlier campaign's replaced whole); with --run, the run's CSV trajectory");
+  c->add_option("-j,--jobs", a.threads, "Threads (default: the machine's hardware concurrency)")->check(Decimal())->check(CLI::Range(1, 1024));
+  c->add_option("--run", a.run, "Fly run I alone: its runs.csv row on stdout, -o/--summary as b720 run writes them")->check(Decimal())->check(CLI::Range(0L, 999999999L));
   c->add_option("--summary", a.summary, "With --run: the run's JSON summary");
   c->add_option("--scenario-out", a.scenario_out, "With --run: the run's scenario as YAML (b720 run flies it the same)");
   c->add_flag("-q,--quiet", a.quiet, "No progress on stderr");
@@ -163,59 +219,40 @@ CampaignCommand AddCampaignCommand(CLI::App& app) {
 int RunCampaign(const CampaignArgs& a) {
   TerminalSafeBuf safe_err_buf(std::cerr.rdbuf());
   std::ostream err(&safe_err_buf);
+  // First: under mpirun only rank 0 speaks, and --run is flown by rank 0 alone.
+  const Cluster cluster;
+  const bool root = cluster.rank() == 0;
+  std::ostream null_out(nullptr);
+  std::ostream& say = root ? err : null_out;
   CampaignError ce;
   const std::optional<Campaign> c = LoadCampaign(a.campaign, &ce);
   if (!c) {
-    err << ce.Format() << "\n";
+    say << ce.Format() << "\n";
     return kExitUsage;
   }
-  if (a.run >= 0) return RunSingle(*c, a, err);
+  if (a.run >= 0) return root ? RunSingle(*c, a, err) : kExitSuccess;
   if (!a.summary.empty() || !a.scenario_out.empty()) {
-    err << "b720 campaign: error: --summary and --scenario-out belong to --run (a campaign writes DIR/summary.json)\n";
+    say << "b720 campaign: error: --summary and --scenario-out belong to --run (a campaign writes DIR/summary.json)\n";
     return kExitUsage;
   }
   if (a.out.empty()) {
-    err << "b720 campaign: error: give the output folder, -o DIR\n";
+    say << "b720 campaign: error: give the output folder, -o DIR\n";
     return kExitUsage;
   }
-  const Cluster cluster;
-  const bool root = cluster.rank() == 0;
-  namespace fs = std::filesystem;
-  const fs::path dir(a.out);
-  const std::string runs_csv = (dir / "runs.csv").string(), summary = (dir / "summary.json").string(),
-                    resolved = (dir / "campaign.yaml").string(), scenario_copy = (dir / "scenario.yaml").string();
-  bool bad_output = false;
+  // Checked, locked and begun before the runs are flown: an output that cannot be made is found
+  // now, not after.
+  std::string why;
+  std::optional<CampaignFolder> folder = root ? CampaignFolder::Prepare(a.out, {c->path, c->scenario_path}, &why) : std::nullopt;
   if (root) {
-    std::error_code ec;
-    const std::string its = "-o " + a.out + ": its ";
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-      err << "b720 campaign: error: -o " << a.out << " exists and is not a folder; nothing was written\n";
-      bad_output = true;
-    } else if (fs::create_directories(dir, ec); ec) {
-      err << "b720 campaign: error: -o " << a.out << ": " << ec.message() << "\n";
-      bad_output = true;
-    } else if (const std::string why = output::CheckTargets({c->path, c->scenario_path}, {{its + "runs.csv", runs_csv}, {its + "summary.json", summary},
-                                                                                         {its + "campaign.yaml", resolved}, {its + "scenario.yaml", scenario_copy}});
-               !why.empty()) {
-      // The outputs never replace the campaign or its scenario (an -o naming their folder).
-      err << "b720 campaign: error: " << why << "; nothing was written\n";
-      bad_output = true;
-    } else {
-      // Each output can be made now (not a folder, its folder writable): found before the runs
-      // are flown, not after. The trial files are removed at once.
-      for (const std::string& path : {runs_csv, summary, scenario_copy, resolved}) {
-        std::string why;
-        std::optional<output::OutputFile> f = output::OutputFile::Open(path, &why);
-        if (!f) {
-          err << "b720 campaign: error: " << path << ": " << why << "; nothing was written\n";
-          bad_output = true;
-          break;
-        }
-        f->Abandon();
-      }
+    if (!folder) {
+      err << "b720 campaign: error: " << why << "\n";
+    } else if (!folder->AppendRuns(RunsCsvHeader(*c))) {
+      err << "b720 campaign: error: " << folder->failed_file() << ": " << std::strerror(folder->error()) << "; nothing was written\n";
+      folder->Discard();
+      folder.reset();
     }
   }
-  if (cluster.Any(bad_output)) return kExitUsage;  // every rank stops, not only rank 0
+  if (cluster.Any(root && !folder)) return kExitUsage;  // every rank stops, not only rank 0
   // The first interrupt lets the runs in flight finish (their results are kept); a second one cuts
   // them short too. Either way the outputs are written, complete for the runs done.
   core::InstallStopSignals(core::StopSignalSet::kCampaign);
@@ -225,24 +262,26 @@ int RunCampaign(const CampaignArgs& a) {
   opt.stop_now = core::StopNowRequested();
   ProgressReport progress(c->name + (cluster.size() > 1 ? " (rank 0 of " + std::to_string(cluster.size()) + ")" : ""), a.quiet || !root);
   opt.progress = [&](const Progress& p) { progress(p); };
-  const std::vector<long> mine = cluster.MyRuns(c->runs);
-  const std::vector<RunRecord> records = Execute(*c, mine, opt);
+  long rows = 0;
+  const std::function<bool(const RunRecord&)> write_row = [&](const RunRecord& r) {
+    std::string row;
+    AppendRunsCsvRow(*c, r, &row);
+    return folder->AppendRuns(row);
+  };
+  // runs.csv grows as the runs finish, in run order, when this process flies them all (a write
+  // that fails stops the campaign). Under MPI rank 0 holds only its share until the gather.
+  if (root && cluster.size() == 1) {
+    opt.in_order = [&](const RunRecord& r) { return write_row(r) && ++rows > 0; };
+  }
+  const std::vector<RunRecord> records = Execute(*c, cluster.MyRuns(c->runs), opt);
   progress.End();
   const std::vector<RunRecord> done = cluster.Gather(records, c->dispersions.size());
   const bool interrupted = cluster.Any(*core::StopSignalCount() != 0);
-  if (!root) return interrupted ? kExitInterrupted : kExitSuccess;
-  std::string csv = RunsCsvHeader(*c);
-  for (const RunRecord& r : done) AppendRunsCsvRow(*c, r, &csv);
-  const bool ok = WriteFile(runs_csv, csv, err) && WriteFile(summary, CampaignSummaryJson(*c, done, interrupted && static_cast<long>(done.size()) < c->runs), err) &&
-                  WriteFile(scenario_copy, c->scenario_text, err) && WriteFile(resolved, ResolvedCampaignYaml(*c, "scenario.yaml"), err);
-  Progress total;
-  total.done = static_cast<long>(done.size());
-  for (const RunRecord& r : done) ++total.outcomes[r.outcome];
-  std::cout << EscapeForTerminal(c->name) << ": " << total.done << " of " << c->runs << " runs" << (total.done < c->runs ? " (interrupted)" : "") << (total.done > 0 ? "," : "") << OutcomeCounts(total) << "\n";
-  if (!ok) return kExitUsage;  // the error said which output; "wrote" would not be true
-  std::cout << "wrote " << EscapeForTerminal(runs_csv) << ", " << EscapeForTerminal(summary) << ", " << EscapeForTerminal(resolved) << ", "
-            << EscapeForTerminal(scenario_copy) << "\n";
-  return total.done < c->runs ? kExitInterrupted : kExitSuccess;
+  // Rank 0 speaks for the job: the others end with 0 once it has written (a rank ending non-zero
+  // first would make mpirun end the job, rank 0 with it).
+  const int status = root ? FinishOutputs(*c, a.out, *folder, done, rows, interrupted, write_row, err) : kExitSuccess;
+  cluster.Barrier();
+  return status;
 }
 
 }  // namespace b720::cli

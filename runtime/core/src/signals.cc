@@ -35,7 +35,10 @@ void InstallStopSignals(StopSignalSet set) {
       Take({SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE}, true);
       break;
     case StopSignalSet::kCampaign:
-      Take({SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}, true);
+      // The run's set but SIGPIPE: a campaign writes its outputs to files, and only its progress
+      // to a pipe that may close (`2>&1 | head -1`); that must not stop the work.
+      Take({SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM}, true);
+      std::signal(SIGPIPE, SIG_IGN);
       break;
     case StopSignalSet::kLive:
       Take({SIGINT, SIGTERM, SIGHUP, SIGQUIT}, false);

@@ -124,6 +124,26 @@ TEST(SignalsTest, TheRunSetTakesUsr1AndKeepsAnIgnoredSigint) {
   for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE}) std::signal(s, SIG_DFL);
 }
 
+TEST(SignalsTest, TheCampaignSetTakesTheRunsSignalsButIgnoresSigpipe) {
+  // Issue 26: SIGUSR1/2 and SIGALRM ended a campaign with no outputs; a closed progress pipe
+  // (SIGPIPE) stopped it as an interrupt.
+  InstallStopSignals(StopSignalSet::kCampaign);
+  struct sigaction now {};
+  for (int s : {SIGUSR1, SIGUSR2, SIGALRM}) {
+    sigaction(s, nullptr, &now);
+    EXPECT_NE(now.sa_handler, SIG_DFL) << s;
+    EXPECT_NE(now.sa_handler, SIG_IGN) << s;
+  }
+  sigaction(SIGPIPE, nullptr, &now);
+  EXPECT_EQ(now.sa_handler, SIG_IGN);
+  const int before = *StopSignalCount();
+  std::raise(SIGPIPE);
+  EXPECT_EQ(*StopSignalCount(), before);
+  std::raise(SIGALRM);
+  EXPECT_EQ(*StopSignalCount(), before + 1);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE}) std::signal(s, SIG_DFL);
+}
+
 TEST(SignalsTest, TheLiveSetTakesAnIgnoredSigintAndIgnoresSigpipe) {
   std::signal(SIGINT, SIG_IGN);
   InstallStopSignals(StopSignalSet::kLive);

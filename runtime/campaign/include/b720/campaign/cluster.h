@@ -37,6 +37,10 @@ class Cluster {
   /// interrupted marks the whole campaign interrupted.
   [[nodiscard]] bool Any(bool mine) const;
 
+  /// Returns on every rank once every rank has called it: no rank ends before rank 0 has written
+  /// the outputs (mpirun ends the job at the first rank with a non-zero exit status).
+  void Barrier() const;
+
  private:
   int rank_ = 0, size_ = 1;
 };

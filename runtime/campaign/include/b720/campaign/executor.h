@@ -31,6 +31,11 @@ struct ExecuteOptions {
   /// Called on the calling thread every `progress_interval_s` and once at the end.
   std::function<void(const Progress&)> progress;
   double progress_interval_s = 0.25;
+  /// Given each record in `runs` order as soon as it and every one before it are done (on a worker
+  /// thread, one call at a time; a run finished early waits for the runs before it), then after
+  /// the last run the ones left past a gap an interrupt made. False (an output could not be
+  /// written) stops the campaign as an interrupt would, and no record is given after it.
+  std::function<bool(const RunRecord&)> in_order;
 };
 
 /// Flies the runs numbered in `runs`; returns their records in that order. A run not flown (an

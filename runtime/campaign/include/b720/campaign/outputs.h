@@ -19,8 +19,9 @@ namespace b720::campaign {
 void AppendRunsCsvRow(const Campaign& c, const RunRecord& r, std::string* out);
 
 /// `done`: the records of the runs flown, in run order. `interrupted`: the campaign was stopped
-/// before every run was flown.
-[[nodiscard]] std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>& done, bool interrupted);
+/// before every run was flown. `output_error` (when not empty): the write that stopped it, and
+/// `done` the rows runs.csv holds.
+[[nodiscard]] std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>& done, bool interrupted, const std::string& output_error = {});
 
 /// `scenario_file`: the name the resolved campaign gives its base scenario (the copy beside it).
 [[nodiscard]] std::string ResolvedCampaignYaml(const Campaign& c, const std::string& scenario_file);

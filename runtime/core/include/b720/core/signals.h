@@ -14,7 +14,8 @@ enum class StopSignalSet {
   /// b720 run and one campaign run: SIGINT, TERM, HUP, QUIT, USR1, USR2, ALRM and PIPE (a run
   /// writing into a closed pipe stops, its files kept).
   kRun,
-  /// b720 campaign: SIGINT, TERM, HUP, QUIT and PIPE.
+  /// b720 campaign: the run's set but SIGPIPE, which is ignored (progress written into a closed
+  /// pipe is lost, the campaign flies on; its outputs are files).
   kCampaign,
   /// b720 fly and replay: SIGINT, TERM, HUP and QUIT; SIGPIPE ignored (a browser closing its
   /// stream is not the end of the session), and a SIGINT the shell ignored is taken all the same.
