@@ -253,7 +253,7 @@ Distribution ParseDistribution(const YAML::Node& key, const YAML::Node& n, const
     double total = 0.0;
     for (const double v : d.weights) total += v;
     // [1e308, 1e308] sums to inf: every share would be NaN or 0, the first value never drawn.
-    if (!std::isfinite(total)) Throw(n["weights"], what + " weights sum to " + core::FormatForMessage(total) + ", beyond the largest number: give smaller weights (only their ratios count)");
+    if (!std::isfinite(total)) Throw(n["weights"], what + " weights sum beyond the largest number (the sum is not finite): give smaller weights (only their ratios count)");
     double run = 0.0;
     for (std::size_t k = 0; k < d.weights.size(); ++k) {
       d.cumulative.push_back((run += d.weights[k]) / total);

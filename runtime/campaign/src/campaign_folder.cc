@@ -178,7 +178,7 @@ std::optional<CampaignFolder> CampaignFolder::Prepare(const std::string& dir, co
 
 CampaignFolder::CampaignFolder(CampaignFolder&& o) noexcept
     : target_(std::move(o.target_)), partial_(std::move(o.partial_)), lock_(std::move(o.lock_)), failed_(std::move(o.failed_)), note_(std::move(o.note_)),
-      lock_fd_(o.lock_fd_), runs_fd_(o.runs_fd_), errno_(o.errno_), mode_(o.mode_) {
+      lock_fd_(o.lock_fd_), runs_fd_(o.runs_fd_), runs_bytes_(o.runs_bytes_), errno_(o.errno_), mode_(o.mode_) {
   o.lock_fd_ = o.runs_fd_ = -1;
   o.lock_.clear();
 }
@@ -202,7 +202,13 @@ bool CampaignFolder::Fail(const std::string& file, int e) noexcept {
 
 bool CampaignFolder::AppendRuns(const std::string& bytes) noexcept {
   if (!failed_.empty()) return false;
-  if (!WriteAll(runs_fd_, bytes.data(), bytes.size())) return Fail(partial_ + "/runs.csv", errno);
+  if (!WriteAll(runs_fd_, bytes.data(), bytes.size())) {
+    const int e = errno;
+    // A row cut by a full disk is taken back: the file ends with the last whole row.
+    if (::ftruncate(runs_fd_, runs_bytes_) == 0) ::lseek(runs_fd_, runs_bytes_, SEEK_SET);
+    return Fail(partial_ + "/runs.csv", e);
+  }
+  runs_bytes_ += static_cast<off_t>(bytes.size());
   return true;
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Campaign loading and runs in process: the default campaign loads; a run's scenario carries its
 // draws at their paths (an event's parameter among them) and its own turbulence seed; the
-// records do not depend on the number of threads; records survive the MPI byte form exactly.
+// records do not depend on the number of threads and are given to the writer in run order as they
+// finish (a writer that fails stops the campaign); records survive the MPI byte form exactly.
 
 #include <fstream>
 #include <string>
@@ -87,6 +88,47 @@ dispersions:
   EXPECT_EQ(ta, tb);
   EXPECT_EQ(a[3].run, 3);
   EXPECT_EQ(CampaignOutcomeName(a[3].outcome), std::string("no_touchdown"));
+}
+
+TEST(CampaignTest, RecordsAreGivenInRunOrderAsTheyFinish) {
+  // Issue 26: runs.csv grows as the runs finish. Runs of different lengths on three threads
+  // finish out of order; the writer is given them in run order all the same.
+  const Campaign c = Load(kBase + R"(runs: 8
+seed: 3
+dispersions:
+  simulation.duration_s: {choice: [2, 20]}
+)");
+  const std::vector<long> runs = {0, 1, 2, 3, 4, 5, 6, 7};
+  ExecuteOptions opt;
+  opt.threads = 3;
+  std::vector<long> given;
+  opt.in_order = [&](const RunRecord& r) {
+    given.push_back(r.run);
+    return true;
+  };
+  const auto records = Execute(c, runs, opt);
+  EXPECT_EQ(given, runs);
+  for (std::size_t k = 0; k < records.size(); ++k) EXPECT_EQ(records[k].run, runs[k]);
+}
+
+TEST(CampaignTest, AWriterThatFailsStopsTheCampaign) {
+  // A full disk: the writer refuses the third record; no run starts after it, none is given.
+  const Campaign c = Load(kBase + R"(runs: 40
+seed: 3
+dispersions:
+  simulation.duration_s: {fixed: 2}
+)");
+  std::vector<long> runs(40);
+  for (long i = 0; i < 40; ++i) runs[static_cast<std::size_t>(i)] = i;
+  ExecuteOptions opt;
+  opt.threads = 2;
+  int calls = 0;
+  opt.in_order = [&](const RunRecord&) { return ++calls < 3; };
+  const auto records = Execute(c, runs, opt);
+  EXPECT_EQ(calls, 3);
+  long flown = 0;
+  for (const auto& r : records) flown += r.run >= 0 ? 1 : 0;
+  EXPECT_LT(flown, 10);  // the runs in flight finish, no new one starts
 }
 
 TEST(CampaignTest, RecordsRoundTripThroughBytes) {

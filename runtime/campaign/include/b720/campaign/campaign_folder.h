@@ -9,6 +9,8 @@
 // second campaign writing DIR at the same time. A campaign killed or failing midway leaves DIR as
 // it was and what it wrote in the partial folder, whose name says so.
 
+#include <sys/types.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,7 +33,8 @@ class CampaignFolder {
   ~CampaignFolder();  ///< releases the lock; an uncommitted partial folder stays (Discard removes it)
 
   /// Appends to runs.csv (written at once, no buffer kept). False on a failed write, with
-  /// failed_file() and error() saying which and why; every later write fails too.
+  /// failed_file() and error() saying which and why, and the bytes of this call taken back;
+  /// every later write fails too.
   bool AppendRuns(const std::string& bytes) noexcept;
   /// Writes `name` (one of kOutputs but runs.csv) in the partial folder, fsync'ed.
   bool Write(const std::string& name, const std::string& text) noexcept;
@@ -58,6 +61,7 @@ class CampaignFolder {
   std::string failed_;   ///< the file whose write failed
   std::string note_;
   int lock_fd_ = -1, runs_fd_ = -1;
+  off_t runs_bytes_ = 0;  ///< runs.csv's whole rows so far
   int errno_ = 0;
   unsigned mode_ = 0755;  ///< the folder's mode: the replaced folder's, or the umask's default
 };
