@@ -218,3 +218,41 @@ def test_run_beyond_the_campaign_is_refused(tmp_path):
     assert r.returncode == 2
     assert first_error(r) == "b720 campaign: error: --run 2: the campaign has runs 0 to 1"
     assert tree(tmp_path) == before
+
+
+@pytest.mark.parametrize("option,value", [("--run", "0x1"), ("--run", "0o1"), ("--run", "1e0"), ("--jobs", "0x2")])
+def test_a_number_not_in_decimal_digits_is_refused(tmp_path, option, value):
+    # CLI11 reads 0x1 as 1: a run number or a thread count is written in decimal.
+    place(tmp_path, "c", GOOD.encode())
+    before = tree(tmp_path)
+    extra = [] if option == "--run" else ["--run", "0"]
+    r = cli(tmp_path, "c.yaml", option, value, *extra)
+    assert r.returncode == 2
+    assert first_error(r) == f"b720: error: {option}: value {value} is not a whole number in decimal digits"
+    assert tree(tmp_path) == before
+
+
+def test_output_naming_a_dangling_symlink_is_refused_clearly(tmp_path):
+    place(tmp_path, "c", GOOD.encode())
+    os.symlink("gone/out", tmp_path / "out")
+    before = tree(tmp_path)
+    r = cli(tmp_path, "c.yaml", "-o", "out")
+    assert r.returncode == 2
+    assert first_error(r) == ("b720 campaign: error: -o out is a symbolic link to 'gone/out', which does not exist: "
+                              "make that folder, or give another; nothing was written")
+    assert tree(tmp_path) == before
+
+
+def test_output_folder_holding_other_files_is_refused(tmp_path):
+    # A campaign replaces its folder whole (never mixed with an earlier one's files): a folder
+    # holding anything but a campaign's outputs is not one to replace.
+    place(tmp_path, "c", GOOD.encode())
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "runs.csv").write_bytes(OLD)
+    (tmp_path / "out" / "notes.txt").write_text("mine\n")
+    before = tree(tmp_path)
+    r = cli(tmp_path, "c.yaml", "-o", "out")
+    assert r.returncode == 2
+    assert first_error(r) == ("b720 campaign: error: -o out holds 'notes.txt', which no campaign writes: a campaign replaces its folder "
+                              "whole; give a new or empty folder, or an earlier campaign's; nothing was written")
+    assert tree(tmp_path) == before
