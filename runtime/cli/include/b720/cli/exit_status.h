@@ -9,7 +9,8 @@ namespace b720::cli {
 inline constexpr int kExitSuccess = 0;
 /// trim, linearize, margins: no steady flight at the condition (converged: false).
 inline constexpr int kExitNoTrim = 1;
-/// A usage or input error: unknown option, bad or missing value, unknown id, bad scenario.
+/// A usage or input error: unknown option, bad or missing value, unknown id, bad scenario; a
+/// campaign whose every run the scenario refused (no run flown), or whose output failed.
 inline constexpr int kExitUsage = 2;
 /// A result or state became non-finite (coeff: an infinite or NaN value; run: diverged).
 inline constexpr int kExitNotFinite = 3;
