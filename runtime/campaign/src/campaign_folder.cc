@@ -185,6 +185,8 @@ CampaignFolder::CampaignFolder(CampaignFolder&& o) noexcept
 
 CampaignFolder::~CampaignFolder() {
   if (runs_fd_ >= 0) ::close(runs_fd_);
+  // A partial folder kept (a failed write) is readable as DIR would have been (mkdtemp made it 0700).
+  if (!partial_.empty()) ::chmod(partial_.c_str(), mode_);
   // Removed while still held: a campaign that opened it meanwhile finds its lock stale and retries.
   if (lock_fd_ >= 0) {
     ::unlink(lock_.c_str());
