@@ -6,8 +6,11 @@ panel in a hidden 1-pixel frame. None may change the simulation, read the secret
 in the frame. Every step bounded in time; 127.0.0.1 and localhost only.
 """
 import http.server
+import json
+import os
 import threading
 import time
+import urllib.request
 
 import pytest
 
@@ -58,6 +61,31 @@ def serve(page):
     return srv
 
 
+def framed_documents(profile, panel_port):
+    """What each frame of the panel's address holds, read through its own DevTools target."""
+    from cdp import WebSocket
+    with open(os.path.join(str(profile), "DevToolsActivePort")) as fh:
+        port = int(fh.readline())
+    with urllib.request.urlopen("http://127.0.0.1:%d/json/list" % port, timeout=5) as r:
+        targets = json.loads(r.read())
+    out = []
+    for t in targets:
+        if t.get("type") != "iframe" or not t.get("url", "").startswith("http://127.0.0.1:%d/?" % panel_port):
+            continue
+        ws = WebSocket(t["webSocketDebuggerUrl"])
+        try:
+            ws.send(json.dumps({"id": 1, "method": "Runtime.evaluate", "params": {"returnByValue": True, "expression":
+                    "({panel: !!document.getElementById('panel'), buttons: document.querySelectorAll('button').length})"}}))
+            while True:
+                m = json.loads(ws.recv())
+                if m.get("id") == 1:
+                    out.append(m["result"]["result"]["value"])
+                    break
+        finally:
+            ws.close()
+    return out
+
+
 def test_another_origins_page_cannot_act_read_or_frame(chromium, tmp_path):
     from cdp import Browser
     f = Fly(tmp_path, "--panel", "0", "--time-scale", "1")
@@ -72,7 +100,7 @@ def test_another_origins_page_cannot_act_read_or_frame(chromium, tmp_path):
         browser.wait_for("window.results && window.results.done === true", timeout=15)
         results = browser.eval("JSON.parse(JSON.stringify(window.results))")
         time.sleep(2.0)  # the form's post, the frame's load
-        tree = browser.call("Page.getFrameTree")["frameTree"]
+        framed = framed_documents(tmp_path / "profile", f.port)
         s1 = f.state()
     finally:
         if browser:
@@ -80,18 +108,16 @@ def test_another_origins_page_cannot_act_read_or_frame(chromium, tmp_path):
         if srv:
             srv.shutdown()
         rc, _out, _err = f.stop()
-    # The no-cors requests are sent (a browser allows them) and do nothing.
-    assert results["smuggle"] == "sent" and results["freeze"] == "sent", results
+    # The no-cors requests are sent (a browser allows them) and do nothing; their opaque replies
+    # are withheld from the page too (Cross-Origin-Resource-Policy: the fetch rejects).
+    assert results["smuggle"] in ("sent", "blocked") and results["freeze"] in ("sent", "blocked"), results
     # A header needs a preflight the panel never answers; the page cannot be read from another origin.
     assert results["guess"] == "blocked" and results["read"] == "blocked", results
     assert s1["weather"]["wind_speed_kt"] == s0["weather"]["wind_speed_kt"], s1["weather"]
     assert s1["frozen"] is False
     assert s1["t_s"] > s0["t_s"], "a reset would have restarted the run"
     assert s1["ap"]["pitch_engaged"] and s1["ap"]["roll_engaged"], s1["ap"]
-    # The framed panel is refused (X-Frame-Options / frame-ancestors): Chromium shows its error page.
-    frames = {c["frame"].get("name", ""): c["frame"] for c in tree.get("childFrames", [])}
-    framed = [c["frame"] for c in tree.get("childFrames", []) if c["frame"].get("id") and c["frame"].get("name", "") != "sink"]
-    assert framed, tree
-    for fr in framed:
-        assert fr["url"].startswith("chrome-error://") or fr.get("unreachableUrl"), fr
-    assert "sink" in frames
+    # The framed panel is refused (X-Frame-Options / frame-ancestors): its frame holds Chromium's
+    # error page, not the panel's.
+    assert framed, "no frame of the panel's address"
+    assert all(d == {"panel": False, "buttons": 0} for d in framed), framed
