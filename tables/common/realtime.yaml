@@ -323,11 +323,11 @@ entries:
     source: {document: "b720 fly", text: "--panel"}
     provenance: estimated
     basis: >-
-      Every state stream (panel_streams_max, 16) and as many command connections (a browser opens
-      six a host per tab) from one machine: 32, two thirds of panel_threads, so that no one
-      address holds the whole pool.
+      Every state stream (panel_streams_max, 16) and a tab's command connections (a browser opens
+      six a host) with two to spare: 24, half of panel_threads, so that no one address holds the
+      whole pool.
     reference: docs/panel-protocol.md
-    value: 32
+    value: 24
     unit: "1"
 
   - id: live_packets_per_step
@@ -351,9 +351,12 @@ entries:
       live_packets_per_step of them taken); the rest wait in the kernel, whose buffer bounds them.
     source: {document: "b720 fly", text: "--ctrls-in, --controls-in"}
     provenance: estimated
-    basis: "A receive is about a microsecond: 256 bound a step's reading to well under a millisecond."
+    basis: >-
+      A receive is about a microsecond; the kernel's receive buffer holds about a hundred 2 KB
+      packets, so 64 a step drain a flood's backlog within two steps while bounding a step's
+      reading to well under a millisecond (256 a step on two inputs made the compute p99 0.38 ms).
     reference: docs/flightgear.md
-    value: 256
+    value: 64
     unit: "1"
 
   - id: live_pending_commands
@@ -363,9 +366,9 @@ entries:
       wait; each kind keeps only its last). Past it, a command is refused, not dropped.
     source: {document: "b720 fly", text: "--panel"}
     provenance: estimated
-    basis: "Every kind of command once (3 channels, 9 selectors, 4 engines, go-around, trim) is under 32; 64 leaves room."
+    basis: "Every kind of command once (3 channels, 9 selectors, 4 engines, go-around) is under 20; 40 leaves room."
     reference: docs/panel-protocol.md
-    value: 64
+    value: 40
     unit: "1"
 
   - id: live_log_interval

@@ -80,6 +80,7 @@ ALLOWED = {
     ("environment/src/wind_field.cc", "6.0"): "Taylor series coefficients 1/6",
     ("environment/src/wind_field.cc", "8.0"): "Taylor series coefficients 1/8",
     ("environment/src/wind_field.cc", "30.0"): "Taylor series coefficients 1/30",
+    ("environment/src/wind_field.cc", "24.0"): "Taylor series coefficients 1/24",
     ("realtime/src/pacer.cc", "10000.0"): "the pacer histogram's last bin (100 ms at 0.01 ms per bin)",
     ("realtime/src/pacer.cc", "0.01"): "ms per histogram bin",
     ("realtime/src/pacer.cc", "100.0"): "the histogram's upper end, ms",
@@ -98,7 +99,7 @@ _PAGE = "panel/src/page/"
 _LAYOUT = "SVG layout in the viewBox (offsets, sizes, tick lengths and spacings, scale factors, font sizes)"
 # (file under runtime/, literal as written, sign included) -> why it is not a re-typed datum.
 PAGE_ALLOWED = {
-    **_each(_PAGE + "pfd.js", "3 4 5 6 7 8 10 12 13 15 16 20 25 30 35 40 45 60 80 100 200 500 700 1000 1500 2000 0.04",
+    **_each(_PAGE + "pfd.js", "3 4 5 6 7 8 10 12 13 15 16 20 24 25 30 35 40 45 60 80 100 200 500 700 1000 1500 2000 0.04",
             _LAYOUT + "; the tapes' and the vertical-speed scale's steps and labels (kt, ft, ft/min), the command "
             "bars' and the drift's display clamps (deg), toFixed digits"),
     **_each(_PAGE + "pfd.js", "-60 -45 -30 -20 -10 -2000 -1500 -1000 -500 -15 -12 -25",
@@ -107,7 +108,7 @@ PAGE_ALLOWED = {
     **_each(_PAGE + "map.js", "0.12 0.3 0.9 1.2 3 4 5 6 7 8 10 16 20 40 50 60 80 100 120 200 250 500 1000 1500 2000 5000 10000",
             _LAYOUT + "; the map's ranges and tick spacings (nmi), the profile's height steps (ft), the trail's "
             "sampling (s, points) and the ground-speed window (3 s), the 60 s track vector"),
-    **_each(_PAGE + "systems.js", "4 6 8 12 15 30 50 60 75 80 100 102 160",
+    **_each(_PAGE + "systems.js", "4 6 8 12 15 24 30 50 60 75 80 100 102 160",
             _LAYOUT + "; four engines"),
     (_PAGE + "systems.js", "0.001"): "the gear's display thresholds: up below 0.001, down above 0.999",
     **_each(_PAGE + "input.js", "4 8 120", "the keyboard's ramp and self-centring rates (in/s, deg/s), docs/panel-protocol.md"),
@@ -117,7 +118,7 @@ PAGE_ALLOWED = {
     **_each(_PAGE + "input.js", "3 5 12 13", "gamepad axis and button indices (standard mapping)"),
     **_each(_PAGE + "input.js", "16 30", "the tick (ms) and the least spacing of two packets (ms)"),
     (_PAGE + "input.js", "1000"): "ms per s",
-    **_each(_PAGE + "main.js", "200 250 300 1500 2000", "page timings (ms): map redraw, link check, click hook, link lost, retry"),
+    **_each(_PAGE + "main.js", "200 250 1500 2000", "page timings (ms): map redraw, link check, link lost, retry"),
     **_each(_PAGE + "commands.js", "2000 3000 5000", "how long a reply is shown (ms)"),
     (_PAGE + "panels.js", "7"): "the event log's time column width (characters)",
     (_PAGE + "util.js", "3"): "a heading's three digits",

@@ -152,7 +152,7 @@ TEST(RealtimeCheckPoints, PanelWriteTimeout) {
 
 TEST(RealtimeCheckPoints, PanelConnectionsPerClient) {
   using namespace b720::tables::common;
-  ExpectClose(kPanelConnectionsPerClient, 32.0);
+  ExpectClose(kPanelConnectionsPerClient, 24.0);
 }
 
 TEST(RealtimeCheckPoints, LivePacketsPerStep) {
@@ -162,12 +162,12 @@ TEST(RealtimeCheckPoints, LivePacketsPerStep) {
 
 TEST(RealtimeCheckPoints, LivePacketsDrainedPerStep) {
   using namespace b720::tables::common;
-  ExpectClose(kLivePacketsDrainedPerStep, 256.0);
+  ExpectClose(kLivePacketsDrainedPerStep, 64.0);
 }
 
 TEST(RealtimeCheckPoints, LivePendingCommands) {
   using namespace b720::tables::common;
-  ExpectClose(kLivePendingCommands, 64.0);
+  ExpectClose(kLivePendingCommands, 40.0);
 }
 
 TEST(RealtimeCheckPoints, LiveLogInterval) {

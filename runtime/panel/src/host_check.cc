@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "host_check.h"
+#include "b720/panel/host_check.h"
 
 #include <arpa/inet.h>
 

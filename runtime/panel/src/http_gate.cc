@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "http_gate.h"
+#include "b720/panel/http_gate.h"
 
 #include <netdb.h>
 #include <poll.h>
@@ -19,7 +19,9 @@ using Clock = std::chrono::steady_clock;
 thread_local bool t_close_after = false;
 thread_local bool* t_waiting = nullptr;  ///< the connection this thread serves: waiting for its request
 
-int Millis(double s) { return static_cast<int>(std::max(0.0, s) * 1000.0); }
+int Millis(double s) {
+  return static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(std::max(0.0, s))).count());
+}
 
 /// The numeric address of a socket's peer (getpeername) or its own (getsockname).
 void Address(int fd, bool peer, std::string* ip, int* port) {

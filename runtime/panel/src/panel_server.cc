@@ -9,8 +9,8 @@
 #include <random>
 #include <thread>
 
-#include "host_check.h"
-#include "http_gate.h"
+#include "b720/panel/host_check.h"
+#include "b720/panel/http_gate.h"
 
 #include "b720/panel/page_config.h"
 #include "b720/panel/panel_assets.h"

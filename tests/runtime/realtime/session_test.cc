@@ -152,15 +152,28 @@ TEST(SessionTest, AFloodGivesTheRunOnlyItsNewestPacketsAndANote) {
   s->BeginSegment(sc);
   auto tx = UdpSender::Open("127.0.0.1", o.controls_in_port, &err);
   ASSERT_TRUE(tx) << err;
-  for (int i = 0; i < 200; ++i) SendText(*tx, "{\"column_in\": " + std::to_string(i * 0.01) + (i == 150 ? ", \"gear\": \"down\"}" : "}"));
+  // 60 waiting (below the 64 read a step): the newest 8 are taken.
+  for (int i = 0; i < 60; ++i) SendText(*tx, "{\"column_in\": " + std::to_string(i * 0.01) + (i == 50 ? ", \"gear\": \"down\"}" : "}"));
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   sim::LiveChanges c;
   s->BeforeStep(0.0, &c);
   ASSERT_TRUE(c.column_in);
-  EXPECT_DOUBLE_EQ(*c.column_in, 199 * 0.01) << "the newest wins";
-  EXPECT_FALSE(c.gear) << "packet 150 is older than the newest 8: not taken";
+  EXPECT_DOUBLE_EQ(*c.column_in, 59 * 0.01) << "the newest wins";
+  EXPECT_FALSE(c.gear) << "packet 50 is older than the newest 8: not taken";
   ASSERT_EQ(c.notes.size(), 1u);
-  EXPECT_EQ(c.notes[0], "JSON controls: 192 packets not taken (more than 8 a step: the newest are)");
+  EXPECT_EQ(c.notes[0], "JSON controls: 52 packets not taken (more than 8 a step: the newest are)");
+  // More waiting than a step reads: 64 read, the rest left in the kernel's buffer for the next.
+  for (int i = 0; i < 100; ++i) SendText(*tx, R"({"column_in": 2})");
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  c.Clear();
+  s->BeforeStep(0.005, &c);
+  EXPECT_TRUE(c.column_in);
+  c.Clear();
+  s->BeforeStep(0.006, &c);
+  EXPECT_TRUE(c.column_in) << "36 were left for this step";
+  c.Clear();
+  s->BeforeStep(0.007, &c);
+  EXPECT_FALSE(c.column_in) << "all read";
   // The next note of it waits for the log interval: a flood is one line a second, not a line a step.
   for (int i = 0; i < 50; ++i) SendText(*tx, R"({"column_in": 1})");
   std::this_thread::sleep_for(std::chrono::milliseconds(30));
@@ -227,7 +240,7 @@ TEST(SessionTest, FrozenCommandsCoalesceAndAFullQueueRefuses) {
     last = s->FailEngine(1 + i % 4);
     taken += last.ok;
   }
-  EXPECT_EQ(taken, 64);
+  EXPECT_EQ(taken, 40);
   EXPECT_FALSE(last.ok);
   EXPECT_NE(last.why.find("too many commands waiting"), std::string::npos) << last.why;
 }

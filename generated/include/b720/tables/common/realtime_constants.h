@@ -120,7 +120,7 @@ inline constexpr double kPanelWriteTimeoutS = 2.0;
 
 /// Most connections one client address holds at once. Past it, the client's oldest connection still waiting for its request is closed for the new one; when none waits, the new one is refused (503). [1]
 /// Text --panel (estimated)
-inline constexpr double kPanelConnectionsPerClient = 32.0;
+inline constexpr double kPanelConnectionsPerClient = 24.0;
 
 /// Most packets one live input (--ctrls-in, --controls-in) gives the run in one step; the newest are kept, older ones waiting in the socket are read and counted as dropped. [1]
 /// Text --ctrls-in, --controls-in (estimated)
@@ -128,11 +128,11 @@ inline constexpr double kLivePacketsPerStep = 8.0;
 
 /// Most packets read from one live input's socket in one step (the newest live_packets_per_step of them taken); the rest wait in the kernel, whose buffer bounds them. [1]
 /// Text --ctrls-in, --controls-in (estimated)
-inline constexpr double kLivePacketsDrainedPerStep = 256.0;
+inline constexpr double kLivePacketsDrainedPerStep = 64.0;
 
 /// Most autopilot, engine and trim commands waiting for the run at once (while frozen they wait; each kind keeps only its last). Past it, a command is refused, not dropped. [1]
 /// Text --panel (estimated)
-inline constexpr double kLivePendingCommands = 64.0;
+inline constexpr double kLivePendingCommands = 40.0;
 
 /// A repeated live-input note (a refused packet, the trim wheel moving, packets dropped) is logged at most once in this long, with the count of those not logged. [s]
 /// Text the run's log (estimated)
