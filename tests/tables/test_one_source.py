@@ -99,7 +99,7 @@ _PAGE = "panel/src/page/"
 _LAYOUT = "SVG layout in the viewBox (offsets, sizes, tick lengths and spacings, scale factors, font sizes)"
 # (file under runtime/, literal as written, sign included) -> why it is not a re-typed datum.
 PAGE_ALLOWED = {
-    **_each(_PAGE + "pfd.js", "3 4 5 6 7 8 10 12 13 15 16 20 24 25 30 35 40 45 60 80 100 200 500 700 1000 1500 2000 0.04",
+    **_each(_PAGE + "pfd.js", "3 4 5 6 7 8 10 12 13 15 16 20 24 25 30 64 35 40 45 60 80 100 200 500 700 1000 1500 2000 0.04",
             _LAYOUT + "; the tapes' and the vertical-speed scale's steps and labels (kt, ft, ft/min), the command "
             "bars' and the drift's display clamps (deg), toFixed digits"),
     **_each(_PAGE + "pfd.js", "-60 -45 -30 -20 -10 -2000 -1500 -1000 -500 -15 -12 -25",
@@ -108,7 +108,7 @@ PAGE_ALLOWED = {
     **_each(_PAGE + "map.js", "0.12 0.3 0.9 1.2 3 4 5 6 7 8 10 16 20 40 50 60 80 100 120 200 250 500 1000 1500 2000 5000 10000",
             _LAYOUT + "; the map's ranges and tick spacings (nmi), the profile's height steps (ft), the trail's "
             "sampling (s, points) and the ground-speed window (3 s), the 60 s track vector"),
-    **_each(_PAGE + "systems.js", "4 6 8 12 15 24 30 50 60 75 80 100 102 160",
+    **_each(_PAGE + "systems.js", "4 6 8 12 15 24 30 50 64 60 75 80 100 102 160",
             _LAYOUT + "; four engines"),
     (_PAGE + "systems.js", "0.001"): "the gear's display thresholds: up below 0.001, down above 0.999",
     **_each(_PAGE + "input.js", "4 8 120", "the keyboard's ramp and self-centring rates (in/s, deg/s), docs/panel-protocol.md"),
@@ -127,6 +127,7 @@ PAGE_ALLOWED = {
 # (file under tools/, literal as written, sign included) -> why it is not a re-typed datum.
 _PLOT = "plot layout: axis headroom and margins, marker and label offsets, legend line widths"
 TOOLS_ALLOWED = {
+    **_each("live_flood.py", "0.1 1e5 60.0", "the flood's retry pause after a refused connection (s), its default rate (packets a second) and length (s)"),
     ("plot_run.py", "60.0"): "--last-s's default: seconds before touchdown in the zoom panels",
     ("plot_run_derived.py", "100.0"): "the least distance (ft) between the first and last rows for the track to fix the runway heading",
     **_each("plot_run_approach.py", "0.02 0.8 1.2 1.4", _PLOT),

@@ -120,15 +120,21 @@ dispersions:
 )");
   std::vector<long> runs(40);
   for (long i = 0; i < 40; ++i) runs[static_cast<std::size_t>(i)] = i;
-  ExecuteOptions opt;
-  opt.threads = 2;
-  int calls = 0;
-  opt.in_order = [&](const RunRecord&) { return ++calls < 3; };
-  const auto records = Execute(c, runs, opt);
-  EXPECT_EQ(calls, 3);
-  long flown = 0;
-  for (const auto& r : records) flown += r.run >= 0 ? 1 : 0;
-  EXPECT_LT(flown, 10);  // the runs in flight finish, no new one starts
+  // One thread: the runs are flown one after another, so exactly the three given were flown.
+  // Two: how far the other thread ran ahead depends on the scheduler (a loaded machine let it fly
+  // ten), so only "not all" is certain.
+  for (const int threads : {1, 2}) {
+    ExecuteOptions opt;
+    opt.threads = threads;
+    int calls = 0;
+    opt.in_order = [&](const RunRecord&) { return ++calls < 3; };
+    const auto records = Execute(c, runs, opt);
+    EXPECT_EQ(calls, 3) << threads;
+    long flown = 0;
+    for (const auto& r : records) flown += r.run >= 0 ? 1 : 0;
+    if (threads == 1) EXPECT_EQ(flown, 3);
+    else EXPECT_LT(flown, 40);
+  }
 }
 
 TEST(CampaignTest, RecordsRoundTripThroughBytes) {
