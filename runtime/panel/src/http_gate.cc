@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstring>
 
@@ -45,9 +46,16 @@ class GatedStream final : public httplib::Stream {
  public:
   GatedStream(int fd, const GateLimits& l) : fd_(fd), limits_(l) {}
 
-  /// Waits up to the idle time for a request's first byte; its deadline starts then.
-  bool WaitForRequest() {
-    if (off_ < size_ || Poll(POLLIN, Millis(limits_.idle_s))) {
+  /// Waits up to the idle time for a request's first byte (in slices, so that a stopping server
+  /// is not kept waiting by an idle browser connection); its deadline starts then.
+  bool WaitForRequest(const std::atomic<socket_t>& listening) {
+    const auto idle_end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits_.idle_s));
+    bool ready = off_ < size_;
+    while (!ready && listening != INVALID_SOCKET && Clock::now() < idle_end) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(idle_end - Clock::now()).count();
+      ready = Poll(POLLIN, static_cast<int>(std::clamp<long long>(left, 0, 100)));
+    }
+    if (ready) {
       deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits_.request_deadline_s));
       return true;
     }
@@ -164,7 +172,7 @@ bool GatedServer::process_and_close_socket(socket_t sock) {
   GatedStream strm(sock, limits_);
   bool ok = false;
   for (std::size_t count = keep_alive_max_count_; count > 0 && svr_sock_ != INVALID_SOCKET; --count) {
-    if (!strm.WaitForRequest()) break;
+    if (!strm.WaitForRequest(svr_sock_)) break;
     bool closed = false;
     t_close_after = false;
     // Waiting (closable for a newer connection) until the routing sees the parsed request
