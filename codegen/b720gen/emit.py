@@ -211,7 +211,7 @@ def _md(s):
 def _check_cases(ds, tf):
     cases = []
     for e in tf.entries:
-        if e.kind in ("axis", "buildup_inputs"):
+        if e.kind in ("axis", "buildup_inputs", "band"):
             continue
         pts = []
         for xs in interp.check_points(e, ds):

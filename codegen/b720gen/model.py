@@ -27,7 +27,7 @@ def cpp_float(x):
 
 def cpp_name(kind, id_, unit):
     """The C++ name of an entry in its area's namespace."""
-    if kind in ("constant", "linkage"):
+    if kind in ("constant", "linkage", "band"):
         return "k" + camel(id_) + camel(suffix_for(unit))
     if kind == "axis":
         return "Locate" + camel(id_)
@@ -72,7 +72,7 @@ class SourceItem:
 
 @dataclass(frozen=True)
 class Provenance:
-    kind: str  # report | erratum | estimated
+    kind: str  # report | erratum | estimated | evidence (a band's)
     source: Tuple[SourceItem, ...]  # in SOURCE_KEYS order
     basis: Optional[str] = None
     reference: Optional[str] = None
@@ -304,6 +304,37 @@ class Entry:
     inputs_area: Optional[str] = None
     terms: Tuple[Term, ...] = ()
     documentation_only: Optional[str] = None  # the reason, when no code reads the entry
+    # band
+    quantity: Optional[str] = None
+    lo: Optional[float] = None  # None: open below
+    hi: Optional[float] = None  # None: open above
+    condition: Tuple[Tuple[str, float], ...] = ()  # (name, value) in band_kind.CONDITION_FIELDS order
+    gear_down: Optional[bool] = None
+
+    @property
+    def band_cpp(self):
+        """The Band's initialiser: open ends are infinite, the condition designated in member order."""
+        inf = "std::numeric_limits<double>::infinity()"
+        cond = [f".{n} = {cpp_float(v)}" for n, v in self.condition]
+        if self.gear_down is not None:
+            cond.append(f".gear_down = {'true' if self.gear_down else 'false'}")
+        return (f"{{{cpp_string(self.id)}, {cpp_string(self.quantity)}, {cpp_string(self.unit)}, "
+                f"{'-' + inf if self.lo is None else cpp_float(self.lo)}, {inf if self.hi is None else cpp_float(self.hi)}, "
+                f"{cpp_string(self.band_source)}, {{{', '.join(cond)}}}}}")
+
+    @property
+    def band_source(self):
+        """A band's source with its document first: evidence comes from many documents."""
+        doc = next((i.text for i in self.prov.source if i.key == "document"), None)
+        return f"{doc}: {self.prov.source_text}" if doc else self.prov.source_text
+
+    @property
+    def band_text(self):
+        """The band as the data sheet shows it."""
+        lo = "" if self.lo is None else repr(self.lo)
+        hi = "" if self.hi is None else repr(self.hi)
+        cond = [f"{n} {v!r}" for n, v in self.condition] + ([] if self.gear_down is None else [f"gear {'down' if self.gear_down else 'up'}"])
+        return f"[{lo}, {hi}] [{self.unit}] at {', '.join(cond)}"
 
     @property
     def cpp(self):
@@ -370,8 +401,21 @@ class Entry:
         return tuple(reversed(out))
 
 
-# Entries that are one number: they live in <concern>_constants.h, apart from the tables.
-SCALAR_KINDS = ("constant", "linkage")
+def cpp_string(text):
+    """A C++ string literal of `text` (UTF-8 kept, quotes, backslashes and controls escaped)."""
+    out = []
+    for ch in text:
+        if ch in '"\\':
+            out.append("\\" + ch)
+        elif ord(ch) < 0x20 or ord(ch) == 0x7F:
+            out.append(f"\\x{ord(ch):02x}\"\"")
+        else:
+            out.append(ch)
+    return '"' + "".join(out) + '"'
+
+
+# Entries that are one number (or one band): they live in <concern>_constants.h, apart from the tables.
+SCALAR_KINDS = ("constant", "linkage", "band")
 
 
 def constants_header(area, concern):

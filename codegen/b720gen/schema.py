@@ -15,6 +15,7 @@ from typing import Any, Dict, List, Optional, Tuple
 
 import yaml
 
+from . import band_kind
 from . import buildup as bu
 from . import deps
 from . import formula_kind
@@ -23,9 +24,10 @@ from . import nodes as yn
 from .errors import Ctx, ErrorList, Mark
 from .model import DataSet, Entry, FormulaInput, Provenance, SourceItem, TableFile, emitted_names
 
-AREAS = ("aero", "aircraft", "atmosphere", "autopilot", "common", "controls", "engine", "environment", "ground")
-KINDS = ("constant", "axis", "table", "formula", "linkage", "buildup_inputs", "buildup")
-PROVENANCES = ("report", "erratum", "estimated")
+AREAS = ("aero", "aircraft", "atmosphere", "autopilot", "common", "controls", "engine", "environment", "ground", "validation")
+KINDS = ("constant", "axis", "table", "formula", "linkage", "buildup_inputs", "buildup", "band")
+# evidence: published data a band (band_kind.py) holds for `b720 validate`, never flown on.
+PROVENANCES = ("report", "erratum", "estimated", "evidence")
 SOURCE_KEYS = ("document", "table", "figure", "section", "page", "text", "equation")
 
 COMMON_KEYS = {"id", "kind", "doc", "source", "provenance", "basis", "reference", "erratum", "documentation_only", "documentation_only_reason"}
@@ -37,6 +39,7 @@ KIND_KEYS = {
     "linkage": {"unit", "numerator", "denominator", "stated"},
     "buildup_inputs": {"fields"},
     "buildup": {"output", "inputs", "terms"},
+    "band": {"quantity", "unit", "lo", "hi", "condition"},
 }
 REQUIRED = {
     "constant": ("value", "unit"),
@@ -46,17 +49,20 @@ REQUIRED = {
     "linkage": ("unit", "numerator", "stated"),
     "buildup_inputs": ("fields",),
     "buildup": ("output", "inputs", "terms"),
+    "band": ("quantity", "unit", "condition"),
 }
 # What support.h declares in b720::tables: an entry of that C++ name in an area's namespace would
 # hide it from every later generated function there.
-SUPPORT_NAMES = {"Index", "Lerp", "ClampFrac", "LinearFrac", "ClampTo", "ErrorFrac", "MakeIndex", "LocateUniform", "LocateUnrolled", "LocateBinary"}
+SUPPORT_NAMES = {"Band", "BandCondition", "kNotGiven", "Index", "Lerp", "ClampFrac", "LinearFrac", "ClampTo", "ErrorFrac", "MakeIndex", "LocateUniform", "LocateUnrolled", "LocateBinary"}
 
 # Each kind's loader (checks the entry on its own, fills its RawEntry; False when refused) and
 # finisher (runs once every file is loaded; the model.Entry, or None when refused).
 LOADERS = {"constant": kinds.load_constant, "axis": kinds.load_axis, "table": kinds.load_table, "formula": formula_kind.load_formula,
-           "linkage": kinds.load_linkage, "buildup_inputs": bu.load_inputs, "buildup": bu.load_buildup}
+           "linkage": kinds.load_linkage, "buildup_inputs": bu.load_inputs, "buildup": bu.load_buildup,
+           "band": band_kind.load_band}
 FINISHERS = {"constant": kinds.finish_constant, "axis": kinds.finish_axis, "table": kinds.finish_table, "formula": formula_kind.finish_formula,
-             "linkage": kinds.finish_linkage, "buildup_inputs": bu.finish_inputs, "buildup": bu.finish_buildup}
+             "linkage": kinds.finish_linkage, "buildup_inputs": bu.finish_inputs, "buildup": bu.finish_buildup,
+             "band": band_kind.finish_band}
 
 
 @dataclass
@@ -100,6 +106,12 @@ class RawEntry:
     den: Tuple[kinds.LinkFactor, ...] = ()
     # buildup_inputs
     fields: List[bu.FieldDecl] = field(default_factory=list)
+    # band
+    quantity: Optional[str] = None
+    lo: Optional[float] = None
+    hi: Optional[float] = None
+    condition: Tuple[Tuple[str, float], ...] = ()
+    gear_down: Optional[bool] = None
     # buildup
     inputs_id: Optional[str] = None
     inputs_node: Optional[yaml.Node] = None
@@ -243,12 +255,15 @@ def _provenance(ctx, m, enode):
             src = tuple(items)
     prov = None
     if "provenance" not in m:
-        ctx.err(enode, "entry has no 'provenance'", "one of: report, erratum, estimated")
+        ctx.err(enode, "entry has no 'provenance'", "one of: report, erratum, estimated (evidence for a band)")
     else:
         pn = m["provenance"].value
         prov = yn.scalar(ctx, pn, "provenance")
         if prov is not None and prov not in PROVENANCES:
-            ctx.err(pn, f"provenance '{prov}' is not one of report, erratum, estimated")
+            ctx.err(pn, f"provenance '{prov}' is not one of report, erratum, estimated (evidence for a band)")
+            prov = None
+        elif prov == "evidence" and m.get("kind") is not None and m["kind"].value.value != "band":
+            ctx.err(pn, "provenance 'evidence' belongs to a band", "model data is report, erratum or estimated")
             prov = None
     basis = reference = None
     readings, chosen, why = (), None, None

@@ -20,6 +20,7 @@ UNIT_SUFFIX = {
     "fps2": "fps2",
     "kt": "kt",
     "degps": "degps",
+    "radps": "radps",
     "degps2": "degps2",
     "ft2": "ft2",
     "slugft2": "slugft2",

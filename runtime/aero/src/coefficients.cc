@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 
 #include "b720/tables/aero/drag.h"
 #include "b720/tables/aero/lift.h"
@@ -108,5 +109,11 @@ CgShiftTerms ComputeCgShiftTerms(const AeroCondition& c, double c_y) noexcept {
   // (rigid-body transfer of one force, not a report term: the report flies one cg).
   return CgShiftTerms{t::DcmCgTransfer(c), -c_y * c.a_over_c * tables::aircraft::kMeanChordFt / tables::aircraft::kWingSpanFt};
 }
+
+AlphaRange LiftDataAlphaRangeDeg() noexcept {
+  return AlphaRange{std::begin(t::detail_lift::kClBasicAxis0)[0], std::end(t::detail_lift::kClBasicAxis0)[-1]};
+}
+
+double GroundEffectDragAtFullFactor(double c_l, double flap_deg) noexcept { return t::DcdGroundEffectBar(c_l, flap_deg); }
 
 }  // namespace b720::aero

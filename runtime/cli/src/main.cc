@@ -15,6 +15,7 @@
 #include "b720/cli/fly_command.h"
 #include "b720/cli/replay_command.h"
 #include "b720/cli/terminal_text.h"
+#include "b720/cli/validate_command.h"
 
 int main(int argc, char** argv) {
   // The user's locale for everything but numbers and messages: CLI11 parses option values with
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   const auto campaign = b720::cli::AddCampaignCommand(app);
   const auto fly = b720::cli::AddFlyCommand(app);
   const auto replay = b720::cli::AddReplayCommand(app);
+  const auto validate = b720::cli::AddValidateCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
   if (campaign.app->parsed()) return b720::cli::RunCampaign(*campaign.args);
   if (fly.app->parsed()) return b720::cli::RunFly(*fly.args);
   if (replay.app->parsed()) return b720::cli::RunReplay(*replay.args);
+  if (validate.app->parsed()) return b720::cli::RunValidate(*validate.args);
   if (data->parsed()) {
     b720::cli::PrintDataSummary(std::cout);
     return b720::cli::kExitSuccess;

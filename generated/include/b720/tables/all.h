@@ -42,3 +42,4 @@
 #include "b720/tables/ground/gear.h"
 #include "b720/tables/ground/landing.h"
 #include "b720/tables/ground/rollout.h"
+#include "b720/tables/validation/evidence.h"

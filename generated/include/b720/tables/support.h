@@ -17,6 +17,28 @@
 
 namespace b720::tables {
 
+/// A band's condition member that the band does not give (tables/validation/, band_kind.py).
+inline constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
+
+/// The flight condition a published band holds at; kNotGiven where the band does not say.
+struct BandCondition {
+  double altitude_ft = kNotGiven, keas_kt = kNotGiven, mach = kNotGiven, flaps_deg = kNotGiven, gamma_deg = kNotGiven;
+  double weight_lbf = kNotGiven, h_gear_ft = kNotGiven, c_l = kNotGiven, k_ge = kNotGiven, sink_rate_fps = kNotGiven;
+  double stall_speed_ratio = kNotGiven;
+  bool gear_down = false;
+};
+
+/// A published range of one quantity (a `band` entry): `b720 validate` compares the model with it.
+/// An open end is infinite.
+struct Band {
+  const char* id;
+  const char* quantity;
+  const char* unit;
+  double lo, hi;
+  const char* source;
+  BandCondition condition;
+};
+
 /// Segment index and fraction along one axis (the result of a prelookup).
 struct Index {
   int i;     ///< segment, 0 <= i <= N-2

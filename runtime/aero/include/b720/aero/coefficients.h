@@ -61,4 +61,15 @@ struct CgShiftTerms {
 };
 [[nodiscard]] CgShiftTerms ComputeCgShiftTerms(const AeroCondition& c, double c_y) noexcept;
 
+/// The alpha the lift data span (cl_basic's axis, Table 10): beyond its end C_L is extrapolated.
+/// Here so that a reader of the data's reach (b720 validate) does not include lift.h.
+struct AlphaRange {
+  double min_deg, max_deg;
+};
+[[nodiscard]] AlphaRange LiftDataAlphaRangeDeg() noexcept;
+
+/// The drag increment in ground effect at K = 1, dC_DGE-bar (drag.yaml dcd_ground_effect_bar);
+/// the drag build-up multiplies it by K.
+[[nodiscard]] double GroundEffectDragAtFullFactor(double c_l, double flap_deg) noexcept;
+
 }  // namespace b720::aero

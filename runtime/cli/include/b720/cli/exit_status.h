@@ -9,6 +9,8 @@ namespace b720::cli {
 inline constexpr int kExitSuccess = 0;
 /// trim, linearize, margins: no steady flight at the condition (converged: false).
 inline constexpr int kExitNoTrim = 1;
+/// validate --check: a row of the validation table lies outside its published band.
+inline constexpr int kExitValidationFailed = 1;
 /// A usage or input error: unknown option, bad or missing value, unknown id, bad scenario; a
 /// campaign whose every run the scenario refused (no run flown), or whose output failed.
 inline constexpr int kExitUsage = 2;

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: MIT
+// Each band's value from the model as it is: the trim, the linearisation, the generated tables
+// and a scripted gear drop, at the band's condition (tables/validation/evidence.yaml).
+#include "b720/validation/validation.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "b720/aero/coefficients.h"
+#include "b720/aircraft/mass_properties.h"
+#include "b720/analysis/linearize.h"
+#include "b720/analysis/trim.h"
+#include "b720/atmosphere/air_data.h"
+#include "b720/core/format.h"
+#include "b720/core/units.h"
+#include "b720/engine/engines.h"
+#include "b720/model/aircraft_model.h"
+#include "b720/run/envelope.h"
+#include "b720/tables/aero/ground_effect.h"
+#include "b720/tables/aero/lift_constants.h"
+#include "b720/tables/aircraft/aircraft_constants.h"
+#include "b720/tables/aircraft/envelope_constants.h"
+#include "b720/tables/aircraft/mass_constants.h"
+#include "b720/tables/validation/evidence_constants.h"
+#include "b720/validation/drop_test.h"
+
+namespace b720::validation {
+namespace {
+
+using tables::Band;
+using tables::BandCondition;
+namespace tv = tables::validation;
+namespace ta = tables::aircraft;
+
+// What a row's computation gives: a value, or none and why, and how it was found.
+struct Value {
+  double v = NAN;
+  std::string why;  ///< when v is NaN
+  std::string note;
+};
+
+std::string Num(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, v);
+  return buf;
+}
+
+// A condition member as given, or the model's default when the band leaves it open.
+double Or(double given, double fallback) { return std::isnan(given) ? fallback : given; }
+
+eom::ModelOptions Loading(const BandCondition& c) {
+  eom::ModelOptions opt;
+  opt.mass = aircraft::MakeMassProperties(Or(c.weight_lbf, ta::kGrossWeightLbf), ta::kCgPosition);
+  return opt;
+}
+
+sim::TrimRequest Request(const BandCondition& c) {
+  sim::TrimRequest r;
+  r.altitude_ft = c.altitude_ft;
+  if (!std::isnan(c.keas_kt)) r.keas = c.keas_kt;
+  else r.mach = c.mach;
+  r.flaps_deg = c.flaps_deg;
+  r.gear_down = c.gear_down;
+  r.gamma_deg = Or(c.gamma_deg, 0.0);
+  return r;
+}
+
+std::string TrimNote(const sim::TrimResult& t) {
+  return "trim: alpha " + Num("%.2f", units::RadToDeg(t.x[eom::kAlphaRad])) + " deg, CL " + Num("%.3f", t.y.c_l) + ", CD " +
+         Num("%.4f", t.y.c_d) + ", thrust " + Num("%.0f", t.x[eom::kThrust1Lbf] + t.x[eom::kThrust2Lbf] + t.x[eom::kThrust3Lbf] +
+                                                           t.x[eom::kThrust4Lbf]) + " lbf";
+}
+
+// The trimmed point's lift over drag (stability axes: CL / CD) or its total thrust.
+Value Trimmed(const BandCondition& c, bool thrust) {
+  const auto t = sim::Trim(Request(c), Loading(c));
+  if (!t.converged) return Value{NAN, "no trim: " + t.message, ""};
+  const double total_lbf = t.x[eom::kThrust1Lbf] + t.x[eom::kThrust2Lbf] + t.x[eom::kThrust3Lbf] + t.x[eom::kThrust4Lbf];
+  return Value{thrust ? total_lbf : t.y.c_l / t.y.c_d, "", TrimNote(t)};
+}
+Value LiftToDrag(const BandCondition& c) { return Trimmed(c, false); }
+Value Thrust(const BandCondition& c) { return Trimmed(c, true); }
+
+// Level clean flight at the altitude over the envelope's Mach range; only trims inside the
+// model's data count (beyond them the lift data are extrapolated).
+Value LiftToDragMax(const BandCondition& c) {
+  constexpr int kPoints = 61;
+  Value best;
+  double best_mach = NAN, best_cl = NAN;
+  for (int i = 0; i < kPoints; ++i) {
+    BandCondition at = c;
+    at.mach = ta::kEnvelopeMachMin + (ta::kEnvelopeMachMax - ta::kEnvelopeMachMin) * i / (kPoints - 1);
+    const auto t = sim::Trim(Request(at), Loading(at));
+    if (!t.converged || !sim::EnvelopeViolations(t.x, t.y).empty()) continue;
+    const double ld = t.y.c_l / t.y.c_d;
+    if (std::isnan(best.v) || ld > best.v) {
+      best.v = ld;
+      best_mach = at.mach;
+      best_cl = t.y.c_l;
+    }
+  }
+  if (std::isnan(best.v)) return Value{NAN, "no trim inside the data", ""};
+  best.note = "at Mach " + Num("%.3f", best_mach) + " (CL " + Num("%.3f", best_cl) + "), of " + std::to_string(kPoints) +
+              " trims over the envelope's Mach range";
+  return best;
+}
+
+// A named mode of the linearised trim: its natural frequency or its damping ratio.
+Value ModeOf(const BandCondition& c, const char* name, bool zeta) {
+  const auto t = sim::Trim(Request(c), Loading(c));
+  if (!t.converged) return Value{NAN, "no trim: " + t.message, ""};
+  const auto lin = sim::Linearize(t.x, t.u, eom::Environment{}, Loading(c));
+  for (const auto& m : lin.modes) {
+    if (m.name != name) continue;
+    return Value{zeta ? m.zeta : m.wn_radps, "",
+                 std::string(name) + ": wn " + Num("%.3f", m.wn_radps) + " rad/s, zeta " + Num("%.3f", m.zeta) + " (b720 linearize)"};
+  }
+  return Value{NAN, std::string("no ") + name + " pair (real roots)", ""};
+}
+Value ShortPeriodWn(const BandCondition& c) { return ModeOf(c, "short period", false); }
+Value ShortPeriodZeta(const BandCondition& c) { return ModeOf(c, "short period", true); }
+Value DutchRollWn(const BandCondition& c) { return ModeOf(c, "Dutch roll", false); }
+Value DutchRollZeta(const BandCondition& c) { return ModeOf(c, "Dutch roll", true); }
+
+Value GroundFactor(const BandCondition& c) {
+  return Value{tables::aero::GroundEffectFactor(c.h_gear_ft), "", "tables/aero/ground_effect.yaml ground_effect_factor"};
+}
+
+Value GroundDrag(const BandCondition& c) {
+  return Value{c.k_ge * aero::GroundEffectDragAtFullFactor(c.c_l, c.flaps_deg), "", "K dcd_ground_effect_bar (tables/aero/drag.yaml)"};
+}
+
+// C_L of the model at alpha in level flight, the tail at its reference (stabilizer at the
+// report's reference, elevator 0), engines idle: the lift data as the model evaluates them.
+double LiftAt(const BandCondition& c, double v_fps, double alpha_deg, const eom::ModelOptions& opt) {
+  eom::StateVector x{};
+  x.fill(0.0);
+  x[eom::kTrueAirspeedFps] = v_fps;
+  x[eom::kAlphaRad] = units::DegToRad(alpha_deg);
+  x[eom::kThetaRad] = x[eom::kAlphaRad];
+  x[eom::kAltitudeFt] = c.altitude_ft;
+  x[eom::kFlapDeg] = c.flaps_deg;
+  x[eom::kGear] = c.gear_down ? 1.0 : 0.0;
+  x[eom::kLeFlap] = eom::ScheduledLeFlap(c.flaps_deg);
+  x[eom::kStabilizerDeg] = tables::aero::kStabilizerReferenceDeg;
+  eom::Controls u{};
+  u.flap_cmd_deg = c.flaps_deg;
+  u.gear_cmd = x[eom::kGear];
+  u.stabilizer_cmd_deg = x[eom::kStabilizerDeg];
+  u.throttle.fill(0.0);
+  eom::StateVector d;
+  eom::Outputs y;
+  eom::Derivatives(x, u, eom::Environment{}, opt, &d, &y);
+  return y.c_l;
+}
+
+// The 1-g stall speed (equivalent airspeed) from the largest C_L over the lift data's alpha, at
+// the speed that C_L gives (a few passes: C_L depends a little on Mach). A maximum at the data's
+// last alpha is no maximum: the data end with the lift still rising, and there is no stall.
+Value StallSpeed(const BandCondition& c, double ratio) {
+  constexpr int kSteps = 160;
+  const auto range = aero::LiftDataAlphaRangeDeg();
+  const auto opt = Loading(c);
+  const double rho = atmosphere::ComputeAirData(c.altitude_ft, 0.0, 1.0).density_slugpft3;
+  const double rho0 = atmosphere::ComputeAirData(0.0, 0.0, 1.0).density_slugpft3;
+  const double weight_lbf = opt.mass.weight_lbf;
+  double cl_max = 1.0, v_fps = std::sqrt(2.0 * weight_lbf / (rho * ta::kWingAreaFt2 * cl_max));
+  bool at_end = false;
+  double alpha_max_deg = NAN;
+  for (int pass = 0; pass < 3; ++pass) {
+    cl_max = -INFINITY;
+    int i_max = 0;
+    for (int i = 0; i <= kSteps; ++i) {
+      const double a = range.min_deg + (range.max_deg - range.min_deg) * i / kSteps;
+      const double cl = LiftAt(c, v_fps, a, opt);
+      if (cl > cl_max) {
+        cl_max = cl;
+        i_max = i;
+        alpha_max_deg = a;
+      }
+    }
+    at_end = i_max == kSteps;
+    v_fps = std::sqrt(2.0 * weight_lbf / (rho * ta::kWingAreaFt2 * cl_max));
+  }
+  if (at_end) {
+    return Value{NAN, "no stall in the data",
+                 "CL still rising at the lift data's last alpha, " + Num("%g", range.max_deg) + " deg (CL " + Num("%.3f", cl_max) + ")"};
+  }
+  const double vs_kt = units::FpsToKt(v_fps * std::sqrt(rho / rho0));
+  return Value{vs_kt * ratio, "", "CLmax " + Num("%.3f", cl_max) + " at alpha " + Num("%.2f", alpha_max_deg) + " deg"};
+}
+Value Stall(const BandCondition& c) { return StallSpeed(c, 1.0); }
+Value Vref(const BandCondition& c) { return StallSpeed(c, c.stall_speed_ratio); }
+
+Value Drop(const BandCondition& c) {
+  const DropResult r = DropTest(c);
+  if (!r.ok) return Value{NAN, r.why, ""};
+  return Value{r.peak_n_z, "", "contact at " + Num("%.2f", r.contact_sink_fps) + " ft/s sink, pitch " + Num("%.2f", r.pitch_deg) +
+                                   " deg; peak over the landing-load window (tables/ground/rollout.yaml)"};
+}
+
+Value DefaultWeight(const BandCondition&) { return Value{ta::kGrossWeightLbf, "", "tables/aircraft/mass.yaml gross_weight"}; }
+Value LightestWeight(const BandCondition&) { return Value{ta::kWeightMinLbf, "", "tables/aircraft/mass.yaml weight_min"}; }
+
+Value StaticThrust(const BandCondition& c) {
+  return Value{engine::CommandedThrust(1.0, c.mach, c.altitude_ft), "", "engine tables at throttle 1 (take-off)"};
+}
+
+struct Row {
+  const Band* band;
+  Value (*compute)(const BandCondition&);
+};
+
+// evidence.yaml's order; every band has its row (tests/validation checks the table has them all).
+constexpr Row kRows[] = {
+    {&tv::kApproachLiftToDrag, LiftToDrag},
+    {&tv::kApproachThrustLbf, Thrust},
+    {&tv::kCruiseLiftToDrag, LiftToDrag},
+    {&tv::kCleanLiftToDragMax, LiftToDragMax},
+    {&tv::kShortPeriodFrequencyRadps, ShortPeriodWn},
+    {&tv::kShortPeriodDamping, ShortPeriodZeta},
+    {&tv::kDutchRollFrequencyRadps, DutchRollWn},
+    {&tv::kDutchRollDamping, DutchRollZeta},
+    {&tv::kGroundEffectFactor10ft, GroundFactor},
+    {&tv::kGroundEffectFactor20ft, GroundFactor},
+    {&tv::kGroundEffectFactor30ft, GroundFactor},
+    {&tv::kGroundEffectDrag, GroundDrag},
+    {&tv::kStallSpeedFlaps50Kt, Stall},
+    {&tv::kReferenceSpeedFlaps50Kt, Vref},
+    {&tv::kGearPeakLoad6fps, Drop},
+    {&tv::kGearPeakLoad10fps, Drop},
+    {&tv::kDefaultWeightLbf, DefaultWeight},
+    {&tv::kLightestWeightLbf, LightestWeight},
+    {&tv::kStaticThrustLbf, StaticThrust},
+};
+
+void Add(std::string* s, const std::string& part) {
+  if (!s->empty()) *s += ", ";
+  *s += part;
+}
+
+std::string G(double v) { return core::FormatNumber(v); }
+
+// The condition as text, in the units its names carry; the model's default loading when the band
+// names no weight but the row flies.
+std::string ConditionText(const BandCondition& c) {
+  std::string s;
+  if (!std::isnan(c.altitude_ft)) Add(&s, G(c.altitude_ft) + " ft");
+  if (!std::isnan(c.keas_kt)) Add(&s, G(c.keas_kt) + " KEAS");
+  if (!std::isnan(c.mach)) Add(&s, "M " + G(c.mach));
+  if (!std::isnan(c.flaps_deg)) Add(&s, "flaps " + G(c.flaps_deg) + ", gear " + (c.gear_down ? "down" : "up"));
+  if (!std::isnan(c.gamma_deg)) Add(&s, "gamma " + G(c.gamma_deg) + " deg");
+  if (!std::isnan(c.weight_lbf)) Add(&s, G(c.weight_lbf) + " lb");
+  if (!std::isnan(c.sink_rate_fps)) Add(&s, "sink " + G(c.sink_rate_fps) + " ft/s from " + G(c.h_gear_ft) + " ft gear height");
+  else if (!std::isnan(c.h_gear_ft)) Add(&s, "gear height " + G(c.h_gear_ft) + " ft");
+  if (!std::isnan(c.k_ge)) Add(&s, "K " + G(c.k_ge));
+  if (!std::isnan(c.c_l)) Add(&s, "CL " + G(c.c_l));
+  if (!std::isnan(c.stall_speed_ratio)) Add(&s, G(c.stall_speed_ratio) + " Vs");
+  return s.empty() ? "the model's data" : s;
+}
+
+// The value as printed: digits to suit the unit (the band's ends are printed as written).
+std::string Shown(const Band& b, double v) {
+  const std::string u = b.unit;
+  if (u == "lbf") return Num("%.0f", v);
+  if (u == "kt") return Num("%.1f", v);
+  return Num("%.4g", v);
+}
+
+}  // namespace
+
+std::vector<Check> RunChecks() {
+  std::vector<Check> out;
+  for (const Row& r : kRows) {
+    const Value v = r.compute(r.band->condition);
+    const bool finite = std::isfinite(v.v);
+    const bool pass = finite && v.v >= r.band->lo && v.v <= r.band->hi;
+    out.push_back(Check{r.band, ConditionText(r.band->condition), v.v, finite ? Shown(*r.band, v.v) : v.why, v.note, pass});
+  }
+  return out;
+}
+
+}  // namespace b720::validation
