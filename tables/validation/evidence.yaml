@@ -229,7 +229,7 @@ entries:
     unit: "1"
     lo: 1.3
     hi: 1.8
-    condition: {keas_kt: 140.0, flaps_deg: 50.0, gear: down, weight_lbf: 175000.0, sink_rate_fps: 6.0, h_gear_ft: 1.0}
+    condition: {keas_kt: 140.0, flaps_deg: 50.0, gear: down, weight_lbf: 175000.0, sink_rate_fps: 6.0, h_gear_ft: 0.1}
 
   - id: gear_peak_load_10fps
     kind: band
@@ -242,7 +242,7 @@ entries:
     provenance: evidence
     unit: "1"
     hi: 2.5
-    condition: {keas_kt: 140.0, flaps_deg: 50.0, gear: down, weight_lbf: 175000.0, sink_rate_fps: 10.0, h_gear_ft: 1.0}
+    condition: {keas_kt: 140.0, flaps_deg: 50.0, gear: down, weight_lbf: 175000.0, sink_rate_fps: 10.0, h_gear_ft: 0.1}
 
   - id: default_weight
     kind: band

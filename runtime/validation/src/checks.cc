@@ -88,6 +88,7 @@ Value LiftToDragMax(const BandCondition& c) {
   constexpr int kPoints = 61;
   Value best;
   double best_mach = NAN, best_cl = NAN;
+  int best_i = -1;
   for (int i = 0; i < kPoints; ++i) {
     BandCondition at = c;
     at.mach = ta::kEnvelopeMachMin + (ta::kEnvelopeMachMax - ta::kEnvelopeMachMin) * i / (kPoints - 1);
@@ -98,11 +99,13 @@ Value LiftToDragMax(const BandCondition& c) {
       best.v = ld;
       best_mach = at.mach;
       best_cl = t.y.c_l;
+      best_i = i;
     }
   }
   if (std::isnan(best.v)) return Value{NAN, "no trim inside the data", ""};
   best.note = "at Mach " + Num("%.3f", best_mach) + " (CL " + Num("%.3f", best_cl) + "), of " + std::to_string(kPoints) +
-              " trims over the envelope's Mach range";
+              " trims over the envelope's Mach range" +
+              (best_i == kPoints - 1 ? std::string(" (its highest Mach: L/D still rising there, the maximum may lie beyond)") : "");
   return best;
 }
 
@@ -167,13 +170,14 @@ Value StallSpeed(const BandCondition& c, double ratio) {
   const double weight_lbf = opt.mass.weight_lbf;
   double cl_max = 1.0, v_fps = std::sqrt(2.0 * weight_lbf / (rho * ta::kWingAreaFt2 * cl_max));
   bool at_end = false;
-  double alpha_max_deg = NAN;
+  double alpha_max_deg = NAN, cl_end = NAN;
   for (int pass = 0; pass < 3; ++pass) {
     cl_max = -INFINITY;
     int i_max = 0;
     for (int i = 0; i <= kSteps; ++i) {
       const double a = range.min_deg + (range.max_deg - range.min_deg) * i / kSteps;
       const double cl = LiftAt(c, v_fps, a, opt);
+      if (i == kSteps) cl_end = cl;
       if (cl > cl_max) {
         cl_max = cl;
         i_max = i;
@@ -188,7 +192,10 @@ Value StallSpeed(const BandCondition& c, double ratio) {
                  "CL still rising at the lift data's last alpha, " + Num("%g", range.max_deg) + " deg (CL " + Num("%.3f", cl_max) + ")"};
   }
   const double vs_kt = units::FpsToKt(v_fps * std::sqrt(rho / rho0));
-  return Value{vs_kt * ratio, "", "CLmax " + Num("%.3f", cl_max) + " at alpha " + Num("%.2f", alpha_max_deg) + " deg"};
+  // Say where the data end: a maximum on a plateau that runs to the data's end is not a break.
+  return Value{vs_kt * ratio, "", "CLmax " + Num("%.3f", cl_max) + " at alpha " + Num("%.2f", alpha_max_deg) + " deg (tail at its reference, " +
+                                      "elevator 0); CL " + Num("%.3f", cl_end) + " at the data's last alpha, " + Num("%g", range.max_deg) +
+                                      " deg: no break, the data end there"};
 }
 Value Stall(const BandCondition& c) { return StallSpeed(c, 1.0); }
 Value Vref(const BandCondition& c) { return StallSpeed(c, c.stall_speed_ratio); }
@@ -196,8 +203,10 @@ Value Vref(const BandCondition& c) { return StallSpeed(c, c.stall_speed_ratio); 
 Value Drop(const BandCondition& c) {
   const DropResult r = DropTest(c);
   if (!r.ok) return Value{NAN, r.why, ""};
-  return Value{r.peak_n_z, "", "contact at " + Num("%.2f", r.contact_sink_fps) + " ft/s sink, pitch " + Num("%.2f", r.pitch_deg) +
-                                   " deg; peak over the landing-load window (tables/ground/rollout.yaml)"};
+  return Value{r.peak_n_z, "", "1 + peak gear load / weight over the landing-load window (tables/ground/rollout.yaml); contact at " +
+                                   Num("%.2f", r.contact_sink_fps) + " ft/s sink, pitch " + Num("%.2f", r.pitch_deg) +
+                                   " deg; the run's touchdown.peak_vertical_load_factor " + Num("%.3f", r.run_peak_n_z) +
+                                   " (with the ground effect's lift, which appears at contact: the drop is trimmed out of it)"};
 }
 
 Value DefaultWeight(const BandCondition&) { return Value{ta::kGrossWeightLbf, "", "tables/aircraft/mass.yaml gross_weight"}; }
@@ -249,7 +258,9 @@ std::string ConditionText(const BandCondition& c) {
   if (!std::isnan(c.altitude_ft)) Add(&s, G(c.altitude_ft) + " ft");
   if (!std::isnan(c.keas_kt)) Add(&s, G(c.keas_kt) + " KEAS");
   if (!std::isnan(c.mach)) Add(&s, "M " + G(c.mach));
-  if (!std::isnan(c.flaps_deg)) Add(&s, "flaps " + G(c.flaps_deg) + ", gear " + (c.gear_down ? "down" : "up"));
+  // The gear only where the row flies (a trim or a drop); the tables' rows do not depend on it.
+  const bool flown = !std::isnan(c.altitude_ft) || !std::isnan(c.keas_kt);
+  if (!std::isnan(c.flaps_deg)) Add(&s, "flaps " + G(c.flaps_deg) + (flown ? std::string(", gear ") + (c.gear_down ? "down" : "up") : ""));
   if (!std::isnan(c.gamma_deg)) Add(&s, "gamma " + G(c.gamma_deg) + " deg");
   if (!std::isnan(c.weight_lbf)) Add(&s, G(c.weight_lbf) + " lb");
   if (!std::isnan(c.sink_rate_fps)) Add(&s, "sink " + G(c.sink_rate_fps) + " ft/s from " + G(c.h_gear_ft) + " ft gear height");
@@ -257,7 +268,7 @@ std::string ConditionText(const BandCondition& c) {
   if (!std::isnan(c.k_ge)) Add(&s, "K " + G(c.k_ge));
   if (!std::isnan(c.c_l)) Add(&s, "CL " + G(c.c_l));
   if (!std::isnan(c.stall_speed_ratio)) Add(&s, G(c.stall_speed_ratio) + " Vs");
-  return s.empty() ? "the model's data" : s;
+  return s.empty() ? "(the tables)" : s;
 }
 
 // The value as printed: digits to suit the unit (the band's ends are printed as written).

@@ -72,11 +72,11 @@ inline constexpr Band kReferenceSpeedFlaps50Kt{"reference_speed_flaps_50", "Vref
 
 /// Largest normal load factor in the landing-load window after main-gear contact of the airplane dropped at the sink rate from the trimmed approach at its landing attitude (no flare), the run's touchdown.peak_vertical_load_factor. [1]
 /// Section Why, table row 'landing gear'; Text an oleo gives about 1.5 g at 6 ft/s; band 1.3-1.8 g of issue 22 item 4 (evidence)
-inline constexpr Band kGearPeakLoad6fps{"gear_peak_load_6fps", "peak n_z of a gear drop", "1", 1.3, 1.8, "issue 22: Section Why, table row 'landing gear'; Text an oleo gives about 1.5 g at 6 ft/s; band 1.3-1.8 g of issue 22 item 4", {.keas_kt = 140.0, .flaps_deg = 50.0, .weight_lbf = 175000.0, .h_gear_ft = 1.0, .sink_rate_fps = 6.0, .gear_down = true}};
+inline constexpr Band kGearPeakLoad6fps{"gear_peak_load_6fps", "peak n_z of a gear drop", "1", 1.3, 1.8, "issue 22: Section Why, table row 'landing gear'; Text an oleo gives about 1.5 g at 6 ft/s; band 1.3-1.8 g of issue 22 item 4", {.keas_kt = 140.0, .flaps_deg = 50.0, .weight_lbf = 175000.0, .h_gear_ft = 0.1, .sink_rate_fps = 6.0, .gear_down = true}};
 
 /// The same drop at the limit descent velocity. [1]
 /// Section Why, table row 'landing gear'; Text an oleo is sized near 2-2.5 g at the 10 ft/s limit (14 CFR 25.473(a)(2), public-facts.md section 12); band <= 2.5 g of issue 22 item 4 (evidence)
-inline constexpr Band kGearPeakLoad10fps{"gear_peak_load_10fps", "peak n_z of a gear drop", "1", -std::numeric_limits<double>::infinity(), 2.5, "issue 22: Section Why, table row 'landing gear'; Text an oleo is sized near 2-2.5 g at the 10 ft/s limit (14 CFR 25.473(a)(2), public-facts.md section 12); band <= 2.5 g of issue 22 item 4", {.keas_kt = 140.0, .flaps_deg = 50.0, .weight_lbf = 175000.0, .h_gear_ft = 1.0, .sink_rate_fps = 10.0, .gear_down = true}};
+inline constexpr Band kGearPeakLoad10fps{"gear_peak_load_10fps", "peak n_z of a gear drop", "1", -std::numeric_limits<double>::infinity(), 2.5, "issue 22: Section Why, table row 'landing gear'; Text an oleo is sized near 2-2.5 g at the 10 ft/s limit (14 CFR 25.473(a)(2), public-facts.md section 12); band <= 2.5 g of issue 22 item 4", {.keas_kt = 140.0, .flaps_deg = 50.0, .weight_lbf = 175000.0, .h_gear_ft = 0.1, .sink_rate_fps = 10.0, .gear_down = true}};
 
 /// The loading a run, trim or campaign flies when it names none (tables/aircraft/mass.yaml gross_weight). [lbf]
 /// Section 11, 720B weights [S]; Text maximum landing weight 175,000 lb (issue 22: the default loading at or below it) (evidence)
