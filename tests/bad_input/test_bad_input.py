@@ -88,6 +88,7 @@ LOCALE_COMMANDS = (
     ("linearize", "--altitude-ft", "20000", "--keas", "170.5"),  # inside the data: Mach 0.38
     ("margins", "--altitude-ft", "20000", "--mach", "0.4"),
     ("coeff", "cl_basic", "alpha=4.5", "flap=30"),
+    ("validate", "--write", "validation.md"),
     ("trim", "--help"),
 )
 
@@ -124,7 +125,7 @@ def test_outputs_do_not_depend_on_the_locale(tmp_path):
     by_cmd = {cmd: (rc, out, err) for cmd, rc, out, err in c_got}
     assert by_cmd[LOCALE_COMMANDS[0]][0] == 0 and by_cmd[LOCALE_COMMANDS[1]][0] == 2  # flown; the write to /dev/full failed
     assert all(by_cmd[cmd][0] == 0 for cmd in LOCALE_COMMANDS[2:]), [(c, by_cmd[c][2][-300:]) for c in LOCALE_COMMANDS[2:]]
-    assert sorted(c_files) == ["full.json", "out.csv", "out.json", "s.yaml"]
+    assert sorted(c_files) == ["full.json", "out.csv", "out.json", "s.yaml", "validation.md"]
     assert b"," in c_files["out.csv"].splitlines()[1] and b"0.4" in c_files["out.csv"]  # '.' decimals, ',' separators
     assert b"No space left on device" in c_files["full.json"]
     for name in COMMA_LOCALES:

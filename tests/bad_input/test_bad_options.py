@@ -21,7 +21,7 @@ TRIM = ["--altitude-ft", "20000", "--mach", "0.4"]
 # What each subcommand needs beside the option under test, so that only the option can be refused.
 # A new subcommand is added here (the walk fails until it is).
 BASE = {"coeff": [], "data": [], "trim": TRIM, "linearize": TRIM, "margins": TRIM, "run": ["s.yaml"], "fly": ["s.yaml"],
-        "replay": ["r.csv"], "campaign": ["c.yaml"]}
+        "replay": ["r.csv"], "campaign": ["c.yaml"], "validate": []}
 NOT_FINITE = ["nan", "inf", "-inf", "NaN", ""]
 
 
