@@ -124,6 +124,48 @@ entries:
     hi: 0.12
     condition: {altitude_ft: 1500.0, keas_kt: 140.0, flaps_deg: 50.0, gear: down, gamma_deg: -3.0}
 
+  - id: dutch_roll_damping_yaw_damper
+    kind: band
+    quantity: Dutch-roll damping ratio, yaw damper on
+    doc: >-
+      Least damping ratio of the lateral axis' oscillatory roots with the yaw damper's loop closed
+      (b720 margins' yaw damper row): the Dutch roll with the damper, against the flying-qualities
+      floor the 707 family's yaw damper was fitted to meet.
+    source:
+      document: public-facts.md
+      section: "11, MIL-F-8785C, Class III [M, recalled: verify before citing]"
+      text: "Dutch roll, flight phase C, Level 1: zeta >= .08 (also zeta wn >= .10, wn >= .4 rad/s, not checked here)"
+    provenance: evidence
+    unit: "1"
+    lo: 0.08
+    condition: {altitude_ft: 1500.0, keas_kt: 140.0, flaps_deg: 50.0, gear: down, gamma_deg: -3.0}
+
+  - id: roll_mode_time_constant
+    kind: band
+    quantity: roll-mode time constant
+    doc: Time constant 1 / |re| of the roll-subsidence root of the linearised airplane.
+    source:
+      document: public-facts.md
+      section: "11, MIL-F-8785C, Class III [M, recalled: verify before citing]"
+      text: "roll mode time constant <= 1.4 s (Level 1)"
+    provenance: evidence
+    unit: s
+    hi: 1.4
+    condition: {altitude_ft: 1500.0, keas_kt: 140.0, flaps_deg: 50.0, gear: down, gamma_deg: -3.0}
+
+  - id: phugoid_damping
+    kind: band
+    quantity: phugoid damping ratio
+    doc: Damping ratio of the phugoid of the linearised airplane.
+    source:
+      document: public-facts.md
+      section: "11, MIL-F-8785C, Class III [M, recalled: verify before citing]"
+      text: "phugoid zeta >= .04 (Level 1)"
+    provenance: evidence
+    unit: "1"
+    lo: 0.04
+    condition: {altitude_ft: 1500.0, keas_kt: 140.0, flaps_deg: 50.0, gear: down, gamma_deg: -3.0}
+
   - id: ground_effect_factor_10ft
     kind: band
     quantity: ground-effect factor K
@@ -277,8 +319,8 @@ entries:
     doc: Net thrust of one engine at take-off throttle, sea level, standard day, Mach 0 (the engine tables).
     source:
       document: public-facts.md
-      section: "11, 720B weights [S]"
-      text: "JT3D-1 (17,000 lb) or JT3D-3 (18,000 lb)"
+      section: "3, JT3D engine (FAA Type Certificate Data Sheet 1E8, Rev. 18) [P]; 11, 720B weights [S]"
+      text: "JT3D-1 take-off, sea-level static, dry 17,000 lb; the 720B's JT3D-1 (17,000 lb) or JT3D-3 (18,000 lb)"
     provenance: evidence
     unit: lbf
     lo: 17000.0

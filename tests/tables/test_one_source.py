@@ -320,6 +320,27 @@ def test_every_allowance_is_still_needed(dataset):
     assert not stale, f"ALLOWED entries that match nothing any more (remove them): {stale}"
 
 
+def _band_values(ds):
+    """{|value|: [band ids]} of every band's ends and condition (tables/validation/)."""
+    vals = {}
+    for e in ds.entries():
+        if e.kind == "band":
+            for v in [e.lo, e.hi] + [v for _n, v in e.condition]:
+                if v is not None:
+                    vals.setdefault(abs(v), []).append(e.id)
+    return vals
+
+
+def test_no_number_in_the_validation_floor_is_a_band_value(dataset):
+    # b720 validate reads each band's ends and condition from the generated Band; one typed into
+    # runtime/validation/ instead would not follow an edit of evidence.yaml.
+    vals = _band_values(dataset)
+    found = [f"runtime/{path}:{line}: {lit} equals the band {', '.join(vals[abs(v)][:4])}"
+             for path, text in _runtime_files() if path.startswith("validation/")
+             for line, lit, v in _scan(text) if abs(v) not in TRIVIAL and abs(v) in vals]
+    assert not found, "numbers in runtime/validation/ that a band of tables/validation/ holds; read the Band:\n  " + "\n  ".join(found)
+
+
 def test_a_retyped_limit_is_caught(dataset):
     # The aileron's stops typed into a loader range instead of read from controls/aileron.yaml.
     text = 'u.aileron_deg = Num(n, "aileron_deg", -17.0, 17.0, 0.0);  // 20.0 in a comment is fine\n'

@@ -10,6 +10,7 @@
 #include "b720/aero/coefficients.h"
 #include "b720/aircraft/mass_properties.h"
 #include "b720/analysis/linearize.h"
+#include "b720/analysis/margins.h"
 #include "b720/analysis/trim.h"
 #include "b720/atmosphere/air_data.h"
 #include "b720/core/format.h"
@@ -109,22 +110,40 @@ Value LiftToDragMax(const BandCondition& c) {
   return best;
 }
 
-// A named mode of the linearised trim: its natural frequency or its damping ratio.
-Value ModeOf(const BandCondition& c, const char* name, bool zeta) {
+// What a row reads of a mode: its natural frequency, damping ratio, or time constant 1 / |re|.
+enum class ModePart { kWn, kZeta, kTau };
+
+// A named mode of the linearised trim (b720 linearize's names).
+Value ModeOf(const BandCondition& c, const char* name, ModePart part) {
   const auto t = sim::Trim(Request(c), Loading(c));
   if (!t.converged) return Value{NAN, "no trim: " + t.message, ""};
   const auto lin = sim::Linearize(t.x, t.u, eom::Environment{}, Loading(c));
   for (const auto& m : lin.modes) {
     if (m.name != name) continue;
-    return Value{zeta ? m.zeta : m.wn_radps, "",
-                 std::string(name) + ": wn " + Num("%.3f", m.wn_radps) + " rad/s, zeta " + Num("%.3f", m.zeta) + " (b720 linearize)"};
+    const double v = part == ModePart::kWn ? m.wn_radps : part == ModePart::kZeta ? m.zeta : 1.0 / std::fabs(m.eigenvalue_re);
+    return Value{v, "", std::string(name) + ": eigenvalue " + Num("%.4f", m.eigenvalue_re) + " +- " + Num("%.4f", m.eigenvalue_im) +
+                            "i, wn " + Num("%.3f", m.wn_radps) + " rad/s, zeta " + Num("%.3f", m.zeta) + " (b720 linearize)"};
   }
-  return Value{NAN, std::string("no ") + name + " pair (real roots)", ""};
+  return Value{NAN, std::string("no ") + name + " mode", "the modes of b720 linearize have none of that name"};
 }
-Value ShortPeriodWn(const BandCondition& c) { return ModeOf(c, "short period", false); }
-Value ShortPeriodZeta(const BandCondition& c) { return ModeOf(c, "short period", true); }
-Value DutchRollWn(const BandCondition& c) { return ModeOf(c, "Dutch roll", false); }
-Value DutchRollZeta(const BandCondition& c) { return ModeOf(c, "Dutch roll", true); }
+Value ShortPeriodWn(const BandCondition& c) { return ModeOf(c, "short period", ModePart::kWn); }
+Value ShortPeriodZeta(const BandCondition& c) { return ModeOf(c, "short period", ModePart::kZeta); }
+Value PhugoidZeta(const BandCondition& c) { return ModeOf(c, "phugoid", ModePart::kZeta); }
+Value DutchRollWn(const BandCondition& c) { return ModeOf(c, "Dutch roll", ModePart::kWn); }
+Value DutchRollZeta(const BandCondition& c) { return ModeOf(c, "Dutch roll", ModePart::kZeta); }
+Value RollModeTau(const BandCondition& c) { return ModeOf(c, "roll subsidence", ModePart::kTau); }
+
+// The lateral axis with the yaw damper's loop closed (b720 margins): its least damping ratio
+// among the oscillatory roots, the Dutch roll's with the damper.
+Value YawDamperZeta(const BandCondition& c) {
+  const auto t = sim::Trim(Request(c), Loading(c));
+  if (!t.converged) return Value{NAN, "no trim: " + t.message, ""};
+  for (const auto& m : sim::AutopilotMargins(sim::Linearize(t.x, t.u, eom::Environment{}, Loading(c)))) {
+    if (m.loop.rfind("yaw damper", 0) != 0) continue;
+    return Value{m.min_closed_loop_zeta, "", "b720 margins, " + m.loop + ": least damping ratio of the lateral axis' oscillatory roots, loop closed"};
+  }
+  return Value{NAN, "no yaw-damper loop", ""};
+}
 
 Value GroundFactor(const BandCondition& c) {
   return Value{tables::aero::GroundEffectFactor(c.h_gear_ft), "", "tables/aero/ground_effect.yaml ground_effect_factor"};
@@ -231,6 +250,9 @@ constexpr Row kRows[] = {
     {&tv::kShortPeriodDamping, ShortPeriodZeta},
     {&tv::kDutchRollFrequencyRadps, DutchRollWn},
     {&tv::kDutchRollDamping, DutchRollZeta},
+    {&tv::kDutchRollDampingYawDamper, YawDamperZeta},
+    {&tv::kRollModeTimeConstantS, RollModeTau},
+    {&tv::kPhugoidDamping, PhugoidZeta},
     {&tv::kGroundEffectFactor10ft, GroundFactor},
     {&tv::kGroundEffectFactor20ft, GroundFactor},
     {&tv::kGroundEffectFactor30ft, GroundFactor},

@@ -70,8 +70,9 @@ std::string FormatMarkdown(const std::vector<Check>& checks, std::string_view co
        "from `b720 trim` at the condition, the modes from `b720 linearize`, K and the ground-effect drag from the generated\n"
        "tables, the stall from the largest lift coefficient the lift data reach, the gear loads from a scripted drop (a run\n"
        "trimmed out of ground effect on the sink rate's descent, started at the gear height of its condition; 1 + the gears'\n"
-       "peak load over the weight, as a drop rig with the wing's lift measures it). Most rows fail today: the estimates that stand in for the report's lost charts disagree with the peers' evidence, which is what\n"
-       "issue 22 is to fix. No band is for the 720B itself except the weights and the stall speed.\n\n";
+       "peak load over the weight, as a drop rig with the wing's lift measures it). Most rows fail today: the estimates\n"
+       "that stand in for the report's lost charts disagree with the peers' evidence, which is what issue 22 is to fix.\n"
+       "No band is for the 720B itself except the weights and the stall speed; the MIL-F-8785C rows are recalled [M].\n\n";
   s += "Made by `" + std::string(command) + "`; `b720 validate --check` exits 1 while any row fails.\n\n";
   char line[128];
   std::snprintf(line, sizeof(line), "**%d of %zu rows inside their band.**\n\n", Passed(checks), checks.size());

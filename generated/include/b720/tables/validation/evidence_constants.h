@@ -46,6 +46,18 @@ inline constexpr Band kDutchRollFrequencyRadps{"dutch_roll_frequency", "Dutch-ro
 /// Section What to build, item 4; Text bare-airframe Dutch roll at approach: zeta .06-.12 (707/KC-135 strong Dutch roll tendencies, public-facts.md section 11 Handling [S]) (evidence)
 inline constexpr Band kDutchRollDamping{"dutch_roll_damping", "Dutch-roll damping ratio, bare airframe", "1", 0.06, 0.12, "issue 22: Section What to build, item 4; Text bare-airframe Dutch roll at approach: zeta .06-.12 (707/KC-135 strong Dutch roll tendencies, public-facts.md section 11 Handling [S])", {.altitude_ft = 1500.0, .keas_kt = 140.0, .flaps_deg = 50.0, .gamma_deg = -3.0, .gear_down = true}};
 
+/// Least damping ratio of the lateral axis' oscillatory roots with the yaw damper's loop closed (b720 margins' yaw damper row): the Dutch roll with the damper, against the flying-qualities floor the 707 family's yaw damper was fitted to meet. [1]
+/// Section 11, MIL-F-8785C, Class III [M, recalled: verify before citing]; Text Dutch roll, flight phase C, Level 1: zeta >= .08 (also zeta wn >= .10, wn >= .4 rad/s, not checked here) (evidence)
+inline constexpr Band kDutchRollDampingYawDamper{"dutch_roll_damping_yaw_damper", "Dutch-roll damping ratio, yaw damper on", "1", 0.08, std::numeric_limits<double>::infinity(), "public-facts.md: Section 11, MIL-F-8785C, Class III [M, recalled: verify before citing]; Text Dutch roll, flight phase C, Level 1: zeta >= .08 (also zeta wn >= .10, wn >= .4 rad/s, not checked here)", {.altitude_ft = 1500.0, .keas_kt = 140.0, .flaps_deg = 50.0, .gamma_deg = -3.0, .gear_down = true}};
+
+/// Time constant 1 / |re| of the roll-subsidence root of the linearised airplane. [s]
+/// Section 11, MIL-F-8785C, Class III [M, recalled: verify before citing]; Text roll mode time constant <= 1.4 s (Level 1) (evidence)
+inline constexpr Band kRollModeTimeConstantS{"roll_mode_time_constant", "roll-mode time constant", "s", -std::numeric_limits<double>::infinity(), 1.4, "public-facts.md: Section 11, MIL-F-8785C, Class III [M, recalled: verify before citing]; Text roll mode time constant <= 1.4 s (Level 1)", {.altitude_ft = 1500.0, .keas_kt = 140.0, .flaps_deg = 50.0, .gamma_deg = -3.0, .gear_down = true}};
+
+/// Damping ratio of the phugoid of the linearised airplane. [1]
+/// Section 11, MIL-F-8785C, Class III [M, recalled: verify before citing]; Text phugoid zeta >= .04 (Level 1) (evidence)
+inline constexpr Band kPhugoidDamping{"phugoid_damping", "phugoid damping ratio", "1", 0.04, std::numeric_limits<double>::infinity(), "public-facts.md: Section 11, MIL-F-8785C, Class III [M, recalled: verify before citing]; Text phugoid zeta >= .04 (Level 1)", {.altitude_ft = 1500.0, .keas_kt = 140.0, .flaps_deg = 50.0, .gamma_deg = -3.0, .gear_down = true}};
+
 /// The ground-effect factor K at a main-gear height (tables/aero/ground_effect.yaml ground_effect_factor). [1]
 /// Section 11, 747-100 simulation data (Hanke & Nordwall, Boeing for NASA Ames, 1970) [P]; Text K = 1, .94, .84, .58, .33, .14, 0 at 0/5/10/20/30/40/>=60 ft gear height (unscaled for span); band +- .1 of issue 22 item 4 (evidence)
 inline constexpr Band kGroundEffectFactor10ft{"ground_effect_factor_10ft", "ground-effect factor K", "1", 0.74, 0.94, "public-facts.md: Section 11, 747-100 simulation data (Hanke & Nordwall, Boeing for NASA Ames, 1970) [P]; Text K = 1, .94, .84, .58, .33, .14, 0 at 0/5/10/20/30/40/>=60 ft gear height (unscaled for span); band +- .1 of issue 22 item 4", {.h_gear_ft = 10.0}};
@@ -87,7 +99,7 @@ inline constexpr Band kDefaultWeightLbf{"default_weight", "default gross weight"
 inline constexpr Band kLightestWeightLbf{"lightest_weight", "lightest loading", "lbf", 112900.0, 115500.0, "public-facts.md: Section 11, 720B weights [S]; Text empty about 112,900-115,500 lb", {}};
 
 /// Net thrust of one engine at take-off throttle, sea level, standard day, Mach 0 (the engine tables). [lbf]
-/// Section 11, 720B weights [S]; Text JT3D-1 (17,000 lb) or JT3D-3 (18,000 lb) (evidence)
-inline constexpr Band kStaticThrustLbf{"static_thrust", "take-off thrust per engine, sea-level static", "lbf", 17000.0, 18000.0, "public-facts.md: Section 11, 720B weights [S]; Text JT3D-1 (17,000 lb) or JT3D-3 (18,000 lb)", {.altitude_ft = 0.0, .mach = 0.0}};
+/// Section 3, JT3D engine (FAA Type Certificate Data Sheet 1E8, Rev. 18) [P]; 11, 720B weights [S]; Text JT3D-1 take-off, sea-level static, dry 17,000 lb; the 720B's JT3D-1 (17,000 lb) or JT3D-3 (18,000 lb) (evidence)
+inline constexpr Band kStaticThrustLbf{"static_thrust", "take-off thrust per engine, sea-level static", "lbf", 17000.0, 18000.0, "public-facts.md: Section 3, JT3D engine (FAA Type Certificate Data Sheet 1E8, Rev. 18) [P]; 11, 720B weights [S]; Text JT3D-1 take-off, sea-level static, dry 17,000 lb; the 720B's JT3D-1 (17,000 lb) or JT3D-3 (18,000 lb)", {.altitude_ft = 0.0, .mach = 0.0}};
 
 }  // namespace b720::tables::validation
