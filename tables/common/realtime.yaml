@@ -289,6 +289,19 @@ entries:
     value: 65536
     unit: byte
 
+  - id: panel_headers_max
+    kind: constant
+    doc: Most bytes of a panel request's line and headers; with panel_payload_max, a request's whole budget.
+    source: {document: "b720 fly", text: "--panel"}
+    provenance: estimated
+    basis: >-
+      A browser's request line and headers are under 2 KiB; 16 KiB is eight times that, and bounds
+      what a client streaming headers without end holds (httplib bounds neither headers nor a body
+      without a length: such a stream grew the process's memory for ever).
+    reference: docs/panel-protocol.md
+    value: 16384
+    unit: byte
+
   - id: panel_request_deadline
     kind: constant
     doc: >-

@@ -3,6 +3,7 @@ nlohmann's lexer ended the input at the NUL, so `{"column_in": 2}\\0garbage` mov
 import csv
 import json
 import os
+import re
 import signal
 import socket
 import subprocess
@@ -27,9 +28,10 @@ def test_a_nul_then_garbage_is_refused(tmp_path):
     p = subprocess.Popen([B720, "fly", APPROACH, "--controls-in", str(port), "--time-scale", "4", "-o", str(tmp_path / "r.csv"),
                           "--summary", str(tmp_path / "s.json")], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
+        # Sent for 2 s: some land after the socket is bound however slow the start (a sanitizer's).
         time.sleep(0.5)
         tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        for _ in range(20):
+        for _ in range(100):
             tx.sendto(b'{"column_in": 2.0}\x00{"column_in": garbage', ("127.0.0.1", port))
             time.sleep(0.02)
         time.sleep(0.5)
@@ -40,4 +42,5 @@ def test_a_nul_then_garbage_is_refused(tmp_path):
     cols = [float(r["column_in"]) for r in csv.DictReader(open(tmp_path / "r.csv"))]
     assert 2.0 not in cols, "the packet before the NUL was taken"
     whats = [e["event"] for e in json.loads((tmp_path / "s.json").read_text())["mode_events"]]
-    assert "JSON controls: 1 packet refused (the last: not JSON: a NUL byte at offset 18)" in whats, whats
+    # Logged at most once a second with the count (under a sanitizer several may share a step).
+    assert any(re.fullmatch(r"JSON controls: \d+ packets? refused \(the last: not JSON: a NUL byte at offset 18\)", w) for w in whats), whats

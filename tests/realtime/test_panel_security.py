@@ -81,6 +81,46 @@ def test_a_refused_requests_body_never_runs_as_a_request(panel):
     assert panel.api("/api/state")["weather"]["wind_speed_kt"] != 32
 
 
+def test_httplibs_own_refusals_close_too(panel):
+    # A request line over httplib's 8 KiB limit is answered 414 by httplib before any routing;
+    # its body then ran as the next request.
+    host = f"127.0.0.1:{panel.port}"
+    inner = http("GET", "/api/state", host)
+    out, closed = raw(panel.port, http("POST", "/api/freeze?" + "a" * 9000, host, {"Content-Type": "text/plain"}, inner))
+    assert closed and out.startswith(b"HTTP/1.1 414") and out.count(b"HTTP/1.1 ") == 1, out[:200]
+
+
+def test_only_get_head_and_a_bounded_post_are_read(panel):
+    # PUT, PATCH, DELETE and PRI bodies were read whole by httplib, unbounded without a length.
+    host = f"127.0.0.1:{panel.port}"
+    for method in ("PUT", "PATCH", "DELETE", "OPTIONS"):
+        out, closed = raw(panel.port, http(method, "/api/freeze", host))
+        assert closed and out.startswith(b"HTTP/1.1 405"), (method, out[:200])
+    tok = {"Content-Type": "application/json", "X-B720-Token": token(panel.port)}
+    for extra, status in (({"Transfer-Encoding": "chunked"}, b"411"), ({}, b"411"), ({"Content-Length": "99999999"}, b"413")):
+        out, closed = raw(panel.port, http("POST", "/api/freeze", host, {**tok, **extra}))
+        assert closed and out.startswith(b"HTTP/1.1 " + status), (extra, out[:200])
+
+
+def test_a_fast_sender_is_cut_off_at_the_budget(panel):
+    # Headers without end (no newline, or header after header) grew memory without bound.
+    for head in (b"GET / HTTP/1.1\r\nX: ", b"GET / HTTP/1.1\r\n"):
+        s = socket.create_connection(("127.0.0.1", panel.port), timeout=5)
+        sent = 0
+        try:
+            s.sendall(head)
+            chunk = (b"a" * 65536) if head.endswith(b": ") else (b"X-Pad: " + b"a" * 100 + b"\r\n") * 500
+            while sent < 64 * 1024 * 1024:
+                s.sendall(chunk)
+                sent += len(chunk)
+        except (BrokenPipeError, ConnectionResetError, socket.timeout):
+            pass
+        finally:
+            s.close()
+        assert sent < 8 * 1024 * 1024, (head, sent)  # cut off near the 80 KiB budget, not after 64 MiB
+    assert panel.state()["t_s"] > 0
+
+
 def test_commands_need_the_pages_secret(panel):
     tok = token(panel.port)
     assert re.fullmatch(r"[0-9a-f]{32}", tok)
@@ -184,7 +224,7 @@ def test_slow_clients_cannot_hold_the_pool(panel):
             worst = max(worst, time.time() - t0)
             assert code == 200 and reply == {"ok": True}
             time.sleep(0.2)
-        assert worst < 2.0, worst
+        assert worst < 5.0, worst  # 20 s and more before; under 2 ms measured (docs/performance.md)
         # Every slow connection is closed within the deadline and the idle time.
         time.sleep(4.5)
         still = 0

@@ -140,6 +140,11 @@ TEST(RealtimeCheckPoints, PanelPayloadMax) {
   ExpectClose(kPanelPayloadMaxBytes, 65536.0);
 }
 
+TEST(RealtimeCheckPoints, PanelHeadersMax) {
+  using namespace b720::tables::common;
+  ExpectClose(kPanelHeadersMaxBytes, 16384.0);
+}
+
 TEST(RealtimeCheckPoints, PanelRequestDeadline) {
   using namespace b720::tables::common;
   ExpectClose(kPanelRequestDeadlineS, 2.0);

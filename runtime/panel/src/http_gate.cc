@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "b720/panel/http_gate.h"
 
+#include <arpa/inet.h>
 #include <netdb.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -10,6 +11,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 
 namespace b720::panel {
@@ -18,7 +20,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 thread_local bool t_close_after = false;
-thread_local bool* t_waiting = nullptr;  ///< the connection this thread serves: waiting for its request
+thread_local bool t_routed = false;  ///< the pre-routing saw this thread's request
+struct Serving {
+  GatedServer* server = nullptr;
+  void* connection = nullptr;  ///< a std::list<Connection>::iterator*, for HandlerStarts
+};
+thread_local Serving t_serving;
 
 int Millis(double s) {
   return static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(std::max(0.0, s))).count());
@@ -36,6 +43,35 @@ void Address(int fd, bool peer, std::string* ip, int* port) {
   if (::getnameinfo(reinterpret_cast<sockaddr*>(&a), n, host.data(), host.size(), serv.data(), serv.size(), NI_NUMERICHOST | NI_NUMERICSERV) == 0) {
     *ip = host.data();
     *port = std::atoi(serv.data());
+  }
+}
+
+/// The address a connection counts against: an IPv4 address, or an IPv6 client's /64 (one host
+/// holds a /64 of addresses).
+std::string ClientKey(const std::string& ip) {
+  in6_addr a6{};
+  if (ip.find(':') == std::string::npos || inet_pton(AF_INET6, ip.c_str(), &a6) != 1) return ip;
+  if (IN6_IS_ADDR_V4MAPPED(&a6)) return ip.substr(ip.rfind(':') + 1);
+  char out[20];
+  std::snprintf(out, sizeof out, "%02x%02x:%02x%02x:%02x%02x:%02x%02x", a6.s6_addr[0], a6.s6_addr[1], a6.s6_addr[2], a6.s6_addr[3],
+                a6.s6_addr[4], a6.s6_addr[5], a6.s6_addr[6], a6.s6_addr[7]);
+  return std::string(out) + "::/64";
+}
+
+/// Closes a socket so that what was written is read: no more writes, whatever the client still
+/// sends read and dropped for a moment, then closed (closing with unread data sends a reset,
+/// which can destroy a refusal before the client reads it).
+void LingeringShutdown(int fd) {
+  ::shutdown(fd, SHUT_WR);
+  const auto end = Clock::now() + std::chrono::milliseconds(100);
+  std::array<char, 4096> sink{};
+  std::size_t drained = 0;
+  while (drained < 65536 && Clock::now() < end) {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 20) <= 0) continue;
+    const ssize_t n = ::recv(fd, sink.data(), sink.size(), MSG_DONTWAIT);
+    if (n <= 0) break;
+    drained += static_cast<std::size_t>(n);
   }
 }
 
@@ -57,6 +93,7 @@ class GatedStream final : public httplib::Stream {
     }
     if (ready) {
       deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits_.request_deadline_s));
+      budget_ = limits_.request_max_bytes;
       return true;
     }
     return false;
@@ -66,16 +103,20 @@ class GatedStream final : public httplib::Stream {
   bool is_writable() const override { return Poll(POLLOUT, Millis(limits_.write_timeout_s)); }
 
   ssize_t read(char* ptr, size_t size) override {
+    // Past the deadline or the budget the request is dropped, however fast its bytes come (httplib
+    // bounds neither headers nor a body without a length: a stream of them grew memory for ever).
+    if (Clock::now() >= deadline_ || budget_ == 0) return -1;
     if (off_ >= size_) {
-      if (!Poll(POLLIN, RemainingMs())) return -1;  // the deadline passed: the request is dropped
+      if (!Poll(POLLIN, RemainingMs())) return -1;
       const ssize_t n = ::recv(fd_, buf_.data(), buf_.size(), 0);
       if (n <= 0) return n;
       off_ = 0;
       size_ = static_cast<std::size_t>(n);
     }
-    const std::size_t k = std::min(size, size_ - off_);
+    const std::size_t k = std::min({size, size_ - off_, budget_});
     std::memcpy(ptr, buf_.data() + off_, k);
     off_ += k;
+    budget_ -= k;
     return static_cast<ssize_t>(k);
   }
 
@@ -107,6 +148,7 @@ class GatedStream final : public httplib::Stream {
   Clock::time_point deadline_ = Clock::now();
   std::array<char, 4096> buf_{};
   std::size_t off_ = 0, size_ = 0;
+  std::size_t budget_ = 0;  ///< bytes this request may still read
 };
 
 void Refuse503(int fd) {
@@ -120,11 +162,18 @@ void Refuse503(int fd) {
 
 void GatedServer::CloseAfterResponse() { t_close_after = true; }
 
-void GatedServer::RequestParsed() {
-  if (t_waiting == nullptr) return;
-  // Under m_ in effect: a bool's store, read by Admit under m_; a torn read is impossible and a
-  // stale one only picks another waiting connection.
-  __atomic_store_n(t_waiting, false, __ATOMIC_RELEASE);
+void GatedServer::RequestParsed() { t_routed = true; }
+
+bool GatedServer::HandlerStarts() {
+  if (t_serving.server == nullptr) return true;
+  return t_serving.server->StartHandler(*static_cast<std::list<Connection>::iterator*>(t_serving.connection));
+}
+
+bool GatedServer::StartHandler(std::list<Connection>::iterator it) {
+  const std::lock_guard<std::mutex> lock(m_);
+  if (it->doomed) return false;
+  it->waiting = false;
+  return true;
 }
 
 bool GatedServer::Admit(int fd, const std::string& client, std::list<Connection>::iterator* it) {
@@ -134,21 +183,21 @@ bool GatedServer::Admit(int fd, const std::string& client, std::list<Connection>
   for (auto c = connections_.begin(); c != connections_.end(); ++c) {
     if (c->client != client) continue;
     ++held;
-    if (__atomic_load_n(&c->waiting, __ATOMIC_ACQUIRE) && oldest_waiting == connections_.end()) oldest_waiting = c;
+    if (c->waiting && !c->doomed && oldest_waiting == connections_.end()) oldest_waiting = c;
   }
   if (held >= limits_.per_client_max) {
     if (oldest_waiting == connections_.end()) return false;
     // Its thread's poll returns and closes it; the fd stays valid while listed (Leave holds m_).
     ::shutdown(oldest_waiting->fd, SHUT_RDWR);
-    oldest_waiting->waiting = false;  // not chosen twice
+    oldest_waiting->doomed = true;  // its handler, if its request was just whole, does nothing
   }
-  *it = connections_.insert(connections_.end(), Connection{fd, client, true});
+  *it = connections_.insert(connections_.end(), Connection{fd, client});
   return true;
 }
 
 void GatedServer::SetWaiting(std::list<Connection>::iterator it, bool waiting) {
   const std::lock_guard<std::mutex> lock(m_);
-  __atomic_store_n(&it->waiting, waiting, __ATOMIC_RELEASE);
+  it->waiting = waiting;
 }
 
 void GatedServer::Leave(std::list<Connection>::iterator it) {
@@ -159,13 +208,13 @@ void GatedServer::Leave(std::list<Connection>::iterator it) {
 }
 
 bool GatedServer::process_and_close_socket(socket_t sock) {
-  std::string client;
+  std::string ip;
   int port = 0;
-  Address(sock, true, &client, &port);
+  Address(sock, true, &ip, &port);
   std::list<Connection>::iterator self;
-  if (!Admit(sock, client, &self)) {
+  if (!Admit(sock, ClientKey(ip), &self)) {
     Refuse503(sock);
-    ::shutdown(sock, SHUT_RDWR);
+    LingeringShutdown(sock);
     ::close(sock);
     return false;
   }
@@ -175,15 +224,16 @@ bool GatedServer::process_and_close_socket(socket_t sock) {
     if (!strm.WaitForRequest(svr_sock_)) break;
     bool closed = false;
     t_close_after = false;
-    // Waiting (closable for a newer connection) until the routing sees the parsed request
-    // (RequestParsed); the handler's time (a state stream's) is the client's, bounded by the
-    // streams' own cap.
-    t_waiting = &self->waiting;
+    t_routed = false;
+    // Waiting (closable for a newer connection) until its handler starts (HandlerStarts); the
+    // handler's time (a state stream's) is the client's, bounded by the streams' own cap.
+    t_serving = Serving{this, &self};
     ok = process_request(strm, count == 1, closed, nullptr);
-    t_waiting = nullptr;
+    t_serving = Serving{};
     SetWaiting(self, true);
-    if (!ok || closed || t_close_after) break;
+    if (!ok || closed || t_close_after || !t_routed) break;
   }
+  LingeringShutdown(sock);
   Leave(self);
   return ok;
 }

@@ -106,6 +106,20 @@ bool SameSecret(const std::string& a, const std::string& b) {
   return d == 0;
 }
 
+/// A POST route whose handler first claims its connection (a connection the gate closed for a
+/// newer one of its client's does nothing: its client saw a reset, and may send it again).
+template <class Handler>
+void Command(httplib::Server& s, const char* path, Handler h) {
+  s.Post(path, [h](const httplib::Request& req, httplib::Response& res) {
+    if (!GatedServer::HandlerStarts()) {
+      BadRequest(res, "the connection was closed for a newer one");
+      res.status = 503;
+      return;
+    }
+    h(req, res);
+  });
+}
+
 /// A refusal whose body (if any) is not read: the connection closes after it, so that the body
 /// is never taken for a request of its own.
 httplib::Server::HandlerResponse Refuse(httplib::Response& res, int status, const std::string& why) {
@@ -139,7 +153,8 @@ struct PanelServer::Impl {
   std::atomic<int> streams{0};
   realtime::Session* session = nullptr;
   GatedServer server{GateLimits{tr::kPanelRequestDeadlineS, tr::kPanelKeepAliveS, tr::kPanelWriteTimeoutS,
-                                static_cast<int>(tr::kPanelConnectionsPerClient)}};
+                                static_cast<int>(tr::kPanelConnectionsPerClient),
+                                static_cast<std::size_t>(tr::kPanelHeadersMaxBytes + tr::kPanelPayloadMaxBytes)}};
   std::thread thread;
   int port = 0;
   std::string url;
@@ -166,6 +181,9 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
   Impl* self = impl.get();
   s.new_task_queue = [] { return new httplib::ThreadPool(kPoolThreads); };
   s.set_keep_alive_timeout(static_cast<time_t>(tables::common::kPanelKeepAliveS));  // its Keep-Alive header; http_gate.h closes the idle
+  // The sockets' own SO_RCVTIMEO / SO_SNDTIMEO (httplib's 5 s), under http_gate's polls.
+  s.set_read_timeout(static_cast<time_t>(tables::common::kPanelRequestDeadlineS), 0);
+  s.set_write_timeout(static_cast<time_t>(tables::common::kPanelWriteTimeoutS), 0);
   const std::string token = NewToken();
   // Only this machine's pages, in every bind mode: the Host must be one this panel answers (a
   // DNS-rebinding page names its own: host_check.h), and a command (any POST) must be JSON and
@@ -178,11 +196,27 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
     if (!HostAllowed(host, o.address, o.allow_hosts)) {
       return Refuse(res, 403, "Host '" + host + "' is not this panel's (b720 fly --panel-allow-host NAME answers a name)");
     }
-    const bool reads_body = req.method == "POST" || req.method == "PUT" || req.method == "PATCH" || req.method == "DELETE";
-    if (!reads_body && (req.has_header("Transfer-Encoding") || (req.has_header("Content-Length") && req.get_header_value("Content-Length") != "0"))) {
-      return Refuse(res, 400, "a " + req.method + " has no body");
+    // GET, HEAD and POST only: httplib reads a PUT's, PATCH's, DELETE's or PRI's body, unbounded
+    // without a Content-Length, before any handler could refuse it.
+    if (req.method != "GET" && req.method != "HEAD" && req.method != "POST") return Refuse(res, 405, "the panel answers GET, HEAD and POST");
+    if (req.method != "POST") {
+      if (req.has_header("Transfer-Encoding") || (req.has_header("Content-Length") && req.get_header_value("Content-Length") != "0")) {
+        return Refuse(res, 400, "a " + req.method + " has no body");
+      }
+      if (!GatedServer::HandlerStarts()) return Refuse(res, 503, "the connection was closed for a newer one");
+      return httplib::Server::HandlerResponse::Unhandled;
     }
-    if (req.method == "POST") {
+    {
+      // A command's body has its length, within the bound: a chunked or unbounded one would be
+      // read whole before the handler.
+      const std::string len = req.get_header_value("Content-Length");
+      if (req.has_header("Transfer-Encoding") || len.empty() || len.size() > 12 ||
+          len.find_first_not_of("0123456789") != std::string::npos) {
+        return Refuse(res, 411, "a command gives its Content-Length (and no Transfer-Encoding)");
+      }
+      if (std::stoull(len) > static_cast<unsigned long long>(tr::kPanelPayloadMaxBytes)) {
+        return Refuse(res, 413, "a command is at most " + core::FormatNumber(tr::kPanelPayloadMaxBytes) + " bytes");
+      }
       if (req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
         return Refuse(res, 415, "a command is JSON: Content-Type: application/json");
       }
@@ -245,13 +279,13 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
       return sink.write(msg.data(), msg.size());
     }, [self](bool) { self->streams.fetch_sub(1); });  // called once, when the response goes
   });
-  s.Post("/api/controls", [ss](const httplib::Request& req, httplib::Response& res) {
+  Command(s, "/api/controls", [ss](const httplib::Request& req, httplib::Response& res) {
     std::string why;
     const auto c = realtime::ParseControlInput(req.body, &why);
     if (!c) return BadRequest(res, why);
     Reply(res, ss->Controls(*c));
   });
-  s.Post("/api/autopilot", [ss](const httplib::Request& req, httplib::Response& res) {
+  Command(s, "/api/autopilot", [ss](const httplib::Request& req, httplib::Response& res) {
     nlohmann::json j;
     if (!Body(req, res, &j)) return;
     const std::string action = Word(j, "action");
@@ -283,14 +317,14 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
     }
     Reply(res, ss->Autopilot(a));
   });
-  s.Post("/api/freeze", [ss](const httplib::Request& req, httplib::Response& res) {
+  Command(s, "/api/freeze", [ss](const httplib::Request& req, httplib::Response& res) {
     nlohmann::json j;
     if (!Body(req, res, &j)) return;
     if (!j.contains("frozen") || !j["frozen"].is_boolean()) return BadRequest(res, "'frozen' is true or false");
     Reply(res, ss->Freeze(j["frozen"].get<bool>()));
   });
-  s.Post("/api/reset", [ss](const httplib::Request&, httplib::Response& res) { Reply(res, ss->Reset()); });
-  s.Post("/api/reposition", [ss](const httplib::Request& req, httplib::Response& res) {
+  Command(s, "/api/reset", [ss](const httplib::Request&, httplib::Response& res) { Reply(res, ss->Reset()); });
+  Command(s, "/api/reposition", [ss](const httplib::Request& req, httplib::Response& res) {
     nlohmann::json j;
     if (!Body(req, res, &j)) return;
     const std::string p = Word(j, "point");
@@ -299,7 +333,7 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
     }
     BadRequest(res, "no reposition point '" + p + "' (GET /api/reposition lists them)");
   });
-  s.Post("/api/environment", [ss](const httplib::Request& req, httplib::Response& res) {
+  Command(s, "/api/environment", [ss](const httplib::Request& req, httplib::Response& res) {
     nlohmann::json j;
     if (!Body(req, res, &j)) return;
     for (const auto& [k, v] : j.items()) {
@@ -339,14 +373,14 @@ std::unique_ptr<PanelServer> PanelServer::Start(realtime::Session* session, cons
     }
     Reply(res, ss->Weather(w));
   });
-  s.Post("/api/fail_engine", [ss](const httplib::Request& req, httplib::Response& res) {
+  Command(s, "/api/fail_engine", [ss](const httplib::Request& req, httplib::Response& res) {
     nlohmann::json j;
     if (!Body(req, res, &j)) return;
     if (!j.contains("engine") || !j["engine"].is_number_integer()) return BadRequest(res, "'engine' is 1 .. 4");
     const double e = j["engine"].get<double>();  // range first: get<int>() wraps 4294967297 to 1
     Reply(res, ss->FailEngine(e >= 1.0 && e <= tables::common::kScenarioEngineCount ? static_cast<int>(e) : 0));
   });
-  s.Post("/api/time_scale", [ss](const httplib::Request& req, httplib::Response& res) {
+  Command(s, "/api/time_scale", [ss](const httplib::Request& req, httplib::Response& res) {
     nlohmann::json j;
     if (!Body(req, res, &j)) return;
     if (!j.contains("time_scale") || !j["time_scale"].is_number()) return BadRequest(res, "'time_scale' is a number");

@@ -116,7 +116,7 @@ CommandResult Session::Enqueue(const sim::EventAction& a, std::uint64_t* ticket)
   if (frozen_) {
     for (std::size_t i = 0; i < pending_actions_.size(); ++i) {
       if (!same(pending_actions_[i])) continue;
-      replies_.emplace_back(pending_tickets_[i], "superseded by a later command of its kind, sent while frozen");
+      PushReply(pending_tickets_[i], "superseded by a later command of its kind, sent while frozen");
       pending_actions_.erase(pending_actions_.begin() + static_cast<long>(i));
       pending_tickets_.erase(pending_tickets_.begin() + static_cast<long>(i));
       break;
@@ -172,7 +172,12 @@ CommandResult Session::Autopilot(const std::vector<sim::EventAction>& actions) {
   const auto done = [&] { return std::all_of(tickets.begin(), tickets.end(), replied) || quit_; };
   // A step is up to 1 s of wall time at time scale 0.01: the wait is 1 s beyond one step.
   const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(1.0 + step_wall_s_));
-  if (!reply_cv_.wait_for(lock, wait, done)) {
+  // Taken by the run this step, not yet answered: its answer is a step away.
+  const auto taken = [&] { return std::any_of(tickets.begin(), tickets.end(), [&](std::uint64_t t) {
+    return std::find(applied_tickets_.begin(), applied_tickets_.end(), t) != applied_tickets_.end(); }); };
+  bool answered = reply_cv_.wait_for(lock, wait, done);
+  if (!answered && taken()) answered = reply_cv_.wait_for(lock, wait, done);
+  if (!answered) {
     // Withdrawn, so that the refusal is true: what is still pending is never applied.
     for (const std::uint64_t t : tickets) {
       const auto it = std::find(pending_tickets_.begin(), pending_tickets_.end(), t);
@@ -326,12 +331,23 @@ void Session::BeforeStep(double t, sim::LiveChanges* c) {
   }
 }
 
+void Session::PushReply(std::uint64_t ticket, std::string why) {
+  replies_.emplace_back(ticket, std::move(why));
+  // Replies nobody waits for (a frozen session's, an engine failure's, a superseded command's) do
+  // not pile up: a waiter takes its reply within a step.
+  const auto keep = static_cast<std::size_t>(tables::common::kLivePendingCommands);
+  if (replies_.size() > keep) replies_.erase(replies_.begin(), replies_.begin() + static_cast<long>(replies_.size() - keep));
+}
+
+std::size_t Session::replies_held() const {
+  const std::lock_guard<std::mutex> lock(m_);
+  return replies_.size();
+}
+
 void Session::Replied(const sim::LiveReply& r) {
   {
     const std::lock_guard<std::mutex> lock(m_);
-    for (std::size_t i = 0; i < applied_tickets_.size() && i < r.refusals.size(); ++i) replies_.emplace_back(applied_tickets_[i], r.refusals[i]);
-    // Replies nobody waits for (a frozen session's, an engine failure's) do not pile up.
-    if (replies_.size() > 64) replies_.erase(replies_.begin(), replies_.begin() + static_cast<long>(replies_.size() - 64));
+    for (std::size_t i = 0; i < applied_tickets_.size() && i < r.refusals.size(); ++i) PushReply(applied_tickets_[i], r.refusals[i]);
     applied_tickets_.clear();
   }
   reply_cv_.notify_all();

@@ -140,14 +140,22 @@ void Session::TakeFgControls(const Packet& p, Source& src) {
   const std::lock_guard<std::mutex> lock(m_);
   eom::Controls u;
   u.cockpit = true;
-  // A packet with fewer engines than four moves only those throttles; with none, no throttle
-  // (the others stayed at a default 0.5 every packet, cancelling the pilot's speed hold).
+  // FlightGear's throttle levers are the pilot's hand only when they move: every packet carries
+  // them, and taking each cancelled the pilot's speed hold. The first packet says where they are;
+  // a move of a lever FlightGear counts sets those it counts, the others left where the cockpit
+  // has them (a packet with two engines set the other two to a default 0.5).
   u.throttle = pending_.throttle ? *pending_.throttle : cockpit_throttle_;
   ApplyFgControls(*fg, &u);
   pending_.column_in = u.column_in;
   pending_.wheel_deg = u.wheel_deg;
   pending_.pedal_in = u.pedal_in;
-  if (fg->num_engines > 0) pending_.throttle = u.throttle;
+  const std::size_t counted = std::min<std::size_t>(fg->num_engines, 4);
+  bool moved = false;
+  for (std::size_t e = 0; e < counted; ++e) moved = moved || (last_fg_throttle_ && std::fabs(fg->throttle[e] - (*last_fg_throttle_)[e]) > 1e-9);
+  if (counted > 0) {
+    if (moved) pending_.throttle = u.throttle;
+    last_fg_throttle_ = fg->throttle;
+  }
   pending_.flaps_deg = u.flap_cmd_deg;
   pending_.gear_down = u.gear_cmd > 0.5;
   pending_.speed_brake_deg = u.airbrake_cmd_deg;

@@ -60,20 +60,23 @@ TEST(SessionTest, FlightGearControlsReachTheCockpitInputs) {
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   sim::LiveChanges c;
   s->BeforeStep(0.0, &c);
-  ASSERT_TRUE(c.column_in && c.wheel_deg && c.throttle && c.flaps_deg && c.gear);
+  ASSERT_TRUE(c.column_in && c.wheel_deg && c.flaps_deg && c.gear);
   EXPECT_GT(*c.column_in, 0.0);  // FlightGear's + elevator is nose down: b720's column forward
   EXPECT_LT(*c.wheel_deg, 0.0);
-  EXPECT_EQ((*c.throttle)[2], 0.7);
+  EXPECT_FALSE(c.throttle) << "the first packet says where the levers are, not a command";
   EXPECT_NEAR(*c.flaps_deg, 30.0, 1e-9);  // 0.6 of 50 deg
   EXPECT_EQ(*c.gear, 1.0);
   EXPECT_FALSE(c.stabilizer_deg) << "the first trim value is where the wheel is, not a command";
   fg.elevator_trim = 0.3;  // the trim wheel moves: now it trims
+  fg.throttle = {0.7, 0.7, 0.72, 0.7};  // and a lever: now the levers are the hand's
   EncodeCtrls(fg, &p);
   ASSERT_TRUE(tx->Send(p));
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   c.Clear();
   s->BeforeStep(0.01, &c);
   EXPECT_TRUE(c.actions.empty()) << "a wheel's position, not a queued command";
+  ASSERT_TRUE(c.throttle);
+  EXPECT_EQ(*c.throttle, (std::array<double, 4>{0.7, 0.7, 0.72, 0.7}));
   ASSERT_TRUE(c.stabilizer_deg);
   EXPECT_NEAR(*c.stabilizer_deg, StabilizerDegFromFgTrim(0.3), 1e-12);
   // A garbled packet is refused with a note, the held values stay.
@@ -182,7 +185,9 @@ TEST(SessionTest, AFloodGivesTheRunOnlyItsNewestPacketsAndANote) {
   EXPECT_TRUE(c.notes.empty());
 }
 
-TEST(SessionTest, APacketsMissingEnginesLeaveThoseThrottles) {
+TEST(SessionTest, FlightGearsLeversMoveOnlyTheThrottlesItCountsAndOnlyWhenMoved) {
+  // Every packet set all four throttles (a packet with two engines set the others to 0.5),
+  // cancelling the pilot's speed hold each time.
   SessionOptions o;
   o.ctrls_in_port = FreePort();
   std::string err;
@@ -196,19 +201,26 @@ TEST(SessionTest, APacketsMissingEnginesLeaveThoseThrottles) {
   fg.num_engines = 2;
   fg.throttle = {0.9, 0.8, 0.0, 0.0};
   CtrlsPacket p;
-  EncodeCtrls(fg, &p);
-  ASSERT_TRUE(tx->Send(p));
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));
   sim::LiveChanges c;
-  s->BeforeStep(0.0, &c);
+  auto send = [&](double t) {
+    EncodeCtrls(fg, &p);
+    ASSERT_TRUE(tx->Send(p));
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    c.Clear();
+    s->BeforeStep(t, &c);
+  };
+  send(0.0);
+  EXPECT_FALSE(c.throttle) << "where the levers are";
+  send(0.01);
+  EXPECT_TRUE(c.column_in);
+  EXPECT_FALSE(c.throttle) << "the same levers again: the speed hold keeps the throttles";
+  fg.throttle[1] = 0.85;
+  send(0.02);
   ASSERT_TRUE(c.throttle);
-  EXPECT_EQ(*c.throttle, (std::array<double, 4>{0.9, 0.8, sc.u0.throttle[2], sc.u0.throttle[3]}));
-  fg.num_engines = 0;  // no throttle at all: the speed hold keeps them
-  EncodeCtrls(fg, &p);
-  ASSERT_TRUE(tx->Send(p));
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));
-  c.Clear();
-  s->BeforeStep(0.01, &c);
+  EXPECT_EQ(*c.throttle, (std::array<double, 4>{0.9, 0.85, sc.u0.throttle[2], sc.u0.throttle[3]}));
+  fg.num_engines = 0;  // no levers at all
+  fg.throttle = {0.1, 0.1, 0.1, 0.1};
+  send(0.03);
   EXPECT_TRUE(c.column_in);
   EXPECT_FALSE(c.throttle);
 }
@@ -222,6 +234,7 @@ TEST(SessionTest, FrozenCommandsCoalesceAndAFullQueueRefuses) {
   s->BeginSegment(sc);
   ASSERT_TRUE(s->Freeze(true).ok);
   for (int i = 0; i < 100000; ++i) ASSERT_TRUE(s->FailEngine(2).ok);  // 380k piled up: 97 MB
+  EXPECT_LE(s->replies_held(), 40u) << "the superseded ones' answers are bounded too";
   sim::EventAction engage{sim::EventAction::kEngage};
   sim::EventAction off{sim::EventAction::kDisengage};
   EXPECT_TRUE(s->Autopilot(engage).ok);

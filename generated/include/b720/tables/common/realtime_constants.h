@@ -110,6 +110,10 @@ inline constexpr double kPanelKeepAliveS = 2.0;
 /// Text --panel (estimated)
 inline constexpr double kPanelPayloadMaxBytes = 65536.0;
 
+/// Most bytes of a panel request's line and headers; with panel_payload_max, a request's whole budget. [byte]
+/// Text --panel (estimated)
+inline constexpr double kPanelHeadersMaxBytes = 16384.0;
+
 /// A panel request (its line, headers and body) must arrive whole within this long of its first byte; a slower one is closed, giving its thread back. [s]
 /// Text --panel (estimated)
 inline constexpr double kPanelRequestDeadlineS = 2.0;

@@ -122,6 +122,8 @@ class Session final : public sim::LiveLink {
   void Hold(const std::string& outcome);
 
   PacingStats Pacing() const;
+  /// Answers kept for commands' waiters (bounded by live_pending_commands; for tests).
+  std::size_t replies_held() const;
   /// The time scale the run is paced at now (the command line's, or the last POST /api/time_scale taken).
   double time_scale() const;
 
@@ -156,6 +158,7 @@ class Session final : public sim::LiveLink {
   /// Queues an action for the run (under m_): while frozen, a pending one of its kind is replaced
   /// (answered as superseded); past live_pending_commands, refused.
   CommandResult Enqueue(const sim::EventAction& a, std::uint64_t* ticket);
+  void PushReply(std::uint64_t ticket, std::string why);  ///< under m_; the oldest dropped past the bound
   void MergeControls(const ControlInput& c);
   double WallSeconds() const;  ///< since the session started
   void Publish(double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const sim::RowExtras& e, const ApView& ap,
@@ -174,6 +177,7 @@ class Session final : public sim::LiveLink {
   std::array<long, 2> bad_packets_{};
   std::optional<double> last_fg_stab_deg_;  ///< FlightGear's trim as last seen (its first value is not a command)
   std::array<double, 4> cockpit_throttle_{};  ///< the run's throttles after the last step (a packet's missing engines keep them)
+  std::optional<std::array<double, 4>> last_fg_throttle_;  ///< FlightGear's levers as last seen (only their moves are the hand's)
   int stab_switch_ = 0;
   double stab_renewed_s_ = 0.0;  ///< when the held trim switch was last renewed (s since the session started)
 
