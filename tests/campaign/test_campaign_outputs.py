@@ -200,7 +200,7 @@ def test_a_campaign_with_no_run_flown_exits_2(tmp_path):
 
 def mpirun():
     m = os.environ.get("B720_MPIRUN") or shutil.which("mpirun")
-    if not m or not os.environ.get("B720_MPI"):
+    if not m or os.environ.get("B720_MPI") != "1":
         pytest.skip("an MPI build with mpirun (B720_MPI=1)")
     return m
 
