@@ -73,7 +73,8 @@ std::string FormatMarkdown(const std::vector<Check>& checks, std::string_view co
        "peak load over the weight, as a drop rig with the wing's lift measures it). Most rows fail today: the estimates\n"
        "that stand in for the report's lost charts disagree with the peers' evidence, which is what issue 22 is to fix.\n"
        "No band is for the 720B itself except the weights and the stall speed; the MIL-F-8785C rows are recalled [M].\n\n";
-  s += "Made by `" + std::string(command) + "`; `b720 validate --check` exits 1 while any row fails.\n\n";
+  s += "Made by `" + std::string(command) + "`; `b720 validate --check` exits 1 while any row fails. The rows and the\n"
+       "ground-effect factor as pictures: [validation-plots.md](validation-plots.md) (`tools/plot_validation.py`).\n\n";
   char line[128];
   std::snprintf(line, sizeof(line), "**%d of %zu rows inside their band.**\n\n", Passed(checks), checks.size());
   s += line;
