@@ -216,9 +216,16 @@ endif()
 
 # b720 fly through the binary on the loopback: FDM packets, controls in, the panel's API, and
 # the panel itself in headless Chromium (skipped without chromium, which install_deps installs).
+# Two tests, so that ctest -j2 runs them side by side (one took 108 s, the suite's longest): the
+# flights and the API (realtime_fly), the page and the panel's attacks (realtime_panel).
+set(B720_REALTIME ${PROJECT_SOURCE_DIR}/tests/realtime)
 add_test(NAME realtime_fly
-         COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/realtime)
-set_tests_properties(realtime_fly PROPERTIES ENVIRONMENT "B720_BIN=$<TARGET_FILE:b720>" TIMEOUT 300)
+         COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${B720_REALTIME}/test_fly.py ${B720_REALTIME}/test_controls_nul.py
+                 ${B720_REALTIME}/test_panel_security.py)
+add_test(NAME realtime_panel
+         COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${B720_REALTIME}/test_panel_dom.py ${B720_REALTIME}/test_panel_keys.py
+                 ${B720_REALTIME}/test_panel_live.py ${B720_REALTIME}/test_panel_cross_origin.py)
+set_tests_properties(realtime_fly realtime_panel PROPERTIES ENVIRONMENT "B720_BIN=$<TARGET_FILE:b720>" TIMEOUT 300)
 
 # The off-nominal matrix: the default approach with one condition changed per case, judged.
 add_executable(offnominal_test offnominal/offnominal_test.cc)
