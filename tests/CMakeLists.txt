@@ -125,6 +125,7 @@ add_executable(runtime_test
   runtime/fcs/flight_controls_test.cc
   runtime/aircraft/mass_properties_test.cc
   runtime/sim/weather_run_test.cc
+  runtime/sim/error_models_test.cc
   runtime/sim/rollout_test.cc)
 target_link_libraries(runtime_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(runtime_test PRIVATE B720_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

@@ -28,6 +28,8 @@ std::span<const RegistryEntry> AtmosphereAtmosphereEntries() noexcept;
 std::span<const RegistryEntry> AutopilotAutopilotEntries() noexcept;
 std::span<const RegistryEntry> AutopilotIlsEntries() noexcept;
 std::span<const RegistryEntry> AutopilotPilotAidEntries() noexcept;
+std::span<const RegistryEntry> AutopilotSensorErrorsEntries() noexcept;
+std::span<const RegistryEntry> CommonErrorModelLimitsEntries() noexcept;
 std::span<const RegistryEntry> CommonInputLimitsEntries() noexcept;
 std::span<const RegistryEntry> CommonRealtimeEntries() noexcept;
 std::span<const RegistryEntry> CommonRunLimitsEntries() noexcept;
@@ -51,7 +53,7 @@ namespace {
 const std::vector<RegistryEntry>& All() {
   static const std::vector<RegistryEntry> all = [] {
     std::vector<RegistryEntry> v;
-    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroStallEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAutopilotEntries(), AutopilotIlsEntries(), AutopilotPilotAidEntries(), CommonInputLimitsEntries(), CommonRealtimeEntries(), CommonRunLimitsEntries(), CommonScenarioLimitsEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentAirportEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
+    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroStallEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAutopilotEntries(), AutopilotIlsEntries(), AutopilotPilotAidEntries(), AutopilotSensorErrorsEntries(), CommonErrorModelLimitsEntries(), CommonInputLimitsEntries(), CommonRealtimeEntries(), CommonRunLimitsEntries(), CommonScenarioLimitsEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentAirportEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
       v.insert(v.end(), part.begin(), part.end());
     }
     return v;
@@ -71,7 +73,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 417};
+  return ProvenanceCounts{149, 20, 435};
 }
 
 }  // namespace b720::tables

@@ -37,11 +37,6 @@ entries:
 
   - id: shear_z0_other
     kind: constant
-    documentation_only: true
-    documentation_only_reason: >-
-      MIL-F-8785C's roughness length for flight phases other than the terminal ones; the runtime's
-      log profile defaults to the terminal-phase value (shear_z0_category_c), and a scenario gives
-      z0_ft itself.
     doc: Surface roughness length z0 of the log profile for all other flight phases.
     source: {document: MIL-F-8785C, section: "3.7.3", text: "z0 = 2.0 ft for all other flight phases"}
     provenance: estimated

@@ -404,7 +404,8 @@ std::optional<Campaign> LoadCampaign(const std::string& path, CampaignError* err
       }
     }
     const YAML::Node base = YAML::Load(c.scenario_text);
-    c.turbulence = base["environment"] && base["environment"]["turbulence"];
+    // The wind model flies Dryden turbulence too (environment.wind_model: its seed is the turbulence's).
+    c.turbulence = base["environment"] && (base["environment"]["turbulence"] || base["environment"]["wind_model"]);
     if (root["dispersions"]) {
       const YAML::Node ds = root["dispersions"];
       if (!ds.IsMap()) Throw(ds, "dispersions must be a mapping of scenario path -> distribution (got " + Got(ds) + ")");
@@ -430,7 +431,7 @@ std::optional<Campaign> LoadCampaign(const std::string& path, CampaignError* err
           Throw(kv.first, "dispersion 'environment.turbulence.seed': the campaign sets each run's turbulence seed itself, drawn from the campaign's seed and "
                           "the run number; leave it out (a different campaign seed gives different turbulence)");
         }
-        if (d.path.rfind("environment.turbulence.", 0) == 0) c.turbulence = true;
+        if (d.path.rfind("environment.turbulence.", 0) == 0 || d.path.rfind("environment.wind_model.", 0) == 0) c.turbulence = true;
         d.dist = ParseDistribution(kv.first, kv.second, d.path);
         d.stream = StreamOf(d.path);
         // The scenario loader is the schema: each end of the distribution is set on the base

@@ -8,6 +8,12 @@
 
 namespace b720::ils {
 
+double ReceiverDots(double error_deg, double full_scale_deg) noexcept {
+  const double full = tables::autopilot::kReceiverFullScaleDots;
+  const double d = full * error_deg / full_scale_deg;
+  return d > full ? full : (d < -full ? -full : d);
+}
+
 IlsSignals Compute(const Runway& rwy, double north_ft, double east_ft, double h_ft, double psi_deg) noexcept {
   namespace ti = b720::tables::autopilot;
   using units::DegToRad;
@@ -23,15 +29,10 @@ IlsSignals Compute(const Runway& rwy, double north_ft, double east_ft, double h_
   s.loc_error_deg = RadToDeg(std::atan2(s.cross_ft, loc_x - s.along_ft)) - RadToDeg(std::atan2(rwy.localizer_offset_ft, loc_x));
   s.loc_full_scale_deg = RadToDeg(std::atan2(0.5 * ti::kLocalizerWidthAtThresholdFt, loc_x));
   // Glide slope: elevation angle seen from the antenna abeam the aim point.
-  s.range_to_gs_ft = std::hypot(ti::kGlideslopeAntennaPastThresholdFt - s.along_ft, s.cross_ft);
+  s.range_to_gs_ft = std::hypot(rwy.glideslope_antenna_past_threshold_ft - s.along_ft, s.cross_ft);
   s.gs_error_deg = RadToDeg(std::atan2(s.height_ft, s.range_to_gs_ft)) - (ti::kGlideslopeAngleDeg + rwy.glideslope_angle_error_deg);
-  auto dots = [](double err, double fs) {
-    const double full = ti::kReceiverFullScaleDots;
-    const double d = full * err / fs;
-    return d > full ? full : (d < -full ? -full : d);
-  };
-  s.loc_dots = dots(s.loc_error_deg, s.loc_full_scale_deg);
-  s.gs_dots = dots(s.gs_error_deg, ti::kGlideslopeFullScaleDeg);
+  s.loc_dots = ReceiverDots(s.loc_error_deg, s.loc_full_scale_deg);
+  s.gs_dots = ReceiverDots(s.gs_error_deg, ti::kGlideslopeFullScaleDeg);
   s.course_error_deg = std::remainder(psi_deg - rwy.heading_deg, 360.0);
   const double to_go = -s.along_ft;  // distance before the threshold
   s.last_marker_passed = to_go < ti::kInnerMarkerDistanceFt    ? Marker::kInner

@@ -19,23 +19,25 @@ Vec3 GroundVelocity(const StateVector& x, const Outputs& y) noexcept {
 }
 
 autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il,
-                         const Vec3& v_ned) noexcept {
+                         double h_radio_ft, const Vec3& v_ned) noexcept {
   const double track_deg = RadToDeg(std::atan2(v_ned.y, v_ned.x));
   return autopilot::Sensors{t, RadToDeg(x[kThetaRad]), RadToDeg(x[kPhiRad]), RadToDeg(x[kPsiRad]), RadToDeg(x[kPRadps]), RadToDeg(x[kQRadps]),
-                            RadToDeg(x[kRRadps]), x[kAltitudeFt], y.h_gear_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
+                            RadToDeg(x[kRRadps]), x[kAltitudeFt], h_radio_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
                             std::remainder(track_deg - runway.heading_deg, 360.0), RadToDeg(x[kBetaRad])};
 }
 
-Crew::Crew(const Scenario& sc) : sc_(sc), state_(sc), events_(sc.events), pilot_(sc) {
+Crew::Crew(const Scenario& sc)
+    : sc_(sc), state_(sc), events_(sc.events), pilot_(sc), sensors_(sc.sensors, sc.turbulence.seed, 1.0 / sc.rate_hz) {
   if (sc.speed_hold_keas) state_.speed_hold.Engage(SpeedFor(sc, *sc.speed_hold_keas), sc.u0.throttle[0]);
 }
 
 autopilot::Sensors Crew::Sense(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) const {
-  return sim::Sense(sc_.runway, t, x, y, il, GroundVelocity(x, y));
+  const ils::Sensed sensed = sensors_.Apply(il, y.h_gear_ft);
+  return sim::Sense(sc_.runway, t, x, y, sensed.ils, sensed.h_radio_ft, GroundVelocity(x, y));
 }
 
-void Crew::Events(double t, const autopilot::Sensors& s, const StateVector& x, const ils::IlsSignals& il) {
-  const EventScheduler::Look look{x, il, state_.ap};
+void Crew::Events(double t, const autopilot::Sensors& s, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
+  const EventScheduler::Look look{x, il, state_.ap, y.h_gear_ft};
   events_.Begin(t);
   for (int i = events_.Next(look); i >= 0; i = events_.Next(look)) {
     for (const EventAction& a : sc_.events[i].actions) ApplyAction(a, s, x, il, &state_, &pilot_);
@@ -44,8 +46,12 @@ void Crew::Events(double t, const autopilot::Sensors& s, const StateVector& x, c
 
 void Crew::Act(double t, double dt, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
   const Vec3 v_ground = GroundVelocity(x, y);  // once a step: the autopilot's track and the pilot's closing speed
-  const autopilot::Sensors s = sim::Sense(sc_.runway, t, x, y, il, v_ground);
-  Events(t, s, x, il);
+  // The sensors' noise moves once a step; the events look at the true signals, the pilot and
+  // the autopilot at the sensed ones.
+  sensors_.Step();
+  const ils::Sensed sensed = sensors_.Apply(il, y.h_gear_ft);
+  const autopilot::Sensors s = sim::Sense(sc_.runway, t, x, y, sensed.ils, sensed.h_radio_ft, v_ground);
+  Events(t, s, x, y, il);
   Controls& base = state_.base;
   if (rollout_.active()) {
     rollout_.Step(t, x, y, il, &state_);
@@ -81,9 +87,11 @@ void Crew::Act(double t, double dt, const StateVector& x, const Outputs& y, cons
   have_ve_ = true;
 }
 
-void Crew::Relook(double t, const StateVector& x, const ils::IlsSignals& il) { events_.Relook(t, EventScheduler::Look{x, il, state_.ap}); }
+void Crew::Relook(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
+  events_.Relook(t, EventScheduler::Look{x, il, state_.ap, y.h_gear_ft});
+}
 
-void Crew::FinalEvents(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) { Events(t, Sense(t, x, y, il), x, il); }
+void Crew::FinalEvents(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) { Events(t, Sense(t, x, y, il), x, y, il); }
 
 void Crew::BeginRollout(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) {
   pilot_.HandOver(&state_);

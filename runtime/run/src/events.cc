@@ -89,6 +89,7 @@ bool EventScheduler::Holds(const EventCondition& c, double t, const Look& look) 
     case EventCondition::kTime: return t >= c.value - 1e-9;
     case EventCondition::kAltitudeBelow: return x[kAltitudeFt] < c.value;
     case EventCondition::kAltitudeAbove: return x[kAltitudeFt] > c.value;
+    case EventCondition::kHeightBelow: return look.h_gear_ft < c.value;
     case EventCondition::kRangeBelow: return -look.il.along_ft < c.value;
     case EventCondition::kMarker: return static_cast<int>(look.il.last_marker_passed) >= static_cast<int>(c.marker);
     case EventCondition::kModeEngaged:

@@ -25,7 +25,7 @@ void Start(RunState* rs, Crew* crew, const RowSink& sink, EnvelopeMonitor* monit
   crew->Act(0.0, rs->dt_s, rs->x, rs->y, rs->il);
   ApplyDisturbance(rs->sc.disturbance, &rs->x);
   Sample(0.0, crew->base(), rs);
-  crew->Relook(0.0, rs->x, rs->il);
+  crew->Relook(0.0, rs->x, rs->y, rs->il);
   FullOutputs(rs);
   CheckStallWarning(0.0, rs);
   if (sink) sink(0.0, rs->x, rs->u, rs->y, Extras(*rs, *crew));

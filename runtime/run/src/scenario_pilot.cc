@@ -43,16 +43,17 @@ void ScenarioPilot::Fly(double t, double dt, const StateVector& x, const Outputs
     }
   }
   const PilotOrders& po = sc_.pilot;
-  // Heights are crossed going down: a run that starts below one has not crossed it.
-  auto crossed = [&](double h_ft) { return h_gear_prev_ > h_ft && y.h_gear_ft <= h_ft; };
+  // Heights are crossed going down: a run that starts below one has not crossed it. The pilot
+  // reads the radio altimeter and the ILS indicator (s: with their errors), as the autopilot does.
+  auto crossed = [&](double h_ft) { return h_gear_prev_ > h_ft && s.h_radio_ft <= h_ft; };
   if (po.decision_height.on && !decided_ && crossed(po.decision_height.height_ft)) {
     decided_ = true;
     const bool tracking = ap.roll_mode() == autopilot::RollMode::kLocalizer &&
                           (ap.pitch_mode() == autopilot::PitchMode::kGlideslope || ap.pitch_mode() == autopilot::PitchMode::kFlare);
-    const bool within = std::fabs(il.loc_dots) <= po.decision_height.localizer_dots && std::fabs(il.gs_dots) <= po.decision_height.glideslope_dots;
+    const bool within = std::fabs(s.ils.loc_dots) <= po.decision_height.localizer_dots && std::fabs(s.ils.gs_dots) <= po.decision_height.glideslope_dots;
     char b[200];
     std::snprintf(b, sizeof(b), "pilot: decision height %.0f ft: localizer %.2f dot, glide slope %.2f dot, %s", po.decision_height.height_ft,
-                  il.loc_dots, il.gs_dots, tracking ? "both beams tracked" : "the autopilot is not tracking both beams");
+                  s.ils.loc_dots, s.ils.gs_dots, tracking ? "both beams tracked" : "the autopilot is not tracking both beams");
     if (tracking && within) {
       crew->Note(t, std::string(b) + "; continuing");
     } else {
@@ -62,7 +63,7 @@ void ScenarioPilot::Fly(double t, double dt, const StateVector& x, const Outputs
   }
   const bool decrab_now = po.decrab.on && !decrabbing_ && !decrabbed_ && crossed(po.decrab.height_ft) &&
                           ap.pitch_mode() != autopilot::PitchMode::kGoAround;
-  h_gear_prev_ = y.h_gear_ft;
+  h_gear_prev_ = s.h_radio_ft;
   if (decrab_now) {
     decrabbing_ = decrabbed_ = true;
     decrab_pedal0_in_ = base.pedal_in;  // an engine-out pedal stays in under the decrab's

@@ -96,16 +96,18 @@ void ParseTurbulence(const YAML::Node& n, environment::TurbulenceSpec* t) {
   }
   if (n["w20_kt"]) t->w20_kt = Num(n, "w20_kt", 0.0, lim::kScenarioWindSpeedMaxKt);
   if (n["sigma_fps"]) t->sigma_fps = Num(n, "sigma_fps", 0.0, lim::kScenarioTurbulenceSigmaMaxFps);
-  // The seed is read as an integer (a double would merge seeds above 2^53): 0 .. 2^64 - 1.
-  if (const YAML::Node sn = n["seed"]) {
-    const std::string text = sn.IsScalar() && sn.Tag() == "?" ? sn.Scalar() : std::string();
-    std::uint64_t v = 0;
-    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size()) {
-      Throw(sn, "seed", "seed must be a whole number from 0 to 18446744073709551615" + (text.empty() ? std::string() : " (got '" + text + "')"));
-    }
-    t->seed = v;
+  if (const YAML::Node sn = n["seed"]) t->seed = ParseSeed(sn);
+}
+
+std::uint64_t ParseSeed(const YAML::Node& sn) {
+  // Read as an integer (a double would merge seeds above 2^53): 0 .. 2^64 - 1.
+  const std::string text = sn.IsScalar() && sn.Tag() == "?" ? sn.Scalar() : std::string();
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size()) {
+    Throw(sn, "seed", "seed must be a whole number from 0 to 18446744073709551615" + (text.empty() ? std::string() : " (got '" + text + "')"));
   }
+  return v;
 }
 
 /// environment.gusts: [{t_s | altitude_below_ft, axis: u|v|w, amplitude_kt, length_ft}].

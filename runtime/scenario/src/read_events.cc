@@ -29,6 +29,7 @@
 #include "b720/tables/aircraft/envelope_constants.h"
 #include "b720/tables/aircraft/mass_constants.h"
 #include "b720/tables/aero/lift_constants.h"
+#include "b720/tables/common/error_model_limits_constants.h"
 #include "b720/tables/common/run_limits_constants.h"
 #include "b720/tables/common/scenario_limits_constants.h"
 #include "b720/tables/autopilot/pilot_aid_constants.h"
@@ -137,7 +138,7 @@ void ParseEvents(const YAML::Node& n, Scenario* sc) {
     if (!ev.has_when) {
       ev.when.kind = EventCondition::kTime;  // unused: fires after_delay_s after the event it follows
     } else {
-    Keys(w, "event.when", {"t_s", "altitude_below_ft", "altitude_above_ft", "range_to_threshold_below_ft", "marker", "mode_engaged"});
+    Keys(w, "event.when", {"t_s", "altitude_below_ft", "altitude_above_ft", "height_below_ft", "range_to_threshold_below_ft", "marker", "mode_engaged"});
     if (w.size() != 1) Throw(w, "when", "event.when takes exactly one condition");
     if (w["t_s"]) {
       ev.when = {EventCondition::kTime, Num(w, "t_s", 0.0, sc->duration_s)};
@@ -145,6 +146,8 @@ void ParseEvents(const YAML::Node& n, Scenario* sc) {
     }
     else if (w["altitude_below_ft"]) ev.when = {EventCondition::kAltitudeBelow, Num(w, "altitude_below_ft", lim::kScenarioAltitudeMinFt, lim::kScenarioAltitudeMaxFt)};
     else if (w["altitude_above_ft"]) ev.when = {EventCondition::kAltitudeAbove, Num(w, "altitude_above_ft", lim::kScenarioAltitudeMinFt, lim::kScenarioAltitudeMaxFt)};
+    // The main gear's height above the runway, as the radio altimeter would read it without error.
+    else if (w["height_below_ft"]) ev.when = {EventCondition::kHeightBelow, Num(w, "height_below_ft", 0.0, tables::common::kScenarioEventHeightMaxFt)};
     else if (w["range_to_threshold_below_ft"]) ev.when = {EventCondition::kRangeBelow, Num(w, "range_to_threshold_below_ft", 0.0, lim::kScenarioRangeMaxFt)};
     else if (w["marker"]) {
       const std::string m = Str(w, "marker", {"outer", "middle", "inner"}, "");

@@ -116,7 +116,7 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
   try {
     Scenario sc;
     sc.path = path;
-    Keys(root, "the scenario", {"name", "description", "initial", "environment", "simulation", "inputs", "golden", "model", "pilot", "events"});
+    Keys(root, "the scenario", {"name", "description", "initial", "environment", "simulation", "inputs", "golden", "model", "pilot", "events", "sensors"});
     // Unnamed, a run is known by its file's canonical path: the summary says the same however
     // the file was reached (./s.yaml, ../x/s.yaml, a symlink). Text with no file keeps its label.
     if (root["name"]) sc.name = Str(root, "name", {}, path);
@@ -175,7 +175,7 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
     if (root["environment"]) {
       const YAML::Node e = root["environment"];
       Keys(e, "environment", {"delta_t_degR", "isa_deviation_degC", "wind_from_deg", "wind_speed_kt", "vertical_wind_fps", "wind_shear",
-                              "microburst", "gusts", "turbulence", "runway", "ils"});
+                              "microburst", "gusts", "turbulence", "runway", "ils", "wind_model"});
       if (e["delta_t_degR"] && e["isa_deviation_degC"]) {
         Throw(e["isa_deviation_degC"], "isa_deviation_degC", "give isa_deviation_degC or delta_t_degR, not both (they are the same offset)");
       }
@@ -187,10 +187,14 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
       sc.env.wind.steady_east_fps = wind.east_fps;
       // + up (an updraft), as a person states it; the field is NED.
       sc.env.wind.steady_down_fps = -Num(e, "vertical_wind_fps", -lim::kScenarioVerticalWindMaxFps, lim::kScenarioVerticalWindMaxFps, 0.0) + 0.0;
-      if (e["wind_shear"]) ParseShear(e["wind_shear"], &sc.env.wind.shear);
+      if (e["wind_model"]) {
+        ParseWindModel(e, from_deg, &sc);  // the wind, its shear and the turbulence from W20
+      } else {
+        if (e["wind_shear"]) ParseShear(e["wind_shear"], &sc.env.wind.shear);
+        if (e["turbulence"]) ParseTurbulence(e["turbulence"], &sc.turbulence);
+      }
       if (e["microburst"]) ParseMicroburst(e["microburst"], &sc.env.wind.microburst);
       if (e["gusts"]) ParseGusts(e["gusts"], &sc);
-      if (e["turbulence"]) ParseTurbulence(e["turbulence"], &sc.turbulence);
       if (e["runway"]) {
         const YAML::Node r = e["runway"];
         Keys(r, "environment.runway", {"threshold_north_ft", "threshold_east_ft", "heading_deg", "elevation_ft", "length_ft", "width_ft"});
@@ -205,9 +209,10 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
         // A localizer course beyond its half-width at the threshold, or a glide path off by more
         // than a third of its angle, is no longer an ILS a flight check would pass at all.
         const YAML::Node il = e["ils"];
-        Keys(il, "environment.ils", {"localizer_offset_ft", "glideslope_angle_error_deg"});
+        Keys(il, "environment.ils", {"localizer_offset_ft", "glideslope_angle_error_deg", "threshold_crossing_height_ft", "beam_bends"});
         sc.runway.localizer_offset_ft = Num(il, "localizer_offset_ft", -lim::kScenarioLocalizerOffsetMaxFt, lim::kScenarioLocalizerOffsetMaxFt, 0.0);
         sc.runway.glideslope_angle_error_deg = Num(il, "glideslope_angle_error_deg", -lim::kScenarioGlideslopeAngleErrorMaxDeg, lim::kScenarioGlideslopeAngleErrorMaxDeg, 0.0);
+        ParseIlsInstallation(il, &sc);
       }
       sc.env.runway_elevation_ft = sc.runway.elevation_ft;
     }
@@ -252,6 +257,7 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
       }
     }
     if (root["events"]) ParseEvents(root["events"], &sc);
+    if (root["sensors"]) ParseSensors(root["sensors"], &sc);
     if (root["golden"]) ParseTolerances(root["golden"], &sc);
     if (sc.trimmed) {
       // A trim is steady flight: refuse one whose wheels would be in the runway before the
@@ -469,6 +475,8 @@ std::string ConditionsText(const Scenario& sc) {
     else std::snprintf(b, sizeof(b), "%s turbulence (seed %llu)", kIntensity[static_cast<int>(sc.turbulence.intensity)], static_cast<unsigned long long>(sc.turbulence.seed));
     add(b);
   }
+  if (sc.wind_model_w20_kt) add("MIL-F-8785C wind model");
+  if (sc.sensors.any()) add("sensor errors");
   if (!sc.gusts.empty()) {
     std::snprintf(b, sizeof(b), "%zu discrete gust%s", sc.gusts.size(), sc.gusts.size() == 1 ? "" : "s");
     add(b);

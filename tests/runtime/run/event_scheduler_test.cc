@@ -48,12 +48,13 @@ ScenarioEvent After(int index, double delay_s, std::optional<ScenarioEvent> with
   return ev;
 }
 
-/// A synthetic world a condition looks at: the altitude, the ILS and an autopilot.
+/// A synthetic world a condition looks at: the altitude, the ILS, an autopilot, the main gear's height.
 struct World {
   eom::StateVector x{};
   ils::IlsSignals il{};
   autopilot::Autopilot ap;
-  EventScheduler::Look look() const { return {x, il, ap}; }
+  double h_gear_ft = 0.0;
+  EventScheduler::Look look() const { return {x, il, ap, h_gear_ft}; }
 };
 
 /// The events that fire at step t, in the order the scheduler hands them out.
@@ -100,6 +101,30 @@ TEST(EventSchedulerTest, AConditionFiresOnCrossingNotWhileTrue) {
   EXPECT_EQ(StepAt(&s, 0.4, w), Fired{});
   w.x[kAltitudeFt] = 900.0;
   EXPECT_EQ(StepAt(&s, 0.5, w), Fired{});  // one-shot
+}
+
+TEST(EventSchedulerTest, HeightBelowLooksAtTheMainGearNotTheCgAltitude) {
+  // A runway at 5,000 ft: the cg altitude stays far above 30 ft; the gear's height crosses it.
+  const std::vector<ScenarioEvent> events = {When(EventCondition::kHeightBelow, 30.0)};
+  EventScheduler s(events);
+  World w;
+  w.x[kAltitudeFt] = 5045.0;
+  w.h_gear_ft = 33.0;
+  EXPECT_EQ(StepAt(&s, 0.0, w), Fired{});
+  w.x[kAltitudeFt] = 5043.0;
+  w.h_gear_ft = 30.0;  // not below yet
+  EXPECT_EQ(StepAt(&s, 0.1, w), Fired{});
+  w.x[kAltitudeFt] = 5042.9;
+  w.h_gear_ft = 29.9;
+  EXPECT_EQ(StepAt(&s, 0.2, w), Fired{0});
+  // The cg altitude alone (below 30 ft above sea level, gear high) does not make it fire again or first.
+  EventScheduler t(events);
+  World v;
+  v.h_gear_ft = 100.0;
+  v.x[kAltitudeFt] = 100.0;
+  EXPECT_EQ(StepAt(&t, 0.0, v), Fired{});
+  v.x[kAltitudeFt] = 20.0;
+  EXPECT_EQ(StepAt(&t, 0.1, v), Fired{});
 }
 
 TEST(EventSchedulerTest, RangeAndMarkerConditions) {

@@ -28,6 +28,7 @@ struct Step {
   double h_gear_ft;
   double beta_deg = 0.0;
   double loc_dots = 0.0, gs_dots = 0.0;
+  double h_radio_ft = NAN;  ///< the radio altimeter's reading, when it is not the gear height (NaN: it is)
 };
 
 /// Flies the pilot through `steps` (0.01 s apart from t0), the autopilot engaged on all channels.
@@ -44,6 +45,7 @@ struct Bench {
     autopilot::Sensors s{};
     s.t_s = t;
     s.ils = il;
+    s.h_radio_ft = std::isnan(st.h_radio_ft) ? st.h_gear_ft : st.h_radio_ft;  // an exact radio altimeter unless the step says
     pilot.Fly(t, 0.01, x, y, il, s, eom::Vec3{}, &crew);
   }
   bool Logged(const std::string& prefix) const {
@@ -84,6 +86,21 @@ TEST(ScenarioPilotTest, DecisionHeightOffTheBeamsIsAGoAround) {
   b.Fly(0.03, {260.0});
   b.Fly(0.04, {150.0});  // decided once
   EXPECT_EQ(b.crew.log.size(), n);
+}
+
+TEST(ScenarioPilotTest, TheDecisionHeightIsTheRadioAltimetersReading) {
+  // A radio altimeter reading 10 ft high: the pilot decides at 190 ft of true gear height, on the
+  // dial's 200 ft, and reads the deviations the receiver gives (s.ils), not the true ones.
+  Scenario sc = Cockpit();
+  sc.pilot.decision_height = {true, 200.0, 0.5, 0.5};
+  Bench b(sc);
+  b.Fly(0.0, {215.0, 0.0, 0.0, 0.0, 225.0});
+  b.Fly(0.01, {195.0, 0.0, 0.0, 0.0, 205.0});  // the gear below 200 ft, the dial not yet
+  EXPECT_FALSE(b.pilot.decided());
+  b.Fly(0.02, {189.0, 0.0, 0.3, 0.0, 199.0});
+  EXPECT_TRUE(b.pilot.decided());
+  ASSERT_FALSE(b.crew.log.empty());
+  EXPECT_EQ(b.crew.log[0].what.rfind("pilot: decision height 200 ft: localizer 0.30 dot", 0), 0u) << b.crew.log[0].what;
 }
 
 TEST(ScenarioPilotTest, ARunStartingBelowTheDecisionHeightHasNotCrossedIt) {

@@ -5,6 +5,7 @@
 // angular deviations and receiver outputs (dots, clipped at full scale), marker passage.
 // Geometry constants in tables/autopilot/ils.yaml; the runway itself comes from the scenario.
 
+#include "b720/tables/autopilot/ils_constants.h"
 #include "b720/tables/common/scenario_limits_constants.h"
 
 namespace b720::ils {
@@ -21,6 +22,10 @@ struct Runway {
   /// (it pivots on the antenna), and the glide path is this much steeper than its nominal angle.
   double localizer_offset_ft = 0.0;
   double glideslope_angle_error_deg = 0.0;
+  /// Where the glide-slope antenna stands past the threshold (the glide path's origin on the
+  /// runway): tables/autopilot/ils.yaml by default, or from the scenario's
+  /// environment.ils.threshold_crossing_height_ft (TCH / tan of the nominal angle).
+  double glideslope_antenna_past_threshold_ft = tables::autopilot::kGlideslopeAntennaPastThresholdFt;
 };
 
 /// Whether a point (distance past the threshold, right of the centreline) is on the paved runway.
@@ -42,6 +47,10 @@ struct IlsSignals {
   double course_error_deg;  ///< heading minus runway heading, wrapped to +-180
   Marker last_marker_passed;
 };
+
+/// A receiver's output in dots for a deviation `error_deg` with full scale `full_scale_deg`,
+/// clipped at full scale (receiver_full_scale_dots).
+[[nodiscard]] double ReceiverDots(double error_deg, double full_scale_deg) noexcept;
 
 /// Deviations at the aircraft's position. `psi_deg` is the aircraft heading.
 [[nodiscard]] IlsSignals Compute(const Runway& rwy, double north_ft, double east_ft, double h_ft, double psi_deg) noexcept;

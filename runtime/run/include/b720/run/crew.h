@@ -11,6 +11,7 @@
 
 #include "b720/autopilot/autopilot.h"
 #include "b720/ils/ils.h"
+#include "b720/ils/sensor_errors.h"
 #include "b720/run/crew_state.h"
 #include "b720/run/events.h"
 #include "b720/run/live_link.h"
@@ -36,14 +37,15 @@ class Crew {
   std::vector<autopilot::ModeEvent>& log() { return state_.log; }
   void Note(double t, const std::string& what) { state_.Note(t, what); }
 
-  /// What the autopilot senses at this state.
+  /// What the autopilot senses at this state: the sensor errors (ils/sensor_errors.h) as they
+  /// stand after the step's Act.
   autopilot::Sensors Sense(double t, const eom::StateVector& x, const eom::Outputs& y, const ils::IlsSignals& il) const;
 
   /// Once per step, before integrating it: events, the scenario pilot (or the rollout crew),
   /// the autopilot, the throttle ramp and the speed hold.
   void Act(double t, double dt, const eom::StateVector& x, const eom::Outputs& y, const ils::IlsSignals& il);
   /// After initial.disturbance moved the aircraft at t = 0 (EventScheduler::Relook).
-  void Relook(double t, const eom::StateVector& x, const ils::IlsSignals& il);
+  void Relook(double t, const eom::StateVector& x, const eom::Outputs& y, const ils::IlsSignals& il);
   /// The events at the run's final time, when it has flown its whole duration: they fire as at
   /// any step (logged; no step follows for their actions to move anything).
   void FinalEvents(double t, const eom::StateVector& x, const eom::Outputs& y, const ils::IlsSignals& il);
@@ -55,13 +57,14 @@ class Crew {
                  LiveReply* r);
 
  private:
-  void Events(double t, const autopilot::Sensors& s, const eom::StateVector& x, const ils::IlsSignals& il);
+  void Events(double t, const autopilot::Sensors& s, const eom::StateVector& x, const eom::Outputs& y, const ils::IlsSignals& il);
 
   const Scenario& sc_;
   CrewState state_;
   EventScheduler events_;
   ScenarioPilot pilot_;
   RolloutCrew rollout_;
+  ils::SensorErrors sensors_;  ///< the radio altimeter's and the ILS receiver's errors, stepped in Act
   double last_ve_ = 0.0;
   bool have_ve_ = false;
 };

@@ -38,9 +38,9 @@ struct CrewState {
 /// Velocity over the ground, north-east-down: the air-relative velocity plus the mean wind.
 [[nodiscard]] eom::Vec3 GroundVelocity(const eom::StateVector& x, const eom::Outputs& y) noexcept;
 
-/// What the autopilot senses at state `x` (outputs `y`, ILS `il`, ground velocity `v_ned`), the
-/// track error against the runway's heading.
+/// What the autopilot senses at state `x` (outputs `y`, ILS `il` and radio height `h_radio_ft` as
+/// the receivers give them, ground velocity `v_ned`), the track error against the runway's heading.
 [[nodiscard]] autopilot::Sensors Sense(const ils::Runway& runway, double t_s, const eom::StateVector& x, const eom::Outputs& y,
-                                       const ils::IlsSignals& il, const eom::Vec3& v_ned) noexcept;
+                                       const ils::IlsSignals& il, double h_radio_ft, const eom::Vec3& v_ned) noexcept;
 
 }  // namespace b720::sim

@@ -22,12 +22,14 @@ class EventScheduler {
   /// Arms the events that follow none at t = 0; the others wait for the one they follow.
   explicit EventScheduler(const std::vector<ScenarioEvent>& events);
 
-  /// What a condition looks at: the state, the ILS signals and the autopilot's modes (read live:
-  /// an action fired earlier in the step has changed them).
+  /// What a condition looks at: the state, the ILS signals, the autopilot's modes (read live:
+  /// an action fired earlier in the step has changed them) and the main gear's true height above
+  /// the runway (height_below_ft; not the radio altimeter's reading).
   struct Look {
     const eom::StateVector& x;
     const ils::IlsSignals& il;
     const autopilot::Autopilot& ap;
+    double h_gear_ft;
   };
 
   /// Starts the events of step t: the timed ones due by t and the conditions armed by t join the

@@ -59,7 +59,7 @@ class ScenarioPilot {
   bool on_ground_ = false;
   bool decided_ = false, decrabbing_ = false, decrabbed_ = false;
   double decrab_pedal0_in_ = 0.0;
-  double h_gear_prev_ = NAN;  ///< main-gear height at the last step (NaN before the first: nothing crossed)
+  double h_gear_prev_ = NAN;  ///< radio height (the sensed main-gear height) at the last step (NaN before the first: nothing crossed)
 };
 
 }  // namespace b720::sim

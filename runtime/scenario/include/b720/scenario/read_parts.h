@@ -7,6 +7,7 @@
 // the node it refuses. Not for use outside the scenario floor.
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -49,5 +50,15 @@ void ParseShear(const YAML::Node& n, environment::WindShear* s);
 void ParseMicroburst(const YAML::Node& n, environment::Microburst* m);
 void ParseTurbulence(const YAML::Node& n, environment::TurbulenceSpec* t);
 void ParseGusts(const YAML::Node& n, Scenario* sc);
+/// environment.turbulence.seed: a whole number 0 .. 2^64 - 1.
+std::uint64_t ParseSeed(const YAML::Node& sn);
+
+/// The error models (read_errors.cc): sensors: (radio altimeter, ILS receiver), the ILS
+/// installation's beam bends and threshold crossing height (environment.ils), and the
+/// MIL-F-8785C wind model (environment.wind_model), which sets the wind at 20 ft, its log shear
+/// and the Dryden turbulence from one W20.
+void ParseSensors(const YAML::Node& n, Scenario* sc);
+void ParseIlsInstallation(const YAML::Node& il, Scenario* sc);
+void ParseWindModel(const YAML::Node& env, double from_deg, Scenario* sc);
 
 }  // namespace b720::sim::scenario_read

@@ -17,6 +17,7 @@
 #include "b720/model/environment.h"
 #include "b720/state/state.h"
 #include "b720/ils/ils.h"
+#include "b720/ils/sensor_errors.h"
 #include "b720/model/integrator.h"
 #include "b720/analysis/trim.h"
 #include "b720/tables/aircraft/envelope_constants.h"
@@ -57,7 +58,9 @@ struct InputEvent {
 enum class EngagedMode { kLocalizer, kAltitudeHold, kGlideslope, kFlare, kGoAround };
 
 struct EventCondition {
-  enum Kind { kTime, kAltitudeBelow, kAltitudeAbove, kRangeBelow, kMarker, kModeEngaged } kind;
+  /// kHeightBelow: the main gear's contact point below `value` ft above the runway (the cg
+  /// altitude of kAltitudeBelow is above sea level and the gear hangs under it).
+  enum Kind { kTime, kAltitudeBelow, kAltitudeAbove, kRangeBelow, kMarker, kModeEngaged, kHeightBelow } kind;
   double value = 0.0;  ///< s, ft, or ft to the threshold
   ils::Marker marker = ils::Marker::kNone;
   EngagedMode mode = EngagedMode::kFlare;  ///< kModeEngaged: the mode
@@ -150,6 +153,12 @@ struct Scenario {
   std::vector<environment::DiscreteGust> gusts;
   /// environment.turbulence: Dryden continuous turbulence (environment/turbulence.h).
   environment::TurbulenceSpec turbulence;
+  /// sensors: and environment.ils.beam_bends: the approach sensors' errors (ils/sensor_errors.h),
+  /// seeded with turbulence.seed. All zero unless the scenario names them.
+  ils::SensorErrorSpec sensors;
+  /// environment.wind_model: mil_f_8785c, the W20 it set (the wind, its shear and the turbulence
+  /// follow it); absent otherwise.
+  std::optional<double> wind_model_w20_kt;
   /// Golden-test tolerances by CSV column ("default" applies to the rest).
   std::map<std::string, ColumnTolerance> tolerances;
 };

@@ -1,0 +1,4 @@
+initial:
+  trim: {altitude_ft: 1000, keas: 140, flaps_deg: 50, gear: down, gamma_deg: -3}
+environment:
+  wind_model: {model: dryden, w20_kt: 15}
