@@ -257,9 +257,21 @@ TEST(RadioAltimeterRunTest, ZeroErrorsFlyTheNominalRunByteForByte) {
   EXPECT_EQ(nominal.out.t_end_s, zero.out.t_end_s);
 }
 
-TEST(HeightBelowRunTest, FiresAtTheMainGearHeight) {
-  // The throttle event at 30 ft of gear height: its log line comes at the step the gear crossed it.
-  const sim::Scenario sc = Load(std::string(kFlare) + "  - when: {height_below_ft: 30}\n    do: [{flaps_deg: 50}]\n");
+/// kFlare over a runway `elevation_ft` above sea level, the trim as far above it.
+std::string FlareAt(double elevation_ft) {
+  std::string s = kFlare;
+  const auto replace = [&s](const std::string& from, const std::string& to) { s.replace(s.find(from), from.size(), to); };
+  replace("altitude_ft: 1008", "altitude_ft: " + std::to_string(1008.0 + elevation_ft));
+  replace("elevation_ft: 0}", "elevation_ft: " + std::to_string(elevation_ft) + "}");
+  return s;
+}
+
+class HeightBelowRunTest : public ::testing::TestWithParam<double> {};
+
+TEST_P(HeightBelowRunTest, FiresAtTheMainGearHeight) {
+  // The flaps event at 30 ft of gear height: its log line comes at the step the gear crossed it,
+  // over a runway at sea level and over one at 5,000 ft, where the cg altitude never comes near 30 ft.
+  const sim::Scenario sc = Load(FlareAt(GetParam()) + "  - when: {height_below_ft: 30}\n    do: [{flaps_deg: 50}]\n");
   std::vector<std::pair<double, double>> rows;
   const sim::RunOutcome o = sim::Simulate(sc, [&](double t, const auto&, const auto&, const eom::Outputs& y, const auto&) { rows.emplace_back(t, y.h_gear_ft); });
   double t_fired = NAN;
@@ -276,6 +288,24 @@ TEST(HeightBelowRunTest, FiresAtTheMainGearHeight) {
     }
   }
   EXPECT_TRUE(found) << "no row at the event's time " << t_fired;
+  ASSERT_TRUE(o.touchdown.has_value());
+}
+
+INSTANTIATE_TEST_SUITE_P(RunwayElevations, HeightBelowRunTest, ::testing::Values(0.0, 5000.0));
+
+TEST(AirportElevationTest, TheSameApproachHigherFliesThinnerAirOnTheSameGeometry) {
+  // The ILS, the ground and the shear take heights from the runway; the atmosphere the altitude
+  // above sea level: at 5,000 ft the same 140 KEAS is about 8 % more true airspeed, and the
+  // approach still ends on the runway, near where it ends at sea level.
+  const sim::RunOutcome low = sim::Simulate(Load(FlareAt(0.0)), nullptr);
+  const sim::RunOutcome high = sim::Simulate(Load(FlareAt(5000.0)), nullptr);
+  ASSERT_TRUE(low.touchdown && high.touchdown);
+  const double ratio_low = low.touchdown->airspeed_kt / low.touchdown->ve_kt;
+  const double ratio_high = high.touchdown->airspeed_kt / high.touchdown->ve_kt;
+  EXPECT_NEAR(ratio_low, 1.0, 0.01);
+  EXPECT_NEAR(ratio_high, 1.0 / std::sqrt(0.8617), 0.01);  // sigma = 0.8617 at 5,000 ft (ISA)
+  EXPECT_TRUE(high.touchdown->on_runway);
+  EXPECT_NEAR(high.touchdown->distance_past_threshold_ft, low.touchdown->distance_past_threshold_ft, 600.0);
 }
 
 }  // namespace
