@@ -90,6 +90,33 @@ entries:
     value: 1000000
     unit: "1"
 
+  - id: campaign_keep_default
+    kind: constant
+    doc: >-
+      How many runs a campaign keeps whole (DIR/runs/, their trajectory CSV and summary) when
+      --keep names the outcomes and --keep-max is not given.
+    source: {document: "b720 campaign", text: "--keep OUTCOME[,OUTCOME]"}
+    provenance: estimated
+    basis: >-
+      Enough crashed or outside-criteria runs to see their common pattern in a plot, few enough
+      that flying them again costs seconds (about 0.07 s of a core each) and their CSVs (about
+      0.6 MB each at 10 Hz for 300 s) stay tens of MB.
+    reference: docs/campaigns.md (sweeps and kept runs)
+    value: 50
+    unit: "1"
+
+  - id: campaign_keep_max
+    kind: constant
+    doc: Most runs a campaign may keep whole (keep max, --keep-max).
+    source: {document: "b720 campaign", text: "keep: {outcomes, max}"}
+    provenance: estimated
+    basis: >-
+      A thousand kept runs are about 0.6 GB of CSV and a minute of flying again on two cores; more
+      is a campaign of trajectories, which b720 run on --scenario-out files does better.
+    reference: docs/campaigns.md (sweeps and kept runs)
+    value: 1000
+    unit: "1"
+
   - id: campaign_truncation_min_mass
     kind: constant
     doc: >-

@@ -50,6 +50,16 @@ TEST(RunLimitsCheckPoints, CampaignRunsMax) {
   ExpectClose(kCampaignRunsMax, 1000000.0);
 }
 
+TEST(RunLimitsCheckPoints, CampaignKeepDefault) {
+  using namespace b720::tables::common;
+  ExpectClose(kCampaignKeepDefault, 50.0);
+}
+
+TEST(RunLimitsCheckPoints, CampaignKeepMax) {
+  using namespace b720::tables::common;
+  ExpectClose(kCampaignKeepMax, 1000.0);
+}
+
 TEST(RunLimitsCheckPoints, CampaignTruncationMinMass) {
   using namespace b720::tables::common;
   ExpectClose(kCampaignTruncationMinMass, 0.01);

@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "b720/campaign/campaign.h"
+#include "b720/campaign/campaign_yaml.h"
+#include "b720/campaign/kept_runs.h"
+#include "b720/campaign/sweep.h"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
@@ -35,7 +38,10 @@ using yamlread::Got;
 constexpr std::size_t kMaxFileBytes = sim::kMaxScenarioBytes;  // as a scenario: a campaign is a page of text
 constexpr double kCheckSd = tables::common::kCampaignNormalCheckSd;
 
+}  // namespace
 
+// The readers the sweep's and keep's loaders share (campaign_yaml.h).
+namespace detail {
 
 /// A plain YAML number, read without the locale (yaml-cpp's conversion follows it).
 double Num(const YAML::Node& n, const std::string& what) {
@@ -157,6 +163,12 @@ std::string ScalarText(const YAML::Node& n, const std::string& what) {
   if (n.Tag() != "?") Throw(n, what + " must be a plain value, not quoted or tagged (got '" + n.Scalar() + "')");
   return n.Scalar();
 }
+
+}  // namespace detail
+
+namespace {
+
+using namespace detail;
 
 /// Text (a name, a description): any scalar, quoted or folded.
 std::string Text(const YAML::Node& n, const std::string& what) {
@@ -368,20 +380,24 @@ std::optional<Campaign> LoadCampaign(const std::string& path, CampaignError* err
     }
     if (first == docs.size()) throw Fail{YAML::Mark(), "", "the campaign is empty: it needs scenario, runs and seed"};
     const YAML::Node root = docs[first];
-    yamlread::Keys(root, "the campaign", {"name", "description", "scenario", "runs", "seed", "dispersions"}, yamlread::Values::kPresent);
+    yamlread::Keys(root, "the campaign", {"name", "description", "scenario", "runs", "seed", "dispersions", "sweep", "runs_per_point", "keep"},
+                   yamlread::Values::kPresent);
     const double max_runs = tables::common::kCampaignRunsMax;
     const std::map<std::string, std::string> needs = {
         {"scenario", "the base scenario's file, from the campaign's folder"},
         {"runs", "how many runs, 1 to " + std::to_string(static_cast<std::uint64_t>(max_runs))},
         {"seed", "a whole number: the same seed flies the same runs"}};
     for (const char* k : {"scenario", "runs", "seed"}) {
-      if (!root[k]) Throw(root, std::string("missing required key '") + k + "' (" + needs.at(k) + ")");
+      // A sweep sets runs itself (points x runs_per_point).
+      if (!root[k] && !(root["sweep"] && std::string(k) == "runs")) Throw(root, std::string("missing required key '") + k + "' (" + needs.at(k) + ")");
     }
     c.name = root["name"] ? Text(root["name"], "name") : std::filesystem::path(path).stem().string();
     if (root["description"]) c.description = Text(root["description"], "description");
-    const std::uint64_t runs =
-        WholeNumber(root["runs"], "runs", 1, static_cast<std::uint64_t>(max_runs), ", the most tables/common/run_limits.yaml campaign_runs_max allows");
-    c.runs = static_cast<long>(runs);
+    if (root["runs"]) {
+      const std::uint64_t runs =
+          WholeNumber(root["runs"], "runs", 1, static_cast<std::uint64_t>(max_runs), ", the most tables/common/run_limits.yaml campaign_runs_max allows");
+      c.runs = static_cast<long>(runs);
+    }
     c.seed = WholeNumber(root["seed"], "seed", 0, UINT64_MAX, "");
     // The base scenario is found beside the campaign file, as an include would be.
     const std::string given = Text(root["scenario"], "scenario");
@@ -450,6 +466,8 @@ std::optional<Campaign> LoadCampaign(const std::string& path, CampaignError* err
         c.dispersions.push_back(std::move(d));
       }
     }
+    ParseSweep(root, base, &c);
+    ParseKeep(root, &c);
   } catch (const Fail& f) {
     err->line = std::max(1, f.mark.line + 1);
     err->column = std::max(1, f.mark.column + 1);
@@ -483,6 +501,13 @@ struct RunBuilder::Impl {
   YAML::Node base;
   YAML::Node Document(const Campaign& c, const RunDraws& d) const {
     YAML::Node doc = YAML::Clone(base);
+    if (!c.sweep.empty()) {
+      const std::vector<std::string> v = PointValues(c, PointOf(c, d.run));
+      std::size_t k = 0;
+      for (const SweepAxis& a : c.sweep) {
+        for (const auto& steps : a.steps) (void)SetAt(doc, steps, v[k++]);  // checked at load
+      }
+    }
     for (std::size_t k = 0; k < c.dispersions.size(); ++k) (void)SetAt(doc, c.dispersions[k].steps, d.values[k].text);  // checked at load
     if (c.turbulence) (void)SetAt(doc, {std::string("environment"), std::string("turbulence"), std::string("seed")}, std::to_string(d.turbulence_seed));
     return doc;

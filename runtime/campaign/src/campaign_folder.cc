@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iterator>
+#include <vector>
 
 #include "b720/output/output_file.h"
 
@@ -60,9 +61,36 @@ bool SyncPath(const std::string& path) {
   return ok;
 }
 
+/// A kept run's file name: run-NNNNNN.csv or run-NNNNNN.summary.json (kept_runs.h), digits only.
+bool IsKeptRunFile(const std::string& name) {
+  if (name.rfind("run-", 0) != 0) return false;
+  std::size_t i = 4;
+  while (i < name.size() && name[i] >= '0' && name[i] <= '9') ++i;
+  const std::string rest = name.substr(i);
+  return i > 4 && (rest == ".csv" || rest == ".summary.json");
+}
+
+/// Why `dir/runs` is not a kept-runs folder a campaign may replace (empty: it is).
+std::string NotKeptRuns(const fs::path& runs) {
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(runs, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!IsKeptRunFile(name) || !fs::is_regular_file(e.symlink_status(ec))) return "holds '" + name + "', which no campaign writes";
+  }
+  return ec ? ec.message() : "";
+}
+
 /// Removes a folder holding at most a campaign's outputs; false if anything else is in it.
 bool RemoveOutputsFolder(const std::string& dir) noexcept {
   for (const char* o : CampaignFolder::kOutputs) ::unlink((dir + "/" + o).c_str());
+  const std::string runs = dir + "/" + CampaignFolder::kKeptRuns;
+  std::error_code ec;
+  std::vector<std::string> kept;
+  for (const fs::directory_entry& e : fs::directory_iterator(runs, ec)) {
+    if (IsKeptRunFile(e.path().filename().string())) kept.push_back(e.path().string());
+  }
+  for (const std::string& k : kept) ::unlink(k.c_str());
+  ::rmdir(runs.c_str());
   return ::rmdir(dir.c_str()) == 0;
 }
 
@@ -142,6 +170,12 @@ std::optional<CampaignFolder> CampaignFolder::Prepare(const std::string& dir, co
       const fs::file_status es = e.symlink_status(ec);
       if (IsOutput(entry) && fs::is_regular_file(es)) continue;
       const std::string shown = (given / entry).string();
+      if (entry == kKeptRuns && fs::is_directory(es)) {
+        const std::string why = NotKeptRuns(e.path());
+        if (why.empty()) continue;
+        *err = shown + " " + why + ": a campaign replaces its folder whole and would drop it" + kNothing;
+        return std::nullopt;
+      }
       if (IsOutput(entry)) {
         *err = shown + (fs::is_directory(es) ? ": it is a directory" : ": not a regular file; a campaign replaces its folder whole and would drop it") + kNothing;
       } else {
@@ -234,6 +268,7 @@ bool CampaignFolder::Commit(std::string* err) {
   const int fd = runs_fd_;
   runs_fd_ = -1;
   if (::close(fd) != 0) return fail(partial_ + "/runs.csv");
+  if (std::error_code ec; fs::is_directory(kept_runs(), ec) && (::chmod(kept_runs().c_str(), mode_) != 0 || !SyncPath(kept_runs()))) return fail(kept_runs());
   if (::chmod(partial_.c_str(), mode_) != 0 || !SyncPath(partial_)) return fail(partial_);
   struct stat ts {};
   if (::lstat(target_.c_str(), &ts) != 0) {

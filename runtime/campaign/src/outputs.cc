@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "b720/campaign/statistics.h"
+#include "b720/campaign/sweep.h"
+#include "b720/campaign/sweep_summary.h"
 #include "b720/output/json.h"
 
 namespace b720::campaign {
@@ -42,6 +44,10 @@ void MomentsJson(sim::JsonWriter* w, const Moments& m) {
 
 std::string RunsCsvHeader(const Campaign& c) {
   std::string h = "run";
+  if (!c.sweep.empty()) {
+    h += ",point";
+    for (const std::string& p : SweptPaths(c)) Field(&(h += ','), p);
+  }
   for (const Dispersion& d : c.dispersions) Field(&(h += ','), d.path);
   if (c.turbulence) h += ",turbulence_seed";
   h += ",outcome";
@@ -52,6 +58,11 @@ std::string RunsCsvHeader(const Campaign& c) {
 
 void AppendRunsCsvRow(const Campaign& c, const RunRecord& r, std::string* out) {
   out->append(std::to_string(r.run));
+  if (!c.sweep.empty()) {
+    const long point = PointOf(c, r.run);
+    (*out += ',') += std::to_string(point);
+    for (const std::string& v : PointValues(c, point)) Field(&(*out += ','), v);
+  }
   for (const Draw& d : r.draws.values) Field(&(*out += ','), d.text);
   if (c.turbulence) (*out += ',') += std::to_string(r.draws.turbulence_seed);
   (*out += ',') += CampaignOutcomeName(r.outcome);
@@ -86,6 +97,7 @@ std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>&
   for (int k = 0; k < kCampaignOutcomes; ++k) w.Key(CampaignOutcomeName(k)).Value(counts[k]);
   w.EndObject();
   w.Key("touchdowns").Value(touchdowns);
+  SweepSummaryJson(c, done, &w);
   // Each numeric dispersion as drawn (a check on the sampling); a choice as counts per value.
   w.Key("dispersions").BeginObject();
   for (std::size_t k = 0; k < c.dispersions.size(); ++k) {
@@ -161,6 +173,33 @@ std::string ResolvedCampaignYaml(const Campaign& c, const std::string& scenario_
   e << YAML::Key << "scenario" << YAML::Value << scenario_file;
   e << YAML::Key << "runs" << YAML::Value << std::to_string(c.runs);
   e << YAML::Key << "seed" << YAML::Value << std::to_string(c.seed);
+  if (!c.sweep.empty()) {
+    e << YAML::Key << "runs_per_point" << YAML::Value << std::to_string(c.runs_per_point);
+    e << YAML::Key << "sweep" << YAML::Value << YAML::BeginSeq;
+    for (const SweepAxis& a : c.sweep) {
+      e << YAML::BeginMap;
+      if (a.paths.size() == 1) {
+        e << YAML::Key << "path" << YAML::Value << a.paths[0] << YAML::Key << "values" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (const auto& v : a.values) e << v[0];
+      } else {
+        e << YAML::Key << "paths" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (const auto& p : a.paths) e << p;
+        e << YAML::EndSeq << YAML::Key << "values" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (const auto& v : a.values) {
+          e << YAML::Flow << YAML::BeginSeq;
+          for (const auto& t : v) e << t;
+          e << YAML::EndSeq;
+        }
+      }
+      e << YAML::EndSeq << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
+  if (c.keep.max > 0) {
+    e << YAML::Key << "keep" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "outcomes" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const int k : c.keep.outcomes) e << CampaignOutcomeName(k);
+    e << YAML::EndSeq << YAML::Key << "max" << YAML::Value << std::to_string(c.keep.max) << YAML::EndMap;
+  }
   if (!c.dispersions.empty()) {
     e << YAML::Key << "dispersions" << YAML::Value << YAML::BeginMap;
     for (const Dispersion& d : c.dispersions) {

@@ -20,6 +20,7 @@
 #include "b720/campaign/campaign_folder.h"
 #include "b720/campaign/cluster.h"
 #include "b720/campaign/executor.h"
+#include "b720/campaign/kept_runs.h"
 #include "b720/campaign/outputs.h"
 #include "b720/cli/exit_status.h"
 #include "b720/cli/terminal_text.h"
@@ -31,6 +32,8 @@ namespace b720::cli {
 
 struct CampaignArgs {
   std::string campaign, out, summary, scenario_out;
+  std::string keep;    ///< --keep OUTCOME[,OUTCOME]
+  long keep_max = -1;  ///< --keep-max N (-1: not given)
   int threads = 0;
   long run = -1;
   bool quiet = false;
@@ -158,7 +161,7 @@ int RunSingle(const Campaign& c, const CampaignArgs& a, std::ostream& err) {
 /// Rank 0's end of a campaign: the rows not yet written (all of them under MPI), the other
 /// outputs, the folder renamed into place; the exit status.
 int FinishOutputs(const Campaign& c, const std::string& out, CampaignFolder& folder, const std::vector<RunRecord>& done, long rows, bool interrupted,
-                  const std::function<bool(const RunRecord&)>& write_row, std::ostream& err) {
+                  int threads, const std::function<bool(const RunRecord&)>& write_row, std::ostream& err) {
   for (std::size_t k = static_cast<std::size_t>(rows); k < done.size(); ++k) {
     if (!write_row(done[k])) break;
     ++rows;
@@ -169,7 +172,18 @@ int FinishOutputs(const Campaign& c, const std::string& out, CampaignFolder& fol
   // A failed runs.csv still gets its summary, marking it incomplete (if the disk takes that much).
   const bool summary_ok = folder.Write("summary.json", CampaignSummaryJson(c, written, (interrupted || runs_failed) && rows < c.runs, output_error));
   std::string why;
-  const bool ok = !runs_failed && summary_ok && folder.Write("scenario.yaml", c.scenario_text) &&
+  // The kept runs of a campaign flown whole (an interrupted one keeps none: its later runs are missing).
+  std::vector<long> kept;
+  bool kept_ok = true;
+  if (!runs_failed && c.keep.max > 0 && !interrupted && rows == c.runs) {
+    kept = RunsToKeep(c, written);
+    std::vector<int> expected;
+    for (const long r : kept) expected.push_back(written[static_cast<std::size_t>(r)].outcome);
+    kept_ok = kept.empty() || WriteKeptRuns(c, kept, expected, folder.kept_runs(), threads, &why);
+  } else if (c.keep.max > 0 && interrupted) {
+    err << "b720 campaign: note: interrupted: no run is kept (keep chooses among every run)\n";
+  }
+  const bool ok = !runs_failed && summary_ok && kept_ok && folder.Write("scenario.yaml", c.scenario_text) &&
                   folder.Write("campaign.yaml", ResolvedCampaignYaml(c, "scenario.yaml")) && folder.Commit(&why);
   Progress total;
   total.done = rows;
@@ -186,6 +200,9 @@ int FinishOutputs(const Campaign& c, const std::string& out, CampaignFolder& fol
   std::cout << "wrote";
   for (const char* f : {"runs.csv", "summary.json", "campaign.yaml", "scenario.yaml"}) {
     std::cout << (*f == 'r' ? " " : ", ") << EscapeForTerminal((std::filesystem::path(out) / f).string());
+  }
+  if (c.keep.max > 0 && !interrupted) {
+    std::cout << ", " << kept.size() << (kept.size() == 1 ? " kept run" : " kept runs") << " in " << EscapeForTerminal((std::filesystem::path(out) / CampaignFolder::kKeptRuns).string());
   }
   std::cout << std::endl;
   if (!folder.note().empty()) err << "b720 campaign: warning: " << EscapeForTerminal(folder.note()) << "\n";
@@ -211,6 +228,8 @@ CampaignCommand AddCampaignCommand(CLI::App& app) {
   c->add_option("--run", a.run, "Fly run I alone: its runs.csv row on stdout, -o/--summary as b720 run writes them")->check(Decimal())->check(CLI::Range(0L, 999999999L));
   c->add_option("--summary", a.summary, "With --run: the run's JSON summary");
   c->add_option("--scenario-out", a.scenario_out, "With --run: the run's scenario as YAML (b720 run flies it the same)");
+  c->add_option("--keep", a.keep, "Keep the runs ending so (OUTCOME[,OUTCOME]): their trajectory CSV and summary in DIR/runs/");
+  c->add_option("--keep-max", a.keep_max, "With --keep: keep the first N such runs, in run order (default 50)")->check(Decimal());
   c->add_flag("-q,--quiet", a.quiet, "No progress on stderr");
   cmd.app = c;
   return cmd;
@@ -225,12 +244,20 @@ int RunCampaign(const CampaignArgs& a) {
   std::ostream null_out(nullptr);
   std::ostream& say = root ? err : null_out;
   CampaignError ce;
-  const std::optional<Campaign> c = LoadCampaign(a.campaign, &ce);
+  std::optional<Campaign> c = LoadCampaign(a.campaign, &ce);
   if (!c) {
     say << ce.Format() << "\n";
     return kExitUsage;
   }
+  if (a.run >= 0 && (!a.keep.empty() || a.keep_max >= 0)) {
+    say << "b720 campaign: error: --keep and --keep-max belong to a campaign (with --run, -o writes the run's trajectory)\n";
+    return kExitUsage;
+  }
   if (a.run >= 0) return root ? RunSingle(*c, a, err) : kExitSuccess;
+  if (const std::string why = KeepFromCommandLine(a.keep, a.keep_max, &c->keep); !why.empty()) {
+    say << "b720 campaign: error: " << why << "\n";
+    return kExitUsage;
+  }
   if (!a.summary.empty() || !a.scenario_out.empty()) {
     say << "b720 campaign: error: --summary and --scenario-out belong to --run (a campaign writes DIR/summary.json)\n";
     return kExitUsage;
@@ -279,7 +306,7 @@ int RunCampaign(const CampaignArgs& a) {
   const bool interrupted = cluster.Any(*core::StopSignalCount() != 0);
   // Rank 0 speaks for the job: the others end with 0 once it has written (a rank ending non-zero
   // first would make mpirun end the job, rank 0 with it).
-  const int status = root ? FinishOutputs(*c, a.out, *folder, done, rows, interrupted, write_row, err) : kExitSuccess;
+  const int status = root ? FinishOutputs(*c, a.out, *folder, done, rows, interrupted, opt.threads, write_row, err) : kExitSuccess;
   cluster.Barrier();
   return status;
 }

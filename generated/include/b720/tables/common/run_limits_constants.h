@@ -38,6 +38,14 @@ inline constexpr double kScenarioGustsMax = 16.0;
 /// Text runs: in CAMPAIGN.yaml (estimated)
 inline constexpr double kCampaignRunsMax = 1000000.0;
 
+/// How many runs a campaign keeps whole (DIR/runs/, their trajectory CSV and summary) when --keep names the outcomes and --keep-max is not given. [1]
+/// Text --keep OUTCOME[,OUTCOME] (estimated)
+inline constexpr double kCampaignKeepDefault = 50.0;
+
+/// Most runs a campaign may keep whole (keep max, --keep-max). [1]
+/// Text keep: {outcomes, max} (estimated)
+inline constexpr double kCampaignKeepMax = 1000.0;
+
 /// Least fraction of a normal a campaign dispersion's [min, max] may keep: a truncation further out is refused at load (a uniform says what is meant better). [1]
 /// Text normal {mean, sd, min, max} (estimated)
 inline constexpr double kCampaignTruncationMinMass = 0.01;

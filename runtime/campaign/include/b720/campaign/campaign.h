@@ -30,6 +30,22 @@ struct Dispersion {
   int line = 0, column = 0;
 };
 
+/// A sweep axis: one path, or several swept together (`paths:`, a value is a tuple), and its
+/// values, values[v][k] for path k (sweep.h).
+struct SweepAxis {
+  std::vector<std::string> paths;
+  std::vector<std::vector<PathStep>> steps;
+  std::vector<std::vector<std::string>> values;
+  int line = 0, column = 0;
+};
+
+/// `keep:` (or --keep): the runs whose trajectories the campaign writes to DIR/runs/, the first
+/// `max` in run order with one of these outcomes (kept_runs.h).
+struct Keep {
+  std::vector<int> outcomes;  ///< campaign outcome numbers (run_record.h), ascending
+  long max = 0;               ///< 0: keep nothing
+};
+
 struct Campaign {
   std::string path;           ///< the campaign file
   std::string name, description;
@@ -41,6 +57,10 @@ struct Campaign {
   /// The runs fly Dryden turbulence (the base has it, or a dispersion sets it): each run gets
   /// its own seed from (seed, i), replacing any the base scenario gives.
   bool turbulence = false;
+  /// The sweep (sweep.h): empty without one; then points is 1 and runs_per_point is runs.
+  std::vector<SweepAxis> sweep;
+  long runs_per_point = 0, points = 1;
+  Keep keep;
 };
 
 struct CampaignError {

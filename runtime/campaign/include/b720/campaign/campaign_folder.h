@@ -21,6 +21,9 @@ class CampaignFolder {
  public:
   /// What a campaign folder holds; a folder holding anything else is not replaced.
   static constexpr const char* kOutputs[] = {"runs.csv", "summary.json", "campaign.yaml", "scenario.yaml"};
+  /// The folder of the kept runs (kept_runs.h), holding only run-NNNNNN.csv and
+  /// run-NNNNNN.summary.json files.
+  static constexpr const char* kKeptRuns = "runs";
 
   /// Checks `dir` (missing, or a folder holding at most an earlier campaign's outputs, none of
   /// them one of `inputs`), takes the lock and makes the partial folder with runs.csv open. On
@@ -45,6 +48,8 @@ class CampaignFolder {
   void Discard() noexcept;
 
   const std::string& partial() const { return partial_; }
+  /// Where the kept runs are written (made by the writer; synced and committed with the rest).
+  std::string kept_runs() const { return partial_ + "/" + kKeptRuns; }
   /// The folder renamed into place (absolute; a symlinked -o resolved).
   const std::string& target() const { return target_; }
   const std::string& failed_file() const { return failed_; }

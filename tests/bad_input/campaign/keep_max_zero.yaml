@@ -1,0 +1,4 @@
+scenario: base/approach.yaml
+seed: 720
+runs: 2
+keep: {outcomes: [crashed], max: 0}

@@ -1,0 +1,6 @@
+scenario: base/approach.yaml
+seed: 720
+sweep:
+  - path: environment.wind_sped_kt
+    values: [0, 10]
+runs_per_point: 2
