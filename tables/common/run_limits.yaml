@@ -99,8 +99,8 @@ entries:
     provenance: estimated
     basis: >-
       Enough crashed or outside-criteria runs to see their common pattern in a plot, few enough
-      that flying them again costs seconds (about 0.07 s of a core each) and their CSVs (about
-      0.6 MB each at 10 Hz for 300 s) stay tens of MB.
+      that flying them again costs seconds (about 0.07 s of a core each, docs/campaigns.md) and
+      their CSVs (5.4 MB each for final_approach.yaml's 340 s at 10 Hz) stay near 0.3 GB.
     reference: docs/campaigns.md (sweeps and kept runs)
     value: 50
     unit: "1"
@@ -111,10 +111,11 @@ entries:
     source: {document: "b720 campaign", text: "keep: {outcomes, max}"}
     provenance: estimated
     basis: >-
-      A thousand kept runs are about 0.6 GB of CSV and a minute of flying again on two cores; more
-      is a campaign of trajectories, which b720 run on --scenario-out files does better.
+      Two hundred kept runs of final_approach.yaml are about 1.1 GB of CSV (5.4 MB each) and
+      seven seconds of flying again on two cores; more is a campaign of trajectories, which b720
+      run on --scenario-out files does better.
     reference: docs/campaigns.md (sweeps and kept runs)
-    value: 1000
+    value: 200
     unit: "1"
 
   - id: campaign_truncation_min_mass

@@ -185,7 +185,7 @@ def test_a_folder_with_kept_runs_is_replaced_and_a_stranger_in_runs_is_not(j1, t
 @pytest.mark.parametrize("args,message", [
     (["--keep", "crashd"], "--keep crashd: unknown outcome 'crashd'"),
     (["--keep", "crashed,"], "--keep crashed,: an empty outcome"),
-    (["--keep", "crashed", "--keep-max", "0"], "--keep-max 0: give 1 to 1000"),
+    (["--keep", "crashed", "--keep-max", "0"], "--keep-max 0: give 1 to 200"),
     (["--keep", "scenario_refused"], "a scenario_refused run was never flown"),
 ])
 def test_bad_keep_options_are_refused_before_anything_is_written(tmp_path, args, message):

@@ -57,7 +57,7 @@ TEST(RunLimitsCheckPoints, CampaignKeepDefault) {
 
 TEST(RunLimitsCheckPoints, CampaignKeepMax) {
   using namespace b720::tables::common;
-  ExpectClose(kCampaignKeepMax, 1000.0);
+  ExpectClose(kCampaignKeepMax, 200.0);
 }
 
 TEST(RunLimitsCheckPoints, CampaignTruncationMinMass) {

@@ -44,7 +44,7 @@ inline constexpr double kCampaignKeepDefault = 50.0;
 
 /// Most runs a campaign may keep whole (keep max, --keep-max). [1]
 /// Text keep: {outcomes, max} (estimated)
-inline constexpr double kCampaignKeepMax = 1000.0;
+inline constexpr double kCampaignKeepMax = 200.0;
 
 /// Least fraction of a normal a campaign dispersion's [min, max] may keep: a truncation further out is refused at load (a uniform says what is meant better). [1]
 /// Text normal {mean, sd, min, max} (estimated)
