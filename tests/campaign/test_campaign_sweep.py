@@ -193,3 +193,17 @@ def test_bad_keep_options_are_refused_before_anything_is_written(tmp_path, args,
     assert r.returncode == 2
     assert message in r.stderr
     assert not os.path.exists(tmp_path / "out")
+
+
+@pytest.mark.parametrize("name,run,speed,frm", [("limit_conditions", 0, "25", "270"), ("limit_conditions", 399, "25", "0"),
+                                                ("limit_conditions", 250, "10", "180"), ("crosswind_sweep", 319, "35", "90"),
+                                                ("crosswind_sweep", 20, "0", "90")])
+def test_the_sweep_campaign_files_fly_their_points(tmp_path, name, run, speed, frm):
+    # Run i is point i // runs_per_point: its scenario carries that point's wind, and no dispersion sets it.
+    c = os.path.join(HERE, "..", "..", "scenarios", "campaigns", name + ".yaml")
+    r = campaign([c, "--run", str(run), "--scenario-out", str(tmp_path / "run.yaml")], timeout=120)
+    assert r.returncode in (0, 5, 6), r.stderr
+    row = next(csv.DictReader(io.StringIO(r.stdout)))
+    assert (row[SWEPT[0]], row[SWEPT[1]]) == (speed, frm)
+    text = (tmp_path / "run.yaml").read_text()
+    assert f"wind_speed_kt: {speed}\n" in text and f"wind_from_deg: {frm}\n" in text
