@@ -146,6 +146,8 @@ bool WriteKeptRuns(const Campaign& c, const std::vector<long>& runs, const std::
         if (res.exit_code == 2) {
           why = said.str();
           while (!why.empty() && why.back() == '\n') why.pop_back();
+        } else if (res.outcome.outcome == landing::Outcome::kInterrupted) {
+          why = "interrupted while the kept runs were flown again";
         } else if (static_cast<int>(res.outcome.outcome) != expected[k]) {
           why = std::string("flown again it ended ") + landing::OutcomeName(res.outcome.outcome) + ", not " + CampaignOutcomeName(expected[k]) +
                 " as in the campaign: a run is not the same flown twice (a bug: please report it)";
