@@ -207,3 +207,15 @@ def test_the_sweep_campaign_files_fly_their_points(tmp_path, name, run, speed, f
     assert (row[SWEPT[0]], row[SWEPT[1]]) == (speed, frm)
     text = (tmp_path / "run.yaml").read_text()
     assert f"wind_speed_kt: {speed}\n" in text and f"wind_from_deg: {frm}\n" in text
+
+
+def test_keep_options_belong_to_a_campaign_not_to_one_run(tmp_path):
+    r = campaign([SWEEP, "--run", "0", "--keep", "crashed"])
+    assert r.returncode == 2
+    assert "--keep and --keep-max belong to a campaign" in r.stderr
+    # --keep-max alone needs outcomes to keep, from --keep or the file's keep:.
+    c = os.path.join(HERE, "..", "..", "scenarios", "campaigns", "crosswind_sweep.yaml")
+    r = campaign([c, "-o", str(tmp_path / "out"), "--keep-max", "5"])
+    assert r.returncode == 2
+    assert "--keep-max needs the outcomes to keep" in r.stderr
+    assert not os.path.exists(tmp_path / "out")
