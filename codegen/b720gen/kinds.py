@@ -46,9 +46,39 @@ def load_constant(ctx, raw, m):
     raw.vmax = yn.num(ctx, m["max"].value, "max") if "max" in m else None
     if None in (raw.unit, raw.value):
         return False
+    if "probability" in m and not load_probability(ctx, raw, m["probability"].value):
+        return False
     if raw.vmin is not None and raw.value < raw.vmin or raw.vmax is not None and raw.value > raw.vmax:
         ctx.err(m["value"].value, f"value {cpp_float(raw.value)} of '{raw.id}' is outside its declared domain [{raw.vmin}, {raw.vmax}]")
         return False
+    return True
+
+
+PROBABILITY_KINDS = ("limit", "average")
+
+
+def load_probability(ctx, raw, node):
+    """`probability: {kind: limit | average, outside_at_most: p}` on a landing criterion's limit:
+    a limit criterion is to be shown improbable (about 1e-6), an average-risk one met at 95 %."""
+    pm = yn.mapping(ctx, node, "probability")
+    if pm is None:
+        return False
+    ok, missing = yn.keys(ctx, pm, {"kind", "outside_at_most"}, ("kind", "outside_at_most"), "probability")
+    if missing:
+        ctx.err(node, f"probability of '{raw.id}' has no '{missing}'", "write probability: {kind: limit, outside_at_most: 1.0e-6}")
+        return False
+    kind = yn.text(ctx, pm["kind"].value, "probability kind")
+    if kind is not None and kind not in PROBABILITY_KINDS:
+        ctx.err(pm["kind"].value, f"probability kind '{kind}' of '{raw.id}' is not one of {', '.join(PROBABILITY_KINDS)}",
+                "limit: an event to be shown improbable (1e-6); average: a criterion met at 95 % (outside_at_most 0.05)")
+        return False
+    p = yn.num(ctx, pm["outside_at_most"].value, "outside_at_most")
+    if p is not None and not 0.0 < p < 1.0:
+        ctx.err(pm["outside_at_most"].value, f"outside_at_most {cpp_float(p)} of '{raw.id}' must lie strictly between 0 and 1")
+        return False
+    if not ok or kind is None or p is None:
+        return False
+    raw.prob_kind, raw.prob_outside = kind, p
     return True
 
 
@@ -152,7 +182,7 @@ def _factors(ctx, node, what):
 # ---------------------------------------------------------------- finishing (all files loaded)
 
 def finish_constant(r, by_id):
-    return r.entry(value=r.value, unit=r.unit, vmin=r.vmin, vmax=r.vmax)
+    return r.entry(value=r.value, unit=r.unit, vmin=r.vmin, vmax=r.vmax, prob_kind=r.prob_kind, prob_outside=r.prob_outside)
 
 
 def finish_axis(r, by_id):

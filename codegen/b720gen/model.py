@@ -34,11 +34,13 @@ def cpp_name(kind, id_, unit):
     return camel(id_)
 
 
-def emitted_names(kind, id_, unit, area, concern, n_axes=0):
+def emitted_names(kind, id_, unit, area, concern, n_axes=0, probability=False):
     """Every (namespace, name) the headers declare for an entry; two entries must not share one."""
     cpp = cpp_name(kind, id_, unit)
     detail = f"b720::tables::{area}::detail_{concern}"
     out = [(f"b720::tables::{area}", cpp)]
+    if probability:
+        out += [(f"b720::tables::{area}", n) for n in probability_names(id_)]
     if kind == "table":
         out.append((f"b720::tables::{area}", cpp + "At"))
         out.append((detail, "k" + cpp + "Data"))
@@ -49,6 +51,12 @@ def emitted_names(kind, id_, unit, area, concern, n_axes=0):
     if kind == "buildup_inputs":
         out.append((f"b720::tables::{area}", "Locate" + cpp))
     return out
+
+
+def probability_names(id_):
+    """The C++ names of a criterion limit's probability (constants with `probability:`): whether
+    it is a limit criterion (else average-risk), and the probability outside it to be shown."""
+    return ("k" + camel(id_) + "IsLimitCriterion", "k" + camel(id_) + "OutsideAtMost")
 
 
 def position_type(axis_id):
@@ -280,6 +288,10 @@ class Entry:
     unit: Optional[str] = None
     vmin: Optional[float] = None
     vmax: Optional[float] = None
+    # constant with `probability:` (a landing criterion's limit): "limit" | "average", and the
+    # probability outside the criterion to be shown (limit: about 1e-6; average: 0.05, 95 % inside)
+    prob_kind: Optional[str] = None
+    prob_outside: Optional[float] = None
     # linkage
     numerator: Tuple[Union[float, str], ...] = ()  # a number, or the id of a constant or linkage
     denominator: Tuple[Union[float, str], ...] = ()
@@ -311,6 +323,11 @@ class Entry:
     condition: Tuple[Tuple[str, float], ...] = ()  # (name, value) in band_kind.CONDITION_FIELDS order
     gear_down: Optional[bool] = None
     disagreement: Optional[str] = None  # a band the model is known to miss, and why
+
+    @property
+    def prob_cpp(self):
+        """(is-limit name, outside-at-most name) of a constant with `probability:`."""
+        return probability_names(self.id)
 
     @property
     def band_cpp(self):

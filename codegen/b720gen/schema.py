@@ -32,7 +32,7 @@ SOURCE_KEYS = ("document", "table", "figure", "section", "page", "text", "equati
 
 COMMON_KEYS = {"id", "kind", "doc", "source", "provenance", "basis", "reference", "erratum", "documentation_only", "documentation_only_reason"}
 KIND_KEYS = {
-    "constant": {"value", "unit", "min", "max"},
+    "constant": {"value", "unit", "min", "max", "probability"},
     "axis": {"name", "unit", "breakpoints"},
     "table": {"output", "axes", "data"},
     "formula": {"output", "inputs", "expr", "piecewise"},
@@ -87,6 +87,9 @@ class RawEntry:
     value: Optional[float] = None
     vmin: Optional[float] = None
     vmax: Optional[float] = None
+    # constant: a landing criterion's limit and the probability it is to be shown at (kinds.py)
+    prob_kind: Optional[str] = None
+    prob_outside: Optional[float] = None
     # axis
     name: Optional[str] = None
     bp: Tuple[float, ...] = ()
@@ -313,7 +316,7 @@ def finish(files_raw, errors):
     # C++ symbol clash (e.g. a_b vs ab both camel to Ab) within a namespace
     seen = {}
     for r in by_id.values():
-        names = emitted_names(r.kind, r.id, r.unit, r.area, r.concern, len(r.axes))
+        names = emitted_names(r.kind, r.id, r.unit, r.area, r.concern, len(r.axes), r.prob_kind is not None)
         for scope, name in names:
             if name in SUPPORT_NAMES:
                 r.ctx.err(r.m["id"].value, f"id '{r.id}' maps to the C++ name '{name}', which the generated support.h declares", "choose another id")

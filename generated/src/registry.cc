@@ -71,7 +71,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 417};
+  return ProvenanceCounts{149, 20, 426};
 }
 
 }  // namespace b720::tables

@@ -1,8 +1,13 @@
 concern: landing
 doc: >-
   How a run's landing is judged (summary outcome and touchdown.criteria): the touchdown box, the
-  sink, bank, pitch and speed a landing must stay within to count as `landed`, and the
-  structural limit beyond which a contact is a crash. The report gives none of these; each is the
+  sink, bank, pitch and speed a landing must stay within to count as `landed`, the landing's
+  load, side load, nose-gear-first contact, the outboard gear's distance from the centreline and
+  the nacelles' and wingtips' clearance, and the structural limit beyond which a contact is a
+  crash. Each criterion's first limit carries its probability (campaign summary
+  criteria.requirement): `limit`, an event to be shown improbable (AC 120-28D practice: about
+  1e-6; public-facts.md section 12), or `average`, a criterion to be met at 95 % (the touchdown
+  box). The report gives none of these; each is the
   public criterion or the aircraft geometry it comes from, flagged as estimated where it is one.
 entries:
   - id: touchdown_distance_min
@@ -19,6 +24,7 @@ entries:
     min: 0.0
     max: 10000.0
     unit: ft
+    probability: {kind: average, outside_at_most: 0.05}
   - id: touchdown_distance_max
     kind: constant
     doc: Farthest touchdown from the threshold inside the touchdown box.
@@ -41,6 +47,7 @@ entries:
     min: 0.0
     max: 500.0
     unit: ft
+    probability: {kind: average, outside_at_most: 0.05}
   - id: touchdown_sink_max
     kind: constant
     doc: Largest main-gear sink rate at touchdown that counts as a landing inside the criteria.
@@ -54,6 +61,7 @@ entries:
     min: 0.0
     max: 30.0
     unit: fps
+    probability: {kind: limit, outside_at_most: 1.0e-6}
   - id: touchdown_sink_structural
     kind: constant
     doc: Main-gear sink rate at touchdown beyond which the contact is a crash (outcome crashed), whatever the struts then do.
@@ -82,6 +90,7 @@ entries:
     min: 0.0
     max: 30.0
     unit: deg
+    probability: {kind: average, outside_at_most: 0.05}
   - id: touchdown_pitch_min
     kind: constant
     doc: Least pitch attitude at touchdown inside the criteria (below it the nose gear lands first).
@@ -93,6 +102,7 @@ entries:
     min: -10.0
     max: 20.0
     unit: deg
+    probability: {kind: average, outside_at_most: 0.05}
   - id: touchdown_pitch_max
     kind: constant
     doc: Largest pitch attitude at touchdown inside the criteria.
@@ -120,6 +130,7 @@ entries:
     min: 0.0
     max: 300.0
     unit: kt
+    probability: {kind: average, outside_at_most: 0.05}
   - id: touchdown_speed_reference_weight
     kind: constant
     doc: >-
@@ -183,3 +194,158 @@ entries:
     min: 0.0
     max: 300.0
     unit: kt
+  - id: touchdown_load_factor_max
+    kind: constant
+    doc: >-
+      Largest peak normal load factor of the landing (touchdown.peak_vertical_load_factor, over
+      rollout.yaml's landing_load_window after contact) inside the criteria.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "touchdown"}
+    provenance: estimated
+    basis: >-
+      2.5 g: an oleo gear is sized near 2-2.5 g at the 10 ft/s limit descent velocity of 14 CFR
+      25.473(a)(2) (validation evidence gear_peak_load_10fps: this model's gear gives 1.97 g at 10
+      ft/s and 175,000 lb); beyond 2.5 g the landing exceeds the gear's design load whatever the
+      sink was.
+    reference: 14 CFR 25.473(a)(2); tables/validation/evidence.yaml gear_peak_load_10fps; public-facts.md section 12
+    value: 2.5
+    min: 1.0
+    max: 10.0
+    unit: "1"
+    probability: {kind: limit, outside_at_most: 1.0e-6}
+  - id: touchdown_side_load_ratio_max
+    kind: constant
+    doc: >-
+      Largest side-load ratio of the landing inside the criteria: the largest |lateral ground
+      force| of the gear (body y, all legs) over the largest total normal load of the legs, both
+      over rollout.yaml's landing_load_window after contact (a crabbed contact's tyre side force).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "touchdown"}
+    provenance: estimated
+    basis: >-
+      0.35: 14 CFR 25.485's side-load condition as remembered (not in public-facts.md, to be
+      checked): each main gear's vertical reaction half the level landing's largest, with 0.8 of
+      it inward on one side and 0.6 outward on the other, a total side load of 0.7 x 0.5 = 0.35 of
+      the level landing's largest vertical load.
+    reference: 14 CFR 25.485 (side load conditions), remembered
+    value: 0.35
+    min: 0.0
+    max: 1.0
+    unit: "1"
+    probability: {kind: limit, outside_at_most: 1.0e-6}
+  - id: touchdown_nose_gear_first_max
+    kind: constant
+    doc: >-
+      Nose gear first: the touchdown's nose_gear_first flag (1 when the nose gear touched before
+      the mains, else 0) must not exceed this; 0, no nose-first contact inside the criteria.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "touchdown"}
+    provenance: estimated
+    basis: >-
+      A nose-gear-first landing loads a leg not designed for the landing's impact and leads to
+      wheelbarrowing; a limit event in autoland practice (public-facts.md section 12 lists the
+      structural limits among the 1e-6 events).
+    reference: public-facts.md section 12 (limit events); tables/ground/gear.yaml (the nose gear 60 ft ahead)
+    value: 0.0
+    min: 0.0
+    max: 1.0
+    unit: "1"
+    probability: {kind: limit, outside_at_most: 1.0e-6}
+  - id: outboard_gear_edge_margin
+    kind: constant
+    doc: >-
+      How far inside the runway's edge the outboard main gear must stay: the criterion
+      outboard_gear_from_centreline_ft is judged against the runway's half width minus this,
+      from contact over rollout.yaml's landing_load_window.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "touchdown"}
+    provenance: estimated
+    basis: >-
+      5 ft: AC 120-28D practice keeps the outboard main gear within about 70 ft of the centreline
+      on a 150 ft runway at 1e-6 (public-facts.md section 12), 75 - 70 ft; the same margin on
+      another width.
+    reference: public-facts.md section 12 (a main gear beyond about 70 ft from the centreline); scenario runway width_ft
+    value: 5.0
+    min: 0.0
+    max: 100.0
+    unit: ft
+    probability: {kind: limit, outside_at_most: 1.0e-6}
+  - id: nacelle_clearance_min
+    kind: constant
+    doc: >-
+      Least height of the lowest engine nacelle (airframe.yaml's four) above the runway, from
+      contact over rollout.yaml's landing_load_window, inside the criteria (below 0 it has struck:
+      a crash).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "touchdown"}
+    provenance: estimated
+    basis: >-
+      1 ft: the nacelle's position is an estimate from recalled dimensions (airframe.yaml, no
+      three-view), good to about a foot; 1 ft above the runway is the margin that makes "no strike"
+      hold on the real airplane too. A nacelle strike is a limit event (public-facts.md section 12).
+    reference: tables/ground/airframe.yaml outboard_nacelle_z, inboard_nacelle_z; public-facts.md section 12
+    value: 1.0
+    min: 0.0
+    max: 20.0
+    unit: ft
+    probability: {kind: limit, outside_at_most: 1.0e-6}
+  - id: wingtip_clearance_min
+    kind: constant
+    doc: >-
+      Least height of the lower wingtip above the runway, from contact over rollout.yaml's
+      landing_load_window, inside the criteria.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "touchdown"}
+    provenance: estimated
+    basis: >-
+      1 ft, as nacelle_clearance_min: the wingtip's height is estimated from the span, sweep and
+      dihedral (airframe.yaml), good to about a foot. A wingtip strike is a limit event
+      (public-facts.md section 12).
+    reference: tables/ground/airframe.yaml wingtip_z; public-facts.md section 12
+    value: 1.0
+    min: 0.0
+    max: 20.0
+    unit: ft
+    probability: {kind: limit, outside_at_most: 1.0e-6}
+  - id: sink_gate_high_height
+    kind: constant
+    doc: >-
+      Campaign metric sink_100ft_fps: the main-gear sink rate as the main gear passes this height above the runway, going down (the first time).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "flare"}
+    provenance: estimated
+    basis: >-
+      The heights a landing engineer reads a flare's sink at: 100 ft (the Category II decision
+      height, glideslope_monitor_floor_height's basis), 50 ft (about where a flare of this
+      aircraft engages and the crew retards, public-facts.md section 12) and 20 ft (the decrab
+      height of the scenarios, pilot.decrab.height_ft); the runs.csv columns are named after them.
+    reference: docs/campaigns.md (Run metrics)
+    value: 100.0
+    min: 0.0
+    max: 1000.0
+    unit: ft
+  - id: sink_gate_middle_height
+    kind: constant
+    doc: >-
+      Campaign metrics sink_50ft_fps, headwind_kt and crosswind_kt: the main-gear sink rate, and the mean wind's components along and across the runway, as the main gear passes this height, going down (the first time).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "flare"}
+    provenance: estimated
+    basis: >-
+      The heights a landing engineer reads a flare's sink at: 100 ft (the Category II decision
+      height, glideslope_monitor_floor_height's basis), 50 ft (about where a flare of this
+      aircraft engages and the crew retards, public-facts.md section 12) and 20 ft (the decrab
+      height of the scenarios, pilot.decrab.height_ft); the runs.csv columns are named after them.
+    reference: docs/campaigns.md (Run metrics)
+    value: 50.0
+    min: 0.0
+    max: 1000.0
+    unit: ft
+  - id: sink_gate_low_height
+    kind: constant
+    doc: >-
+      Campaign metric sink_20ft_fps: the main-gear sink rate as the main gear passes this height, going down (the first time).
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "flare"}
+    provenance: estimated
+    basis: >-
+      The heights a landing engineer reads a flare's sink at: 100 ft (the Category II decision
+      height, glideslope_monitor_floor_height's basis), 50 ft (about where a flare of this
+      aircraft engages and the crew retards, public-facts.md section 12) and 20 ft (the decrab
+      height of the scenarios, pilot.decrab.height_ft); the runs.csv columns are named after them.
+    reference: docs/campaigns.md (Run metrics)
+    value: 20.0
+    min: 0.0
+    max: 1000.0
+    unit: ft

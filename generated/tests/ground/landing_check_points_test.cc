@@ -84,3 +84,48 @@ TEST(LandingCheckPoints, TouchdownSpeedMax) {
   using namespace b720::tables::ground;
   ExpectClose(kTouchdownSpeedMaxKt, 160.0);
 }
+
+TEST(LandingCheckPoints, TouchdownLoadFactorMax) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownLoadFactorMax, 2.5);
+}
+
+TEST(LandingCheckPoints, TouchdownSideLoadRatioMax) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownSideLoadRatioMax, 0.35);
+}
+
+TEST(LandingCheckPoints, TouchdownNoseGearFirstMax) {
+  using namespace b720::tables::ground;
+  ExpectClose(kTouchdownNoseGearFirstMax, 0.0);
+}
+
+TEST(LandingCheckPoints, OutboardGearEdgeMargin) {
+  using namespace b720::tables::ground;
+  ExpectClose(kOutboardGearEdgeMarginFt, 5.0);
+}
+
+TEST(LandingCheckPoints, NacelleClearanceMin) {
+  using namespace b720::tables::ground;
+  ExpectClose(kNacelleClearanceMinFt, 1.0);
+}
+
+TEST(LandingCheckPoints, WingtipClearanceMin) {
+  using namespace b720::tables::ground;
+  ExpectClose(kWingtipClearanceMinFt, 1.0);
+}
+
+TEST(LandingCheckPoints, SinkGateHighHeight) {
+  using namespace b720::tables::ground;
+  ExpectClose(kSinkGateHighHeightFt, 100.0);
+}
+
+TEST(LandingCheckPoints, SinkGateMiddleHeight) {
+  using namespace b720::tables::ground;
+  ExpectClose(kSinkGateMiddleHeightFt, 50.0);
+}
+
+TEST(LandingCheckPoints, SinkGateLowHeight) {
+  using namespace b720::tables::ground;
+  ExpectClose(kSinkGateLowHeightFt, 20.0);
+}

@@ -38,6 +38,25 @@ void MomentsJson(sim::JsonWriter* w, const Moments& m) {
   w->EndObject();
 }
 
+/// A criterion's requirement (landing.yaml `probability:`) and whether this sample shows it:
+/// true when the 95 % upper bound on P(outside) (Wilson's, or the zero-event bound with no run
+/// outside) is within it, false when the Wilson interval's lower end is beyond it, else not
+/// shown by this sample size; with the runs a zero-event demonstration would need.
+void RequirementJson(sim::JsonWriter* w, const landing::Requirement& req, long outside, long n, const Interval& ci) {
+  w->Key("requirement").BeginObject().Key("kind").Value(landing::RequirementKindName(req.kind)).Key("outside_at_most").Value(req.outside_at_most);
+  const double upper = outside == 0 ? ZeroEventUpper95(n) : ci.hi;
+  w->Key("shown");
+  if (n > 0 && upper <= req.outside_at_most) {
+    w->Value(true);
+  } else if (n > 0 && outside > 0 && ci.lo > req.outside_at_most) {
+    w->Value(false);
+  } else {
+    w->Value("not shown by this sample size");
+  }
+  w->Key("runs_for_zero_event_demonstration").Value(RunsForZeroEventDemonstration(req.outside_at_most));
+  w->EndObject();
+}
+
 }  // namespace
 
 std::string RunsCsvHeader(const Campaign& c) {
@@ -133,6 +152,9 @@ std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>&
     w.Key("touchdowns").Value(n).Key("outside").Value(outside).Key("fraction_outside").Value(n > 0 ? static_cast<double>(outside) / n : NAN);
     w.Key("fraction_outside_wilson95").BeginArray().Value(ci.lo).Value(ci.hi).EndArray();
     w.Key("normal_tail_probability_outside").Value(NormalTailOutside(mo.mean, mo.sd, lim[k].min, lim[k].max));
+    w.Key("zero_event_upper95").Value(ZeroEventUpper95(n));
+    // TODO(#23): the lead adds the peaks-over-threshold tail here (tails.cc: "pot_tail").
+    RequirementJson(&w, lim[k].requirement, outside, n, ci);
     w.EndObject();
   }
   w.EndObject();
@@ -147,6 +169,12 @@ std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>&
   w.Key("normal_tail_probability_outside")
       .Value("an estimate, not a measurement: P(outside) if the criterion's value were normal with the touchdowns' mean and sd; "
              "optimistic when the real tails are heavier than normal");
+  w.Key("zero_event_upper95").Value("the one-sided 95 % upper bound on P(outside) had no touchdown been outside: 1 - 0.05^(1/n), about 3/n");
+  w.Key("requirement")
+      .Value("landing.yaml's probability: limit (an event to be shown improbable, about 1e-6) or average (met at 95 %); shown: true when "
+             "the 95 % upper bound on P(outside) (Wilson's, or zero_event_upper95 with none outside) is within outside_at_most, false "
+             "when Wilson's lower end is beyond it, else not shown by this sample size; runs_for_zero_event_demonstration: the runs "
+             "with none outside that would show it");
   w.EndObject();
   w.EndObject();
   return w.str() + "\n";

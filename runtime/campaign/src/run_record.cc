@@ -5,9 +5,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "b720/autopilot/mode_logic.h"
+#include "b720/campaign/run_metrics.h"
 #include "b720/run/runner.h"
-#include "b720/tables/autopilot/ils_constants.h"
 #include "b720/tables/ground/landing_constants.h"
 #include "b720/core/units.h"
 
@@ -32,45 +31,13 @@ RunRecord RunOne(const Campaign& c, const RunBuilder& b, long run, const volatil
     r.message = (se.key.empty() ? "" : se.key + ": ") + se.message;
     return r;
   }
-  // The largest beam deviations while the autopilot tracks each beam, at the output rate: the
-  // localizer from its capture to touchdown, the glide slope from its capture down to
-  // landing.yaml's monitor floor (or the flare, if that comes first).
-  // Linear deviations from the beams too (their angles shrink towards the antennas, feet do
-  // not), from landing.yaml's monitor top down: the lateral one from the localizer course (it
-  // crosses the threshold localizer_offset_ft right of the centreline and pivots on the antenna),
-  // the vertical one from the glide path the beam flies (its angle error included).
-  double max_loc = 0.0, max_gs = 0.0, max_lat_ft = 0.0, max_vert_ft = 0.0;
-  bool loc = false, gs = false, lat = false, vert = false;
-  const ils::Runway& rwy = sc->runway;
-  const double loc_x_ft = rwy.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt;
-  const double tan_gs = std::tan(units::DegToRad(tables::autopilot::kGlideslopeAngleDeg + rwy.glideslope_angle_error_deg));
-  namespace tg = tables::ground;
-  const auto sink = [&](double, const eom::StateVector&, const eom::Controls&, const eom::Outputs& y, const sim::RowExtras& e) {
-    const bool below_top = y.h_gear_ft <= tg::kApproachMonitorTopHeightFt;
-    if (e.roll_mode == static_cast<int>(autopilot::RollMode::kLocalizer)) {
-      loc = true;
-      max_loc = std::fmax(max_loc, std::fabs(e.ils.loc_dots));
-      if (below_top) {
-        lat = true;
-        const double course_ft = rwy.localizer_offset_ft * (loc_x_ft - e.ils.along_ft) / loc_x_ft;
-        max_lat_ft = std::fmax(max_lat_ft, std::fabs(e.ils.cross_ft - course_ft));
-      }
-    }
-    if (e.pitch_mode == static_cast<int>(autopilot::PitchMode::kGlideslope) && y.h_gear_ft >= tg::kGlideslopeMonitorFloorHeightFt) {
-      gs = true;
-      max_gs = std::fmax(max_gs, std::fabs(e.ils.gs_dots));
-      if (below_top) {
-        vert = true;
-        max_vert_ft = std::fmax(max_vert_ft, std::fabs(e.ils.height_ft - e.ils.range_to_gs_ft * tan_gs));
-      }
-    }
+  RunMetricsWatch watch(*sc);
+  const auto sink = [&](double t, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y, const sim::RowExtras& e) {
+    watch.Row(t, x, u, y, e);
   };
   const sim::RunOutcome out = sim::Simulate(*sc, sink, stop);
   r.outcome = static_cast<int>(out.outcome);
-  r.metrics[kMaxLocalizerDots] = loc ? max_loc : NAN;
-  r.metrics[kMaxGlideslopeDots] = gs ? max_gs : NAN;
-  r.metrics[kMaxLateralDeviation] = lat ? max_lat_ft : NAN;
-  r.metrics[kMaxVerticalDeviation] = vert ? max_vert_ft : NAN;
+  watch.Finish(out, &r.metrics);
   r.metrics[kEndTime] = out.t_end_s;
   if (out.touchdown) {
     const sim::Touchdown& t = *out.touchdown;
@@ -92,7 +59,13 @@ RunRecord RunOne(const Campaign& c, const RunBuilder& b, long run, const volatil
     const landing::Criteria table = CriteriaLimits();
     for (int k = 0; k < landing::kCriteria; ++k) {
       const landing::Criterion& c = (*out.criteria)[k];
-      const double scale = !std::isnan(c.max) ? table[k].max / c.max : (!std::isnan(c.min) && c.min != 0.0 ? table[k].min / c.min : 1.0);
+      // A limit at 0 (nose_gear_first's) cannot scale; a limit equal to the table's needs none.
+      double scale = 1.0;
+      if (!std::isnan(c.max) && c.max != 0.0) {
+        scale = table[k].max / c.max;
+      } else if (std::isnan(c.max) && !std::isnan(c.min) && c.min != 0.0) {
+        scale = table[k].min / c.min;
+      }
       r.criterion_value[k] = c.value * scale;
       r.criterion_pass[k] = c.pass;
     }

@@ -51,6 +51,20 @@ Interval Wilson95(long k, long n) {
   return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
+namespace {
+constexpr double kOneSidedAlpha = 0.05;  // 95 % one-sided
+}  // namespace
+
+double ZeroEventUpper95(long n) { return n > 0 ? -std::expm1(std::log(kOneSidedAlpha) / static_cast<double>(n)) : NAN; }
+
+long RunsForZeroEventDemonstration(double p) {
+  long n = static_cast<long>(std::ceil(std::log(kOneSidedAlpha) / std::log1p(-p)));
+  // The division's rounding can land one either side of the least n: settle it on the bound itself.
+  while (n > 1 && ZeroEventUpper95(n - 1) <= p) --n;
+  while (ZeroEventUpper95(n) > p) ++n;
+  return n;
+}
+
 double NormalTailOutside(double mean, double sd, double min, double max) {
   if (!std::isfinite(mean) || !(sd > 0.0)) return NAN;
   double p = 0.0;

@@ -56,6 +56,20 @@ AirframeClearance LowestAirframePoint(const eom::EulerTrig& e, double h_ref_ft, 
   return c;
 }
 
+StrikeClearances NacelleAndWingtipClearance(const eom::EulerTrig& e, double h_ref_ft, double cg_aft_of_reference_ft) noexcept {
+  StrikeClearances c{INFINITY, INFINITY};
+  for (const auto& p : detail_airframe::kPoints) {
+    const bool tip = p.id == AirframePoint::kLeftWingtip || p.id == AirframePoint::kRightWingtip;
+    const bool nacelle = p.id == AirframePoint::kLeftOutboardNacelle || p.id == AirframePoint::kRightOutboardNacelle ||
+                         p.id == AirframePoint::kLeftInboardNacelle || p.id == AirframePoint::kRightInboardNacelle;
+    if (!tip && !nacelle) continue;
+    const double h = h_ref_ft - eom::DownOf(e, p.x_ft + cg_aft_of_reference_ft, p.y_ft, p.z_ft);
+    double& lowest = tip ? c.wingtip_ft : c.nacelle_ft;
+    lowest = std::fmin(lowest, h);
+  }
+  return c;
+}
+
 const char* AirframePointName(AirframePoint p) noexcept {
   switch (p) {
     case AirframePoint::kNone: return "none";

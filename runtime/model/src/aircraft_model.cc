@@ -415,11 +415,13 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   o.n_z = -fz_b_lbf / aircraft::WeightFromMassLbf(mass_slug);
   if (gear_checked) {
     o.gear_load_lbf = gear.normal_load_lbf;
+    o.gear_side_force_lbf = gear.fy_b_lbf;
     o.gear_compression_ft = gear.compression_ft;
     o.gear_stroke_ft = gear.stroke_ft;
     o.weight_on_wheels = gear.weight_on_wheels;
   } else {
     o.gear_load_lbf = {0.0, 0.0, 0.0};
+    o.gear_side_force_lbf = 0.0;
     o.gear_compression_ft = {0.0, 0.0, 0.0};
     o.gear_stroke_ft = {0.0, 0.0, 0.0};
     o.weight_on_wheels = false;

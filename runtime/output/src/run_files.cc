@@ -114,6 +114,9 @@ void WriteSummaryFields(const Scenario& sc, const RunOutcome& o, const std::stri
     j.Key("heading_deg").Value(t.heading_deg).Key("crab_deg").Value(t.crab_deg).Key("ground_speed_kt").Value(t.ground_speed_kt);
     j.Key("vertical_load_factor").Value(t.vertical_load_factor).Key("peak_vertical_load_factor").Value(t.peak_vertical_load_factor);
     j.Key("peak_gear_load_lbf").Value(t.peak_gear_load_lbf).Key("peak_gear_load_factor").Value(t.peak_gear_load_factor);
+    j.Key("peak_gear_side_force_lbf").Value(t.peak_gear_side_force_lbf).Key("side_load_ratio").Value(t.side_load_ratio);
+    j.Key("min_nacelle_clearance_ft").Value(t.min_nacelle_clearance_ft).Key("min_wingtip_clearance_ft").Value(t.min_wingtip_clearance_ft);
+    j.Key("max_outboard_gear_from_centreline_ft").Value(t.max_outboard_gear_from_centreline_ft);
     j.Key("on_runway").Value(t.on_runway);
     j.Key("nose_gear_first").Value(t.nose_gear_first).Key("t_first_contact_s").Value(t.t_first_contact_s);
     j.Key("criteria").BeginObject();

@@ -72,7 +72,27 @@ std::string GroundStrike(const StateVector& x, const Outputs& y, const Environme
   return {};
 }
 
-LookAhead FlyOn(const Scenario& sc, const Environment& env, const Controls& u, const StateVector& x, double n_z_now, double window_s) {
+void WatchLandingWindow(const Scenario& sc, const StateVector& x, const Outputs& y, Touchdown* td) {
+  const double h_ref_ft = x[kAltitudeFt] - sc.env.runway_elevation_ft;
+  const double cg_aft_ft = sc.options.mass.cg_aft_of_reference_ft;
+  const ground::StrikeClearances c = ground::NacelleAndWingtipClearance(MakeEulerTrig(x[kPhiRad], x[kThetaRad], 0.0), h_ref_ft, cg_aft_ft);
+  td->min_nacelle_clearance_ft = std::fmin(td->min_nacelle_clearance_ft, c.nacelle_ft);
+  td->min_wingtip_clearance_ft = std::fmin(td->min_wingtip_clearance_ft, c.wingtip_ft);
+  // Each main wheel's contact point carried into runway axes (heading taken from the runway's),
+  // added to the cg's distance from the centreline.
+  const double hdg = units::DegToRad(sc.runway.heading_deg);
+  const double dn = x[kNorthFt] - sc.runway.threshold_north_ft, de = x[kEastFt] - sc.runway.threshold_east_ft;
+  const double cross_ft = -dn * std::sin(hdg) + de * std::cos(hdg);
+  for (const double side : {-1.0, 1.0}) {
+    const Vec3 r = BodyToNed(x[kPhiRad], x[kThetaRad], x[kPsiRad] - hdg, Vec3{tg::kMainGearXFt + cg_aft_ft, side * tg::kMainGearYFt, tg::kMainGearZFt});
+    td->max_outboard_gear_from_centreline_ft = std::fmax(td->max_outboard_gear_from_centreline_ft, std::fabs(cross_ft + r.y));
+  }
+  td->peak_gear_side_force_lbf = std::fmax(td->peak_gear_side_force_lbf, std::fabs(y.gear_side_force_lbf));
+  td->side_load_ratio = td->peak_gear_load_lbf > 0.0 ? td->peak_gear_side_force_lbf / td->peak_gear_load_lbf : NAN;
+}
+
+LookAhead FlyOn(const Scenario& sc, const Environment& env, const Controls& u, const StateVector& x, double n_z_now, double window_s,
+                Touchdown* td) {
   const double dt = 1.0 / sc.rate_hz;
   StateVector xs = x;
   auto f = [&](double, const StateVector& s, StateVector* d) { Derivatives(s, u, env, sc.options, d, nullptr); };
@@ -87,6 +107,8 @@ LookAhead FlyOn(const Scenario& sc, const Environment& env, const Controls& u, c
     if (!std::isfinite(yo.n_z)) break;
     la.peak_n_z = std::fmax(la.peak_n_z, yo.n_z);
     la.peak_gear_load_lbf = std::fmax(la.peak_gear_load_lbf, GearLoadLbf(yo));
+    td->peak_gear_load_lbf = std::fmax(td->peak_gear_load_lbf, la.peak_gear_load_lbf);
+    WatchLandingWindow(sc, xs, yo, td);
     la.what = GroundStrike(xs, yo, env, sc.options, gear_down, gear_down);
     if (!la.what.empty()) {
       la.dt_s = (i + 1) * dt;
@@ -151,6 +173,7 @@ void RecordTouchdown(double t, double t1, RunState* rs, Crew* crew, RunOutcome* 
   td.peak_vertical_load_factor = y.n_z;
   td.peak_gear_load_lbf = GearLoadLbf(y);
   td.peak_gear_load_factor = td.peak_gear_load_lbf / sc.options.mass.weight_lbf;
+  WatchLandingWindow(sc, x, y, &td);
   if (sc.stop != Scenario::StopAt::kTouchdown) {
     crew->BeginRollout(t1, x, y, rs->il);
     out->rollout = Rollout{};
@@ -158,7 +181,7 @@ void RecordTouchdown(double t, double t1, RunState* rs, Crew* crew, RunOutcome* 
   }
   // The run ends at the contact as always; the landing's load comes from flying on
   // landing_load_window with the controls held, on a copy of the state.
-  const LookAhead la = FlyOn(sc, rs->env, rs->u, x, y.n_z, tg::kLandingLoadWindowS);
+  const LookAhead la = FlyOn(sc, rs->env, rs->u, x, y.n_z, tg::kLandingLoadWindowS, &td);
   td.peak_vertical_load_factor = la.peak_n_z;
   td.peak_gear_load_lbf = std::fmax(td.peak_gear_load_lbf, la.peak_gear_load_lbf);
   td.peak_gear_load_factor = td.peak_gear_load_lbf / sc.options.mass.weight_lbf;
@@ -198,6 +221,7 @@ void WatchRollout(double t1, const GroundProximity& g, RunState* rs, Crew* crew,
     td.peak_vertical_load_factor = std::fmax(td.peak_vertical_load_factor, y.n_z);
     td.peak_gear_load_lbf = std::fmax(td.peak_gear_load_lbf, GearLoadLbf(y));
     td.peak_gear_load_factor = td.peak_gear_load_lbf / sc.options.mass.weight_lbf;
+    WatchLandingWindow(sc, rs->x, y, &td);
   }
   const bool on_ground = y.weight_on_wheels || y.gear_load_lbf[0] > 0.0;
   if (on_ground) ro.max_lateral_offset_ft = std::fmax(ro.max_lateral_offset_ft, std::fabs(il.cross_ft));

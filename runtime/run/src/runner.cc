@@ -41,7 +41,7 @@ void Start(RunState* rs, Crew* crew, const RowSink& sink, EnvelopeMonitor* monit
 }
 
 /// The run's outcome and touchdown criteria (landing/outcome.h) from how it ended.
-void Judge(RunOutcome* out, double weight_lbf) {
+void Judge(RunOutcome* out, double weight_lbf, double runway_width_ft) {
   RunOutcome& o = *out;
   landing::RunEnd end = landing::RunEnd::kFlown;
   switch (o.status) {
@@ -56,8 +56,15 @@ void Judge(RunOutcome* out, double weight_lbf) {
   std::optional<landing::Contact> contact;
   if (o.touchdown) {
     const Touchdown& t = *o.touchdown;
-    contact = landing::Contact{{t.distance_past_threshold_ft, t.lateral_offset_ft, t.sink_rate_fps, t.bank_deg, t.pitch_deg, t.ve_kt, weight_lbf},
-                               t.on_runway};
+    landing::TouchdownMeasures m{t.distance_past_threshold_ft, t.lateral_offset_ft, t.sink_rate_fps, t.bank_deg, t.pitch_deg, t.ve_kt, weight_lbf};
+    m.peak_load_factor = t.peak_vertical_load_factor;
+    m.side_load_ratio = t.side_load_ratio;
+    m.nose_gear_first = t.nose_gear_first ? 1.0 : 0.0;
+    m.outboard_gear_from_centreline_ft = t.max_outboard_gear_from_centreline_ft;
+    m.nacelle_clearance_ft = t.min_nacelle_clearance_ft;
+    m.wingtip_clearance_ft = t.min_wingtip_clearance_ft;
+    m.runway_width_ft = runway_width_ft;
+    contact = landing::Contact{m, t.on_runway};
   }
   const landing::Judgement j = landing::Judge(end, contact);
   o.outcome = j.outcome;
@@ -84,7 +91,7 @@ void Finish(long steps, RunState* rs, Crew* crew, const EnvelopeMonitor& monitor
   out->t_flare_s = crew->ap().flare_engaged_t();
   out->t_go_around_s = crew->ap().go_around_t();
   if (out->rollout) out->rollout->t_nose_gear_s = crew->t_nose_gear_s();
-  Judge(out, rs->sc.options.mass.weight_lbf);
+  Judge(out, rs->sc.options.mass.weight_lbf, rs->sc.runway.width_ft);
 }
 
 }  // namespace

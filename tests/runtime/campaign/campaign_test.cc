@@ -145,7 +145,15 @@ dispersions:
   environment.turbulence.w20_kt: {choice: [5, 15]}
 )");
   const RunBuilder b(c);
-  const RunRecord r = RunOne(c, b, 1);
+  RunRecord r = RunOne(c, b, 1);
+  // Ten seconds touch nothing down: give every metric and criterion (the run metrics and the
+  // new criteria among them) a value of its own, so a field the transport drops or shifts shows.
+  for (int m = 0; m < kMetrics; ++m) r.metrics[m] = 0.125 * m - 1.0 / 3.0;
+  for (int k = 0; k < b720::landing::kCriteria; ++k) {
+    r.criterion_value[k] = 7.0 + k / 7.0;
+    r.criterion_pass[k] = k % 3 == 1;
+  }
+  r.touchdown = r.nose_gear_first = true;
   std::string bytes;
   AppendRecord(r, &bytes);
   RunRecord back;
@@ -157,6 +165,13 @@ dispersions:
   AppendRunsCsvRow(c, back, &tb);
   EXPECT_EQ(ta, tb);
   EXPECT_EQ(back.draws.values[1].choice, r.draws.values[1].choice);
+  for (int m = 0; m < kMetrics; ++m) EXPECT_EQ(back.metrics[m], r.metrics[m]) << kMetricNames[m];
+  for (int k = 0; k < b720::landing::kCriteria; ++k) {
+    EXPECT_EQ(back.criterion_value[k], r.criterion_value[k]) << k;
+    EXPECT_EQ(back.criterion_pass[k], r.criterion_pass[k]) << k;
+  }
+  // The new criteria failed are listed (pass only where k % 3 == 1).
+  EXPECT_NE(ta.find(";nose_gear_first;outboard_gear_from_centreline_ft;wingtip_clearance_ft,"), std::string::npos) << ta;
   pos = 0;
   EXPECT_FALSE(ReadRecord(bytes.substr(0, bytes.size() - 1), &pos, c.dispersions.size(), &back));  // cut short
 }

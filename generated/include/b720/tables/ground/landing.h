@@ -5,7 +5,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// How a run's landing is judged (summary outcome and touchdown.criteria): the touchdown box, the sink, bank, pitch and speed a landing must stay within to count as `landed`, and the structural limit beyond which a contact is a crash. The report gives none of these; each is the public criterion or the aircraft geometry it comes from, flagged as estimated where it is one.
+// How a run's landing is judged (summary outcome and touchdown.criteria): the touchdown box, the sink, bank, pitch and speed a landing must stay within to count as `landed`, the landing's load, side load, nose-gear-first contact, the outboard gear's distance from the centreline and the nacelles' and wingtips' clearance, and the structural limit beyond which a contact is a crash. Each criterion's first limit carries its probability (campaign summary criteria.requirement): `limit`, an event to be shown improbable (AC 120-28D practice: about 1e-6; public-facts.md section 12), or `average`, a criterion to be met at 95 % (the touchdown box). The report gives none of these; each is the public criterion or the aircraft geometry it comes from, flagged as estimated where it is one.
 
 #include <cmath>
 

@@ -15,15 +15,25 @@
 
 namespace b720::campaign {
 
-/// runs.csv's touchdown metrics, in column order (NaN where the run had no touchdown).
+/// runs.csv's touchdown metrics, in column order (NaN where the run had no touchdown). After
+/// t_end_s, the run metrics of docs/campaigns.md "Run metrics" (run_metrics.h): the flare, the
+/// sink at the gates, the retard, the threshold crossing, the beams below the 1,000 ft gate, the
+/// wind, the drift, the landing window's side load, clearances and outboard gear.
 enum Metric {
   kTouchdownTime, kDistance, kLateral, kSink, kPitch, kBank, kAirspeed, kEquivalentAirspeed, kCrab, kGroundSpeed, kPeakLoadFactor,
-  kMaxLocalizerDots, kMaxGlideslopeDots, kMaxLateralDeviation, kMaxVerticalDeviation, kEndTime, kMetrics
+  kMaxLocalizerDots, kMaxGlideslopeDots, kMaxLateralDeviation, kMaxVerticalDeviation, kEndTime,
+  kFlareEngageHeight, kFlareToContact, kSinkHigh, kSinkMiddle, kSinkLow, kMaxFlareSink, kFlareBalloon, kFlareSpeedLoss, kRetardHeight,
+  kThresholdHeight, kMaxLocalizerDotsBelowGate, kMaxGlideslopeDotsBelowGate, kHeadwind, kCrosswind, kW20, kDrift, kSideLoadRatio,
+  kMinNacelleClearance, kMinWingtipClearance, kMaxOutboardGear, kMetrics
 };
 inline constexpr const char* kMetricNames[kMetrics] = {
     "t_touchdown_s", "distance_past_threshold_ft", "lateral_offset_ft", "sink_rate_fps", "pitch_deg", "bank_deg", "airspeed_kt", "ve_kt",
     "crab_deg", "ground_speed_kt", "peak_vertical_load_factor", "max_localizer_dots", "max_glideslope_dots",
-    "max_lateral_deviation_ft", "max_vertical_deviation_ft", "t_end_s"};
+    "max_lateral_deviation_ft", "max_vertical_deviation_ft", "t_end_s",
+    "flare_engage_height_ft", "flare_to_contact_s", "sink_100ft_fps", "sink_50ft_fps", "sink_20ft_fps", "max_flare_sink_fps",
+    "flare_balloon_ft", "flare_speed_loss_kt", "throttle_retard_height_ft", "threshold_crossing_height_ft",
+    "max_localizer_dots_below_gate", "max_glideslope_dots_below_gate", "headwind_kt", "crosswind_kt", "w20_kt", "drift_deg",
+    "side_load_ratio", "min_nacelle_clearance_ft", "min_wingtip_clearance_ft", "max_outboard_gear_from_centreline_ft"};
 
 /// The outcomes a campaign counts: a run's judged outcome (landing/outcome.h), or that the
 /// scenario loader refused run i's draws (a combination no trim can fly, a normal beyond 6 sd).

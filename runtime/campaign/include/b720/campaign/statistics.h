@@ -34,6 +34,13 @@ struct Interval {
 };
 [[nodiscard]] Interval Wilson95(long k, long n);
 
+/// The one-sided 95 % upper bound on a probability when none of n runs showed the event:
+/// 1 - 0.05^(1/n), about 3 / n (the "rule of three"). NaN for n <= 0.
+[[nodiscard]] double ZeroEventUpper95(long n);
+/// The runs needed for zero events in them to show P <= p at one-sided 95 %: the least n with
+/// ZeroEventUpper95(n) <= p, ln 0.05 / ln(1 - p) rounded up (about 3 / p).
+[[nodiscard]] long RunsForZeroEventDemonstration(double p);
+
 /// P(X < min) + P(X > max) for X normal(mean, sd); a NaN limit is no limit on that side.
 [[nodiscard]] double NormalTailOutside(double mean, double sd, double min, double max);
 

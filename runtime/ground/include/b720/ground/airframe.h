@@ -25,6 +25,13 @@ struct AirframeClearance {
 /// The airframe point lowest over the runway at this attitude and cg height above it.
 [[nodiscard]] AirframeClearance LowestAirframePoint(const eom::EulerTrig& e, double h_ref_ft, double cg_aft_of_reference_ft) noexcept;
 
+/// The lowest engine nacelle's and the lower wingtip's heights above the runway (the landing
+/// criteria's clearances, tables/ground/landing.yaml), at this attitude and cg height.
+struct StrikeClearances {
+  double nacelle_ft, wingtip_ft;
+};
+[[nodiscard]] StrikeClearances NacelleAndWingtipClearance(const eom::EulerTrig& e, double h_ref_ft, double cg_aft_of_reference_ft) noexcept;
+
 /// "left wingtip", "aft body (tail strike)", ...
 [[nodiscard]] const char* AirframePointName(AirframePoint p) noexcept;
 

@@ -56,9 +56,15 @@ void WatchRollout(double t1, const GroundProximity& g, RunState* rs, Crew* crew,
 /// The total normal load of the three legs.
 [[nodiscard]] inline double GearLoadLbf(const eom::Outputs& y) noexcept { return y.gear_load_lbf[0] + y.gear_load_lbf[1] + y.gear_load_lbf[2]; }
 
+/// The landing window's watch beyond the loads, at one state of it (full outputs `y`): the
+/// gear's side force and side-load ratio, the nacelles' and wingtips' clearance, the outboard
+/// main gear's distance from the centreline (Touchdown's fields of that name).
+void WatchLandingWindow(const Scenario& sc, const eom::StateVector& x, const eom::Outputs& y, Touchdown* td);
+
 /// The landing's load found by flying on: the largest n_z (and gear load) over `window_s` from `x` with the
 /// controls `u` held (on a copy: the run's own state is untouched), and whether the aircraft
-/// crashes within it (then `what` says how, at `x_crash`, `dt_s` after the start).
+/// crashes within it (then `what` says how, at `x_crash`, `dt_s` after the start). Each state
+/// flown is watched into `td` (WatchLandingWindow).
 struct LookAhead {
   double peak_n_z;
   double peak_gear_load_lbf = 0.0;  ///< largest total normal load of the legs over the window
@@ -68,6 +74,6 @@ struct LookAhead {
   eom::Outputs y_crash{};
 };
 [[nodiscard]] LookAhead FlyOn(const Scenario& sc, const eom::Environment& env, const eom::Controls& u, const eom::StateVector& x,
-                              double n_z_now, double window_s);
+                              double n_z_now, double window_s, Touchdown* td);
 
 }  // namespace b720::sim

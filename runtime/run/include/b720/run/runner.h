@@ -45,6 +45,14 @@ struct Touchdown {
   /// same window, and that over the weight: the gear's share of the landing's load factor.
   double peak_gear_load_lbf = 0.0;
   double peak_gear_load_factor = 0.0;
+  /// Over the same window, from the contact state on (WatchLandingWindow, run/contact.h): the
+  /// largest |lateral ground force| of the legs (body y), it over peak_gear_load_lbf (the
+  /// side-load ratio), the lowest nacelle's and wingtip's least height above the runway, and
+  /// the outboard main gear's largest distance from the centreline (either side).
+  double peak_gear_side_force_lbf = 0.0;
+  double side_load_ratio = NAN;
+  double min_nacelle_clearance_ft = INFINITY, min_wingtip_clearance_ft = INFINITY;
+  double max_outboard_gear_from_centreline_ft = 0.0;
   bool on_runway;                ///< inside the paved length and width
   bool nose_gear_first;          ///< the nose gear touched before the mains
   double t_first_contact_s;      ///< first load on any gear (the nose's when nose_gear_first)

@@ -130,6 +130,7 @@ struct Outputs {
   std::array<double, 4> thrust_cmd_lbf;
   /// Landing gear: normal load of the nose, left main and right main gear (0 in the air).
   std::array<double, 3> gear_load_lbf;
+  double gear_side_force_lbf;  ///< lateral ground force of the three legs together, body y (+ right; 0 in the air)
   std::array<double, 3> gear_compression_ft;  ///< leg compression (tyre deflection plus oleo stroke), same order
   std::array<double, 3> gear_stroke_ft;       ///< oleo stroke from full extension, same order
   bool weight_on_wheels;
