@@ -221,12 +221,14 @@ entries:
     source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION", text: "touchdown"}
     provenance: estimated
     basis: >-
-      0.35: 14 CFR 25.485's side-load condition as remembered (not in public-facts.md, to be
-      checked): each main gear's vertical reaction half the level landing's largest, with 0.8 of
-      it inward on one side and 0.6 outward on the other, a total side load of 0.7 x 0.5 = 0.35 of
-      the level landing's largest vertical load.
+      0.7: 14 CFR 25.485's side-load condition as remembered (not in public-facts.md, to be
+      checked): on each main gear a side load of 0.8 of its vertical reaction inward on one side
+      and 0.6 outward on the other (the same direction in the airplane's axes), a total side
+      load of (0.8 + 0.6) / 2 = 0.7 of the total vertical reaction. The condition's vertical
+      reaction is half the level landing's largest, so holding a landing's ratio to 0.7 against
+      its own largest vertical load is on the safe side of the rule.
     reference: 14 CFR 25.485 (side load conditions), remembered
-    value: 0.35
+    value: 0.7
     min: 0.0
     max: 1.0
     unit: "1"

@@ -156,6 +156,11 @@ TEST_P(MatrixTest, LandsInsideTheCriteria) {
   const RunOutcome& o = f.out;
   std::string log;
   for (const auto& e : o.mode_events) log += "  " + std::to_string(e.t_s) + " " + e.what + "\n";
+  if (o.criteria) {
+    for (const auto& k : *o.criteria) {
+      if (!k.pass) log.append("  criterion not met: ").append(k.name).append(" = ").append(std::to_string(k.value)).append("\n");
+    }
+  }
   ASSERT_EQ(OutcomeName(o.outcome), std::string(OutcomeName(c.expect))) << c.description << ": " << o.message << "\n" << log;
   if (c.expect == Outcome::kLanded) {
     ASSERT_TRUE(o.touchdown);
@@ -268,11 +273,14 @@ TEST(MatrixDetailTest, DecisionHeightContinuesOnTheBeamsAndGoesAroundOffThem) {
 // Beyond the matrix's five seeds (on which the turbulence gains were tuned): twenty seeds of
 // moderate turbulence, a guard on how often the autoland lands inside the criteria. Measured when
 // this was written: 10 of 20 inside, one crash at 12 ft/s; after issue 22's plant and flare 16 of
-// 20 inside (the rest outside on lateral offset or sink), none crashed. None may leave the model
-// or diverge; the guard sits two below the measurement (14), so that a change of a gain's last
-// digit does not trip it but losing an eighth of the landings does.
+// 20 inside (the rest outside on lateral offset or sink), none crashed; with issue 23's criteria
+// (the nacelles within 1 ft of the runway in the landing window on seeds 1, 7, 8, 11, 18, 19)
+// 12 of 20. None may leave the model or diverge; the guard sits two below the measurement (10),
+// so that a change of a gain's last digit does not trip it but losing an eighth of the landings
+// does. The criteria missed are printed.
 TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
   int inside = 0, crashed = 0;
+  std::string failed;
   for (int seed = 1; seed <= 20; ++seed) {
     Case c{"turbulence_sample_" + std::to_string(seed), "moderate Dryden turbulence, seed " + std::to_string(seed),
            [seed](YAML::Node& s) { s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: " + std::to_string(seed) + "}"); },
@@ -282,10 +290,15 @@ TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
         << c.name << ": " << f.out.message;
     inside += f.out.outcome == Outcome::kLanded;
     crashed += f.out.outcome == Outcome::kCrashed;
+    if (f.out.criteria) {
+      for (const auto& k : *f.out.criteria) {
+        if (!k.pass) failed.append(" ").append(std::to_string(seed)).append(":").append(k.name);
+      }
+    }
   }
-  EXPECT_GE(inside, 14);
+  EXPECT_GE(inside, 10) << failed;
   EXPECT_LE(crashed, 1);
-  std::printf("moderate turbulence, 20 seeds: %d inside the criteria, %d crashed\n", inside, crashed);
+  std::printf("moderate turbulence, 20 seeds: %d inside the criteria, %d crashed; outside:%s\n", inside, crashed, failed.c_str());
 }
 
 // With B720_MATRIX_OUT set, the case list for tools/autopilot_matrix.py (order, descriptions and

@@ -71,6 +71,7 @@ ALLOWED = {
     ("core/src/format.cc", "1e-4"): "the smallest magnitude a message prints a number without an exponent",
     ("campaign/src/statistics.cc", "100.0"): "percentile to fraction",
     ("campaign/src/statistics.cc", "4.0"): "the Wilson score interval's z^2 / 4n^2 term",
+    ("campaign/src/statistics.cc", "0.05"): "alpha of the one-sided 95 % zero-event bound, a confidence level, not a datum",
     ("campaign/include/b720/campaign/statistics.h", "5.0"): "the 5th percentile reported",
     ("campaign/include/b720/campaign/statistics.h", "50.0"): "the median (50th percentile) reported",
     ("campaign/include/b720/campaign/executor.h", "0.25"): "seconds between progress lines on a terminal",
@@ -100,6 +101,7 @@ _PAGE = "panel/src/page/"
 _LAYOUT = "SVG layout in the viewBox (offsets, sizes, tick lengths and spacings, scale factors, font sizes)"
 # (file under runtime/, literal as written, sign included) -> why it is not a re-typed datum.
 PAGE_ALLOWED = {
+    (_PAGE + "pfd.js", "2.5"): _LAYOUT + " (the pitch ladder's step, deg; not the landing's load-factor limit)",
     (_PAGE + "main.js", "800"): "the page's design height (px) it scales to, not the oleo's orifice coefficient",
     **_each(_PAGE + "pfd.js", "22 1.1 -1.1", _LAYOUT + "; the ILS pointers' clamp at 1.1 times full scale (not the oleo's 22 in or exponent)"),
     (_PAGE + "systems.js", "22"): _LAYOUT + " (a light's y, not the oleo's 22 in stroke)",
@@ -131,6 +133,7 @@ PAGE_ALLOWED = {
 # (file under tools/, literal as written, sign included) -> why it is not a re-typed datum.
 _PLOT = "plot layout: axis headroom and margins, marker and label offsets, legend line widths"
 TOOLS_ALLOWED = {
+    ("plot_campaign.py", "2.5"): _PLOT + ", a tick step MaxNLocator may take (not the landing's load-factor limit)",
     ("plot_campaign.py", "1.1"): _PLOT + ", a table column width (not the oleos' polytropic exponent)",
     ("plot_run_figure.py", "1.1"): _PLOT + ", a panel's height ratio",
     ("plot_run_touchdown.py", "1.1"): _PLOT + ", the 10 percent margin around a trace",

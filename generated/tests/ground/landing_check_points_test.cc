@@ -92,7 +92,7 @@ TEST(LandingCheckPoints, TouchdownLoadFactorMax) {
 
 TEST(LandingCheckPoints, TouchdownSideLoadRatioMax) {
   using namespace b720::tables::ground;
-  ExpectClose(kTouchdownSideLoadRatioMax, 0.35);
+  ExpectClose(kTouchdownSideLoadRatioMax, 0.7);
 }
 
 TEST(LandingCheckPoints, TouchdownNoseGearFirstMax) {

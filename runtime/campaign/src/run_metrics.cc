@@ -21,7 +21,7 @@ using namespace b720::eom;
 /// Where v0 -> v1 passes `at` as a fraction of the step (0..1), else NaN.
 double Crossing(double v0, double v1, double at) noexcept { return v0 != v1 ? (v0 - at) / (v0 - v1) : NAN; }
 double Lerp(double a, double b, double f) noexcept { return a + f * (b - a); }
-double Mean4(const std::array<double, 4>& v) noexcept { return 0.25 * (v[0] + v[1] + v[2] + v[3]); }
+double Mean4(const std::array<double, 4>& v) noexcept { return (v[0] + v[1] + v[2] + v[3]) / 4; }
 
 }  // namespace
 

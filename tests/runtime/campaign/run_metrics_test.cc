@@ -3,23 +3,28 @@
 // flare's balloon and largest sink, the throttle retard that holds and the one undone), and on a
 // flown approach against values worked out independently from the same output rows (what
 // `b720 run` writes to its CSV): the threshold-crossing height, the flare's engagement, the
-// sinks at the gates, the retard, the wind components with their signs.
+// sinks at the gates, the retard, the wind components with their signs. The criteria's
+// requirements against landing.yaml, and the summary's requirement block.
 
 #include "b720/campaign/run_metrics.h"
 
 #include <cmath>
-#include <fstream>
+#include <map>
 #include <string>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include <gtest/gtest.h>
 
 #include "b720/autopilot/mode_logic.h"
 #include "b720/campaign/campaign.h"
+#include "b720/campaign/outputs.h"
 #include "b720/campaign/run_record.h"
 #include "b720/core/units.h"
 #include "b720/run/runner.h"
 #include "b720/scenario/scenario.h"
+#include "b720/tables/common/scenario_limits_constants.h"
 #include "b720/tables/ground/gear_constants.h"
 #include "b720/tables/ground/landing_constants.h"
 
@@ -197,6 +202,81 @@ TEST(RunMetricsTest, SyntheticRowsGiveTheGatesBalloonAndRetard) {
   // The wheels (3 ft behind the cg at this cg) pass the threshold 3 ft into the 43 -> 45 ft row pair.
   const double behind_ft = -(tables::ground::kMainGearXFt + sc.options.mass.cg_aft_of_reference_ft);
   EXPECT_NEAR(m[kThresholdHeight], 43.0 + behind_ft / 100.0 * 2.0, 1e-9);
+}
+
+}  // namespace
+
+namespace {
+
+using namespace b720;
+using namespace b720::campaign;
+
+// Each criterion's requirement is landing.yaml's `probability:` on the entry its limit comes
+// from, read here from the YAML itself (not the generated constants the runtime reads).
+TEST(CriteriaTest, RequirementsAreLandingYamlsProbabilities) {
+  const YAML::Node doc = YAML::LoadFile(std::string(B720_SCENARIO_DIR) + "/../tables/ground/landing.yaml");
+  const std::map<std::string, std::string> entry_of = {
+      {"distance_past_threshold_ft", "touchdown_distance_min"}, {"lateral_offset_ft", "touchdown_lateral_max"},
+      {"sink_rate_fps", "touchdown_sink_max"}, {"bank_deg", "touchdown_bank_max"}, {"pitch_deg", "touchdown_pitch_min"},
+      {"ve_kt", "touchdown_speed_min"}, {"peak_vertical_load_factor", "touchdown_load_factor_max"},
+      {"side_load_ratio", "touchdown_side_load_ratio_max"}, {"nose_gear_first", "touchdown_nose_gear_first_max"},
+      {"outboard_gear_from_centreline_ft", "outboard_gear_edge_margin"}, {"nacelle_clearance_ft", "nacelle_clearance_min"},
+      {"wingtip_clearance_ft", "wingtip_clearance_min"}};
+  const landing::Criteria lim = CriteriaLimits();
+  ASSERT_EQ(entry_of.size(), lim.size());
+  int limits = 0;
+  for (const landing::Criterion& c : lim) {
+    ASSERT_TRUE(entry_of.count(c.name)) << c.name;
+    YAML::Node entry;
+    for (std::size_t i = 0; i < doc["entries"].size(); ++i) {
+      if (doc["entries"][i]["id"].as<std::string>() == entry_of.at(c.name)) entry = doc["entries"][i];
+    }
+    ASSERT_TRUE(entry.IsDefined() && entry["probability"]) << c.name;
+    EXPECT_EQ(landing::RequirementKindName(c.requirement.kind), entry["probability"]["kind"].as<std::string>()) << c.name;
+    EXPECT_EQ(c.requirement.outside_at_most, entry["probability"]["outside_at_most"].as<double>()) << c.name;
+    limits += c.requirement.kind == landing::RequirementKind::kLimit;
+  }
+  EXPECT_EQ(limits, 7);  // sink, load factor, side load, nose gear first, outboard gear, nacelle, wingtip
+  // The outboard gear's limit: half the default 150 ft runway less the 5 ft margin.
+  EXPECT_EQ(lim[9].max, 0.5 * tables::common::kScenarioRunwayWidthDefaultFt - tables::ground::kOutboardGearEdgeMarginFt);
+}
+
+// The summary's criteria block on 1,000 touchdowns all inside: the zero-event bound, and each
+// requirement shown or not by that sample (1e-6 never is).
+TEST(CriteriaTest, SummaryGivesTheBoundAndWhetherTheRequirementIsShown) {
+  Campaign c;
+  c.name = "summary";
+  c.runs = 1000;
+  std::vector<RunRecord> done(1000);
+  const landing::Criteria lim = CriteriaLimits();
+  for (long i = 0; i < 1000; ++i) {
+    RunRecord& r = done[i];
+    r.run = i;
+    r.touchdown = true;
+    r.metrics.fill(NAN);
+    for (int k = 0; k < landing::kCriteria; ++k) {
+      r.criterion_value[k] = std::isnan(lim[k].max) ? lim[k].min + 1.0 : lim[k].max - 1.0 - 1e-3 * (i % 7);
+      r.criterion_pass[k] = true;
+    }
+  }
+  done[3].criterion_pass[0] = false;  // one long landing: 1 of 1,000 outside the box's distance
+  const std::string json = CampaignSummaryJson(c, done, false, "");
+  const auto block = [&](const std::string& name) {
+    const std::size_t a = json.find("\"" + name + "\":{\"unit\"");
+    EXPECT_NE(a, std::string::npos) << name;
+    return json.substr(a, json.find("}}", a) - a);
+  };
+  const std::string sink = block("sink_rate_fps"), distance = block("distance_past_threshold_ft");
+  EXPECT_NE(sink.find("\"zero_event_upper95\":0.00299"), std::string::npos) << sink;
+  EXPECT_NE(sink.find("\"kind\":\"limit\",\"outside_at_most\":1e-06,\"shown\":\"not shown by this sample size\","
+                      "\"runs_for_zero_event_demonstration\":2995731"),
+            std::string::npos)
+      << sink;
+  // 1 of 1,000: Wilson's upper end (about 0.0057) is within the box's 0.05, shown.
+  EXPECT_NE(distance.find("\"kind\":\"average\",\"outside_at_most\":0.05,\"shown\":true,\"runs_for_zero_event_demonstration\":59"),
+            std::string::npos)
+      << distance;
+  EXPECT_NE(block("wingtip_clearance_ft").find("\"shown\":\"not shown by this sample size\""), std::string::npos);
 }
 
 }  // namespace

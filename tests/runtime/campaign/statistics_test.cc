@@ -53,3 +53,22 @@ TEST(StatisticsTest, NormalTailOutsideTwoSidedAndOneSided) {
 }
 
 }  // namespace
+
+namespace {
+
+// The zero-event bound against its closed form and the rule of three; the runs a demonstration
+// needs are the least n whose bound is within p.
+TEST(StatisticsTest, ZeroEventBoundAndTheRunsItNeeds) {
+  EXPECT_NEAR(ZeroEventUpper95(1000), 1.0 - std::pow(0.05, 1.0 / 1000.0), 1e-15);
+  EXPECT_NEAR(ZeroEventUpper95(1000) * 1000.0, 3.0, 0.01);
+  EXPECT_TRUE(std::isnan(ZeroEventUpper95(0)));
+  for (const double p : {0.05, 1e-3, 1e-6, 1e-7}) {
+    const long n = RunsForZeroEventDemonstration(p);
+    EXPECT_LE(ZeroEventUpper95(n), p) << p;
+    EXPECT_GT(ZeroEventUpper95(n - 1), p) << p;
+  }
+  EXPECT_EQ(RunsForZeroEventDemonstration(0.05), 59);
+  EXPECT_EQ(RunsForZeroEventDemonstration(1e-6), 2995731);
+}
+
+}  // namespace

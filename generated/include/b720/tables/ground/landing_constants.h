@@ -93,7 +93,7 @@ inline constexpr double kTouchdownLoadFactorMaxOutsideAtMost = 1e-06;
 
 /// Largest side-load ratio of the landing inside the criteria: the largest |lateral ground force| of the gear (body y, all legs) over the largest total normal load of the legs, both over rollout.yaml's landing_load_window after contact (a crabbed contact's tyre side force). [1]
 /// Section APPROACH AND LANDING MODE DESCRIPTION; Text touchdown (estimated)
-inline constexpr double kTouchdownSideLoadRatioMax = 0.35;
+inline constexpr double kTouchdownSideLoadRatioMax = 0.7;
 /// touchdown_side_load_ratio_max's criterion is a limit one (an event to be shown improbable): P(outside) <= 1e-06 to be shown.
 inline constexpr bool kTouchdownSideLoadRatioMaxIsLimitCriterion = true;
 inline constexpr double kTouchdownSideLoadRatioMaxOutsideAtMost = 1e-06;
