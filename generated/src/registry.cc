@@ -73,7 +73,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 435};
+  return ProvenanceCounts{149, 20, 446};
 }
 
 }  // namespace b720::tables
