@@ -29,6 +29,6 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 foreach(floor core state
               atmosphere aero engine aircraft fcs ground environment ils autopilot landing
-              model analysis scenario run output validation campaign realtime panel cli)
+              model analysis scenario run output validation campaign campaign_report realtime panel cli)
   add_subdirectory(${floor})
 endforeach()

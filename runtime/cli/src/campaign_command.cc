@@ -205,7 +205,8 @@ CampaignCommand AddCampaignCommand(CLI::App& app) {
   cmd.args = std::make_shared<CampaignArgs>();
   CampaignArgs& a = *cmd.args;
   CLI::App* c = app.add_subcommand("campaign", "Fly a Monte Carlo campaign of dispersed runs (CAMPAIGN.yaml); write runs.csv, summary.json");
-  c->add_option("campaign", a.campaign, "Campaign YAML")->required()->check(CLI::ExistingFile);
+  // Not required() here: `campaign report DIR` and `campaign compare A B` give none (RunCampaign checks).
+  c->add_option("campaign", a.campaign, "Campaign YAML")->check(CLI::ExistingFile);
   c->add_option("-o,--output", a.out, "Output folder (made if missing, an earlier campaign's replaced whole); with --run, the run's CSV trajectory");
   c->add_option("-j,--jobs", a.threads, "Threads (default: the machine's hardware concurrency)")->check(Decimal())->check(CLI::Range(1, 1024));
   c->add_option("--run", a.run, "Fly run I alone: its runs.csv row on stdout, -o/--summary as b720 run writes them")->check(Decimal())->check(CLI::Range(0L, 999999999L));
@@ -224,6 +225,10 @@ int RunCampaign(const CampaignArgs& a) {
   const bool root = cluster.rank() == 0;
   std::ostream null_out(nullptr);
   std::ostream& say = root ? err : null_out;
+  if (a.campaign.empty()) {
+    say << "b720 campaign: error: give the campaign file, CAMPAIGN.yaml (or a subcommand: report, compare)\n";
+    return kExitUsage;
+  }
   CampaignError ce;
   const std::optional<Campaign> c = LoadCampaign(a.campaign, &ce);
   if (!c) {

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "b720/cli/campaign_command.h"
+#include "b720/cli/campaign_report_command.h"
 #include "b720/cli/coeff_command.h"
 #include "b720/cli/exit_status.h"
 #include "b720/cli/flight_commands.h"
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   auto* data = app.add_subcommand("data", "Print the provenance summary of the data set");
   const auto flight = b720::cli::AddFlightCommands(app);
   const auto campaign = b720::cli::AddCampaignCommand(app);
+  const auto campaign_report = b720::cli::AddCampaignReportCommands(*campaign.app);
   const auto fly = b720::cli::AddFlyCommand(app);
   const auto replay = b720::cli::AddReplayCommand(app);
   const auto validate = b720::cli::AddValidateCommand(app);
@@ -64,6 +66,7 @@ int main(int argc, char** argv) {
     return b720::cli::RunCoeff(id, assignments, std::cout, std::cerr);
   }
   if (const int rc = b720::cli::RunFlightCommand(flight); rc >= 0) return rc;
+  if (const int rc = b720::cli::RunCampaignReportCommand(campaign_report); rc >= 0) return rc;
   if (campaign.app->parsed()) return b720::cli::RunCampaign(*campaign.args);
   if (fly.app->parsed()) return b720::cli::RunFly(*fly.args);
   if (replay.app->parsed()) return b720::cli::RunReplay(*replay.args);

@@ -1,0 +1,22 @@
+name: autoland_retard_30ft
+description: >-
+  The default autoland campaign (autoland.yaml: the same seed, runs and dispersions, so run i
+  has the same draws in both) with one change: the pilot retards the throttles at 30 ft
+  (final_approach.yaml's fourth event, events[3], fixed at 30 ft) instead of 50 ft. For
+  `b720 campaign compare`: docs/campaigns.md, "Breakdowns, compare and the funnel".
+scenario: final_approach.yaml
+runs: 1000
+seed: 720
+dispersions:
+  # The one change: the throttle retard's height (autolands retard at 30-50 ft: the event's comment).
+  events[3].when.altitude_below_ft: {fixed: 30}
+  # As in autoland.yaml (see there for the reasons behind each range).
+  initial.trim.weight_lbf: {uniform: [130000, 175000]}
+  initial.trim.cg_mac: {uniform: [0.12, 0.32]}
+  environment.wind_speed_kt: {uniform: [0, 25]}
+  environment.wind_from_deg: {uniform: [0, 360]}
+  environment.turbulence.w20_kt: {uniform: [15, 30]}
+  environment.isa_deviation_degC: {uniform: [-20, 20]}
+  environment.ils.localizer_offset_ft: {normal: {mean: 0, sd: 12.3, min: -24.6, max: 24.6}}
+  environment.ils.glideslope_angle_error_deg: {normal: {mean: 0, sd: 0.1125, min: -0.225, max: 0.225}}
+  initial.east_ft: {normal: {mean: 0, sd: 300, min: -900, max: 900}}
