@@ -198,10 +198,14 @@ add_executable(campaign_test
   runtime/campaign/philox_test.cc
   runtime/campaign/dispersion_test.cc
   runtime/campaign/statistics_test.cc
+  runtime/campaign/tails_test.cc
   runtime/campaign/campaign_test.cc)
 target_link_libraries(campaign_test PRIVATE b720_campaign GTest::gtest_main)
 target_compile_definitions(campaign_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(campaign_test DISCOVERY_MODE PRE_TEST)
+add_executable(campaign_report_test runtime/campaign_report/campaign_report_test.cc)
+target_link_libraries(campaign_report_test PRIVATE b720_campaign_report GTest::gtest_main)
+gtest_discover_tests(campaign_report_test DISCOVERY_MODE PRE_TEST)
 find_program(B720_MPIRUN NAMES mpirun)
 add_test(NAME campaign_cli
          COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/campaign)

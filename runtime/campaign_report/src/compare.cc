@@ -13,12 +13,42 @@
 
 namespace b720::campaign_report {
 
+constexpr long kExactSeriesMaxNu = 1000;  // above, the series' nu terms cost more than the expansion's error
+
+namespace {
+
+/// P(|T| <= t) for t >= 0, exactly, by the finite series of Abramowitz and Stegun 26.7.3-4.
+double StudentAbsCdf(double t, long nu) {
+  const double th = std::atan(t / std::sqrt(static_cast<double>(nu))), c = std::cos(th), c2 = c * c;
+  double term = nu % 2 == 1 ? c : 1.0, sum = term;
+  for (long k = nu % 2 == 1 ? 3 : 2; k <= nu - 2; k += 2) {
+    term *= c2 * static_cast<double>(k - 1) / static_cast<double>(k);
+    sum += term;
+  }
+  if (nu % 2 == 0) return std::sin(th) * sum;
+  return 2.0 / std::numbers::pi * (th + (nu > 1 ? std::sin(th) * sum : 0.0));
+}
+
+}  // namespace
+
 double StudentQuantile(double p, long nu) {
   if (nu < 1 || !(p > 0.0 && p < 1.0)) return NAN;
   if (nu == 1) return std::tan(std::numbers::pi * (p - 0.5));
   if (nu == 2) return (2.0 * p - 1.0) / std::sqrt(2.0 * p * (1.0 - p));
-  // The normal quantile by bisection on the complement (dispersion.h's upper tail): slow, exact.
-  double lo = -40.0, hi = 40.0;
+  if (p < 0.5) return -StudentQuantile(1.0 - p, nu);
+  if (nu <= kExactSeriesMaxNu) {
+    // Bisection on the exact distribution: 2 P(T <= t) - 1 = P(|T| <= t).
+    double lo = 0.0, hi = 1.0;
+    while (StudentAbsCdf(hi, nu) < 2.0 * p - 1.0) hi *= 2.0;
+    for (int k = 0; k < 100; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (StudentAbsCdf(mid, nu) < 2.0 * p - 1.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  // The normal quantile by bisection on the complement (dispersion.h's upper tail), then the
+  // Cornish-Fisher expansion in 1/nu (Abramowitz and Stegun 26.7.5), within 1e-9 at these nu.
+  double lo = 0.0, hi = 40.0;
   for (int k = 0; k < 200; ++k) {
     const double mid = 0.5 * (lo + hi);
     (1.0 - campaign::NormalUpperTail(mid) < p ? lo : hi) = mid;

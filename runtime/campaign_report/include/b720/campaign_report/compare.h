@@ -55,9 +55,9 @@ struct Comparison {
 [[nodiscard]] std::string ComparisonCsv(const Comparison& c);   ///< one row per common run
 [[nodiscard]] std::string ComparisonJson(const Comparison& c);
 
-/// Student t's quantile for probability p and nu degrees of freedom: exact for nu 1 and 2, else
-/// the Cornish-Fisher expansion (Abramowitz and Stegun 26.7.5; within 1e-3 of the exact value
-/// at nu = 3, 1e-5 from nu = 10).
+/// Student t's quantile for probability p and nu degrees of freedom: closed forms at nu 1 and 2,
+/// bisection on the exact finite series of the distribution up to nu 1,000 (Abramowitz and
+/// Stegun 26.7.3-4), the Cornish-Fisher expansion in 1/nu above (26.7.5).
 [[nodiscard]] double StudentQuantile(double p, long nu);
 
 }  // namespace b720::campaign_report
