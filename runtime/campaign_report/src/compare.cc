@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <numbers>
 
@@ -67,14 +68,19 @@ std::optional<Comparison> Compare(const CampaignRuns& a, const CampaignRuns& b, 
   c.b_name = b.name;
   c.a_dir = a.dir;
   c.b_dir = b.dir;
-  if (a.has_summary != b.has_summary || (a.has_summary && a.seed != b.seed)) {
-    *err = "error: " + a.dir + " and " + b.dir + " are not on the same seed (" + (a.has_summary ? std::to_string(a.seed) : "no summary.json") + " and " +
-           (b.has_summary ? std::to_string(b.seed) : "no summary.json") + "): their runs are not paired; fly both campaigns with one seed";
+  const auto summary = [](const CampaignRuns& x) { return (std::filesystem::path(x.dir) / "summary.json").string(); };
+  if (!a.has_summary || !b.has_summary) {
+    *err = summary(a.has_summary ? b : a) + ": error: no summary.json: the seed that pairs the runs is unknown (compare the folders b720 campaign wrote)";
+    return std::nullopt;
+  }
+  if (a.seed != b.seed) {
+    *err = summary(b) + ": error: seed " + std::to_string(b.seed) + ", where " + summary(a) + " has " + std::to_string(a.seed) +
+           ": the runs are not paired (the same run has other draws); fly both campaigns with one seed";
     return std::nullopt;
   }
   if (a.runs != b.runs) {
-    *err = "error: " + a.dir + " has " + std::to_string(a.runs) + " runs and " + b.dir + " " + std::to_string(b.runs) +
-           ": compare campaigns of the same run count (runs: in both files)";
+    *err = summary(b) + ": error: " + std::to_string(b.runs) + " runs, where " + summary(a) + " has " + std::to_string(a.runs) +
+           ": compare campaigns of the same run count";
     return std::nullopt;
   }
   c.seed = a.seed;

@@ -21,7 +21,7 @@ std::optional<CsvTable> ParseCsv(const std::string& text, const std::string& fil
   CsvTable t;
   std::vector<std::string> record;
   std::string field;
-  long line = 1, column = 1, record_line = 1;
+  long line = 1, column = 1, record_line = 1, quote_line = 0, quote_column = 0;
   bool quoted = false, after_quote = false, any = false;
   const auto fail = [&](const std::string& why) {
     *err = file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + why;
@@ -77,13 +77,19 @@ std::optional<CsvTable> ParseCsv(const std::string& text, const std::string& fil
     } else if (ch == '"') {
       if (!field.empty() || after_quote) return fail("a quote inside an unquoted field (RFC 4180 quotes the whole field and doubles its quotes)");
       quoted = true;
+      quote_line = line;
+      quote_column = column;
     } else {
       if (after_quote) return fail("text after a field's closing quote");
       field.push_back(ch);
     }
     ++column;
   }
-  if (quoted) return fail("the file ends inside a quoted field");
+  if (quoted) {
+    line = quote_line;
+    column = quote_column;
+    return fail("this quoted field is not closed by the end of the file (a quote inside a quoted field is doubled)");
+  }
   if (any && !end_record()) return std::nullopt;  // a last line without its line end
   if (t.header.empty()) {
     *err = file + ": error: empty file (no header line)";

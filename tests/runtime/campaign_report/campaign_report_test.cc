@@ -31,7 +31,7 @@ TEST(CsvTableTest, QuotedCommasQuotesAndLineBreaks) {
 TEST(CsvTableTest, MalformedFilesAreRefusedWithTheirLine) {
   std::string err;
   EXPECT_FALSE(ParseCsv("a,b\n1,\"open\n", "f.csv", &err));
-  EXPECT_EQ(err, "f.csv:3:1: error: the file ends inside a quoted field");
+  EXPECT_EQ(err, "f.csv:2:3: error: this quoted field is not closed by the end of the file (a quote inside a quoted field is doubled)");
   EXPECT_FALSE(ParseCsv("a,b\n1,2,3\n", "f.csv", &err));
   EXPECT_EQ(err, "f.csv:2: error: 3 fields where the header has 2");
   EXPECT_FALSE(ParseCsv("a,b\n1,x\"y\n", "f.csv", &err));

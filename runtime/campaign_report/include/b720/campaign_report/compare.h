@@ -7,7 +7,8 @@
 // (A's outcome -> B's), each metric's paired difference B - A with its mean, sd and Student t
 // 95 % interval, and the runs that changed most.
 //
-// Refused: a different seed or run count (the runs would not be paired). Runs flown in one only
+// Refused: a folder without summary.json, a different seed or run count (the runs would not be
+// paired). Runs flown in one only
 // (an interrupted campaign) are left out with a warning; so is a dispersed column both have whose
 // values differ (the runs are then not paired on it: a changed dispersion).
 
