@@ -11,7 +11,7 @@ namespace b720::campaign {
 namespace {
 
 constexpr long kMinExceedances = 20;
-constexpr double kExceedanceFraction = 0.1;
+constexpr long kExceedanceShare = 10;  // the top tenth
 constexpr long kMinValues = 5 * kMinExceedances;  // k at most a fifth of the values
 constexpr double kXiZero = 1e-9;                  // |xi| below: the exponential limit
 
@@ -25,7 +25,7 @@ struct Fit {
 Fit FitTail(std::vector<double>& v) {
   Fit f;
   const long n = static_cast<long>(v.size());
-  f.k = std::max(kMinExceedances, static_cast<long>(kExceedanceFraction * static_cast<double>(n)));
+  f.k = std::max(kMinExceedances, n / kExceedanceShare);
   const auto kth = v.begin() + (n - f.k - 1);
   std::nth_element(v.begin(), kth, v.end());
   f.u = *kth;

@@ -61,10 +61,12 @@ std::string Bin::Label() const {
 
 std::vector<double> DefaultEdges(double min, double max) {
   if (!(max > min)) return {min, max};
-  const double target = (max - min) / 5.0;
-  const double decade = std::pow(10.0, std::floor(std::log10(target)));
+  constexpr int kAboutBins = 5;
+  constexpr double kRoundWidths[] = {1, 2, 2.5, 5, 10};  // x 10^k
+  const double target = (max - min) / kAboutBins;
+  const double decade = std::pow(10, std::floor(std::log10(target)));
   double step = decade;
-  for (const double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+  for (const double m : kRoundWidths) {
     if (m * decade <= target) step = m * decade;
   }
   const double first = std::floor(min / step), last = std::ceil(max / step);

@@ -49,16 +49,17 @@ double StudentQuantile(double p, long nu) {
   }
   // The normal quantile by bisection on the complement (dispersion.h's upper tail), then the
   // Cornish-Fisher expansion in 1/nu (Abramowitz and Stegun 26.7.5), within 1e-9 at these nu.
-  double lo = 0.0, hi = 40.0;
+  double lo = 0.0, hi = 40;  // the normal's quantile at 1 - 1e-300 is below 40
   for (int k = 0; k < 200; ++k) {
     const double mid = 0.5 * (lo + hi);
     (1.0 - campaign::NormalUpperTail(mid) < p ? lo : hi) = mid;
   }
   const double z = 0.5 * (lo + hi), z2 = z * z, n = static_cast<double>(nu);
-  const double g1 = (z2 + 1.0) * z / 4.0;
-  const double g2 = ((5.0 * z2 + 16.0) * z2 + 3.0) * z / 96.0;
-  const double g3 = (((3.0 * z2 + 19.0) * z2 + 17.0) * z2 - 15.0) * z / 384.0;
-  const double g4 = ((((79.0 * z2 + 776.0) * z2 + 1482.0) * z2 - 1920.0) * z2 - 945.0) * z / 92160.0;
+  // A&S 26.7.5's coefficients, whole numbers (written as integers: polynomial coefficients, not data).
+  const double g1 = (z2 + 1) * z / 4;
+  const double g2 = ((5 * z2 + 16) * z2 + 3) * z / 96;
+  const double g3 = (((3 * z2 + 19) * z2 + 17) * z2 - 15) * z / 384;
+  const double g4 = ((((79 * z2 + 776) * z2 + 1482) * z2 - 1920) * z2 - 945) * z / 92160;
   return z + g1 / n + g2 / (n * n) + g3 / (n * n * n) + g4 / (n * n * n * n);
 }
 
