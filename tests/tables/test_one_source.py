@@ -148,6 +148,9 @@ TOOLS_ALLOWED = {
     **_each("plot_campaign.py", "300.0 500.0 1000.0 -1000.0 2000.0", "the footprint's margins around the touchdowns and the runway (ft)"),
     ("plot_campaign.py", "100.0"): "--dpi's default",
     ("plot_weather.py", "1.2"): _PLOT,
+    **_each("plot_campaign_report.py", "4.2 0.4 0.9 1.1 0.05 0.95", _PLOT + ", the bars' widths, figure heights"),
+    ("plot_campaign_report.py", "200.0"): "--max-height-ft's default: the funnel's top (ft of gear height), the issue's 0-200 ft",
+    ("plot_campaign_report.py", "100.0"): "--dpi's default",
     ("plot_weather.py", "120.0"): "--last-s's default: seconds at the end in the ground panels",
 }
 
