@@ -3,10 +3,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
 #include "b720/campaign/statistics.h"
+#include "b720/campaign/tails.h"
 #include "b720/campaign/sweep.h"
 #include "b720/campaign/sweep_summary.h"
 #include "b720/output/json.h"
@@ -59,6 +61,55 @@ void RequirementJson(sim::JsonWriter* w, const landing::Requirement& req, long o
   w->EndObject();
 }
 
+
+/// The peaks-over-threshold estimate of P(outside) (tails.h) for each side with a limit, added;
+/// and whether its 95 % interval shows the requirement. A value with few distinct levels (a flag)
+/// has no tail to extrapolate and says so.
+void PotTailJson(sim::JsonWriter* w, const std::vector<double>& v, double min, double max, double outside_at_most) {
+  w->Key("pot_tail").BeginObject();
+  std::vector<double> levels;
+  for (const double x : v) {
+    if (std::isfinite(x)) levels.push_back(x);
+  }
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  if (levels.size() < kTailDistinctValuesAtLeast) {
+    w->Key("why").Value("the values take fewer than " + std::to_string(kTailDistinctValuesAtLeast) + " levels (a flag): no tail to extrapolate").EndObject();
+    return;
+  }
+  double p = 0.0, lo = 0.0, hi = 0.0;
+  w->Key("sides").BeginArray();
+  for (int side = 0; side < 2; ++side) {
+    const double limit = side == 0 ? min : max;
+    if (std::isnan(limit)) continue;
+    const TailEstimate t = side == 0 ? TailBelow(v, limit) : TailAbove(v, limit);
+    w->BeginObject().Key("side").Value(side == 0 ? "below min" : "above max").Key("limit").Value(limit);
+    if (!t.ok) {
+      w->Key("why").Value(t.why).EndObject();
+      p = lo = hi = NAN;
+      continue;
+    }
+    w->Key("n").Value(t.n).Key("exceedances").Value(t.k).Key("threshold").Value(side == 0 ? -t.threshold : t.threshold);
+    w->Key("xi").Value(t.xi).Key("sigma").Value(t.sigma).Key("extrapolated").Value(t.extrapolated);
+    w->Key("probability").Value(t.probability).Key("interval95").BeginArray().Value(t.lo).Value(t.hi).EndArray().EndObject();
+    p += t.probability;
+    lo += t.lo;
+    hi += t.hi;
+  }
+  w->EndArray();
+  w->Key("probability_outside").Value(p).Key("interval95").BeginArray().Value(lo).Value(hi).EndArray();
+  w->Key("shown");
+  if (std::isnan(hi)) {
+    w->Value("no estimate");
+  } else if (hi <= outside_at_most) {
+    w->Value(true);
+  } else if (lo > outside_at_most) {
+    w->Value(false);
+  } else {
+    w->Value("not shown by this sample size");
+  }
+  w->EndObject();
+}
 }  // namespace
 
 std::string RunsCsvHeader(const Campaign& c) {
@@ -165,7 +216,7 @@ std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>&
     w.Key("fraction_outside_wilson95").BeginArray().Value(ci.lo).Value(ci.hi).EndArray();
     w.Key("normal_tail_probability_outside").Value(NormalTailOutside(mo.mean, mo.sd, lim[k].min, lim[k].max));
     w.Key("zero_event_upper95").Value(ZeroEventUpper95(n));
-    // TODO(#23): the lead adds the peaks-over-threshold tail here (tails.cc: "pot_tail").
+    PotTailJson(&w, v, lim[k].min, lim[k].max, lim[k].requirement.outside_at_most);
     RequirementJson(&w, lim[k].requirement, outside, n, ci);
     w.EndObject();
   }
@@ -182,6 +233,11 @@ std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>&
       .Value("an estimate, not a measurement: P(outside) if the criterion's value were normal with the touchdowns' mean and sd; "
              "optimistic when the real tails are heavier than normal");
   w.Key("zero_event_upper95").Value("the one-sided 95 % upper bound on P(outside) had no touchdown been outside: 1 - 0.05^(1/n), about 3/n");
+  w.Key("pot_tail")
+      .Value("an estimate by peaks over a threshold (tails.h): per side with a limit, the top max(20, 10 %) of the touchdowns' values "
+             "above the threshold fitted by a generalised Pareto distribution (probability-weighted moments), P beyond the limit, and a "
+             "1,000-resample bootstrap 95 % interval (fixed seed); the sides' probabilities and interval ends added; shown as for the "
+             "requirement, from that interval; a flag (fewer distinct values than a tail needs) has none");
   w.Key("requirement")
       .Value("landing.yaml's probability: limit (an event to be shown improbable, about 1e-6) or average (met at 95 %); shown: true when "
              "the 95 % upper bound on P(outside) (Wilson's, or zero_event_upper95 with none outside) is within outside_at_most, false "

@@ -279,4 +279,47 @@ TEST(CriteriaTest, SummaryGivesTheBoundAndWhetherTheRequirementIsShown) {
   EXPECT_NE(block("wingtip_clearance_ft").find("\"shown\":\"not shown by this sample size\""), std::string::npos);
 }
 
+// The summary's peaks-over-threshold tail: sink values at the exact quantiles of an exponential
+// (mean 3 ft/s), so P(sink > 10 ft/s) is exp(-10/3) = 0.0357; the estimate recovers it inside its
+// interval, and a flag (nose gear first, two levels) gets no tail but the reason.
+TEST(CriteriaTest, SummaryGivesThePeaksOverThresholdTail) {
+  Campaign c;
+  c.name = "tail";
+  c.runs = 1000;
+  std::vector<RunRecord> done(1000);
+  const landing::Criteria lim = CriteriaLimits();
+  int sink_k = -1;
+  for (int k = 0; k < landing::kCriteria; ++k) sink_k = std::string(lim[k].name) == "sink_rate_fps" ? k : sink_k;
+  ASSERT_GE(sink_k, 0);
+  ASSERT_EQ(lim[sink_k].max, 10.0);  // the exponential's truth below is for a 10 ft/s limit
+  for (long i = 0; i < 1000; ++i) {
+    RunRecord& r = done[i];
+    r.run = i;
+    r.touchdown = true;
+    r.metrics.fill(NAN);
+    for (int k = 0; k < landing::kCriteria; ++k) {
+      r.criterion_value[k] = (i % 2 == 0) ? 0.0 : 1.0;
+      r.criterion_pass[k] = true;
+    }
+    r.criterion_value[sink_k] = -3.0 * std::log((static_cast<double>(i) + 0.5) / 1000.0);
+    r.criterion_pass[sink_k] = r.criterion_value[sink_k] <= 10.0;
+  }
+  const std::string json = CampaignSummaryJson(c, done, false, "");
+  const std::size_t a = json.find("\"sink_rate_fps\":{\"unit\"");
+  ASSERT_NE(a, std::string::npos);
+  const std::size_t t = json.find("\"probability_outside\":", json.find("\"pot_tail\"", a));
+  ASSERT_NE(t, std::string::npos);
+  const double p = std::stod(json.substr(t + 22));
+  const std::size_t iv = json.find("\"interval95\":[", t);
+  const double lo = std::stod(json.substr(iv + 15)), hi = std::stod(json.substr(json.find(',', iv + 15) + 1));
+  const double truth = std::exp(-10.0 / 3.0);
+  EXPECT_NEAR(p, truth, 0.01);
+  EXPECT_LE(lo, truth);
+  EXPECT_GE(hi, truth);
+  const std::size_t nose = json.find("\"nose_gear_first\":{\"unit\"");
+  ASSERT_NE(nose, std::string::npos);
+  const std::string nose_block = json.substr(nose, json.find("\"requirement\"", nose) - nose);
+  EXPECT_NE(nose_block.find("\"pot_tail\":{\"why\":\"the values take fewer than 10 levels"), std::string::npos) << nose_block;
+}
+
 }  // namespace

@@ -36,6 +36,10 @@ struct TailEstimate {
   std::string method;
 };
 
+/// A sample with fewer distinct values than this is a flag or a count, not a continuous value: no
+/// tail is fitted to it (a GPD on two levels is meaningless).
+inline constexpr std::size_t kTailDistinctValuesAtLeast = 10;
+
 inline constexpr std::uint64_t kTailBootstrapSeed = 0x7a11ULL;
 
 /// P(X > limit) from `values` (NaN entries are dropped; their order does not matter).
