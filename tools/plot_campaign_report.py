@@ -336,10 +336,21 @@ def main(argv=None):
             if tr is not None and tr["h_gear_ft"]:
                 runs.append((run, outcomes[run], tr))
         errors.exit_if_any()
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import numpy as np
+    inputs = {a.what: getattr(a, {"breakdown": "report", "compare": "compare", "funnel": "dir"}[a.what])}
+    named = [os.path.realpath(v) for v in inputs.values()]
+    if a.what == "compare":
+        named.append(os.path.realpath(str(Path(a.compare).with_suffix(".csv"))))
+    if os.path.realpath(a.output) in named:
+        errors.add(a.output, "-o names one of the inputs; nothing was written")
+    errors.exit_if_any()
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        import numpy as np
+    except ImportError:
+        print("plot_campaign_report.py: error: needs matplotlib: apt-get install python3-matplotlib", file=sys.stderr)
+        sys.exit(EXIT_ERROR)
     if a.what == "breakdown":
         fig, why = draw_breakdown(r, a.outcome, a.title, plt)
         if fig is None:

@@ -219,3 +219,21 @@ def test_keep_options_belong_to_a_campaign_not_to_one_run(tmp_path):
     assert r.returncode == 2
     assert "--keep-max needs the outcomes to keep" in r.stderr
     assert not os.path.exists(tmp_path / "out")
+
+
+def test_sensor_noise_in_calm_air_differs_run_to_run(tmp_path):
+    """Each run gets its own sensors.seed (its own Philox stream): without turbulence the
+    runs' sensor noises would otherwise all be seed 1's and the runs identical."""
+    out = tmp_path / "calm"
+    campaign([os.path.join(HERE, "sensors_calm.yaml"), "-o", str(out), "-q", "-j", "1"])
+    r = rows(out)
+    assert "turbulence_seed" not in r[0]
+    seeds = [row["sensors_seed"] for row in r]
+    assert len(set(seeds)) == len(seeds), seeds
+    touch = [(row["t_touchdown_s"], row["lateral_offset_ft"], row["distance_past_threshold_ft"]) for row in r]
+    assert len(set(touch)) == len(touch), touch
+    # The run's scenario carries its seed, so `b720 run` of it flies that run.
+    sc = tmp_path / "run1.yaml"
+    res = campaign([os.path.join(HERE, "sensors_calm.yaml"), "--run", "1", "-o", str(tmp_path / "run1.csv"), "--scenario-out", str(sc)], timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert "seed: " + seeds[1] in sc.read_text(), sc.read_text()[-400:]

@@ -44,6 +44,8 @@ TRIVIAL = {0.0, 1.0, 2.0, 0.5, 90.0, 180.0, 360.0}
 
 # (file under runtime/, literal as written, sign included) -> why it is not a re-typed datum.
 ALLOWED = {
+    ("campaign_report/src/breakdown.cc", "2.5"): "a round bin width (2.5 x 10^k) of the default edges, not the landing's load-factor limit",
+    ("campaign/src/tails.cc", "2.5"): "the bootstrap interval's lower percentile (2.5 %), not the landing's load-factor limit",
     ("core/include/b720/core/units.h", "12.0"): "inches in a foot, a definition (the gear's areas and volumes are in inches), not a datum",
     ("analysis/src/trim.cc", "4.0"): "Newton's starting guess for alpha and the pitch attitude (deg), not a datum",
     ("analysis/src/trim.cc", "0.1"): "Newton's scale of the throttle unknown",

@@ -422,6 +422,7 @@ std::optional<Campaign> LoadCampaign(const std::string& path, CampaignError* err
     const YAML::Node base = YAML::Load(c.scenario_text);
     // The wind model flies Dryden turbulence too (environment.wind_model: its seed is the turbulence's).
     c.turbulence = base["environment"] && (base["environment"]["turbulence"] || base["environment"]["wind_model"]);
+    c.sensor_noise = base["sensors"] || (base["environment"] && base["environment"]["ils"] && base["environment"]["ils"]["beam_bends"]);
     if (root["dispersions"]) {
       const YAML::Node ds = root["dispersions"];
       if (!ds.IsMap()) Throw(ds, "dispersions must be a mapping of scenario path -> distribution (got " + Got(ds) + ")");
@@ -448,6 +449,11 @@ std::optional<Campaign> LoadCampaign(const std::string& path, CampaignError* err
                           "the run number; leave it out (a different campaign seed gives different turbulence)");
         }
         if (d.path.rfind("environment.turbulence.", 0) == 0 || d.path.rfind("environment.wind_model.", 0) == 0) c.turbulence = true;
+        if (d.path == "sensors.seed") {
+          Throw(kv.first, "dispersion 'sensors.seed': the campaign sets each run's sensor-noise seed itself, drawn from the campaign's seed and the run "
+                          "number; leave it out");
+        }
+        if (d.path.rfind("sensors.", 0) == 0 || d.path.rfind("environment.ils.beam_bends.", 0) == 0) c.sensor_noise = true;
         d.dist = ParseDistribution(kv.first, kv.second, d.path);
         d.stream = StreamOf(d.path);
         // The scenario loader is the schema: each end of the distribution is set on the base
@@ -495,6 +501,7 @@ RunDraws DrawRun(const Campaign& c, long run) {
   d.values.reserve(c.dispersions.size());
   for (const Dispersion& x : c.dispersions) d.values.push_back(Sample(x.dist, c.seed, static_cast<std::uint64_t>(run), x.stream));
   d.turbulence_seed = TurbulenceSeed(c.seed, static_cast<std::uint64_t>(run));
+  d.sensor_seed = SensorSeed(c.seed, static_cast<std::uint64_t>(run));
   return d;
 }
 
@@ -511,6 +518,7 @@ struct RunBuilder::Impl {
     }
     for (std::size_t k = 0; k < c.dispersions.size(); ++k) (void)SetAt(doc, c.dispersions[k].steps, d.values[k].text);  // checked at load
     if (c.turbulence) (void)SetAt(doc, {std::string("environment"), std::string("turbulence"), std::string("seed")}, std::to_string(d.turbulence_seed));
+    if (c.sensor_noise) (void)SetAt(doc, {std::string("sensors"), std::string("seed")}, std::to_string(d.sensor_seed));
     return doc;
   }
 };

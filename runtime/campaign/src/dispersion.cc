@@ -92,6 +92,11 @@ std::uint64_t TurbulenceSeed(std::uint64_t seed, std::uint64_t run) noexcept {
   return (static_cast<std::uint64_t>(o[0]) << 32) | o[1];
 }
 
+std::uint64_t SensorSeed(std::uint64_t seed, std::uint64_t run) noexcept {
+  const PhiloxCounter o = Philox4x32(Counter(run, StreamOf("sensors.seed"), 0), Key(seed));
+  return (static_cast<std::uint64_t>(o[0]) << 32) | o[1];
+}
+
 double NormalUpperTail(double z) noexcept { return 0.5 * std::erfc(z / std::numbers::sqrt2); }
 
 double NormalMass(double mean, double sd, double min, double max) noexcept {

@@ -89,9 +89,9 @@ void PotTailJson(sim::JsonWriter* w, const std::vector<double>& v, double min, d
       p = lo = hi = NAN;
       continue;
     }
-    w->Key("n").Value(t.n).Key("exceedances").Value(t.k).Key("threshold").Value(side == 0 ? -t.threshold : t.threshold);
+    w->Key("n").Value(t.n).Key("exceedances").Value(t.k).Key("threshold").Value(t.threshold);
     w->Key("xi").Value(t.xi).Key("sigma").Value(t.sigma).Key("extrapolated").Value(t.extrapolated);
-    w->Key("probability").Value(t.probability).Key("interval95").BeginArray().Value(t.lo).Value(t.hi).EndArray().EndObject();
+    w->Key("method").Value(t.method).Key("probability").Value(t.probability).Key("interval95").BeginArray().Value(t.lo).Value(t.hi).EndArray().EndObject();
     p += t.probability;
     lo += t.lo;
     hi += t.hi;
@@ -102,7 +102,9 @@ void PotTailJson(sim::JsonWriter* w, const std::vector<double>& v, double min, d
   if (std::isnan(hi)) {
     w->Value("no estimate");
   } else if (hi <= outside_at_most) {
-    w->Value(true);
+    // An extrapolation only suggests a requirement met: a bounded fit (xi < 0) gives 0 beyond
+    // its end point however few runs it rests on. It never shows one alone.
+    w->Value("suggested by the tail fit, not shown");
   } else if (lo > outside_at_most) {
     w->Value(false);
   } else {
@@ -120,6 +122,7 @@ std::string RunsCsvHeader(const Campaign& c) {
   }
   for (const Dispersion& d : c.dispersions) Field(&(h += ','), d.path);
   if (c.turbulence) h += ",turbulence_seed";
+  if (c.sensor_noise) h += ",sensors_seed";
   h += ",outcome";
   for (const char* m : kMetricNames) (h += ',') += m;
   h += ",nose_gear_first,criteria_failed,message\n";
@@ -135,6 +138,7 @@ void AppendRunsCsvRow(const Campaign& c, const RunRecord& r, std::string* out) {
   }
   for (const Draw& d : r.draws.values) Field(&(*out += ','), d.text);
   if (c.turbulence) (*out += ',') += std::to_string(r.draws.turbulence_seed);
+  if (c.sensor_noise) (*out += ',') += std::to_string(SensorSeed(c.seed, static_cast<std::uint64_t>(r.run)));
   (*out += ',') += CampaignOutcomeName(r.outcome);
   for (const double m : r.metrics) core::AppendNumberOrEmpty(&(*out += ','), m);
   (*out += ',') += r.touchdown ? (r.nose_gear_first ? "true" : "false") : "";
@@ -236,11 +240,12 @@ std::string CampaignSummaryJson(const Campaign& c, const std::vector<RunRecord>&
   w.Key("pot_tail")
       .Value("an estimate by peaks over a threshold (tails.h): per side with a limit, the top max(20, 10 %) of the touchdowns' values "
              "above the threshold fitted by a generalised Pareto distribution (probability-weighted moments), P beyond the limit, and a "
-             "1,000-resample bootstrap 95 % interval (fixed seed); the sides' probabilities and interval ends added; shown as for the "
-             "requirement, from that interval; a flag (fewer distinct values than a tail needs) has none");
+             "1,000-resample bootstrap 95 % interval (fixed seed); the sides' probabilities and interval ends added; shown: \"suggested by "
+             "the tail fit, not shown\" when the interval's upper end is within the requirement (an extrapolation never shows one alone), "
+             "false when its lower end is beyond it; a flag (fewer distinct values than a tail needs) has none");
   w.Key("requirement")
       .Value("landing.yaml's probability: limit (an event to be shown improbable, about 1e-6) or average (met at 95 %); shown: true when "
-             "the 95 % upper bound on P(outside) (Wilson's, or zero_event_upper95 with none outside) is within outside_at_most, false "
+             "the upper bound on P(outside) (the upper end of Wilson's two-sided 95 % interval, about 97.5 % one-sided and so conservative, or zero_event_upper95, one-sided 95 %, with none outside) is within outside_at_most, false "
              "when Wilson's lower end is beyond it, else not shown by this sample size; runs_for_zero_event_demonstration: the runs "
              "with none outside that would show it");
   w.EndObject();

@@ -75,6 +75,8 @@ void ParseSweep(const YAML::Node& root, const YAML::Node& base, Campaign* c) {
       if (const auto it = swept.find(path); it != swept.end()) Throw(pn, "'" + path + "' is swept twice (first at line " + Line(it->second) + ")");
       swept.emplace(path, pn.Mark());
       if (path.rfind("environment.turbulence.", 0) == 0) c->turbulence = true;
+      if (path == "sensors.seed") Throw(pn, "sweep 'sensors.seed': the campaign sets each run's sensor-noise seed itself; leave it out");
+      if (path.rfind("sensors.", 0) == 0 || path.rfind("environment.ils.beam_bends.", 0) == 0) c->sensor_noise = true;
       ax.paths.push_back(path);
       ax.steps.push_back(std::move(steps));
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -36,10 +37,20 @@ std::optional<CampaignRuns> ReadCampaignRuns(const std::string& dir, std::string
     *err = c.runs_csv + ":1: error: no '" + std::string(run_col < 0 ? "run" : "outcome") + "' column: not a campaign's runs.csv";
     return std::nullopt;
   }
+  if (c.table.rows.empty()) {
+    *err = c.runs_csv + ":1: error: no runs (a header only): nothing to report";
+    return std::nullopt;
+  }
+  std::map<long, long> first_line;  // run index -> its line: a run twice is not a campaign's runs.csv
   for (std::size_t r = 0; r < c.table.rows.size(); ++r) {
     const std::optional<double> i = CellNumber(c.table.rows[r][run_col]);
     if (!i || *i < 0 || *i != std::floor(*i)) {
       *err = c.runs_csv + ":" + std::to_string(c.table.row_line[r]) + ": error: run '" + c.table.rows[r][run_col] + "' is not a run index";
+      return std::nullopt;
+    }
+    if (const auto [it, fresh] = first_line.emplace(static_cast<long>(*i), c.table.row_line[r]); !fresh) {
+      *err = c.runs_csv + ":" + std::to_string(c.table.row_line[r]) + ": error: run " + c.table.rows[r][run_col] + " again (first at line " +
+             std::to_string(it->second) + ")";
       return std::nullopt;
     }
     c.run.push_back(static_cast<long>(*i));

@@ -26,12 +26,17 @@ namespace {
 namespace fs = std::filesystem;
 using namespace b720::campaign_report;
 
+/// A folder as an absolute, normal path without a trailing separator: "." and "a/" have names.
+fs::path FolderPath(const std::string& dir) {
+  fs::path p = fs::absolute(fs::path(dir)).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p;
+}
+
 /// DIR's sibling: out/autoland -> out/autoland<suffix> (beside the folder, never in it: a
 /// campaign run again replaces its folder whole).
 std::string Beside(const std::string& dir, const std::string& suffix) {
-  fs::path p = fs::path(dir).lexically_normal();
-  if (p.filename().empty()) p = p.parent_path();
-  return p.string() + suffix;
+  return FolderPath(dir).string() + suffix;
 }
 
 /// Writes PREFIX.csv and PREFIX.json, each atomically, after checking neither is an input.
@@ -103,9 +108,11 @@ int CompareCommand(const CampaignReportArgs& a, std::ostream& err) {
     err << "b720 campaign compare: " << why << "\n";
     return kExitUsage;
   }
+  std::error_code same_ec;
+  if (fs::equivalent(a.a, a.b, same_ec)) err << "b720 campaign compare: warning: A and B are the same folder: every difference is zero\n";
   for (const std::string& w : c->warnings) err << "b720 campaign compare: warning: " << EscapeForTerminal(w) << "\n";
   std::cout << EscapeForTerminal(ComparisonText(*c), /*keep_newlines=*/true) << "\n";
-  const std::string prefix = a.out.empty() ? Beside(a.b, ".vs-" + fs::path(a.a).lexically_normal().filename().string()) : a.out;
+  const std::string prefix = a.out.empty() ? Beside(a.b, ".vs-" + FolderPath(a.a).filename().string()) : a.out;
   std::vector<std::string> inputs = Inputs(*x);
   for (const std::string& f : Inputs(*y)) inputs.push_back(f);
   return WriteOutputs(prefix, inputs, ComparisonCsv(*c), ComparisonJson(*c), err, "compare") ? kExitSuccess : kExitUsage;

@@ -27,7 +27,7 @@ autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector&
 }
 
 Crew::Crew(const Scenario& sc)
-    : sc_(sc), state_(sc), events_(sc.events), pilot_(sc), sensors_(sc.sensors, sc.turbulence.seed, 1.0 / sc.rate_hz) {
+    : sc_(sc), state_(sc), events_(sc.events), pilot_(sc), sensors_(sc.sensors, sc.sensors.seeded ? sc.sensors.seed : sc.turbulence.seed, 1.0 / sc.rate_hz) {
   if (sc.speed_hold_keas) state_.speed_hold.Engage(SpeedFor(sc, *sc.speed_hold_keas), sc.u0.throttle[0]);
 }
 

@@ -36,7 +36,13 @@ void NeedsNoise(const YAML::Node& n, bool noisy, const std::string& what) {
 }  // namespace
 
 void ParseSensors(const YAML::Node& n, Scenario* sc) {
-  Keys(n, "sensors", {"radio_altimeter", "ils_receiver"});
+  Keys(n, "sensors", {"radio_altimeter", "ils_receiver", "seed"});
+  // The noises' and bends' seed; without it they draw from the turbulence's (a campaign sets it
+  // per run, so that calm-air runs do not all fly one noise).
+  if (n["seed"]) {
+    sc->sensors.seed = ParseSeed(n["seed"]);
+    sc->sensors.seeded = true;
+  }
   if (const YAML::Node r = n["radio_altimeter"]) {
     Keys(r, "sensors.radio_altimeter", {"bias_ft", "scale_error", "noise_ft", "noise_correlation_s"});
     ils::RadioAltimeterErrors& e = sc->sensors.radio_altimeter;
@@ -62,9 +68,10 @@ void ParseSensors(const YAML::Node& n, Scenario* sc) {
 void ParseIlsInstallation(const YAML::Node& il, Scenario* sc) {
   namespace ti = b720::tables::autopilot;
   if (il["threshold_crossing_height_ft"]) {
-    // The path rises from the antenna at the nominal angle: TCH = d tan(angle).
+    // The path rises from the antenna at the angle the beam flies (nominal plus the scenario's
+    // glide_slope_angle_error_deg, read before this): TCH = d tan(angle), the height flown.
     const double tch_ft = Num(il, "threshold_crossing_height_ft", el::kScenarioThresholdCrossingHeightMinFt, el::kScenarioThresholdCrossingHeightMaxFt);
-    sc->runway.glideslope_antenna_past_threshold_ft = tch_ft / std::tan(units::DegToRad(ti::kGlideslopeAngleDeg));
+    sc->runway.glideslope_antenna_past_threshold_ft = tch_ft / std::tan(units::DegToRad(ti::kGlideslopeAngleDeg + sc->runway.glideslope_angle_error_deg));
   }
   if (const YAML::Node b = il["beam_bends"]) {
     Keys(b, "environment.ils.beam_bends", {"localizer_ua", "glideslope_ua", "correlation_length_ft"});

@@ -57,6 +57,10 @@ struct Campaign {
   /// The runs fly Dryden turbulence (the base has it, or a dispersion sets it): each run gets
   /// its own seed from (seed, i), replacing any the base scenario gives.
   bool turbulence = false;
+  /// The runs have sensor noise or beam bends (the base has `sensors` or
+  /// `environment.ils.beam_bends`, or a dispersion or sweep sets a path under them): each run gets
+  /// its own `sensors.seed` from (seed, i), SensorSeed.
+  bool sensor_noise = false;
   /// The sweep (sweep.h): empty without one; then points is 1 and runs_per_point is runs.
   std::vector<SweepAxis> sweep;
   long runs_per_point = 0, points = 1;
@@ -78,6 +82,7 @@ struct RunDraws {
   long run = 0;
   std::vector<Draw> values;
   std::uint64_t turbulence_seed = 0;
+  std::uint64_t sensor_seed = 0;  ///< SensorSeed(seed, run): a function of the run, not carried by MPI
 };
 [[nodiscard]] RunDraws DrawRun(const Campaign& c, long run);
 

@@ -38,6 +38,10 @@ struct Draw {
 /// Run i's draw from `d` under campaign seed `seed`.
 [[nodiscard]] Draw Sample(const Distribution& d, std::uint64_t seed, std::uint64_t run, std::uint32_t stream);
 
+/// Run i's sensor-noise and beam-bend seed (the stream of "sensors.seed"): a stream of its own, so
+/// the sensors' noise differs run to run in calm air too and does not move the turbulence.
+[[nodiscard]] std::uint64_t SensorSeed(std::uint64_t seed, std::uint64_t run) noexcept;
+
 /// Run i's turbulence seed (the counter's stream is that of "environment.turbulence.seed").
 [[nodiscard]] std::uint64_t TurbulenceSeed(std::uint64_t seed, std::uint64_t run) noexcept;
 

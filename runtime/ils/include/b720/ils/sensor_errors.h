@@ -52,6 +52,8 @@ struct SensorErrorSpec {
   RadioAltimeterErrors radio_altimeter;
   IlsReceiverErrors ils_receiver;
   BeamBends beam_bends;
+  std::uint64_t seed = 0;  ///< scenario sensors.seed; used when seeded, else the turbulence's seed
+  bool seeded = false;
   [[nodiscard]] bool any() const noexcept;
 };
 
