@@ -73,7 +73,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 446};
+  return ProvenanceCounts{149, 20, 447};
 }
 
 }  // namespace b720::tables

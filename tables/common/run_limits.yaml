@@ -90,6 +90,23 @@ entries:
     value: 1000000
     unit: "1"
 
+  - id: campaign_sweep_points_max
+    kind: constant
+    doc: >-
+      Most points a campaign's sweep grid may have (the product of its axes' value counts).
+      summary.json's sweep.by_point holds each point's outcome counts and metric means, about
+      1.4 kB a point.
+    source: {document: "b720 campaign", text: "sweep: in CAMPAIGN.yaml"}
+    provenance: estimated
+    basis: >-
+      A grid a landing engineer reads is tens to a few hundred points (the crosswind sweep: 16);
+      10,000 keeps the per-point summary near 14 MB. A million-point grid (a typo, or two axes of
+      a thousand values) wrote a 1.4 GB summary.json after 32 runs (issue 23's hostile test);
+      such a study is a campaign of dispersions, not a sweep.
+    reference: docs/campaigns.md (sweeps and kept runs)
+    value: 10000
+    unit: "1"
+
   - id: campaign_keep_default
     kind: constant
     doc: >-

@@ -237,3 +237,30 @@ def test_sensor_noise_in_calm_air_differs_run_to_run(tmp_path):
     res = campaign([os.path.join(HERE, "sensors_calm.yaml"), "--run", "1", "-o", str(tmp_path / "run1.csv"), "--scenario-out", str(sc)], timeout=120)
     assert res.returncode == 0, res.stderr
     assert "seed: " + seeds[1] in sc.read_text(), sc.read_text()[-400:]
+
+
+def test_an_interrupt_while_kept_runs_fly_again_keeps_the_campaign_and_no_half_run(tmp_path):
+    """SIGINT during the kept runs' second flight: the campaign (every run flown and written)
+    lands whole, with no runs/ (a half-written trajectory is no kept run), exit 130."""
+    import glob
+    import signal
+    import time
+    out = tmp_path / "k"
+    p = subprocess.Popen([B720, "campaign", os.path.join(HERE, "keep_many.yaml"), "-o", str(out), "-q", "-j", "1"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and p.poll() is None:
+        if glob.glob(str(tmp_path / ".k.b720-partial-*" / "runs" / "*.csv")):
+            p.send_signal(signal.SIGINT)
+            break
+        time.sleep(0.005)
+    so, se = p.communicate(timeout=120)
+    if p.returncode == 0:
+        pytest.skip("the kept runs were flown before the interrupt came")
+    assert p.returncode == 130, so + se
+    assert "none is kept" in se, se
+    assert not (out / "runs").exists()
+    r = rows(out)
+    assert len(r) == 20
+    assert json.loads((out / "summary.json").read_text())["interrupted"] is False
+    assert not glob.glob(str(tmp_path / ".k.b720-partial-*")), "the partial folder was left"

@@ -50,6 +50,11 @@ TEST(RunLimitsCheckPoints, CampaignRunsMax) {
   ExpectClose(kCampaignRunsMax, 1000000.0);
 }
 
+TEST(RunLimitsCheckPoints, CampaignSweepPointsMax) {
+  using namespace b720::tables::common;
+  ExpectClose(kCampaignSweepPointsMax, 10000.0);
+}
+
 TEST(RunLimitsCheckPoints, CampaignKeepDefault) {
   using namespace b720::tables::common;
   ExpectClose(kCampaignKeepDefault, 50.0);

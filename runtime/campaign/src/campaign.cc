@@ -72,7 +72,7 @@ std::uint64_t WholeNumber(const YAML::Node& n, const std::string& what, std::uin
 std::vector<PathStep> ParsePath(const std::string& p, const YAML::Node& at) {
   std::vector<PathStep> steps;
   std::size_t i = 0;
-  auto bad = [&](const std::string& why) { Throw(at, "dispersion path '" + p + "': " + why); };
+  auto bad = [&](const std::string& why) { Throw(at, "path '" + p + "': " + why); };
   auto ident = [](char c, bool first) { return c == '_' || std::isalpha(static_cast<unsigned char>(c)) || (!first && std::isdigit(static_cast<unsigned char>(c))); };
   while (i < p.size()) {
     if (!steps.empty()) {

@@ -118,14 +118,16 @@ std::string KeptRunName(long run) {
 }
 
 bool WriteKeptRuns(const Campaign& c, const std::vector<long>& runs, const std::vector<int>& expected, const std::string& dir, int threads,
-                   std::string* err) {
+                   bool* interrupted, std::string* err) {
+  *interrupted = false;
   if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST) {
     *err = dir + ": " + std::strerror(errno);
     return false;
   }
   std::atomic<std::size_t> next{0};
   std::mutex m;
-  std::string first_error;
+  std::vector<std::string> errors(runs.size());  // by the runs' order: the lowest failing run is said
+  bool cut = false;
   const auto worker = [&] {
     const RunBuilder builder(c);
     for (;;) {
@@ -147,7 +149,10 @@ bool WriteKeptRuns(const Campaign& c, const std::vector<long>& runs, const std::
           why = said.str();
           while (!why.empty() && why.back() == '\n') why.pop_back();
         } else if (res.outcome.outcome == landing::Outcome::kInterrupted) {
-          why = "interrupted while the kept runs were flown again";
+          const std::lock_guard<std::mutex> lock(m);
+          cut = true;
+          next.store(runs.size());
+          return;
         } else if (static_cast<int>(res.outcome.outcome) != expected[k]) {
           why = std::string("flown again it ended ") + landing::OutcomeName(res.outcome.outcome) + ", not " + CampaignOutcomeName(expected[k]) +
                 " as in the campaign: a run is not the same flown twice (a bug: please report it)";
@@ -155,7 +160,7 @@ bool WriteKeptRuns(const Campaign& c, const std::vector<long>& runs, const std::
       }
       if (!why.empty()) {
         const std::lock_guard<std::mutex> lock(m);
-        if (first_error.empty()) first_error = "kept run " + std::to_string(runs[k]) + ": " + why;
+        errors[k] = "kept run " + std::to_string(runs[k]) + ": " + why;
         next.store(runs.size());
         return;
       }
@@ -165,8 +170,23 @@ bool WriteKeptRuns(const Campaign& c, const std::vector<long>& runs, const std::
   const int n = std::max(1, std::min<int>(threads, static_cast<int>(runs.size())));
   for (int i = 0; i < n; ++i) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (!first_error.empty()) *err = first_error;
-  return first_error.empty();
+  if (cut) {
+    // Remove what the cut flights wrote: a kept run is whole or absent.
+    for (const long r : runs) {
+      for (const char* ext : {".csv", ".summary.json"}) (void)std::remove((dir + "/" + KeptRunName(r) + ext).c_str());
+    }
+    (void)::rmdir(dir.c_str());
+    *interrupted = true;
+    *err = "interrupted while the kept runs were flown again";
+    return false;
+  }
+  for (const std::string& e : errors) {
+    if (!e.empty()) {
+      *err = e;
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace b720::campaign

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "b720/campaign/campaign_yaml.h"
+#include "b720/core/format.h"
 #include "b720/scenario/scenario.h"
 #include "b720/scenario/yaml_read.h"
 #include "b720/tables/common/run_limits_constants.h"
@@ -97,8 +98,14 @@ void ParseSweep(const YAML::Node& root, const YAML::Node& base, Campaign* c) {
         }
         for (const YAML::Node& x : v) tuple.push_back(ScalarText(x, what + " value"));
       }
-      if (const auto it = seen.find(tuple); it != seen.end()) Throw(v, what + " lists a value twice (first at " + LineColumn(it->second) + ")");
-      seen.emplace(tuple, v.Mark());
+      // Compared as numbers where they are numbers: 5 and 5.0, 10 and 1e1, 0 and -0 are one value.
+      std::vector<std::string> key = tuple;
+      for (std::string& x : key) {
+        double num = 0.0;
+        if (yamlread::ParseNumber(x, &num)) x = core::FormatNumber(num == 0.0 ? 0.0 : num);
+      }
+      if (const auto it = seen.find(key); it != seen.end()) Throw(v, what + " lists a value twice (first at " + LineColumn(it->second) + ")");
+      seen.emplace(key, v.Mark());
       // The scenario loader is the schema, as for a dispersion's ends: the value set on the base
       // alone and loaded; what it refuses, the campaign refuses here, at the value.
       YAML::Node trial = YAML::Clone(base);
@@ -125,7 +132,10 @@ void ParseSweep(const YAML::Node& root, const YAML::Node& base, Campaign* c) {
       ax.values.push_back(std::move(tuple));
     }
     points *= static_cast<long>(ax.values.size());
-    if (points > static_cast<long>(max_runs)) Throw(vs, "the sweep has more than " + std::to_string(static_cast<long>(max_runs)) + " points (tables/common/run_limits.yaml campaign_runs_max)");
+    if (points > static_cast<long>(tables::common::kCampaignSweepPointsMax)) {
+      Throw(vs, "the sweep has more than " + std::to_string(static_cast<long>(tables::common::kCampaignSweepPointsMax)) +
+                    " points (tables/common/run_limits.yaml campaign_sweep_points_max)");
+    }
     c->sweep.push_back(std::move(ax));
   }
   if (!rpp) Throw(root, "missing required key 'runs_per_point' (how many runs each of the sweep's " + std::to_string(points) + " points flies)");

@@ -21,6 +21,7 @@ void SweepSummaryJson(const Campaign& c, const std::vector<RunRecord>& done, sim
     std::size_t end = at;
     while (end < done.size() && PointOf(c, done[end].run) == p) ++end;
     const long n = static_cast<long>(end - at);
+    if (n == 0) continue;  // not reached (an interrupted campaign): no entry, points_done says how many
     w->BeginObject().Key("point").Value(p).Key("values").BeginObject();
     const std::vector<std::string> v = PointValues(c, p);
     for (std::size_t k = 0; k < paths.size(); ++k) {
@@ -54,7 +55,10 @@ void SweepSummaryJson(const Campaign& c, const std::vector<RunRecord>& done, sim
     w->EndObject().EndObject();
     at = end;
   }
-  w->EndArray().EndObject();
+  w->EndArray();
+  long reached = 0;
+  for (std::size_t r = 0; r < done.size(); ++r) reached += (r == 0 || PointOf(c, done[r].run) != PointOf(c, done[r - 1].run)) ? 1 : 0;
+  w->Key("points_done").Value(reached).EndObject();
 }
 
 }  // namespace b720::campaign

@@ -174,12 +174,19 @@ int FinishOutputs(const Campaign& c, const std::string& out, CampaignFolder& fol
   std::string why;
   // The kept runs of a campaign flown whole (an interrupted one keeps none: its later runs are missing).
   std::vector<long> kept;
-  bool kept_ok = true;
+  bool kept_ok = true, kept_interrupted = false;
   if (!runs_failed && c.keep.max > 0 && !interrupted && rows == c.runs) {
     kept = RunsToKeep(c, written);
     std::vector<int> expected;
     for (const long r : kept) expected.push_back(written[static_cast<std::size_t>(r)].outcome);
-    kept_ok = kept.empty() || WriteKeptRuns(c, kept, expected, folder.kept_runs(), threads, &why);
+    kept_ok = kept.empty() || WriteKeptRuns(c, kept, expected, folder.kept_runs(), threads, &kept_interrupted, &why);
+    if (kept_interrupted) {
+      // Every run was flown and written: the campaign is whole, only its kept runs are not.
+      err << "b720 campaign: note: interrupted while the kept runs were flown again: none is kept (the campaign's outputs are complete)\n";
+      kept.clear();
+      kept_ok = true;
+      why.clear();
+    }
   } else if (c.keep.max > 0 && interrupted) {
     err << "b720 campaign: note: interrupted: no run is kept (keep chooses among every run)\n";
   }
@@ -201,12 +208,12 @@ int FinishOutputs(const Campaign& c, const std::string& out, CampaignFolder& fol
   for (const char* f : {"runs.csv", "summary.json", "campaign.yaml", "scenario.yaml"}) {
     std::cout << (*f == 'r' ? " " : ", ") << EscapeForTerminal((std::filesystem::path(out) / f).string());
   }
-  if (c.keep.max > 0 && !interrupted) {
+  if (c.keep.max > 0 && !interrupted && !kept_interrupted) {
     std::cout << ", " << kept.size() << (kept.size() == 1 ? " kept run" : " kept runs") << " in " << EscapeForTerminal((std::filesystem::path(out) / CampaignFolder::kKeptRuns).string());
   }
   std::cout << std::endl;
   if (!folder.note().empty()) err << "b720 campaign: warning: " << EscapeForTerminal(folder.note()) << "\n";
-  if (total.done < c.runs) return kExitInterrupted;
+  if (total.done < c.runs || kept_interrupted) return kExitInterrupted;
   if (total.outcomes[kScenarioRefused] == total.done) {
     // Nothing flew: the dispersions and the base together are a scenario refused at load.
     err << "b720 campaign: error: no run was flown: the scenario refused every run's draws (outcome scenario_refused; runs.csv gives each message)\n";

@@ -38,6 +38,10 @@ inline constexpr double kScenarioGustsMax = 16.0;
 /// Text runs: in CAMPAIGN.yaml (estimated)
 inline constexpr double kCampaignRunsMax = 1000000.0;
 
+/// Most points a campaign's sweep grid may have (the product of its axes' value counts). summary.json's sweep.by_point holds each point's outcome counts and metric means, about 1.4 kB a point. [1]
+/// Text sweep: in CAMPAIGN.yaml (estimated)
+inline constexpr double kCampaignSweepPointsMax = 10000.0;
+
 /// How many runs a campaign keeps whole (DIR/runs/, their trajectory CSV and summary) when --keep names the outcomes and --keep-max is not given. [1]
 /// Text --keep OUTCOME[,OUTCOME] (estimated)
 inline constexpr double kCampaignKeepDefault = 50.0;

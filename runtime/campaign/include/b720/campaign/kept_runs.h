@@ -34,8 +34,10 @@ void ParseKeep(const YAML::Node& root, Campaign* c);
 
 /// Flies each of `runs` again on `threads` threads, writing DIR/run-NNNNNN.csv and
 /// .summary.json into `dir` (made). `expected` holds each run's outcome from the campaign. False
-/// with `err` (a file not written, or a second flight ending differently).
-[[nodiscard]] bool WriteKeptRuns(const Campaign& c, const std::vector<long>& runs, const std::vector<int>& expected, const std::string& dir, int threads,
+/// with `err` (a file not written, or a second flight ending differently: the failing run of the
+/// lowest number among those flown). An interrupt cuts the flights short: false with
+/// `*interrupted` set, and `dir` removed with what it held (a half-written run is no kept run).
+[[nodiscard]] bool WriteKeptRuns(const Campaign& c, const std::vector<long>& runs, const std::vector<int>& expected, const std::string& dir, int threads, bool* interrupted,
                                  std::string* err);
 
 }  // namespace b720::campaign
