@@ -89,8 +89,8 @@ std::optional<Binning> BinColumn(const CampaignRuns& c, const ByArgument& a, std
   row_bin->assign(n, 0);
   if (!v->numeric) {
     if (!a.edges.empty()) {
-      *err = "--by " + a.text + ": error: column '" + a.column + "' of " + c.runs_csv + " holds words (e.g. '" + v->text(0) +
-             "'), not numbers: give it without edges, it is binned by its values";
+      *err = "--by " + a.text + ": error: column '" + a.column + "' of " + c.runs_csv + " holds words (line " + std::to_string(v->first_word_line) + ": '" +
+             v->text(v->first_word) + "', not a finite number), not numbers: give it without edges, it is binned by its values";
       return std::nullopt;
     }
     std::vector<std::string> words;
@@ -172,6 +172,21 @@ std::string Pad(const std::string& s, std::size_t w) { return s.size() >= w ? s 
 
 std::optional<Breakdown> MakeBreakdown(const CampaignRuns& c, const std::vector<ByArgument>& by, const std::vector<std::string>& metrics,
                                        std::string* err) {
+  // A column given twice would bin or average it twice, under one name: a mistake to name.
+  for (std::size_t i = 0; i < by.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (by[i].column == by[j].column) {
+        *err = "--by " + by[i].text + ": error: column '" + by[i].column + "' is already binned by --by " + by[j].text;
+        return std::nullopt;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < metrics.size(); ++i) {
+    if (std::find(metrics.begin(), metrics.begin() + static_cast<long>(i), metrics[i]) != metrics.begin() + static_cast<long>(i)) {
+      *err = "--metric " + metrics[i] + ": error: given twice";
+      return std::nullopt;
+    }
+  }
   Breakdown b;
   b.campaign = c.name;
   b.runs_csv = c.runs_csv;
@@ -191,7 +206,8 @@ std::optional<Breakdown> MakeBreakdown(const CampaignRuns& c, const std::vector<
     const std::optional<ColumnValues> v = Column(c, m, "--metric " + m, err);
     if (!v) return std::nullopt;
     if (!v->numeric) {
-      *err = "--metric " + m + ": error: column '" + m + "' of " + c.runs_csv + " holds words, not numbers: a metric's mean needs numbers";
+      *err = "--metric " + m + ": error: column '" + m + "' of " + c.runs_csv + " holds words, not numbers (line " + std::to_string(v->first_word_line) + ": '" +
+           v->text(v->first_word) + "', not a finite number): a metric's mean needs numbers";
       return std::nullopt;
     }
     metric_values.push_back(v->number);

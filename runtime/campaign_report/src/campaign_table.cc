@@ -90,13 +90,18 @@ std::optional<ColumnValues> Column(const CampaignRuns& c, const std::string& nam
   v.rows = &c.table.rows;
   v.column = k;
   bool any = false;
-  for (const std::vector<std::string>& row : c.table.rows) {
+  for (std::size_t r = 0; r < c.table.rows.size(); ++r) {
+    const std::vector<std::string>& row = c.table.rows[r];
     if (row[k].empty()) {
       v.number.push_back(NAN);
       continue;
     }
     const std::optional<double> x = CellNumber(row[k]);
-    if (!x) v.numeric = false;
+    if (!x && v.numeric) {
+      v.numeric = false;
+      v.first_word = r;
+      v.first_word_line = c.table.row_line[r];
+    }
     any = true;
     v.number.push_back(x ? *x : NAN);
   }

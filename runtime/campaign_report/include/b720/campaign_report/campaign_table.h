@@ -33,6 +33,8 @@ struct ColumnValues {
   std::vector<double> number;  ///< numeric: per row, NaN where empty
   const std::vector<std::vector<std::string>>* rows = nullptr;
   int column = -1;
+  std::size_t first_word = 0;  ///< words: the first row whose cell is not a finite number
+  long first_word_line = 0;    ///< and its line in runs.csv
   [[nodiscard]] const std::string& text(std::size_t row) const { return (*rows)[row][column]; }
 };
 /// The column `name`, or nullopt with `err` naming the file and listing its columns.
