@@ -181,11 +181,9 @@ std::optional<Breakdown> MakeBreakdown(const CampaignRuns& c, const std::vector<
       }
     }
   }
-  for (std::size_t i = 0; i < metrics.size(); ++i) {
-    if (std::find(metrics.begin(), metrics.begin() + static_cast<long>(i), metrics[i]) != metrics.begin() + static_cast<long>(i)) {
-      *err = "--metric " + metrics[i] + ": error: given twice";
-      return std::nullopt;
-    }
+  if (const std::string twice = Repeated(metrics); !twice.empty()) {
+    *err = "--metric " + twice + ": error: given twice";
+    return std::nullopt;
   }
   Breakdown b;
   b.campaign = c.name;

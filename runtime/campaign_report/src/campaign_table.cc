@@ -110,6 +110,15 @@ std::optional<ColumnValues> Column(const CampaignRuns& c, const std::string& nam
   return v;
 }
 
+std::string Repeated(const std::vector<std::string>& names) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (names[i] == names[j]) return names[i];
+    }
+  }
+  return {};
+}
+
 std::vector<std::string> OutcomeOrder(const std::vector<const CampaignRuns*>& tables) {
   std::vector<std::string> present;
   for (const CampaignRuns* t : tables) {

@@ -64,11 +64,9 @@ double StudentQuantile(double p, long nu) {
 }
 
 std::optional<Comparison> Compare(const CampaignRuns& a, const CampaignRuns& b, const std::vector<std::string>& metrics, int top, std::string* err) {
-  for (std::size_t i = 0; i < metrics.size(); ++i) {
-    if (std::find(metrics.begin(), metrics.begin() + static_cast<long>(i), metrics[i]) != metrics.begin() + static_cast<long>(i)) {
-      *err = "--metric " + metrics[i] + ": error: given twice";
-      return std::nullopt;
-    }
+  if (const std::string twice = Repeated(metrics); !twice.empty()) {
+    *err = "--metric " + twice + ": error: given twice";
+    return std::nullopt;
   }
   Comparison c;
   c.a_name = a.name;

@@ -37,6 +37,9 @@ struct ColumnValues {
   long first_word_line = 0;    ///< and its line in runs.csv
   [[nodiscard]] const std::string& text(std::size_t row) const { return (*rows)[row][column]; }
 };
+/// The first name listed twice in `names` (a metric asked for twice), or empty.
+[[nodiscard]] std::string Repeated(const std::vector<std::string>& names);
+
 /// The column `name`, or nullopt with `err` naming the file and listing its columns.
 [[nodiscard]] std::optional<ColumnValues> Column(const CampaignRuns& c, const std::string& name, const std::string& argument, std::string* err);
 
