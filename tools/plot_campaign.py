@@ -563,14 +563,7 @@ def main(argv=None):
                                                                                           "campaign.yaml", "scenario.yaml")}:
         errors.add(a.output, "-o names one of the inputs; nothing was written")
     errors.exit_if_any()
-    try:
-        import numpy as np
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        print("plot_campaign.py: error: needs matplotlib: apt-get install python3-matplotlib", file=sys.stderr)
-        sys.exit(EXIT_ERROR)
+    np, plt = plot_common.pyplot("plot_campaign.py", EXIT_ERROR)
 
     data = read_runs(d / "runs.csv", errors)
     summary = read_summary(d / "summary.json", errors)

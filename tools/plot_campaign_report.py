@@ -343,14 +343,7 @@ def main(argv=None):
     if os.path.realpath(a.output) in named:
         errors.add(a.output, "-o names one of the inputs; nothing was written")
     errors.exit_if_any()
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        import numpy as np
-    except ImportError:
-        print("plot_campaign_report.py: error: needs matplotlib: apt-get install python3-matplotlib", file=sys.stderr)
-        sys.exit(EXIT_ERROR)
+    np, plt = plot_common.pyplot("plot_campaign_report.py", EXIT_ERROR)
     if a.what == "breakdown":
         fig, why = draw_breakdown(r, a.outcome, a.title, plt)
         if fig is None:

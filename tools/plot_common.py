@@ -87,6 +87,19 @@ def finish(ax, title, xlabel=None, ylabel=None):
     ax.grid(True, alpha=0.35)
 
 
+def pyplot(tool, exit_code):
+    """numpy and matplotlib's pyplot on the Agg backend, or a clear error naming the package."""
+    try:
+        import numpy as np
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print(f"{tool}: error: needs matplotlib: apt-get install python3-matplotlib", file=sys.stderr)
+        sys.exit(exit_code)
+    return np, plt
+
+
 def save(fig, output, dpi, exit_code, fmt=None):
     """Write beside the target and rename, so that a failed plot leaves any earlier one whole."""
     target = Path(os.path.realpath(output))

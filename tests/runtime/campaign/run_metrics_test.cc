@@ -241,24 +241,33 @@ TEST(CriteriaTest, RequirementsAreLandingYamlsProbabilities) {
   EXPECT_EQ(lim[9].max, 0.5 * tables::common::kScenarioRunwayWidthDefaultFt - tables::ground::kOutboardGearEdgeMarginFt);
 }
 
+// n touchdowns, every criterion passed, criterion k of run i valued value(i, k).
+template <typename Value>
+std::vector<RunRecord> Touchdowns(long n, Value value) {
+  std::vector<RunRecord> done(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) {
+    RunRecord& r = done[static_cast<std::size_t>(i)];
+    r.run = i;
+    r.touchdown = true;
+    r.metrics.fill(NAN);
+    for (int k = 0; k < landing::kCriteria; ++k) {
+      r.criterion_value[k] = value(i, k);
+      r.criterion_pass[k] = true;
+    }
+  }
+  return done;
+}
+
 // The summary's criteria block on 1,000 touchdowns all inside: the zero-event bound, and each
 // requirement shown or not by that sample (1e-6 never is).
 TEST(CriteriaTest, SummaryGivesTheBoundAndWhetherTheRequirementIsShown) {
   Campaign c;
   c.name = "summary";
   c.runs = 1000;
-  std::vector<RunRecord> done(1000);
   const landing::Criteria lim = CriteriaLimits();
-  for (long i = 0; i < 1000; ++i) {
-    RunRecord& r = done[i];
-    r.run = i;
-    r.touchdown = true;
-    r.metrics.fill(NAN);
-    for (int k = 0; k < landing::kCriteria; ++k) {
-      r.criterion_value[k] = std::isnan(lim[k].max) ? lim[k].min + 1.0 : lim[k].max - 1.0 - 1e-3 * (i % 7);
-      r.criterion_pass[k] = true;
-    }
-  }
+  std::vector<RunRecord> done = Touchdowns(1000, [&](long i, int k) {
+    return std::isnan(lim[k].max) ? lim[k].min + 1.0 : lim[k].max - 1.0 - 1e-3 * (i % 7);
+  });
   done[3].criterion_pass[0] = false;  // one long landing: 1 of 1,000 outside the box's distance
   const std::string json = CampaignSummaryJson(c, done, false, "");
   const auto block = [&](const std::string& name) {
@@ -286,24 +295,15 @@ TEST(CriteriaTest, SummaryGivesThePeaksOverThresholdTail) {
   Campaign c;
   c.name = "tail";
   c.runs = 1000;
-  std::vector<RunRecord> done(1000);
   const landing::Criteria lim = CriteriaLimits();
   int sink_k = -1;
   for (int k = 0; k < landing::kCriteria; ++k) sink_k = std::string(lim[k].name) == "sink_rate_fps" ? k : sink_k;
   ASSERT_GE(sink_k, 0);
   ASSERT_EQ(lim[sink_k].max, 10.0);  // the exponential's truth below is for a 10 ft/s limit
-  for (long i = 0; i < 1000; ++i) {
-    RunRecord& r = done[i];
-    r.run = i;
-    r.touchdown = true;
-    r.metrics.fill(NAN);
-    for (int k = 0; k < landing::kCriteria; ++k) {
-      r.criterion_value[k] = (i % 2 == 0) ? 0.0 : 1.0;
-      r.criterion_pass[k] = true;
-    }
-    r.criterion_value[sink_k] = -3.0 * std::log((static_cast<double>(i) + 0.5) / 1000.0);
-    r.criterion_pass[sink_k] = r.criterion_value[sink_k] <= 10.0;
-  }
+  std::vector<RunRecord> done = Touchdowns(1000, [&](long i, int k) {
+    return k == sink_k ? -3.0 * std::log((static_cast<double>(i) + 0.5) / 1000.0) : (i % 2 == 0 ? 0.0 : 1.0);
+  });
+  for (RunRecord& r : done) r.criterion_pass[sink_k] = r.criterion_value[sink_k] <= 10.0;
   const std::string json = CampaignSummaryJson(c, done, false, "");
   const std::size_t a = json.find("\"sink_rate_fps\":{\"unit\"");
   ASSERT_NE(a, std::string::npos);
