@@ -21,11 +21,17 @@ dispersions:
   # Light (W20 15 kt) to moderate (30 kt) low-altitude turbulence (tables/environment/turbulence.yaml).
   environment.turbulence.w20_kt: {uniform: [15, 30]}
   environment.isa_deviation_degC: {uniform: [-20, 20]}
-  # ILS ground-installation errors, as a flight check would leave them. From ICAO Annex 10
-  # Vol I 3.1.3.6 and 3.1.5.1 as remembered, not in public-facts.md (to be checked): course
-  # alignment within 7.5 m (24.6 ft) at the threshold for Category II, glide-path angle within
-  # 7.5 % of 3 deg (0.225 deg); each taken as a 2-sigma bound, truncated there.
-  environment.ils.localizer_offset_ft: {normal: {mean: 0, sd: 12.3, min: -24.6, max: 24.6}}
+  # ILS ground-installation errors, as a flight check would leave them, for the Category III
+  # facility an autoland lands on. Localizer course alignment at the threshold: ICAO Annex 10
+  # Vol I 3.1.3.6.1 holds it within 3.0 m (9.8 ft) for Category III (10.5 m Cat I, 7.5 m Cat II;
+  # quoted in the Wikipedia "Localizer" article's 2013 revision, not read in the Annex itself),
+  # taken as a 2-sigma bound and truncated there. (Until issue 24 the Category II 7.5 m, sd 12.3
+  # ft: 17 % of the runs then left the 27 ft box on the beam's offset alone; ICAO's own collision
+  # risk model uses sd 2.3 m truncated at 9.6 m for Category I facilities, PANS-OPS Vol II
+  # Table II-Att-1, so a tolerance is several sd wide.) The Category II installation is flown by
+  # autoland_cat2_ils.yaml. Glide-path angle within 7.5 % of 3 deg (0.225 deg, Annex 10 3.1.5.1
+  # as remembered), a 2-sigma bound, truncated there.
+  environment.ils.localizer_offset_ft: {normal: {mean: 0, sd: 4.92, min: -9.84, max: 9.84}}
   environment.ils.glideslope_angle_error_deg: {normal: {mean: 0, sd: 0.1125, min: -0.225, max: 0.225}}
   # Where the aircraft starts across the extended centreline (0.6 dot at 3 sd).
   initial.east_ft: {normal: {mean: 0, sd: 300, min: -900, max: 900}}

@@ -21,8 +21,8 @@ dispersions:
   # The airport up to 1,000 ft: the trim stays at 3,000 ft above sea level, so the approach
   # starts lower over the runway and captures the glide slope later; the air is thinner.
   environment.runway.elevation_ft: {uniform: [0, 1000]}
-  # The ILS installation as in autoland.yaml (ICAO Annex 10 alignment, 2-sigma bounds).
-  environment.ils.localizer_offset_ft: {normal: {mean: 0, sd: 12.3, min: -24.6, max: 24.6}}
+  # The ILS installation as in autoland.yaml (a Category III facility: ICAO Annex 10 alignment, 2-sigma bounds).
+  environment.ils.localizer_offset_ft: {normal: {mean: 0, sd: 4.92, min: -9.84, max: 9.84}}
   environment.ils.glideslope_angle_error_deg: {normal: {mean: 0, sd: 0.1125, min: -0.225, max: 0.225}}
   # Threshold crossing height 55 +- 5 ft (the FAA ILS figure, public-facts.md section 5), uniform.
   environment.ils.threshold_crossing_height_ft: {uniform: [50, 60]}

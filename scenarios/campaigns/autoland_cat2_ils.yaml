@@ -1,0 +1,30 @@
+name: autoland_cat2_ils
+description: >-
+  The default autoland campaign (autoland.yaml: the same seed, runs and dispersions, so run i
+  differs from autoland.yaml's run i by the localizer's offset alone) on a Category II ILS
+  installation: the localizer course alignment at the threshold within ICAO Annex 10's 7.5 m
+  (24.6 ft) for Category II, as a 2-sigma bound (sd 12.3 ft), truncated there. It shows what the
+  touchdown box costs on a facility not qualified for Category III operations.
+scenario: final_approach.yaml
+runs: 1000
+seed: 720
+dispersions:
+  # Landing weights: 130,000 lb (about the 115,000 lb operating empty weight of mass.yaml with
+  # crew, reserve fuel and a light payload) up to the 720B's 175,000 lb maximum landing weight
+  # (public-facts.md section 0). The cg anywhere in mass.yaml's 0.12-0.32 MAC envelope.
+  initial.trim.weight_lbf: {uniform: [130000, 175000]}
+  initial.trim.cg_mac: {uniform: [0.12, 0.32]}
+  # Surface wind (at the log profile's 20 ft reference height) up to 25 kt, the autoland
+  # demonstration range of AC 120-28D practice (public-facts.md section 8), from any direction.
+  environment.wind_speed_kt: {uniform: [0, 25]}
+  environment.wind_from_deg: {uniform: [0, 360]}
+  # Light (W20 15 kt) to moderate (30 kt) low-altitude turbulence (tables/environment/turbulence.yaml).
+  environment.turbulence.w20_kt: {uniform: [15, 30]}
+  environment.isa_deviation_degC: {uniform: [-20, 20]}
+  # ILS ground-installation errors of a Category II facility: the localizer course alignment
+  # within 7.5 m (24.6 ft) at the threshold (ICAO Annex 10 Vol I 3.1.3.6.1, as quoted in
+  # autoland.yaml), as a 2-sigma bound, truncated there; the glide path as in autoland.yaml.
+  environment.ils.localizer_offset_ft: {normal: {mean: 0, sd: 12.3, min: -24.6, max: 24.6}}
+  environment.ils.glideslope_angle_error_deg: {normal: {mean: 0, sd: 0.1125, min: -0.225, max: 0.225}}
+  # Where the aircraft starts across the extended centreline (0.6 dot at 3 sd).
+  initial.east_ft: {normal: {mean: 0, sd: 300, min: -900, max: 900}}
