@@ -187,7 +187,7 @@ target_link_libraries(environment_test PRIVATE b720_model GTest::gtest_main)
 gtest_discover_tests(environment_test DISCOVERY_MODE PRE_TEST)
 
 # Autopilot: mode logic, and closed-loop flying of tests/closed_loop/*.yaml and the default approach.
-add_executable(autopilot_test runtime/autopilot/mode_logic_test.cc closed_loop/closed_loop_test.cc)
+add_executable(autopilot_test runtime/autopilot/mode_logic_test.cc runtime/autopilot/approach_guard_test.cc closed_loop/closed_loop_test.cc)
 target_link_libraries(autopilot_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(autopilot_test PRIVATE B720_CLOSED_LOOP_DIR="${PROJECT_SOURCE_DIR}/tests/closed_loop"
                                                   B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
@@ -238,7 +238,7 @@ add_test(NAME realtime_panel
 set_tests_properties(realtime_fly realtime_panel PROPERTIES ENVIRONMENT "B720_BIN=$<TARGET_FILE:b720>" TIMEOUT 300)
 
 # The off-nominal matrix: the default approach with one condition changed per case, judged.
-add_executable(offnominal_test offnominal/offnominal_test.cc)
+add_executable(offnominal_test offnominal/offnominal_test.cc offnominal/captures_test.cc)
 target_link_libraries(offnominal_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(offnominal_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(offnominal_test DISCOVERY_MODE PRE_TEST)

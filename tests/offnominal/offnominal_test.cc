@@ -205,7 +205,12 @@ TEST(MatrixDetailTest, InterceptCapturesWithOneOvershootOfAtMostOneDot) {
     if (r.loc_dots > 0.0) worst_overshoot_dots = std::fmax(worst_overshoot_dots, r.loc_dots);  // started left, at -2 dots
   }
   EXPECT_GE(t_capture, 0.0);
-  EXPECT_LT(t_capture, 5.0);  // inside the capture threshold from the start
+  // The turn onto the course starts at once (the capture path, issue 24: closing at 45 deg, 2,670
+  // ft off, inside the arc and its lead) and hands over to localizer track within 10 deg of it.
+  const double t_path = FirstTime(f.out, "localizer capture");
+  EXPECT_GE(t_path, 0.0);
+  EXPECT_LT(t_path, 5.0);
+  EXPECT_LT(t_capture, 30.0);
   EXPECT_GT(worst_overshoot_dots, 0.0);
   EXPECT_LE(worst_overshoot_dots, 1.0);
   EXPECT_LE(crossings, 2);  // one overshoot and back
@@ -286,8 +291,13 @@ TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
            [seed](YAML::Node& s) { s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: " + std::to_string(seed) + "}"); },
            Outcome::kLanded, 27.0};
     const Flown f = Fly(c);
-    EXPECT_TRUE(f.out.outcome == Outcome::kLanded || f.out.outcome == Outcome::kLandedOutsideCriteria || f.out.outcome == Outcome::kCrashed)
+    // An approach the guards end (issue 24: the glide slope at full scale below 1,000 ft) goes
+    // around with its reason and an alert; none ends in the air without one.
+    const bool went_around = f.out.outcome == Outcome::kNoTouchdown && !f.out.go_around_reason.empty() && !f.out.alerts.empty();
+    EXPECT_TRUE(f.out.outcome == Outcome::kLanded || f.out.outcome == Outcome::kLandedOutsideCriteria || f.out.outcome == Outcome::kCrashed ||
+                went_around)
         << c.name << ": " << f.out.message;
+    if (went_around) failed.append(" ").append(std::to_string(seed)).append(":go-around(").append(f.out.go_around_reason).append(")");
     inside += f.out.outcome == Outcome::kLanded;
     crashed += f.out.outcome == Outcome::kCrashed;
     if (f.out.criteria) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/autopilot.h"
 #include "b720/tables/autopilot/ils_constants.h"
 #include "b720/core/units.h"
@@ -39,10 +40,21 @@ void Autopilot::EnterFailsafeHeading(const Sensors& s) {
 std::string Autopilot::GoAround(const Sensors& s) {
   if (!pitch_on_ || !roll_on_) {
     std::string why = "go-around refused: the pitch and roll channels must be engaged";
+    if (!ga_request_.empty()) RaiseAlert(s.t_s, "go-around refused", ga_request_ + "; " + why);
+    ga_request_.clear();  // asked once: a refused guard does not ask every step
+    escape_request_ = false;
     Log(s.t_s, why);
     return why;
   }
   if (pitch_mode_ == PitchMode::kGoAround) return "";
+  // A guard's request (approach_gates.cc) gives its reason and whether it is the shear escape.
+  ga_reason_ = ga_request_.empty() ? "commanded" : ga_request_;
+  ga_guarded_ = !ga_request_.empty();
+  escape_ = escape_request_;
+  ga_request_.clear();
+  escape_request_ = false;
+  capture_.Stop();
+  gs_limiter_.Release();
   // Every approach selector off, nothing may capture a beam during the climb; MANUAL on, the
   // report's heading hold (and the row that lets the pilot add ALT HOLD to level off).
   sel_ = Selection{};
@@ -51,8 +63,8 @@ std::string Autopilot::GoAround(const Sensors& s) {
   pitch_wheel_ = 0.0;
   EnterFailsafeHeading(s);
   EnterPitch(PitchMode::kGoAround, s);
-  Log(s.t_s, "go-around: pitch to " + Deg(t::kGoAroundPitchDeg) + ", wings level, heading hold " + Deg(s.psi_deg) +
-                   "; approach selectors off, MANUAL on");
+  Log(s.t_s, "go-around (" + ga_reason_ + "): pitch to " + Deg(escape_ ? t::kShearEscapePitchDeg : t::kGoAroundPitchDeg) +
+                   ", wings level, heading hold " + Deg(s.psi_deg) + "; approach selectors off, MANUAL on");
   return "";
 }
 
@@ -74,6 +86,7 @@ void Autopilot::Engage(bool pitch, bool roll, bool yaw, const Sensors& s) {
     q_lowpass_ = s.q_degps;
     alt_integrator_deg_ = 0.0;
     EnterPitch(sel_.alt_hold ? PitchMode::kAltitudeHold : (sel_.gs_man ? PitchMode::kGlideslope : PitchMode::kAttitude), s);
+    if (sel_.gs_man) gs_limiter_.Engage(s.theta_deg);  // GS MAN's capture is limited (approach_guard.h)
   }
   if (roll && !roll_on_) {
     phi_ref_ = s.phi_deg;
@@ -131,7 +144,10 @@ std::string Autopilot::Select(Selector which, bool on, const Sensors& s) {
   }
   Log(s.t_s, std::string(SelectorName(which)) + (on ? " selected" : " deselected"));
   // Immediate consequences in the pitch channel.
-  if (on && which == Selector::kGsMan) EnterPitch(PitchMode::kGlideslope, s);
+  if (on && which == Selector::kGsMan) {
+    EnterPitch(PitchMode::kGlideslope, s);
+    gs_limiter_.Engage(s.theta_deg);  // GS MAN captures from wherever it is: limited (approach_guard.h)
+  }
   if (on && which == Selector::kAltHold) EnterPitch(PitchMode::kAltitudeHold, s);
   if (!on && which == Selector::kAltHold && pitch_mode_ == PitchMode::kAltitudeHold) EnterPitch(PitchMode::kAttitude, s);
   // Deselecting the selector that holds glide-slope track (or the flare) leaves it for pitch
@@ -156,29 +172,31 @@ void Autopilot::UpdateModes(const Sensors& s) {
     roll_mode_ = RollMode::kHeading;
   } else if (sel_.localizer) {
     const bool within = std::fabs(s.ils.loc_error_deg) < t::kLocCaptureThresholdDeg;
-    if (roll_mode_ != RollMode::kLocalizer && within) {
+    const double y_ft = LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft);
+    // Inside the threshold the track law takes over once the track is near the course; farther
+    // out, or steeper, the capture path turns onto it first (approach_guard.h).
+    const bool handover = within && std::fabs(s.track_error_deg) <= t::kLocCaptureHandoverTrackDeg;
+    if (roll_mode_ != RollMode::kLocalizer && handover) {
       roll_mode_ = RollMode::kLocalizer;
       failsafe_heading_ = false;
+      capture_.Stop();
       loc_integrator_deg_ = 0.0;
       if (t_loc_ < 0.0) t_loc_ = s.t_s;
       Log(s.t_s, "localizer track engaged");
     } else if (roll_mode_ == RollMode::kLocalizer && !within) {
-      // Beyond the capture threshold the LOCALIZER mode deactivates itself. Fail safe: wings
-      // level and hold the present heading, never the last bank command; GS AUTO, which
-      // depends on LOCALIZER, goes with it, and glide-slope track with GS AUTO.
-      EnterFailsafeHeading(s);
-      Log(s.t_s, "localizer deactivated: error beyond the capture threshold; wings level, heading hold " + Deg(s.psi_deg));
-      sel_.localizer = false;
-      if (sel_.gs_auto) {
-        sel_.gs_auto = false;
-        Log(s.t_s, "GS AUTO deselected: it depends on LOCALIZER");
-        if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) {
-          EnterPitch(PitchMode::kAttitude, s);
-          Log(s.t_s, "glide-slope track left: pitch attitude hold");
-        }
-      }
+      // Beyond the capture threshold the LOCALIZER mode deactivates itself: it alerts and arms
+      // again (approach_gates.cc).
+      LocalizerLost(s);
     } else if (roll_mode_ != RollMode::kLocalizer) {
       roll_mode_ = RollMode::kLocalizerArmed;
+      // Not in the landing (below the gates' floor): the fail-safe's heading hold stays until the capture.
+      if (!capture_.active() && !(failsafe_heading_ && s.h_radio_ft <= t::kApproachGateFloorHeightFt) &&
+          (within || LocalizerCapture::ShouldStart(y_ft, s.track_error_deg, s.ground_speed_fps))) {
+        capture_.Start(std::fmax(std::fabs(s.track_error_deg), t::kLocReinterceptAngleDeg));
+        failsafe_heading_ = false;
+        Log(s.t_s, "localizer capture: turn onto the course from " + Deg(s.track_error_deg) + " of track, " +
+                       std::to_string(static_cast<long>(std::lround(y_ft))) + " ft off it");
+      }
     }
   } else if (failsafe_heading_) {
     roll_mode_ = RollMode::kHeading;
@@ -187,6 +205,7 @@ void Autopilot::UpdateModes(const Sensors& s) {
     phi_ref_ = s.phi_deg;
   }
   if (roll_mode_ == RollMode::kLocalizerArmed && !sel_.localizer) roll_mode_ = RollMode::kAttitude;
+  if (roll_mode_ != RollMode::kLocalizerArmed) capture_.Stop();
 
   // Pitch channel: GS AUTO switches from ALT HOLD at the glide-slope centreline crossing.
   const double e = s.ils.gs_error_deg;
@@ -196,6 +215,16 @@ void Autopilot::UpdateModes(const Sensors& s) {
        std::fabs(e) <= t::kGlideslopeCaptureHysteresisDeg)) {
     sel_.alt_hold = false;
     EnterPitch(PitchMode::kGlideslope, s);
+  } else if (sel_.gs_auto && sel_.localizer && roll_mode_ == RollMode::kLocalizer &&
+             (pitch_mode_ == PitchMode::kAltitudeHold || pitch_mode_ == PitchMode::kAttitude) && e > t::kGlideslopeCaptureHysteresisDeg &&
+             e < t::kGsAboveCaptureMaxDeg) {
+    // Above the beam, level flight only moves away from it (the beam descends toward the
+    // runway): GS AUTO captures from above at once, the limiter holding the push-over to about
+    // 0.1 g and a few degrees (addition beyond the report, approach_guard.yaml).
+    sel_.alt_hold = false;
+    Log(s.t_s, "glide slope captured from above (" + Deg(e) + " above the path)");
+    EnterPitch(PitchMode::kGlideslope, s);
+    gs_limiter_.Engage(s.theta_deg);
   }
   last_gs_error_ = e;
   have_last_gs_ = true;
@@ -206,10 +235,12 @@ void Autopilot::UpdateModes(const Sensors& s) {
     bank_limit_reduced_ = true;
     Log(s.t_s, "localizer bank limit reduced to 17 deg (60 s after GS track)");
   }
+  CheckGates(s);
 }
 
 ServoCommands Autopilot::Update(const Sensors& s, double dt) {
   h_radio_ft_ = s.h_radio_ft;
+  shear_.Update(s.ground_speed_fps, s.tas_fps, s.h_dot_fps, s.theta_deg, s.alpha_deg, s.phi_deg, dt);
   UpdateModes(s);
   ServoCommands c;
   // Pitch channel (Figure 66).
@@ -221,16 +252,9 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         theta_cmd_ = theta_ref_;
         break;
       }
-      case PitchMode::kGoAround: {
-        // Rotate at the go-around pitch rate to the go-around attitude and hold it. Go-around
-        // thrust pitches the nose up faster than the automatic trim unloads the servo: an integral
-        // of the attitude error takes out the standing error the proportional loop would leave.
-        const double step = t::kGoAroundPitchRateDegps * dt;
-        theta_ref_ += Clamp(t::kGoAroundPitchDeg - theta_ref_, step);
-        ga_integrator_deg_ = Clamp(ga_integrator_deg_ + t::kGoAroundIntegratorGainPerS * (theta_ref_ - s.theta_deg) * dt, t::kGoAroundIntegratorLimitDeg);
-        theta_cmd_ = theta_ref_ + ga_integrator_deg_;
+      case PitchMode::kGoAround:
+        theta_cmd_ = GoAroundCommand(s, dt);  // approach_gates.cc (with the shear escape's)
         break;
-      }
       case PitchMode::kAltitudeHold: {
         const double err_ft = h_ref_ - s.h_ft;
         alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * err_ft * dt;
@@ -242,6 +266,11 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         const double below_ft = -s.ils.range_to_gs_ft * std::tan(units::DegToRad(s.ils.gs_error_deg));
         alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * below_ft * dt;
         theta_cmd_ = theta_base_ + t::kGlideslopeGainDegPerFt * below_ft + alt_integrator_deg_;
+        // The capture limiter (GS MAN, GS AUTO from above): rate and bounds; the integrator holds
+        // while it limits (anti-windup).
+        bool limited = false;
+        theta_cmd_ = gs_limiter_.Apply(theta_cmd_, s.ils.gs_dots, s.theta_deg, s.h_dot_fps, s.ground_speed_fps, dt, &limited);
+        if (limited) alt_integrator_deg_ -= t::kAltitudeIntegratorGainDegPerFtS * below_ft * dt;
         break;
       }
       case PitchMode::kFlare: {
@@ -275,6 +304,10 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     switch (roll_mode_) {
       case RollMode::kAttitude:
       case RollMode::kLocalizerArmed:
+        if (capture_.active()) {  // the localizer capture path (approach_guard.h)
+          phi_cmd = capture_.BankDeg(LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.track_error_deg, s.ground_speed_fps);
+          break;
+        }
         if (!failsafe_heading_) {
           phi_ref_ = Clamp(phi_ref_ + roll_switch_ * t::kRollCommandRateDegps * dt, t::kBankLimitAttitudeDeg);
           phi_cmd = phi_ref_;

@@ -104,6 +104,13 @@ void WriteSummaryFields(const Scenario& sc, const RunOutcome& o, const std::stri
   j.Key("glideslope").Value(o.t_glideslope_s < 0 ? NAN : o.t_glideslope_s).Key("flare").Value(o.t_flare_s < 0 ? NAN : o.t_flare_s);
   j.Key("go_around").Value(o.t_go_around_s < 0 ? NAN : o.t_go_around_s);
   j.EndObject();
+  // The approach guards (autopilot/approach_guard.h): why a go-around started, and every alert.
+  j.Key("go_around_reason");
+  if (o.go_around_reason.empty()) j.Null();
+  else j.Value(o.go_around_reason);
+  j.Key("alerts").BeginArray();
+  for (const auto& a : o.alerts) j.BeginObject().Key("t_s").Value(a.t_s).Key("what").Value(a.what).Key("why").Value(a.why).EndObject();
+  j.EndArray();
   j.Key("touchdown");
   if (o.touchdown) {
     const Touchdown& t = *o.touchdown;

@@ -10,6 +10,7 @@
 #include "b720/core/format.h"
 #include "b720/core/units.h"
 #include "b720/output/json.h"
+#include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/ils_constants.h"
 #include "b720/tables/common/realtime_constants.h"
 
@@ -43,7 +44,7 @@ const char* PitchModeKey(autopilot::PitchMode m) {
 }  // namespace
 
 ApView ViewOf(const autopilot::Autopilot& ap) {
-  return ApView{ap.pitch_engaged(), ap.roll_engaged(), ap.yaw_engaged(), ap.roll_mode(), ap.pitch_mode(), ap.selection(), &ap.events()};
+  return ApView{ap.pitch_engaged(), ap.roll_engaged(), ap.yaw_engaged(), ap.roll_mode(), ap.pitch_mode(), ap.selection(), &ap.events(), &ap.alerts()};
 }
 
 std::string Session::StateWithOutcome() const {
@@ -162,6 +163,14 @@ void Session::Publish(double t, const eom::StateVector& x, const eom::Controls& 
     if (s.stale) w.Value("stale input: " + std::string(s.name) + ", no packet for more than " + FormatNumber(opt_.stale_timeout_s) + " s");
   }
   if (fdm_errors_ > 0) w.Value("FlightGear FDM output: " + std::to_string(fdm_errors_) + " packets not sent");
+  if (ap.alerts != nullptr) {
+    // The approach guards' latest alerts (bounded: tables/autopilot/approach_guard.yaml panel_alerts_max).
+    const std::size_t n = ap.alerts->size(), keep = static_cast<std::size_t>(ti::kPanelAlertsMax);
+    for (std::size_t i = n > keep ? n - keep : 0; i < n; ++i) {
+      const autopilot::Alert& a = (*ap.alerts)[i];
+      w.Value(FormatNumber(std::round(a.t_s)) + " s " + a.what + ": " + a.why);
+    }
+  }
   w.EndArray();
   // The last 14 lines of the log (what the panel has room for): scenario, pilot, panel and
   // autopilot events, in time order.

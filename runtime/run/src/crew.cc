@@ -5,6 +5,8 @@
 
 #include "b720/core/units.h"
 #include "b720/run/actions.h"
+#include "b720/run/stall_warning.h"
+#include "b720/tables/autopilot/ils_constants.h"
 #include "b720/tables/autopilot/pilot_aid_constants.h"
 #include "b720/tables/controls/elevator_constants.h"
 
@@ -21,9 +23,16 @@ Vec3 GroundVelocity(const StateVector& x, const Outputs& y) noexcept {
 autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il,
                          double h_radio_ft, const Vec3& v_ned) noexcept {
   const double track_deg = RadToDeg(std::atan2(v_ned.y, v_ned.x));
-  return autopilot::Sensors{t, RadToDeg(x[kThetaRad]), RadToDeg(x[kPhiRad]), RadToDeg(x[kPsiRad]), RadToDeg(x[kPRadps]), RadToDeg(x[kQRadps]),
-                            RadToDeg(x[kRRadps]), x[kAltitudeFt], h_radio_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
-                            std::remainder(track_deg - runway.heading_deg, 360.0), RadToDeg(x[kBetaRad])};
+  autopilot::Sensors s{t, RadToDeg(x[kThetaRad]), RadToDeg(x[kPhiRad]), RadToDeg(x[kPsiRad]), RadToDeg(x[kPRadps]), RadToDeg(x[kQRadps]),
+                       RadToDeg(x[kRRadps]), x[kAltitudeFt], h_radio_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
+                       std::remainder(track_deg - runway.heading_deg, 360.0), RadToDeg(x[kBetaRad])};
+  // The approach guards' inputs (autopilot/approach_guard.h).
+  s.loc_range_ft = std::hypot(runway.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt - il.along_ft, il.cross_ft);
+  s.ground_speed_fps = std::hypot(v_ned.x, v_ned.y);
+  s.tas_fps = x[kTrueAirspeedFps];
+  s.alpha_deg = RadToDeg(x[kAlphaRad]);
+  s.alpha_warning_deg = StallWarningAlphaDeg(x[kFlapDeg]);
+  return s;
 }
 
 Crew::Crew(const Scenario& sc)

@@ -90,6 +90,8 @@ void Finish(long steps, RunState* rs, Crew* crew, const EnvelopeMonitor& monitor
   out->t_glideslope_s = crew->ap().gs_engaged_t();
   out->t_flare_s = crew->ap().flare_engaged_t();
   out->t_go_around_s = crew->ap().go_around_t();
+  out->go_around_reason = crew->ap().go_around_reason();
+  out->alerts = crew->ap().alerts();
   if (out->rollout) out->rollout->t_nose_gear_s = crew->t_nose_gear_s();
   Judge(out, rs->sc.options.mass.weight_lbf, rs->sc.runway.width_ft);
 }

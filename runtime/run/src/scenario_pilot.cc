@@ -7,6 +7,7 @@
 
 #include "b720/core/format.h"
 #include "b720/core/units.h"
+#include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/pilot_aid_constants.h"
 
 namespace b720::sim {
@@ -41,6 +42,23 @@ void ScenarioPilot::Fly(double t, double dt, const StateVector& x, const Outputs
         ap.Select(autopilot::Selector::kAltHold, true, s);
       }
     }
+  }
+  // The autopilot's guards ask for a go-around (a gate, a loss low down, wind shear): the pilot
+  // flies it, and after it levels at the missed-approach height in ALT HOLD at the speed he has.
+  if (!ap.go_around_request().empty()) GoAround(t, s, crew);
+  if (ap.shear_escape() && !escape_thrust_) {
+    // A go-around that met shear became the escape: full thrust.
+    escape_thrust_ = true;
+    crew->throttle_target = tables::autopilot::kShearEscapeThrottle;
+    crew->speed_hold.Disengage();
+    crew->Note(t, "pilot: wind-shear escape thrust, throttles to " + core::FormatNumber(tables::autopilot::kShearEscapeThrottle));
+  }
+  if (ap.pitch_mode() == autopilot::PitchMode::kGoAround && ap.guarded_go_around() && s.h_radio_ft > tables::autopilot::kGoAroundLevelOffHeightFt) {
+    ap.Select(autopilot::Selector::kAltHold, true, s);
+    crew->throttle_target = -1.0;
+    crew->speed_hold.Engage(y.ve_kt, base.throttle[0]);
+    crew->Note(t, "pilot: go-around levelled at " + core::FormatNumber(std::round(s.h_radio_ft)) + " ft, ALT HOLD, speed hold " +
+                      core::FormatNumber(std::round(y.ve_kt)) + " KEAS");
   }
   const PilotOrders& po = sc_.pilot;
   // Heights are crossed going down: a run that starts below one has not crossed it. The pilot
@@ -95,8 +113,11 @@ void ScenarioPilot::GoAround(double t, const autopilot::Sensors& s, CrewState* c
   crew->speed_hold.Disengage();
   // The throttles go up at the pilot's throttle rate, not in one step: the thrust's nose-up
   // moment then builds no faster than the pitch loop holds the attitude.
-  crew->throttle_target = tables::autopilot::kGoAroundThrottle;
-  crew->Note(t, "pilot: go-around thrust, throttles to " + core::FormatNumber(tables::autopilot::kGoAroundThrottle));
+  // The wind-shear escape is flown at full thrust (approach_guard.yaml shear_escape_throttle).
+  escape_thrust_ = crew->ap.shear_escape();
+  const double throttle = escape_thrust_ ? tables::autopilot::kShearEscapeThrottle : tables::autopilot::kGoAroundThrottle;
+  crew->throttle_target = throttle;
+  crew->Note(t, "pilot: go-around thrust, throttles to " + core::FormatNumber(throttle));
 }
 
 void ScenarioPilot::StartDescent(const EventAction& a, double h_ft, double range_ft, const autopilot::Sensors& s, CrewState* crew) {

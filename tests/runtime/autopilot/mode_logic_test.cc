@@ -106,41 +106,51 @@ TEST(AutopilotModesTest, LocalizerArmsThenTracksAndDeactivatesBeyondThreshold) {
   s.ils.loc_error_deg = 2.0;
   s.t_s = 2.0;
   ap.Update(s, 0.01);
-  // Fail safe: wings level and heading hold, not roll attitude hold of the last bank.
-  EXPECT_EQ(ap.roll_mode(), RollMode::kHeading);
-  EXPECT_FALSE(ap.selection().localizer);
+  // Beyond the threshold the mode deactivates itself, alerts and arms again (issue 24): LOCALIZER
+  // stays selected and the capture path flies back to the beam.
+  EXPECT_EQ(ap.roll_mode(), RollMode::kLocalizerArmed);
+  EXPECT_TRUE(ap.selection().localizer);
+  ASSERT_EQ(ap.alerts().size(), 1u);
+  EXPECT_EQ(ap.alerts()[0].what, "localizer lost");
 }
 
-// The localizer is lost in a steep bank toward it: the roll channel rolls wings level and holds
-// the heading it had then, never the 30 deg it was commanding, and stays there when the error
-// comes back inside the threshold (LOCALIZER is off until the pilot selects it again).
-TEST(AutopilotModesTest, LosingTheLocalizerRollsWingsLevelAndHoldsHeading) {
+// The localizer is lost in a steep bank toward it, in the landing (below the gates' floor,
+// radio height 0 here): the roll channel rolls wings level and holds the heading it had then,
+// never the 30 deg it was commanding; LOCALIZER stays armed, the loss alerts, and the beam is
+// captured again when the error is back inside the threshold with the track near the course.
+TEST(AutopilotModesTest, LosingTheLocalizerInTheLandingRollsWingsLevelAlertsAndReArms) {
   Autopilot ap;
   Sensors s{};
   s.psi_deg = 45.0;
   s.ils.loc_error_deg = -1.5;
-  s.track_error_deg = 45.0;
+  s.track_error_deg = 5.0;
   ap.Engage(true, true, true, s);
   ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
   ap.Update(s, 0.01);
   ASSERT_EQ(ap.roll_mode(), RollMode::kLocalizer);
+  s.track_error_deg = 45.0;
+  ap.Update(s, 0.01);
   EXPECT_DOUBLE_EQ(ap.phi_cmd_deg(), -30.0);  // the turn onto the course, at the bank limit
   s.t_s = 1.0;
   s.phi_deg = -30.0;
   s.ils.loc_error_deg = 1.9;  // overshot beyond the threshold
   ap.Update(s, 0.01);
-  EXPECT_EQ(ap.roll_mode(), RollMode::kHeading);
+  EXPECT_EQ(ap.roll_mode(), RollMode::kLocalizerArmed);
+  EXPECT_TRUE(ap.selection().localizer);
+  EXPECT_FALSE(ap.loc_capturing());
+  ASSERT_EQ(ap.alerts().size(), 1u);
+  EXPECT_EQ(ap.alerts()[0].what, "localizer lost");
   EXPECT_NEAR(ap.phi_cmd_deg(), 0.0, 1e-9);  // heading error zero: wings level
   const ServoCommands c = ap.Update(s, 0.01);
   EXPECT_GT(c.aileron_deg, 0.0);  // rolling right, out of the left bank
   s.psi_deg = 40.0;  // the heading drifts 5 deg left: the hold turns back right
-  s.ils.loc_error_deg = 0.5;
   s.t_s = 2.0;
   ap.Update(s, 0.01);
-  EXPECT_EQ(ap.roll_mode(), RollMode::kHeading);
   EXPECT_GT(ap.phi_cmd_deg(), 0.0);
-  // Selecting LOCALIZER again re-arms it and it captures.
-  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
+  // Back inside the threshold, tracking near the course: captured again without a reselect.
+  s.ils.loc_error_deg = 0.5;
+  s.track_error_deg = 2.0;
+  s.t_s = 3.0;
   ap.Update(s, 0.01);
   EXPECT_EQ(ap.roll_mode(), RollMode::kLocalizer);
 }
@@ -161,6 +171,9 @@ Sensors OnTheGlideslope(Autopilot* ap, double theta_deg) {
   return s;
 }
 
+// In the landing (radio height 0 here) glide-slope track goes with the localizer to pitch
+// attitude hold; above the approach gate it goes to ALT HOLD with GS AUTO armed again
+// (approach_guard_test.cc).
 TEST(AutopilotModesTest, LosingTheLocalizerInGlideslopeTrackLeavesItForPitchAttitude) {
   Autopilot ap;
   Sensors s = OnTheGlideslope(&ap, -1.0);
@@ -170,6 +183,7 @@ TEST(AutopilotModesTest, LosingTheLocalizerInGlideslopeTrackLeavesItForPitchAtti
   EXPECT_EQ(ap.pitch_mode(), PitchMode::kAttitude);
   EXPECT_FALSE(ap.selection().gs_auto);
   EXPECT_TRUE(Permitted(ap.selection()));
+  EXPECT_FALSE(ap.alerts().empty());
 }
 
 TEST(AutopilotModesTest, DeselectingGsAutoLeavesGlideslopeTrackAndNoFlareFollows) {

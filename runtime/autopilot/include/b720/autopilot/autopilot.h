@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "b720/autopilot/approach_guard.h"
 #include "b720/autopilot/mode_logic.h"
 #include "b720/ils/ils.h"
 
@@ -28,6 +29,13 @@ struct Sensors {
   /// crosswind the heading differs from it by the crab, the track does not).
   double track_error_deg = 0.0;
   double beta_deg = 0.0;  ///< sideslip (sideslip vane), + nose left of the air path
+  // The approach's guards (approach_guard.h): the localizer's range (its lateral offset from the
+  // angular error), the speeds and angles the capture path and the wind-shear F-factor use.
+  double loc_range_ft = 0.0;       ///< horizontal distance to the localizer antenna
+  double ground_speed_fps = 0.0;   ///< horizontal speed over the ground
+  double tas_fps = 0.0;            ///< true airspeed
+  double alpha_deg = 0.0;          ///< angle of attack (vane)
+  double alpha_warning_deg = 0.0;  ///< the stall warning's angle at the present flaps
 };
 
 struct ServoCommands {
@@ -57,6 +65,20 @@ class Autopilot {
   /// Go-around: pitch to the go-around attitude, wings level holding the heading (MANUAL), every
   /// approach selector off. Returns "" or the refusal reason (also logged).
   std::string GoAround(const Sensors& s);
+  /// Why the last go-around started ("commanded", a guard's reason), "" before any.
+  const std::string& go_around_reason() const { return ga_reason_; }
+  /// A guard (approach_guard.h) asks the crew to go around: the reason, "" when none is pending.
+  const std::string& go_around_request() const { return ga_request_; }
+  /// Whether the go-around is the wind-shear escape (full thrust, the escape attitude).
+  bool shear_escape() const { return escape_; }
+  /// Whether the go-around was started by a guard rather than commanded.
+  bool guarded_go_around() const { return ga_guarded_; }
+  /// Every alert so far: a deactivation, a lost capture, a gate's go-around, wind shear.
+  const std::vector<Alert>& alerts() const { return alerts_; }
+  /// Whether the localizer capture path is being flown (LOCALIZER armed, turning onto the course).
+  bool loc_capturing() const { return capture_.active(); }
+  /// The filtered wind-shear F-factor (+ performance-decreasing).
+  double shear_f_factor() const { return shear_.f_factor(); }
 
   /// Advances the mode logic and control laws by dt; returns the servo commands.
   ServoCommands Update(const Sensors& s, double dt);
@@ -84,6 +106,12 @@ class Autopilot {
   void EnterFailsafeHeading(const Sensors& s);
   void UpdateModes(const Sensors& s);
   void EnterPitch(PitchMode m, const Sensors& s);
+  // The approach's guards (approach_gates.cc): alerts, the localizer's loss and re-arm, the gates.
+  void RaiseAlert(double t, const std::string& what, const std::string& why);
+  void LocalizerLost(const Sensors& s);
+  void CheckGates(const Sensors& s);
+  void RequestGoAround(const Sensors& s, const std::string& reason, bool escape);
+  double GoAroundCommand(const Sensors& s, double dt);
 
   bool pitch_on_ = false, roll_on_ = false, yaw_on_ = false;
   Selection sel_;
@@ -106,6 +134,12 @@ class Autopilot {
   double h_radio_ft_ = 0.0;  ///< the last sensed main-gear height (the flare's bank limit)
   double t_gs_ = -1.0, t_flare_ = -1.0, t_flare_first_ = -1.0, t_loc_ = -1.0, t_ga_ = -1.0;
   std::vector<ModeEvent> events_;
+  std::vector<Alert> alerts_;
+  LocalizerCapture capture_;
+  GlideslopeLimiter gs_limiter_;
+  ShearMonitor shear_;
+  std::string ga_reason_, ga_request_;
+  bool escape_ = false, escape_request_ = false, ga_guarded_ = false, shear_alerted_ = false;
 };
 
 }  // namespace b720::autopilot

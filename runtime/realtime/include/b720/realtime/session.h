@@ -48,6 +48,7 @@ struct ApView {
   autopilot::PitchMode pitch_mode = autopilot::PitchMode::kAttitude;
   autopilot::Selection selection;
   const std::vector<autopilot::ModeEvent>* events = nullptr;  ///< the autopilot's own log, if any
+  const std::vector<autopilot::Alert>* alerts = nullptr;      ///< the approach guards' alerts, if any
 };
 [[nodiscard]] ApView ViewOf(const autopilot::Autopilot& ap);
 

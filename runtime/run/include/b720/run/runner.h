@@ -99,6 +99,8 @@ struct RunOutcome {
   long steps = 0;
   std::vector<autopilot::ModeEvent> mode_events;  ///< autopilot and scenario-event log
   double t_localizer_s = -1.0, t_glideslope_s = -1.0, t_flare_s = -1.0, t_go_around_s = -1.0;
+  std::string go_around_reason;                     ///< "commanded", a guard's reason, "" without one
+  std::vector<autopilot::Alert> alerts;             ///< the approach guards' alerts (autopilot/approach_guard.h)
   Outcome outcome = Outcome::kNoTouchdown;          ///< the judgement (landing/outcome.h)
   std::optional<landing::Criteria> criteria;        ///< with a touchdown
 };

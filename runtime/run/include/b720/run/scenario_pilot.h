@@ -58,6 +58,7 @@ class ScenarioPilot {
   PilotEngineOut engine_out_;
   bool on_ground_ = false;
   bool decided_ = false, decrabbing_ = false, decrabbed_ = false;
+  bool escape_thrust_ = false;  ///< the wind-shear escape's full thrust set
   double decrab_pedal0_in_ = 0.0;
   double h_gear_prev_ = NAN;  ///< radio height (the sensed main-gear height) at the last step (NaN before the first: nothing crossed)
 };
