@@ -74,7 +74,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 476};
+  return ProvenanceCounts{149, 20, 477};
 }
 
 }  // namespace b720::tables

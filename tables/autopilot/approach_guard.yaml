@@ -319,6 +319,23 @@ entries:
     min: 0.0
     max: 20.0
     unit: s
+  - id: shear_alert_ceiling_height
+    kind: constant
+    doc: Radio height above which the wind-shear alert does not start.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: 1,500 ft, where reactive wind-shear warning systems work (below
+      1,500 ft radio height on approach and take-off). With the alert up to 2,000 ft and the
+      tailwind taken as ground speed less airspeed, 5 of 160 dispersed intercepts (approach_captures
+      campaign, seed 9001) escaped at 1,840-1,910 ft from their intercept turns in a steady wind
+      (the ground speed changes in the turn); the along-path inertial acceleration now used has no
+      such term.
+    reference: issue 24 item 7; FAA TSO-C117a (airborne wind-shear warning, below 1,500 ft)
+    value: 1500.0
+    min: 100.0
+    max: 5000.0
+    unit: ft
   - id: shear_alert_floor_height
     kind: constant
     doc: Radio height below which no shear escape starts (the aircraft is landing; the touchdown is judged).

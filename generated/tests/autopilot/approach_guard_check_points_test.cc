@@ -130,6 +130,11 @@ TEST(ApproachGuardCheckPoints, ShearAlertSustain) {
   ExpectClose(kShearAlertSustainS, 2.0);
 }
 
+TEST(ApproachGuardCheckPoints, ShearAlertCeilingHeight) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kShearAlertCeilingHeightFt, 1500.0);
+}
+
 TEST(ApproachGuardCheckPoints, ShearAlertFloorHeight) {
   using namespace b720::tables::autopilot;
   ExpectClose(kShearAlertFloorHeightFt, 50.0);

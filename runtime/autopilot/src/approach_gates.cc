@@ -90,10 +90,10 @@ void Autopilot::CheckGates(const Sensors& s) {
     RaiseAlert(s.t_s, "wind-shear escape", "F-factor " + Num("%.3f", shear_.f_factor()) + " in the go-around at " + Ft(h));
   }
   if (!pitch_on_ || !roll_on_ || pitch_mode_ == PitchMode::kGoAround || !ga_request_.empty()) return;
-  // Wind shear (the F-factor is updated in Update, which has the step): the alert at any height
-  // below the go-around's level-off on the approach, the escape above the floor.
+  // Wind shear (the F-factor is updated in Update, which has the step): the alert below its
+  // ceiling on the approach, the escape above the floor.
   const bool approach = sel_.localizer || sel_.gs_auto || sel_.gs_man;
-  if (approach && !shear_alerted_ && shear_.above_s() >= t::kShearAlertSustainS && h < t::kGoAroundLevelOffHeightFt) {
+  if (approach && !shear_alerted_ && shear_.above_s() >= t::kShearAlertSustainS && h < t::kShearAlertCeilingHeightFt) {
     shear_alerted_ = true;
     const std::string why = "F-factor " + Num("%.3f", shear_.f_factor()) + " above " + Num("%.3f", t::kShearAlertFFactor) + " for " +
                             Num("%.1f s", t::kShearAlertSustainS) + " at " + Ft(h);

@@ -89,25 +89,27 @@ double GlideslopeLimiter::Apply(double theta_cmd_deg, double gs_dots, double the
   return theta_cmd_deg_;
 }
 
-double ShearMonitor::Update(double vg_fps, double tas_fps, double h_dot_fps, double theta_deg, double alpha_deg, double phi_deg,
-                            double dt_s) noexcept {
+double ShearMonitor::Update(const Sample& m, double dt_s) noexcept {
   // The air path's angle from the attitude: gamma_a = theta - alpha cos(phi) (sideslip neglected).
-  const double gamma_air_rad = DegToRad(theta_deg - alpha_deg * std::cos(DegToRad(phi_deg)));
-  const double wx_fps = vg_fps - tas_fps * std::cos(gamma_air_rad);        // tailwind
-  const double w_fps = h_dot_fps - tas_fps * std::sin(gamma_air_rad);       // updraft
+  const double gamma_air_rad = DegToRad(m.theta_deg - m.alpha_deg * std::cos(DegToRad(m.phi_deg)));
+  const double w_fps = m.h_dot_fps - m.tas_fps * std::sin(gamma_air_rad);  // updraft
   const double tau = t::kShearFilterTimeS;
   if (!started_) {
     started_ = true;
-    wx_lowpass_fps_ = wx_fps;
+    last_ = m;
     w_lowpass_fps_ = w_fps;
     return f_;
   }
-  // (W_x - its low-pass) / tau is the low-passed rate of W_x (a washout).
+  // The step's inertial acceleration projected on the air path at once (in a turn it is normal to
+  // the path: no shear), less the airspeed's rate: the tailwind's rate, then low-passed.
+  const double chi = DegToRad(m.air_track_deg);
+  const double along_fps2 = ((m.vn_fps - last_.vn_fps) * std::cos(chi) + (m.ve_fps - last_.ve_fps) * std::sin(chi)) / dt_s;
+  const double wx_rate_fps2 = along_fps2 - (m.tas_fps - last_.tas_fps) / dt_s;
+  last_ = m;
   const double a = dt_s / (tau + dt_s);
-  wx_lowpass_fps_ += (wx_fps - wx_lowpass_fps_) * a;
+  wx_rate_lowpass_fps2_ += (wx_rate_fps2 - wx_rate_lowpass_fps2_) * a;
   w_lowpass_fps_ += (w_fps - w_lowpass_fps_) * a;
-  const double wx_rate_fps2 = (wx_fps - wx_lowpass_fps_) / tau;
-  f_ = wx_rate_fps2 / tables::aircraft::kGravityFps2 - w_lowpass_fps_ / std::fmax(tas_fps, 1.0);
+  f_ = wx_rate_lowpass_fps2_ / tables::aircraft::kGravityFps2 - w_lowpass_fps_ / std::fmax(m.tas_fps, 1.0);
   above_s_ = f_ > t::kShearAlertFFactor ? above_s_ + dt_s : 0.0;
   return f_;
 }

@@ -240,7 +240,7 @@ void Autopilot::UpdateModes(const Sensors& s) {
 
 ServoCommands Autopilot::Update(const Sensors& s, double dt) {
   h_radio_ft_ = s.h_radio_ft;
-  shear_.Update(s.ground_speed_fps, s.tas_fps, s.h_dot_fps, s.theta_deg, s.alpha_deg, s.phi_deg, dt);
+  shear_.Update(ShearMonitor::Sample{s.vn_fps, s.ve_fps, s.tas_fps, s.h_dot_fps, s.theta_deg, s.alpha_deg, s.phi_deg, s.psi_deg + s.beta_deg}, dt);
   UpdateModes(s);
   ServoCommands c;
   // Pitch channel (Figure 66).

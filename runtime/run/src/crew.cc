@@ -29,6 +29,8 @@ autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector&
   // The approach guards' inputs (autopilot/approach_guard.h).
   s.loc_range_ft = std::hypot(runway.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt - il.along_ft, il.cross_ft);
   s.ground_speed_fps = std::hypot(v_ned.x, v_ned.y);
+  s.vn_fps = v_ned.x;
+  s.ve_fps = v_ned.y;
   s.tas_fps = x[kTrueAirspeedFps];
   s.alpha_deg = RadToDeg(x[kAlphaRad]);
   s.alpha_warning_deg = StallWarningAlphaDeg(x[kFlapDeg]);

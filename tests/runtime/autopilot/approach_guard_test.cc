@@ -29,8 +29,8 @@ double RadiusFt() {
 /// at the bench's ground speed.
 Sensors High() {
   Sensors s{};
-  s.h_radio_ft = 1500.0;
-  s.h_ft = 1500.0;
+  s.h_radio_ft = 1200.0;
+  s.h_ft = 1200.0;
   s.loc_range_ft = 60000.0;
   s.ils.range_to_gs_ft = 50000.0;
   s.ground_speed_fps = kVgFps;
@@ -183,21 +183,31 @@ TEST(ApproachGuardTest, GsManFromAboveIsBoundedNearItsEngagementAttitude) {
 }
 
 TEST(ShearMonitorTest, TheFFactorIsTheTailwindRateOverGLessTheUpdraftOverAirspeed) {
-  ShearMonitor m;
   const double g = b720::tables::aircraft::kGravityFps2;
   double f = 0.0;
-  // A tailwind growing at 0.12 g in level flight at a constant airspeed: the ground speed grows.
-  for (int i = 0; i < 3000; ++i) f = m.Update(250.0 + 0.12 * g * 0.01 * i, 250.0, 0.0, 0.0, 0.0, 0.0, 0.01);
+  // A tailwind growing at 0.12 g, level, heading north: the airspeed falls, the ground speed holds.
+  ShearMonitor m;
+  for (int i = 0; i < 3000; ++i) f = m.Update({250.0, 0.0, 250.0 - 0.12 * g * 0.01 * i, 0.0, 0.0, 0.0, 0.0, 0.0}, 0.01);
   EXPECT_NEAR(f, 0.12, 0.005);
   EXPECT_GT(m.above_s(), t::kShearAlertSustainS);
   // A 25 ft/s downdraft at 250 ft/s, the air path level (the aircraft sinks with the air): F 0.1.
   ShearMonitor d;
-  for (int i = 0; i < 3000; ++i) f = d.Update(250.0, 250.0, -25.0, 0.0, 0.0, 0.0, 0.01);
+  for (int i = 0; i < 3000; ++i) f = d.Update({250.0, 0.0, 250.0, -25.0, 0.0, 0.0, 0.0, 0.0}, 0.01);
   EXPECT_NEAR(f, 0.1, 0.005);
+  // A rate-one turn in a steady 25 kt wind from the west: the ground speed swings, the air does
+  // not change, no shear.
+  ShearMonitor turn;
+  double worst = 0.0;
+  for (int i = 0; i < 12000; ++i) {
+    const double psi = 3.0 * 0.01 * i * M_PI / 180.0;
+    f = turn.Update({250.0 * std::cos(psi), 250.0 * std::sin(psi) + 42.2, 250.0, 0.0, 3.0, 3.0, 25.0, psi * 180.0 / M_PI}, 0.01);
+    if (i > 500) worst = std::fmax(worst, std::fabs(f));
+  }
+  EXPECT_LT(worst, 0.01);
   // Steady flight down the glide slope in still air: no shear.
   ShearMonitor calm;
   const double gamma = -3.0 * M_PI / 180.0;
-  for (int i = 0; i < 3000; ++i) f = calm.Update(250.0 * std::cos(gamma), 250.0, 250.0 * std::sin(gamma), 2.0, 5.0, 0.0, 0.01);
+  for (int i = 0; i < 3000; ++i) f = calm.Update({250.0 * std::cos(gamma), 0.0, 250.0, 250.0 * std::sin(gamma), 2.0, 5.0, 0.0, 0.0}, 0.01);
   EXPECT_NEAR(f, 0.0, 1e-9);
 }
 
@@ -207,7 +217,8 @@ TEST(ApproachGuardTest, SustainedShearOnTheApproachAsksForTheEscapeHeldBelowTheS
   const double g = b720::tables::aircraft::kGravityFps2;
   for (int i = 1; i < 1500 && ap.go_around_request().empty(); ++i) {
     s.t_s = 0.01 * i;
-    s.ground_speed_fps = kVgFps + 0.2 * g * s.t_s;  // a 0.2 g tailwind shear
+    s.tas_fps = kVgFps - 0.2 * g * s.t_s;  // a 0.2 g tailwind shear: the airspeed falls
+    s.vn_fps = kVgFps;
     ap.Update(s, 0.01);
   }
   ASSERT_NE(ap.go_around_request().find("wind shear"), std::string::npos);

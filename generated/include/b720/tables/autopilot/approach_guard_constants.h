@@ -102,6 +102,10 @@ inline constexpr double kShearAlertFFactor = 0.105;
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
 inline constexpr double kShearAlertSustainS = 2.0;
 
+/// Radio height above which the wind-shear alert does not start. [ft]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kShearAlertCeilingHeightFt = 1500.0;
+
 /// Radio height below which no shear escape starts (the aircraft is landing; the touchdown is judged). [ft]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
 inline constexpr double kShearAlertFloorHeightFt = 50.0;

@@ -67,20 +67,28 @@ class GlideslopeLimiter {
   double theta0_deg_ = 0.0, theta_cmd_deg_ = 0.0;
 };
 
-/// The wind-shear F-factor from sensed speeds: F = (d W_x / dt) / g - w / V, W_x the tailwind
-/// (ground speed less the air's horizontal speed), w the vertical wind (the inertial climb rate
-/// less the air path's), both through a first-order filter. F > 0 is a performance loss in g.
+/// The wind-shear F-factor from sensed speeds: F = (d W_x / dt) / g - w / V, the tailwind's rate
+/// being the inertial acceleration along the air path less the airspeed's rate (zero in a turn in
+/// a steady wind, where the ground speed changes and the air does not), w the vertical wind (the
+/// inertial climb rate less the air path's); each through a first-order filter. F > 0 is a
+/// performance loss in g.
 class ShearMonitor {
  public:
+  /// The sensed motion at one step: ground velocity north and east, true airspeed, climb rate,
+  /// the attitude and air angles, the air path's horizontal direction (heading plus sideslip).
+  struct Sample {
+    double vn_fps, ve_fps, tas_fps, h_dot_fps, theta_deg, alpha_deg, phi_deg, air_track_deg;
+  };
   /// One sample; returns the filtered F.
-  double Update(double vg_fps, double tas_fps, double h_dot_fps, double theta_deg, double alpha_deg, double phi_deg, double dt_s) noexcept;
+  double Update(const Sample& m, double dt_s) noexcept;
   [[nodiscard]] double f_factor() const noexcept { return f_; }
   /// How long the filtered F has been above the alert level (s).
   [[nodiscard]] double above_s() const noexcept { return above_s_; }
 
  private:
   bool started_ = false;
-  double wx_lowpass_fps_ = 0.0, w_lowpass_fps_ = 0.0, f_ = 0.0, above_s_ = 0.0;
+  Sample last_{};
+  double wx_rate_lowpass_fps2_ = 0.0, w_lowpass_fps_ = 0.0, f_ = 0.0, above_s_ = 0.0;
 };
 
 }  // namespace b720::autopilot

@@ -33,6 +33,7 @@ struct Sensors {
   // angular error), the speeds and angles the capture path and the wind-shear F-factor use.
   double loc_range_ft = 0.0;       ///< horizontal distance to the localizer antenna
   double ground_speed_fps = 0.0;   ///< horizontal speed over the ground
+  double vn_fps = 0.0, ve_fps = 0.0;  ///< ground velocity north and east (inertial)
   double tas_fps = 0.0;            ///< true airspeed
   double alpha_deg = 0.0;          ///< angle of attack (vane)
   double alpha_warning_deg = 0.0;  ///< the stall warning's angle at the present flaps
