@@ -141,7 +141,8 @@ def measure(kind, name, rows, summ):
             if crossed and (r["cross_runway_ft"] > 0) != (y0 > 0):
                 over = max(over, abs(r["loc_dots"]))
         m["overshoot_dots"] = f"{over:.2f}"
-        m["t_loc_s"] = summ["mode_engaged_t_s"].get("localizer")
+        t_loc = summ["mode_engaged_t_s"].get("localizer")
+        m["t_loc_s"] = f"{t_loc:.1f}" if t_loc is not None else "never"
     if kind == "glideslope":
         t_gs = summ["mode_engaged_t_s"].get("glideslope")
         seg = [r for r in rows if r["h_gear_ft"] > 1000]
