@@ -282,7 +282,9 @@ TEST(MatrixDetailTest, DecisionHeightContinuesOnTheBeamsAndGoesAroundOffThem) {
 // (the nacelles within 1 ft of the runway in the landing window on seeds 1, 7, 8, 11, 18, 19)
 // 12 of 20. None may leave the model or diverge; the guard sits two below the measurement (10),
 // so that a change of a gain's last digit does not trip it but losing an eighth of the landings
-// does. The criteria missed are printed.
+// does. The criteria missed are printed. Since issue 24's approach gates a run may also end in a
+// go-around with its reason and alert (seed 16: the glide slope at full scale between 1,000 and
+// 500 ft; it had landed inside): 11 of 20 inside, 1 go-around, 0 crashed.
 TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
   int inside = 0, crashed = 0;
   std::string failed;
