@@ -17,7 +17,9 @@ initial:
 environment:
   runway: {threshold_north_ft: 0, threshold_east_ft: 0, heading_deg: 0, length_ft: 10000, elevation_ft: 0}
 simulation: {duration_s: 1800, rate_hz: 100, output_rate_hz: 10, controls: cockpit}
-pilot: {speed_hold_keas: 179, speeds_at_weight_lbf: 185000}  # speeds for 185,000 lb: Vref goes with sqrt(weight)
+# Speeds for 185,000 lb (Vref goes with sqrt(weight)); the retard at retard.yaml's height of main
+# gear, idle at the contact (until issue 24 an `altitude_below_ft: 50` throttle event).
+pilot: {speed_hold_keas: 179, speeds_at_weight_lbf: 185000, retard: {}}
 events:
   - when: {t_s: 0}
     do: [{engage: [pitch, roll, yaw]}, {select: localizer}]
@@ -34,8 +36,3 @@ events:
     do: [{gear: down}]
   - when: {marker: outer}
     do: [{flaps_deg: 50}, {speed_keas: 140}]
-  # The pilot retards the throttles at 50 ft (about 38 ft of gear height; autolands retard at
-  # 30-50 ft, idle at contact: public-facts.md section 12). Until issue 22 at the flare's start
-  # (about 90 ft): with the landing polar's L/D 7 that flare lost 17 kt before the touchdown.
-  - when: {altitude_below_ft: 50}
-    do: [{throttle: 0.0}]

@@ -66,6 +66,7 @@ UNIT_SUFFIX = {
     "kt/s": "kt_per_s",
     "deg/s": "degps",
     "deg/fps": "deg_per_fps",
+    "deg/kt": "deg_per_kt",
     "deg/rad": "deg_per_rad",
     "deg/lbf": "deg_per_lbf",
     "s/deg": "s_per_deg",

@@ -26,8 +26,10 @@ std::span<const RegistryEntry> AircraftEnvelopeEntries() noexcept;
 std::span<const RegistryEntry> AircraftMassEntries() noexcept;
 std::span<const RegistryEntry> AtmosphereAtmosphereEntries() noexcept;
 std::span<const RegistryEntry> AutopilotAutopilotEntries() noexcept;
+std::span<const RegistryEntry> AutopilotFlareEntries() noexcept;
 std::span<const RegistryEntry> AutopilotIlsEntries() noexcept;
 std::span<const RegistryEntry> AutopilotPilotAidEntries() noexcept;
+std::span<const RegistryEntry> AutopilotRetardEntries() noexcept;
 std::span<const RegistryEntry> AutopilotSensorErrorsEntries() noexcept;
 std::span<const RegistryEntry> CommonErrorModelLimitsEntries() noexcept;
 std::span<const RegistryEntry> CommonInputLimitsEntries() noexcept;
@@ -53,7 +55,7 @@ namespace {
 const std::vector<RegistryEntry>& All() {
   static const std::vector<RegistryEntry> all = [] {
     std::vector<RegistryEntry> v;
-    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroStallEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAutopilotEntries(), AutopilotIlsEntries(), AutopilotPilotAidEntries(), AutopilotSensorErrorsEntries(), CommonErrorModelLimitsEntries(), CommonInputLimitsEntries(), CommonRealtimeEntries(), CommonRunLimitsEntries(), CommonScenarioLimitsEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentAirportEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
+    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroStallEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAutopilotEntries(), AutopilotFlareEntries(), AutopilotIlsEntries(), AutopilotPilotAidEntries(), AutopilotRetardEntries(), AutopilotSensorErrorsEntries(), CommonErrorModelLimitsEntries(), CommonInputLimitsEntries(), CommonRealtimeEntries(), CommonRunLimitsEntries(), CommonScenarioLimitsEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentAirportEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
       v.insert(v.end(), part.begin(), part.end());
     }
     return v;
@@ -73,7 +75,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 447};
+  return ProvenanceCounts{149, 20, 466};
 }
 
 }  // namespace b720::tables

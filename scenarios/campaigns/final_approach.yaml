@@ -22,7 +22,10 @@ environment:
   isa_deviation_degC: 0
   ils: {localizer_offset_ft: 0, glideslope_angle_error_deg: 0}
 simulation: {duration_s: 600, rate_hz: 100, output_rate_hz: 10, controls: cockpit}
-pilot: {speed_hold_keas: 180, speeds_at_weight_lbf: 185000, decrab: {height_ft: 20}}
+# The pilot's retard (issue 24): the speed hold keeps the throttles to the retard height of main
+# gear (tables/autopilot/retard.yaml), then they close to idle at the rate that reaches idle at the
+# contact. Until issue 24 a `altitude_below_ft: 50` event (about 37 ft of gear height) chopped them.
+pilot: {speed_hold_keas: 180, speeds_at_weight_lbf: 185000, decrab: {height_ft: 20}, retard: {}}
 events:
   - when: {t_s: 0}
     do: [{engage: [pitch, roll, yaw]}, {select: localizer}, {select: alt_hold}, {select: gs_auto}]
@@ -34,8 +37,3 @@ events:
   # the campaign: crashes 21 -> 7, mean largest deviation below 1,000 ft 126 -> 60 ft.
   - when: {mode_engaged: glideslope}
     do: [{flaps_deg: 50}, {speed_keas: 140}]
-  # The pilot retards the throttles at 50 ft (about 38 ft of gear height; autolands retard at
-  # 30-50 ft, idle at contact: public-facts.md section 12). Until issue 22 at the flare's start
-  # (about 90 ft): with the landing polar's L/D 7 that flare lost 17 kt before the touchdown.
-  - when: {altitude_below_ft: 50}
-    do: [{throttle: 0.0}]

@@ -417,12 +417,13 @@ entries:
     provenance: estimated
     basis: >-
       Below the runway so the exponential still sinks at touchdown: the sink rate there is |h_F|/tau.
-      With the flare starting at the inner marker (main gear near 100 ft, 12 ft/s sink) and tau
-      matched to that sink, tau = (100 + |h_F|)/12; |h_F| = 40 ft gives tau 11.7 s, a 3.4 ft/s design
-      sink at touchdown and a 14.5 s flare (about 3,400 ft, touching down near 2,400 ft past the
-      threshold). A smaller |h_F| floats past the 2,700 ft end of the touchdown box.
+      Since issue 24 tau is chosen at the engagement (flare.yaml), tau = (h0 - h_F)/sink0, so the
+      design sink at the contact is sink0 |h_F| / (h0 - h_F): 30 ft with the flare at 80 ft and
+      12 ft/s gives tau 9.2 s and 3.3 ft/s. Tuning campaign (autoland.yaml seed 720, 200 runs,
+      landed/outside/crashed/left_model) at 80 ft: h_F -15 127/68/3/2, -30 135/61/2/2. -40 until
+      issue 24 (the inner-marker flare near 100 ft, tau fixed at 10 s).
     reference: report FLARE MODE; design value
-    value: -40.0
+    value: -30.0
     min: -100.0
     max: 0.0
     unit: ft
@@ -433,7 +434,8 @@ entries:
     source: {document: b720b-model-report, figure: 66}
     provenance: estimated
     basis: >-
-      10 s (11.5 until issue 22). Flare from the inner marker (main gear about 100 ft up, sinking 12
+      Since issue 24 only the tau of a flare engaging while not sinking (an updraft): otherwise tau
+      is chosen at the engagement from the sensed sink (flare.yaml). 10 s (11.5 until issue 22). Flare from the inner marker (main gear about 100 ft up, sinking 12
       ft/s): tau = (100 + 40)/12, about 11.5 s, would match the exponential's initial rate to the
       glide-path sink; 10 s asks for 14 ft/s at the start, which the flare's sink limit and its
       pitch-down limit hold, and a 4 ft/s design sink at touchdown, against the float of a ground
@@ -725,6 +727,8 @@ entries:
     unit: deg/deg
   - id: flare_max_sink
     kind: constant
+    documentation_only: true
+    documentation_only_reason: "Superseded in issue 24: the flare's time constant is chosen at the engagement so the exponential's sink there equals the aircraft's (flare.yaml), so no sink limit is needed; kept as the record of what the inner-marker flare needed."
     doc: Largest sink rate the flare law commands (the exponential's rate is held to it).
     source: {document: b720b-model-report, section: "FLARE MODE"}
     provenance: estimated
@@ -736,6 +740,8 @@ entries:
     unit: fps
   - id: flare_pitch_down_limit
     kind: constant
+    documentation_only: true
+    documentation_only_reason: "Superseded in issue 24: the flare's path command never goes below its engagement attitude (flare_law.cc), only the bounded gust term (flare.yaml flare_load_factor_limit) acts below it; kept as the record of the earlier law."
     doc: Most the flare may lower the pitch command below the attitude it started at.
     source: {document: b720b-model-report, section: "FLARE MODE"}
     provenance: estimated

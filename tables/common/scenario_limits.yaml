@@ -882,3 +882,16 @@ entries:
     reference: README.md (Scenarios)
     value: 0.4
     unit: "1"
+
+  - id: scenario_retard_height_max
+    kind: constant
+    doc: >-
+      Highest retard height (pilot.retard.height_ft).
+    source: {document: "b720 scenario format", text: "pilot retard height_ft"}
+    provenance: estimated
+    basis: >-
+      A sanity bound on the scenario text, not aircraft data, as scenario_decrab_height_max: far
+      above any retard height in use (30-50 ft), so it refuses typos only.
+    reference: README.md (Scenarios)
+    value: 500.0
+    unit: ft

@@ -65,11 +65,12 @@ const std::vector<Case>& Cases() {
     c.push_back({"cg_forward", "cg 0.12 MAC (forward limit)", [](YAML::Node& s) { s["initial"]["trim"]["cg_mac"] = 0.12; }, Outcome::kLanded, 27.0});
     c.push_back({"cg_aft", "cg 0.32 MAC (aft limit)", [](YAML::Node& s) { s["initial"]["trim"]["cg_mac"] = 0.32; }, Outcome::kLanded, 27.0});
     for (int seed = 1; seed <= 5; ++seed) {
-      // Seed 1 lands outside the criteria since issue 22's plant and flare (31.5 ft off the
-      // centreline, pitch -0.1 deg at contact), while twenty seeds went from 10 to 16 inside and 1
-      // to 0 crashed (MatrixStatisticsTest). Kept visible for issue 24 (the autoland in
-      // turbulence); the test fails when the outcome changes either way, so a fix is noticed.
-      const Outcome expect = seed == 1 ? Outcome::kLandedOutsideCriteria : Outcome::kLanded;
+      // Since issue 24's flare (radio height, tau from the sink, 80 ft) and retard (50 ft) seed 1
+      // lands inside the criteria (it was 31.5 ft off with pitch -0.1 deg), seeds 2 and 3 outside
+      // (pitch -0.4 deg at contact; bank 6.2 deg, the roll channel's), while the twenty seeds of
+      // MatrixStatisticsTest went from 11 to 13 inside and 1 to 0 crashed. The test fails when an
+      // outcome changes either way, so a fix is noticed.
+      const Outcome expect = seed == 2 || seed == 3 ? Outcome::kLandedOutsideCriteria : Outcome::kLanded;
       c.push_back({"turbulence_moderate_" + std::to_string(seed), "moderate Dryden turbulence, seed " + std::to_string(seed),
                    [seed](YAML::Node& s) { s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: " + std::to_string(seed) + "}"); },
                    expect, 27.0});
@@ -296,8 +297,9 @@ TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
       }
     }
   }
-  EXPECT_GE(inside, 10) << failed;
-  EXPECT_LE(crashed, 1);
+  // Raised in issue 24 (from 10 and 1): the radio-height flare and the retard give 13 and 0.
+  EXPECT_GE(inside, 12) << failed;
+  EXPECT_LE(crashed, 0);
   std::printf("moderate turbulence, 20 seeds: %d inside the criteria, %d crashed; outside:%s\n", inside, crashed, failed.c_str());
 }
 

@@ -305,6 +305,10 @@ constexpr RegistryEntry kEntries[] = {
      "Text TrimRequest (runtime/analysis/include/b720/analysis/trim.h)", "tables/common/scenario_limits.yaml", "Mach number of a trim request that does not say (the report's cruise condition).",
      std::span<const RegistryInput>(),
      [](const double*) { return common::kTrimDefaultMach; }},
+    {"scenario_retard_height_max", "constant", "b720::tables::common::kScenarioRetardHeightMaxFt", "ft", "estimated",
+     "Text pilot retard height_ft", "tables/common/scenario_limits.yaml", "Highest retard height (pilot.retard.height_ft).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return common::kScenarioRetardHeightMaxFt; }},
 };
 
 }  // namespace

@@ -384,3 +384,8 @@ TEST(ScenarioLimitsCheckPoints, TrimDefaultMach) {
   using namespace b720::tables::common;
   ExpectClose(kTrimDefaultMach, 0.4);
 }
+
+TEST(ScenarioLimitsCheckPoints, ScenarioRetardHeightMax) {
+  using namespace b720::tables::common;
+  ExpectClose(kScenarioRetardHeightMaxFt, 500.0);
+}

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "b720/tables/autopilot/autopilot.h"
+#include "b720/tables/autopilot/flare_constants.h"
 #include "b720/tables/autopilot/ils_constants.h"
 #include "b720/core/units.h"
 
@@ -107,9 +108,8 @@ void Autopilot::EnterPitch(PitchMode m, const Sensors& s) {
       break;
     case PitchMode::kFlare:
       flare_psi_deg_ = s.psi_deg;
-      flare_h0_ = s.h_radio_ft;
-      theta_base_ = s.theta_deg;
-      t_flare_ = s.t_s;  // the exponential's clock
+      flare_.Engage(s.t_s, s.h_radio_ft, -s.h_dot_fps);
+      t_flare_ = s.t_s;
       if (t_flare_first_ < 0.0) t_flare_first_ = s.t_s;
       break;
     case PitchMode::kGoAround:
@@ -199,9 +199,11 @@ void Autopilot::UpdateModes(const Sensors& s) {
   }
   last_gs_error_ = e;
   have_last_gs_ = true;
-  // Flare at the inner marker.
-  // Flare at the inner marker: only from glide-slope track with the pitch channel engaged.
-  if (pitch_on_ && pitch_mode_ == PitchMode::kGlideslope && s.ils.last_marker_passed == ils::Marker::kInner) EnterPitch(PitchMode::kFlare, s);
+  // Flare at the inner marker (the report) or at the radio height (issue 24, flare.yaml): only
+  // from glide-slope track with the pitch channel engaged.
+  const bool flare_now = flare_trigger_ == FlareTrigger::kInnerMarker ? s.ils.last_marker_passed == ils::Marker::kInner
+                                                                      : s.h_radio_ft <= tables::autopilot::kFlareEngageHeightFt;
+  if (pitch_on_ && pitch_mode_ == PitchMode::kGlideslope && flare_now) EnterPitch(PitchMode::kFlare, s);
   if (t_gs_ >= 0.0 && !bank_limit_reduced_ && s.t_s - t_gs_ >= t::kBankLimitReductionDelayS) {
     bank_limit_reduced_ = true;
     Log(s.t_s, "localizer bank limit reduced to 17 deg (60 s after GS track)");
@@ -214,6 +216,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
   ServoCommands c;
   // Pitch channel (Figure 66).
   if (pitch_on_) {
+    if (pitch_mode_ != PitchMode::kFlare) flare_.Observe(s.theta_deg, s.h_dot_fps, dt);
     switch (pitch_mode_) {
       case PitchMode::kAttitude: {
         const double rate = pitch_switch_ != 0 ? pitch_switch_ : pitch_wheel_;
@@ -233,38 +236,38 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       }
       case PitchMode::kAltitudeHold: {
         const double err_ft = h_ref_ - s.h_ft;
-        alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * err_ft * dt;
+        // Anti-windup: no climb integral while the alpha/speed ceiling holds the command.
+        if (!(ceiling_held_ && err_ft > 0.0)) alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * err_ft * dt;
         theta_cmd_ = theta_base_ + t::kAltitudeGainDegPerFt * err_ft + alt_integrator_deg_;
         break;
       }
       case PitchMode::kGlideslope: {
         // Angular error times range: feet below (+) the path; desensitizes as the beam narrows.
         const double below_ft = -s.ils.range_to_gs_ft * std::tan(units::DegToRad(s.ils.gs_error_deg));
-        alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * below_ft * dt;
+        if (!(ceiling_held_ && below_ft > 0.0)) alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * below_ft * dt;
         theta_cmd_ = theta_base_ + t::kGlideslopeGainDegPerFt * below_ft + alt_integrator_deg_;
         break;
       }
-      case PitchMode::kFlare: {
-        // Report FLARE MODE: h_e = (h0 - hF) exp(-t/tau) - (h - hF), on the main-gear height.
-        const double tf = s.t_s - t_flare_;
-        const double hf = t::kFlareFinalAltitudeFt, tau = t::kFlareTimeConstantS;
-        flare_h_cmd_ = hf + (flare_h0_ - hf) * std::exp(-tf / tau);
-        const double h_e = flare_h_cmd_ - s.h_radio_ft;
-        // The exponential's own rate at this height, but never a steeper descent than the glide
-        // path's: a flare that starts high (a gust at the inner marker) must not dive to the curve.
-        const double sink_cmd = -std::fmin((s.h_radio_ft - hf) / tau, t::kFlareMaxSinkFps);
-        theta_cmd_ = theta_base_ + t::kFlareGainDegPerFt * h_e + t::kFlareRateGainDegPerFps * (sink_cmd - s.h_dot_fps);
-        // The flare raises the nose; it may lower it only a little below where it started.
-        theta_cmd_ = std::fmax(theta_cmd_, theta_base_ - t::kFlarePitchDownLimitDeg);
+      case PitchMode::kFlare:
+        // Report FLARE MODE on the main-gear height, with issue 24's additions (flare_law.h).
+        theta_cmd_ = flare_.Command(s.t_s, s.h_radio_ft, s.h_dot_fps, s.theta_deg, dt);
         break;
-      }
     }
+    // Alpha and speed protection in every pitch mode (issue 24, flare.yaml).
+    const double ceiling_deg = protection_.CeilingDeg(s.theta_deg, s.alpha_deg, s.flap_deg, s.ve_kt, dt);
+    ceiling_held_ = theta_cmd_ > ceiling_deg;
+    theta_cmd_ = std::fmin(theta_cmd_, ceiling_deg);
+    // Attitude hold's reference stops at the ceiling too, so a pilot's command does not wind up past it.
+    if (pitch_mode_ == PitchMode::kAttitude) theta_ref_ = std::fmin(theta_ref_, ceiling_deg);
     theta_cmd_ = Clamp(theta_cmd_, t::kPitchLimitDeg);
     q_lowpass_ += (s.q_degps - q_lowpass_) * dt / t::kPitchRateWashoutS;
     const double q_wo = s.q_degps - q_lowpass_;
     c.elevator_deg = t::kPitchAttitudeGainDegPerDeg * (s.theta_deg - theta_cmd_) + t::kPitchRateGainDegPerDegps * q_wo;
-  // The flare's feed-forward of the ground effect's nose-down moment (autopilot.yaml).
-  if (pitch_mode_ == PitchMode::kFlare) c.elevator_deg += tables::autopilot::FlareGroundEffectElevator(s.h_radio_ft);
+    // The flare's feed-forward of the ground effect's nose-down moment (autopilot.yaml), scaled
+    // by flare.yaml (0 since issue 24: the flare's attitude integral holds the attitude instead).
+    if (pitch_mode_ == PitchMode::kFlare) {
+      c.elevator_deg += t::kFlareGroundEffectFeedforwardScale * tables::autopilot::FlareGroundEffectElevator(s.h_radio_ft);
+    }
     // Automatic trim: a steady servo offset moves the stabilizer the way that unloads it
     // (+ servo, trailing edge down, is relieved by a nose-down, more positive stabilizer).
     if (std::fabs(s.servo_elevator_deg) > t::kAutotrimBandDeg) c.stabilizer_trim_degps = s.servo_elevator_deg > 0 ? t::kAutotrimRateDegps : -t::kAutotrimRateDegps;

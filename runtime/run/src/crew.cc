@@ -21,14 +21,23 @@ Vec3 GroundVelocity(const StateVector& x, const Outputs& y) noexcept {
 autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il,
                          double h_radio_ft, const Vec3& v_ned) noexcept {
   const double track_deg = RadToDeg(std::atan2(v_ned.y, v_ned.x));
-  return autopilot::Sensors{t, RadToDeg(x[kThetaRad]), RadToDeg(x[kPhiRad]), RadToDeg(x[kPsiRad]), RadToDeg(x[kPRadps]), RadToDeg(x[kQRadps]),
-                            RadToDeg(x[kRRadps]), x[kAltitudeFt], h_radio_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
-                            std::remainder(track_deg - runway.heading_deg, 360.0), RadToDeg(x[kBetaRad])};
+  autopilot::Sensors s{t, RadToDeg(x[kThetaRad]), RadToDeg(x[kPhiRad]), RadToDeg(x[kPsiRad]), RadToDeg(x[kPRadps]), RadToDeg(x[kQRadps]),
+                       RadToDeg(x[kRRadps]), x[kAltitudeFt], h_radio_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
+                       std::remainder(track_deg - runway.heading_deg, 360.0), RadToDeg(x[kBetaRad])};
+  // The pitch protection's: the alpha the stall warning reads and the airspeed (both in the sensed
+  // outputs every step; the load factor is not, so the flare takes it from h_dot).
+  s.alpha_deg = RadToDeg(x[kAlphaRad]);
+  s.ve_kt = y.ve_kt;
+  s.flap_deg = x[kFlapDeg];
+  return s;
 }
 
 Crew::Crew(const Scenario& sc)
     : sc_(sc), state_(sc), events_(sc.events), pilot_(sc), sensors_(sc.sensors, sc.sensors.seeded ? sc.sensors.seed : sc.turbulence.seed, 1.0 / sc.rate_hz) {
   if (sc.speed_hold_keas) state_.speed_hold.Engage(SpeedFor(sc, *sc.speed_hold_keas), sc.u0.throttle[0]);
+  if (sc.autopilot.flare_on_radio_height) {
+    state_.ap.SetFlareTrigger(*sc.autopilot.flare_on_radio_height ? autopilot::FlareTrigger::kRadioHeight : autopilot::FlareTrigger::kInnerMarker);
+  }
 }
 
 autopilot::Sensors Crew::Sense(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) const {
@@ -67,7 +76,8 @@ void Crew::Act(double t, double dt, const StateVector& x, const Outputs& y, cons
     }
   }
   if (state_.throttle_target >= 0.0) {
-    const double step = tables::autopilot::kThrottleRateLimitPerS * dt;
+    const double rate_per_s = state_.throttle_rate_per_s > 0.0 ? state_.throttle_rate_per_s : tables::autopilot::kThrottleRateLimitPerS;
+    const double step = rate_per_s * dt;
     bool reached = true;
     for (double& th : base.throttle) {
       if (std::fabs(state_.throttle_target - th) <= step) {
@@ -77,7 +87,10 @@ void Crew::Act(double t, double dt, const StateVector& x, const Outputs& y, cons
         reached = false;
       }
     }
-    if (reached) state_.throttle_target = -1.0;
+    if (reached) {
+      state_.throttle_target = -1.0;
+      state_.throttle_rate_per_s = -1.0;
+    }
   }
   if (state_.speed_hold.active()) {
     const double ve_dot = have_ve_ ? (y.ve_kt - last_ve_) / dt : 0.0;

@@ -8,6 +8,7 @@
 #include "b720/core/format.h"
 #include "b720/core/units.h"
 #include "b720/tables/autopilot/pilot_aid_constants.h"
+#include "b720/tables/autopilot/retard_constants.h"
 
 namespace b720::sim {
 
@@ -63,7 +64,9 @@ void ScenarioPilot::Fly(double t, double dt, const StateVector& x, const Outputs
   }
   const bool decrab_now = po.decrab.on && !decrabbing_ && !decrabbed_ && crossed(po.decrab.height_ft) &&
                           ap.pitch_mode() != autopilot::PitchMode::kGoAround;
+  const bool retard_now = po.retard.on && !retarded_ && crossed(po.retard.height_ft) && ap.pitch_mode() != autopilot::PitchMode::kGoAround;
   h_gear_prev_ = s.h_radio_ft;
+  if (retard_now) Retard(t, s, crew);
   if (decrab_now) {
     decrabbing_ = decrabbed_ = true;
     decrab_pedal0_in_ = base.pedal_in;  // an engine-out pedal stays in under the decrab's
@@ -96,7 +99,25 @@ void ScenarioPilot::GoAround(double t, const autopilot::Sensors& s, CrewState* c
   // The throttles go up at the pilot's throttle rate, not in one step: the thrust's nose-up
   // moment then builds no faster than the pitch loop holds the attitude.
   crew->throttle_target = tables::autopilot::kGoAroundThrottle;
+  crew->throttle_rate_per_s = -1.0;  // at the pilot's fastest, whatever a retard had set
   crew->Note(t, "pilot: go-around thrust, throttles to " + core::FormatNumber(tables::autopilot::kGoAroundThrottle));
+}
+
+void ScenarioPilot::Retard(double t, const autopilot::Sensors& s, CrewState* crew) {
+  namespace tr = b720::tables::autopilot;
+  retarded_ = true;
+  crew->speed_hold.Disengage();
+  // Idle at the contact: the time to it from the height and sink now (the flare makes the real
+  // contact later, so the throttles are at idle by then), the rate no faster than the pilot's.
+  const double sink_fps = std::fmax(tr::kRetardSinkMinFps, -s.h_dot_fps);
+  const double to_contact_s = tr::kRetardTimeFactor * std::fmax(0.0, s.h_radio_ft) / sink_fps;
+  const double throttle = crew->base.throttle[0];
+  crew->throttle_target = 0.0;
+  crew->throttle_rate_per_s = to_contact_s > 0.0 ? std::fmin(tr::kThrottleRateLimitPerS, throttle / to_contact_s) : tr::kThrottleRateLimitPerS;
+  char b[160];
+  std::snprintf(b, sizeof(b), "pilot: retard at %.0f ft: speed hold off, throttles %.2f to idle in %.1f s", sc_.pilot.retard.height_ft, throttle,
+                throttle / crew->throttle_rate_per_s);
+  crew->Note(t, b);
 }
 
 void ScenarioPilot::StartDescent(const EventAction& a, double h_ft, double range_ft, const autopilot::Sensors& s, CrewState* crew) {

@@ -32,6 +32,7 @@
 #include "b720/tables/common/run_limits_constants.h"
 #include "b720/tables/common/scenario_limits_constants.h"
 #include "b720/tables/autopilot/pilot_aid_constants.h"
+#include "b720/tables/autopilot/retard_constants.h"
 #include "b720/tables/controls/aileron_constants.h"
 #include "b720/tables/controls/elevator_constants.h"
 #include "b720/tables/controls/rudder_constants.h"
@@ -116,7 +117,7 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
   try {
     Scenario sc;
     sc.path = path;
-    Keys(root, "the scenario", {"name", "description", "initial", "environment", "simulation", "inputs", "golden", "model", "pilot", "events", "sensors"});
+    Keys(root, "the scenario", {"name", "description", "initial", "environment", "simulation", "inputs", "golden", "model", "pilot", "autopilot", "events", "sensors"});
     // Unnamed, a run is known by its file's canonical path: the summary says the same however
     // the file was reached (./s.yaml, ../x/s.yaml, a symlink). Text with no file keeps its label.
     if (root["name"]) sc.name = Str(root, "name", {}, path);
@@ -225,7 +226,7 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
     if (root["inputs"]) ParseInputs(root["inputs"], &sc);
     if (root["pilot"]) {
       const YAML::Node p = root["pilot"];
-      Keys(p, "pilot", {"speed_hold_keas", "speeds_at_weight_lbf", "engine_out_rudder", "decision_height", "decrab"});
+      Keys(p, "pilot", {"speed_hold_keas", "speeds_at_weight_lbf", "engine_out_rudder", "decision_height", "decrab", "retard"});
       sc.pilot.engine_out_rudder = Str(p, "engine_out_rudder", {"on", "off"}, "on") == "on";
       if (p["speeds_at_weight_lbf"]) {
         namespace tm = b720::tables::aircraft;
@@ -250,10 +251,25 @@ std::optional<Scenario> LoadScenarioNode(const YAML::Node& root, const std::stri
         sc.pilot.decrab.on = true;
         sc.pilot.decrab.height_ft = Num(dc, "height_ft", 0.0, lim::kScenarioDecrabHeightMaxFt, tp::kDecrabHeightFt);
       }
+      if (p["retard"]) {
+        const YAML::Node rt = p["retard"];
+        Keys(rt, "pilot.retard", {"height_ft"});
+        sc.pilot.retard.on = true;
+        sc.pilot.retard.height_ft = Num(rt, "height_ft", 0.0, lim::kScenarioRetardHeightMaxFt, b720::tables::autopilot::kRetardHeightFt);
+      }
       if (sc.pilot.decrab.on && sc.pilot.decision_height.on && sc.pilot.decision_height.height_ft <= sc.pilot.decrab.height_ft) {
         Throw(p["decision_height"]["height_ft"], "height_ft",
               "the decision height (" + core::FormatShortest(sc.pilot.decision_height.height_ft) + " ft) must be above the decrab height (" +
                   core::FormatShortest(sc.pilot.decrab.height_ft) + " ft): under the decrab the autopilot no longer tracks the localizer");
+      }
+    }
+    if (root["autopilot"]) {
+      const YAML::Node a = root["autopilot"];
+      Keys(a, "autopilot", {"flare"});
+      if (a["flare"]) {
+        const YAML::Node f = a["flare"];
+        Keys(f, "autopilot.flare", {"trigger"});
+        if (f["trigger"]) sc.autopilot.flare_on_radio_height = Str(f, "trigger", {"radio_height", "inner_marker"}, "radio_height") == "radio_height";
       }
     }
     if (root["events"]) ParseEvents(root["events"], &sc);
@@ -510,6 +526,11 @@ std::string ConditionsText(const Scenario& sc) {
     std::snprintf(b, sizeof(b), "decrab at %.0f ft", sc.pilot.decrab.height_ft);
     add(b);
   }
+  if (sc.pilot.retard.on) {
+    std::snprintf(b, sizeof(b), "retard at %.0f ft", sc.pilot.retard.height_ft);
+    add(b);
+  }
+  if (sc.autopilot.flare_on_radio_height) add(*sc.autopilot.flare_on_radio_height ? "flare on radio height" : "flare at the inner marker");
   return s;
 }
 

@@ -92,6 +92,7 @@ TEST(ModeLogicTest, GsManDisengagesAltHold) {
 
 TEST(AutopilotModesTest, LocalizerArmsThenTracksAndDeactivatesBeyondThreshold) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.ils.loc_error_deg = 3.0;  // beyond the capture threshold
   ap.Engage(true, true, true, s);
@@ -116,6 +117,7 @@ TEST(AutopilotModesTest, LocalizerArmsThenTracksAndDeactivatesBeyondThreshold) {
 // comes back inside the threshold (LOCALIZER is off until the pilot selects it again).
 TEST(AutopilotModesTest, LosingTheLocalizerRollsWingsLevelAndHoldsHeading) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.psi_deg = 45.0;
   s.ils.loc_error_deg = -1.5;
@@ -163,6 +165,7 @@ Sensors OnTheGlideslope(Autopilot* ap, double theta_deg) {
 
 TEST(AutopilotModesTest, LosingTheLocalizerInGlideslopeTrackLeavesItForPitchAttitude) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s = OnTheGlideslope(&ap, -1.0);
   s.ils.loc_error_deg = 2.5;
   s.t_s = 1.0;
@@ -174,6 +177,7 @@ TEST(AutopilotModesTest, LosingTheLocalizerInGlideslopeTrackLeavesItForPitchAtti
 
 TEST(AutopilotModesTest, DeselectingGsAutoLeavesGlideslopeTrackAndNoFlareFollows) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s = OnTheGlideslope(&ap, -0.5);
   s.t_s = 1.0;
   ASSERT_EQ(ap.Select(Selector::kGsAuto, false, s), "");
@@ -188,6 +192,7 @@ TEST(AutopilotModesTest, DeselectingGsAutoLeavesGlideslopeTrackAndNoFlareFollows
 
 TEST(AutopilotModesTest, FlareNeedsThePitchChannel) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.ils.range_to_gs_ft = 20000.0;
   ap.Engage(true, true, true, s);
@@ -205,6 +210,7 @@ TEST(AutopilotModesTest, FlareNeedsThePitchChannel) {
 
 TEST(AutopilotModesTest, GoAroundPitchesUpWingsLevelWithEverySelectorOff) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.ils.range_to_gs_ft = 5000.0;
   s.theta_deg = 0.0;
@@ -253,6 +259,7 @@ TEST(AutopilotModesTest, GoAroundPitchesUpWingsLevelWithEverySelectorOff) {
 
 TEST(AutopilotModesTest, GsAutoSwitchesFromAltHoldAtCentrelineThenFlaresAtInnerMarker) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.ils.gs_error_deg = -0.5;  // below the path
   s.ils.range_to_gs_ft = 40000.0;
@@ -287,6 +294,7 @@ TEST(AutopilotModesTest, GsAutoSwitchesFromAltHoldAtCentrelineThenFlaresAtInnerM
 
 TEST(AutopilotModesTest, RefusalsAreLogged) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   EXPECT_NE(ap.Select(Selector::kGsAuto, true, s), "");
   ASSERT_FALSE(ap.events().empty());

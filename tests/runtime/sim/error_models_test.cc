@@ -214,6 +214,7 @@ events:
 struct Flight {
   sim::RunOutcome out;
   double h_gear_at_decision_ft = NAN;
+  double h_gear_at_flare_ft = NAN;
 };
 
 Flight FlyFlare(const std::string& extra) {
@@ -222,9 +223,12 @@ Flight FlyFlare(const std::string& extra) {
   Flight f;
   f.out = sim::Simulate(sc, [&](double t, const auto&, const auto&, const eom::Outputs& y, const auto&) { rows.emplace_back(t, y.h_gear_ft); });
   for (const auto& e : f.out.mode_events) {
-    if (e.what.find("decision height") == std::string::npos) continue;
+    double* at = e.what.find("decision height") != std::string::npos ? &f.h_gear_at_decision_ft
+                 : e.what == "flare engaged"                        ? &f.h_gear_at_flare_ft
+                                                                    : nullptr;
+    if (at == nullptr) continue;
     for (const auto& [t, h] : rows) {
-      if (std::fabs(t - e.t_s) < 1e-9) f.h_gear_at_decision_ft = h;
+      if (std::fabs(t - e.t_s) < 1e-9) *at = h;
     }
   }
   return f;
@@ -241,10 +245,14 @@ TEST(RadioAltimeterRunTest, ABiasMovesTheDecisionHeightAndTheFlare) {
   // step of descent, about 0.12 ft, is the crossing's resolution).
   EXPECT_NEAR(nominal.h_gear_at_decision_ft, 150.0, 0.3);
   EXPECT_NEAR(biased.h_gear_at_decision_ft, 140.0, 0.3);
-  // The flare law flies the reading down to its final height: a reading 10 ft high puts the
-  // wheels on the runway with 10 ft still to go on the dial, sooner and harder.
-  EXPECT_LT(biased.out.touchdown->distance_past_threshold_ft, nominal.out.touchdown->distance_past_threshold_ft - 200.0);
-  EXPECT_GT(biased.out.touchdown->sink_rate_fps, nominal.out.touchdown->sink_rate_fps + 0.5);
+  // The flare engages on the reading (radio-height trigger): 10 ft lower with the bias.
+  EXPECT_NEAR(nominal.h_gear_at_flare_ft - biased.h_gear_at_flare_ft, 10.0, 0.5);
+  // Since issue 24 the flare's tau follows the sink at the engagement and its rate term flies the
+  // exponential's own rate, so a reading 10 ft high no longer puts the wheels down sooner and
+  // harder (with the report's fixed tau it was about 200 ft shorter and 0.5 ft/s harder): the
+  // touchdown stays within 300 ft and 1.5 ft/s of the nominal.
+  EXPECT_NEAR(biased.out.touchdown->distance_past_threshold_ft, nominal.out.touchdown->distance_past_threshold_ft, 300.0);
+  EXPECT_NEAR(biased.out.touchdown->sink_rate_fps, nominal.out.touchdown->sink_rate_fps, 1.5);
 }
 
 TEST(RadioAltimeterRunTest, ZeroErrorsFlyTheNominalRunByteForByte) {

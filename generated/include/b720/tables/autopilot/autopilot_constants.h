@@ -140,7 +140,7 @@ inline constexpr double kGlideslopeCapturePitchStepDeg = -3.0;
 
 /// Preset final altitude h_F of the exponential flare ('unspecified'), as main-gear height above the runway. [ft]
 /// Figure 66 (estimated)
-inline constexpr double kFlareFinalAltitudeFt = -40.0;
+inline constexpr double kFlareFinalAltitudeFt = -30.0;
 
 /// Preset flare time constant tau ('unspecified'). [s]
 /// Figure 66 (estimated)

@@ -306,4 +306,8 @@ inline constexpr double kTrimDefaultAltitudeFt = 20000.0;
 /// Text TrimRequest (runtime/analysis/include/b720/analysis/trim.h) (estimated)
 inline constexpr double kTrimDefaultMach = 0.4;
 
+/// Highest retard height (pilot.retard.height_ft). [ft]
+/// Text pilot retard height_ft (estimated)
+inline constexpr double kScenarioRetardHeightMaxFt = 500.0;
+
 }  // namespace b720::tables::common

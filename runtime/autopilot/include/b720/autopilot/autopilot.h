@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "b720/autopilot/flare_law.h"
 #include "b720/autopilot/mode_logic.h"
 #include "b720/ils/ils.h"
 
@@ -28,6 +29,9 @@ struct Sensors {
   /// crosswind the heading differs from it by the crab, the track does not).
   double track_error_deg = 0.0;
   double beta_deg = 0.0;  ///< sideslip (sideslip vane), + nose left of the air path
+  // The pitch protection's (issue 24): angle of attack (vane), equivalent airspeed, flap angle
+  // (the stall warning's alpha goes with it).
+  double alpha_deg = 0.0, ve_kt = 0.0, flap_deg = 0.0;
 };
 
 struct ServoCommands {
@@ -57,6 +61,9 @@ class Autopilot {
   /// Go-around: pitch to the go-around attitude, wings level holding the heading (MANUAL), every
   /// approach selector off. Returns "" or the refusal reason (also logged).
   std::string GoAround(const Sensors& s);
+  /// What engages FLARE from glide-slope track (scenario autopilot.flare.trigger; default from YAML).
+  void SetFlareTrigger(FlareTrigger f) { flare_trigger_ = f; }
+  FlareTrigger flare_trigger() const { return flare_trigger_; }
 
   /// Advances the mode logic and control laws by dt; returns the servo commands.
   ServoCommands Update(const Sensors& s, double dt);
@@ -70,7 +77,8 @@ class Autopilot {
   double bank_limit_deg() const;
   double theta_cmd_deg() const { return theta_cmd_; }
   double phi_cmd_deg() const { return phi_cmd_; }
-  double flare_h_cmd_ft() const { return flare_h_cmd_; }
+  double flare_h_cmd_ft() const { return flare_.h_cmd_ft(); }
+  const FlareLaw& flare_law() const { return flare_; }
   const std::vector<ModeEvent>& events() const { return events_; }
   /// Time a mode first engaged (glide-slope track, flare, localizer track), or -1.
   double gs_engaged_t() const { return t_gs_; }
@@ -102,7 +110,11 @@ class Autopilot {
   double last_gs_error_ = 0.0;
   bool have_last_gs_ = false;
   bool bank_limit_reduced_ = false;
-  double flare_h0_ = 0.0, flare_h_cmd_ = 0.0, flare_psi_deg_ = 0.0;
+  double flare_psi_deg_ = 0.0;
+  FlareTrigger flare_trigger_ = DefaultFlareTrigger();
+  FlareLaw flare_;
+  PitchProtection protection_;
+  bool ceiling_held_ = false;  ///< the protection's ceiling held the last pitch command (anti-windup)
   double h_radio_ft_ = 0.0;  ///< the last sensed main-gear height (the flare's bank limit)
   double t_gs_ = -1.0, t_flare_ = -1.0, t_flare_first_ = -1.0, t_loc_ = -1.0, t_ga_ = -1.0;
   std::vector<ModeEvent> events_;

@@ -27,6 +27,7 @@ struct CrewState {
   autopilot::Autopilot ap;
   PilotSpeedHold speed_hold;     ///< the scenario pilot on the throttles
   double throttle_target = -1.0;  ///< throttles moving there at the pilot's rate (go-around), or < 0
+  double throttle_rate_per_s = -1.0;  ///< the rate they move there at (the retard's), or < 0: the pilot's fastest
   std::vector<autopilot::ModeEvent> log;  ///< what the crew did (the autopilot keeps its own)
   double trim_wheel_note_t_s = -1e300;    ///< when a live trim wheel's move was last logged
   long trim_wheel_moves_unlogged = 0;      ///< its moves since, not logged

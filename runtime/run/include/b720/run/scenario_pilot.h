@@ -33,6 +33,8 @@ class ScenarioPilot {
   /// The go-around: the decrab let go (roll and yaw back to the autopilot), the autopilot's
   /// go-around (which may refuse), then go-around thrust at the pilot's throttle rate.
   void GoAround(double t, const autopilot::Sensors& s, CrewState* crew);
+  /// pilot.retard: speed hold off, throttles to idle at the rate that reaches it at the contact.
+  void Retard(double t, const autopilot::Sensors& s, CrewState* crew);
 
   /// An event's planned descent (`a`: down to a.value ft at a.value2 ft from the threshold) from
   /// here (height `h_ft`, `range_ft` to the threshold), ALT HOLD deselected; logged, or the
@@ -57,7 +59,7 @@ class ScenarioPilot {
   PilotDescent descent_;
   PilotEngineOut engine_out_;
   bool on_ground_ = false;
-  bool decided_ = false, decrabbing_ = false, decrabbed_ = false;
+  bool decided_ = false, decrabbing_ = false, decrabbed_ = false, retarded_ = false;
   double decrab_pedal0_in_ = 0.0;
   double h_gear_prev_ = NAN;  ///< radio height (the sensed main-gear height) at the last step (NaN before the first: nothing crossed)
 };

@@ -112,6 +112,18 @@ struct PilotOrders {
     bool on = false;
     double height_ft = 0.0;
   } decrab;
+  /// pilot.retard: the speed hold keeps the throttles down to height_ft (main gear), then they
+  /// close to idle at a rate that reaches idle at the contact (tables/autopilot/retard.yaml).
+  struct Retard {
+    bool on = false;
+    double height_ft = 0.0;
+  } retard;
+};
+
+/// autopilot: the scenario's choices among the autopilot's laws.
+struct AutopilotOptions {
+  /// autopilot.flare.trigger: radio_height or inner_marker; absent: flare.yaml's default.
+  std::optional<bool> flare_on_radio_height;
 };
 
 struct ColumnTolerance {
@@ -132,6 +144,7 @@ struct Scenario {
   bool cockpit = false;  ///< simulation.controls: cockpit (column/wheel/pedal + autopilot) or direct surfaces
   std::optional<double> speed_hold_keas;  ///< scenario pilot holds this speed from the start
   PilotOrders pilot;
+  AutopilotOptions autopilot;
   std::vector<ScenarioEvent> events;
   /// Offsets added to the state right after the t = 0 events (so an autopilot engaged at
   /// t = 0 has captured its references): the disturbance of a closed-loop test.

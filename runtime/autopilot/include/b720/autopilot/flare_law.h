@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The flare's pitch command (report FLARE MODE, with the additions of issue 24): the report's
+// exponential h_F + (h0 - h_F) e^(-t/tau) on main-gear height, its time constant chosen at
+// engagement so that the exponential's sink equals the sensed sink (no push-over), a command
+// that never falls below the engagement attitude, and normal-load-factor feedback that resists a
+// vertical gust before it becomes a sink error. Constants: tables/autopilot/{autopilot,flare}.yaml.
+
+namespace b720::autopilot {
+
+/// What triggers FLARE from glide-slope track: the report's inner marker, or radio height.
+enum class FlareTrigger { kInnerMarker, kRadioHeight };
+
+/// The default trigger (tables/autopilot/flare.yaml flare_trigger_radio_height).
+FlareTrigger DefaultFlareTrigger() noexcept;
+
+class FlareLaw {
+ public:
+  /// Follows the attitude and the vertical speed before the flare (every step): the flare's floor
+  /// is the lagged attitude, the one the aircraft flies the glide path at, not a gust's momentary
+  /// peak; the vertical speed's rate is the load factor the flare feeds back.
+  void Observe(double theta_deg, double h_dot_fps, double dt);
+  /// Starts the exponential at main-gear height h_ft sinking sink_fps (+ down), at the lagged attitude.
+  void Engage(double t_s, double h_ft, double sink_fps);
+  /// Pitch command [deg] from the sensed main-gear height, vertical speed (+ up) and attitude: the
+  /// load factor is 1 + the vertical speed's lagged rate / g (an integral of the attitude error,
+  /// nose up only, holds the command against the ground effect's nose-down moment).
+  double Command(double t_s, double h_ft, double h_dot_fps, double theta_deg, double dt);
+  double h_cmd_ft() const { return h_cmd_ft_; }
+  double tau_s() const { return tau_s_; }
+  double theta0_deg() const { return theta0_deg_; }
+
+ private:
+  double t0_s_ = 0.0, h0_ft_ = 0.0, tau_s_ = 1.0, theta0_deg_ = 0.0;
+  /// Tracks the lagged vertical acceleration from the vertical speed (as load factor).
+  void TrackLoadFactor(double h_dot_fps, double dt);
+  double h_cmd_ft_ = 0.0, n_z_lag_ = 1.0, theta_lag_deg_ = 0.0, integral_deg_ = 0.0, h_dot_last_fps_ = 0.0;
+  bool have_theta_ = false;
+};
+
+/// Ceiling on the pitch command of every mode: the flight-path angle (theta - alpha) plus the
+/// largest angle of attack allowed (the stall warning's, less a margin), lowered further below the
+/// low-speed floor. alpha_lag_deg is the lagged angle of attack (PitchProtection keeps it).
+class PitchProtection {
+ public:
+  void Reset(double alpha_deg) { alpha_lag_deg_ = alpha_deg; have_ = true; }
+  /// Largest pitch command [deg] allowed now.
+  double CeilingDeg(double theta_deg, double alpha_deg, double flap_deg, double ve_kt, double dt);
+
+ private:
+  double alpha_lag_deg_ = 0.0;
+  bool have_ = false;
+};
+
+}  // namespace b720::autopilot

@@ -1,0 +1,258 @@
+concern: flare
+doc: >-
+  The autoland's pitch side beyond the report's FLARE MODE text (issue 24): the flare's trigger on
+  radio height, its time constant chosen at engagement from the sensed sink, its load-factor
+  feedback, and the alpha protection of every pitch mode. The report's exponential law and its
+  h_F (autopilot.yaml flare_final_altitude) stay; every entry here is an addition beyond the report.
+entries:
+  - id: flare_trigger_radio_height
+    kind: constant
+    doc: >-
+      Default flare trigger when a scenario names none (autopilot.flare.trigger): 1 radio height
+      (flare_engage_height of main-gear height), 0 the report's inner marker.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: the report flares at the inner marker, a position, so the height
+      is whatever the glide-slope error makes it (the default campaign, seed 720: 92 ft mean, sd 17).
+      Radio height is the default because it is the one that lands (docs/autopilot.md "Flare and
+      retard" gives the campaign counts of both).
+    reference: issue 24 item 1; design value
+    value: 1.0
+    min: 0.0
+    max: 1.0
+    unit: "1"
+
+  - id: flare_engage_height
+    kind: constant
+    doc: Main-gear height (radio altimeter, with its errors) at which FLARE engages under the radio-height trigger.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: public autoland practice flares at 40-60 ft of radio height;
+      80 ft is above it, chosen by measurement. Tuning campaign (autoland.yaml, seed 720, 200 runs;
+      landed/outside/crashed/left_model, and runs failing a pitch-side criterion or crashing), with
+      the retard at 50 ft (time factor 0.5), no feed-forward, h_F -15 at 50 ft: 128/64/6/2, 41;
+      h_F -25 at 60 ft: 122/71/5/2, 48; 80 ft: 127/68/3/2, 46; h_F -30 at 80 ft: 135/61/2/2, 38;
+      100 ft (h_F -15): 121/75/2/2, 54 (long landings). The retard at 30 ft and 50 ft engagement
+      had floated 85 of 200 past the box.
+    reference: issue 24 item 1; design value
+    value: 80.0
+    min: 10.0
+    max: 200.0
+    unit: ft
+
+  - id: flare_tau_min
+    kind: constant
+    doc: Shortest time constant the flare takes at engagement (tau = (h0 - h_F) / sink0, bounded).
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: the time constant is chosen at engagement so that the
+      exponential's sink equals the sensed sink (no push-over). A gust that has the aircraft sinking
+      fast at the engagement would give a short tau, a hard pull and a fast touchdown sink |h_F|/tau;
+      the bound holds that design sink at touchdown to |h_F|/tau_min.
+    reference: issue 24 item 1; design value
+    value: 4.0
+    min: 0.5
+    max: 30.0
+    unit: s
+
+  - id: flare_tau_max
+    kind: constant
+    doc: Longest time constant the flare takes at engagement.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: an aircraft barely sinking at the engagement (an updraft) would
+      otherwise get an exponential that floats far down the runway.
+    reference: issue 24 item 1; design value
+    value: 10.0
+    min: 0.5
+    max: 60.0
+    unit: s
+
+  - id: flare_load_factor_gain
+    kind: constant
+    doc: >-
+      Flare pitch command per g of normal load factor below the exponential's own (+ nose up when
+      the aircraft pulls less than the law asks, as a downdraft makes it).
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: the report's flare feeds back height and sink only, so a
+      downdraft acts once it has become a sink error. The normal load factor drops as soon as a
+      downdraft lowers the angle of attack; the term pitches up against it before the sink grows.
+      It acts about the floored path command (flare_load_factor_limit). Tuning campaign (seed 720,
+      200 runs, landed/outside/crashed/left_model and pitch-side failures): 5 deg/g inside the
+      floor 126/68/5/1, 52; outside it within 1 deg 139/55/5/1, 37; nose up only 128/66/5/1, 50;
+      10 deg/g within 2 deg 140/56/3/1, 31; 15 within 3: 138/58/3/1, 32; 20 within 4: 132/64/3/1, 39.
+    reference: issue 24 item 1; design value
+    value: 10.0
+    min: 0.0
+    max: 50.0
+    unit: deg
+
+  - id: flare_load_factor_limit
+    kind: constant
+    doc: Most the load-factor term moves the flare's pitch command, either way, about the floored path command.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: the path command (height, sink) never goes below the engagement
+      attitude; the gust term may take the command up to this much below it while an updraft or a
+      headwind gust lifts the aircraft (a gust response, not a push-over onto the curve). Measured
+      with flare_load_factor_gain (its basis): a nose-up-only term landed 128 of 200, a 2 deg
+      two-sided one 140.
+    reference: issue 24 item 1; design value
+    value: 2.0
+    min: 0.0
+    max: 10.0
+    unit: deg
+
+  - id: flare_ground_effect_feedforward_scale
+    kind: constant
+    doc: Share of autopilot.yaml flare_ground_effect_elevator the flare adds to the elevator servo.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report (as the feed-forward is). 0 since issue 24: the flare's attitude
+      integral holds the attitude against the ground effect, and the feed-forward on top of it
+      floated the flare. Tuning campaign (seed 720, 200 runs, flare at 50 ft, retard at 30 ft;
+      landed/outside/crashed/left_model, mean distance past the threshold): scale 1: 62/117/19/2,
+      2,695 ft (85 long); 0.5: 93/93/12/2, 2,389 ft; 0: 98/90/10/2, 2,217 ft.
+    reference: issue 24 item 1; design value
+    value: 0.0
+    min: 0.0
+    max: 2.0
+    unit: "1"
+
+  - id: flare_load_factor_lag
+    kind: constant
+    doc: First-order lag of the normal load factor the flare feeds back.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: the accelerometer carries the short-period and structural noise
+      of the turbulence; a lag of a few tenths of a second keeps the gusts that move the flight
+      path and leaves out what only shakes the attitude loop.
+    reference: issue 24 item 1; design value
+    value: 0.3
+    min: 0.01
+    max: 5.0
+    unit: s
+
+  - id: flare_attitude_lag
+    kind: constant
+    doc: First-order lag of the attitude before the flare; its value at the engagement is the flare's floor.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: in turbulence the attitude at the instant of the engagement is
+      the glide path's plus a gust's transient (up to 1 deg); a floor at such a peak held the
+      aircraft level at 45-65 ft for a minute with the speed hold's thrust on (tuning campaign run
+      24, seed 720). Lagged over a few seconds it is the attitude that flies the glide path.
+    reference: issue 24 item 1; design value
+    value: 3.0
+    min: 0.01
+    max: 20.0
+    unit: s
+
+  - id: flare_attitude_integrator_gain
+    kind: constant
+    doc: Integral gain of the flare's attitude error (command minus attitude), nose up only.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: the proportional attitude loop leaves the attitude below its
+      command under the ground effect's nose-down moment (tuning campaign: with no feed-forward 52
+      of 200 touchdowns nose down, below 0 deg). The integral, held between 0 and its limit, takes
+      that error out without the feed-forward's float.
+    reference: issue 24 item 1; design value
+    value: 0.5
+    min: 0.0
+    max: 10.0
+    unit: 1/s
+
+  - id: flare_attitude_integrator_limit
+    kind: constant
+    doc: Largest nose-up pitch command the flare's attitude integral adds.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: the ground effect's moment takes about 6.6 deg of elevator at
+      the contact (autopilot.yaml flare_ground_effect_elevator), about 4 deg of attitude error
+      through the attitude gain's 1.56 deg of elevator per degree; 5 deg covers it.
+    reference: issue 24 item 1; design value
+    value: 5.0
+    min: 0.0
+    max: 17.0
+    unit: deg
+
+  - id: alpha_protection_margin
+    kind: constant
+    doc: >-
+      How far below the stall warning's angle of attack (aero/stall.yaml stall_warning_alpha) the
+      pitch command's ceiling holds the angle of attack, in every pitch mode.
+    source: {document: b720b-model-report, section: "AUTOMATIC FLIGHT CONTROL SYSTEM"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: its autopilot has no alpha or speed protection; in severe
+      turbulence the planned descent's pitch command ran to its 17 deg limit and six of twenty runs
+      stalled at alpha 30 deg (issue 24). The ceiling is theta_cmd <= theta - alpha + (warning -
+      margin), i.e. the flight-path angle plus the largest angle of attack allowed. 0 (the
+      warning's own alpha, 7 deg below the stall's 16): with 1 deg the light approaches' lagged
+      alpha reached the ceiling in turbulence on the glide slope and it held the pitch command down
+      (tuning campaign seed 720, 200 runs, landed/outside/crashed/left_model: 1 deg 140/56/3/1,
+      largest vertical deviation p99 164 ft, max 445; 0 deg 139/59/2/0, p99 107 ft, max 125).
+    reference: issue 24 item 2; tables/aero/stall.yaml stall_warning_alpha; design value
+    value: 0.0
+    min: 0.0
+    max: 10.0
+    unit: deg
+
+  - id: alpha_protection_lag
+    kind: constant
+    doc: First-order lag of the angle of attack the protection reads.
+    source: {document: b720b-model-report, section: "AUTOMATIC FLIGHT CONTROL SYSTEM"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: the vane's alpha swings with every vertical gust; the ceiling
+      should follow the angle of attack the aircraft flies at, not each gust.
+    reference: issue 24 item 2; design value
+    value: 0.5
+    min: 0.01
+    max: 5.0
+    unit: s
+
+  - id: speed_protection_gain
+    kind: constant
+    doc: >-
+      Pitch ceiling lowered per knot the equivalent airspeed falls below speed_protection_speed
+      (the low-speed floor, every pitch mode).
+    source: {document: b720b-model-report, section: "AUTOMATIC FLIGHT CONTROL SYSTEM"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: below the floor speed the nose comes down by this much a knot,
+      trading height for speed before the angle of attack reaches the stall warning.
+    reference: issue 24 item 2; design value
+    value: 0.5
+    min: 0.0
+    max: 10.0
+    unit: deg/kt
+
+  - id: speed_protection_speed
+    kind: constant
+    doc: Equivalent airspeed below which the low-speed floor lowers the pitch ceiling.
+    source: {document: b720b-model-report, section: "AUTOMATIC FLIGHT CONTROL SYSTEM"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: 100 KEAS, about the 720B's flaps-down 1-g stall at its heavier
+      landing weights (public-facts section 11: about 101 kt) and below every approach speed the
+      scenarios fly at any weight in the landing envelope (140 KEAS at 185,000 lb, 117 at 130,000 lb),
+      so only a real loss of speed engages it; the flare's bleed to the contact stays above it.
+    reference: issue 24 item 2; design value
+    value: 100.0
+    min: 50.0
+    max: 200.0
+    unit: kt
