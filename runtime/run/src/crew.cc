@@ -34,12 +34,18 @@ autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector&
   s.tas_fps = x[kTrueAirspeedFps];
   s.alpha_deg = RadToDeg(x[kAlphaRad]);
   s.alpha_warning_deg = StallWarningAlphaDeg(x[kFlapDeg]);
+  // The pitch protection's: the airspeed and the flaps (the stall warning's alpha goes with them).
+  s.ve_kt = y.ve_kt;
+  s.flap_deg = x[kFlapDeg];
   return s;
 }
 
 Crew::Crew(const Scenario& sc)
     : sc_(sc), state_(sc), events_(sc.events), pilot_(sc), sensors_(sc.sensors, sc.sensors.seeded ? sc.sensors.seed : sc.turbulence.seed, 1.0 / sc.rate_hz) {
   if (sc.speed_hold_keas) state_.speed_hold.Engage(SpeedFor(sc, *sc.speed_hold_keas), sc.u0.throttle[0]);
+  if (sc.autopilot.flare_on_radio_height) {
+    state_.ap.SetFlareTrigger(*sc.autopilot.flare_on_radio_height ? autopilot::FlareTrigger::kRadioHeight : autopilot::FlareTrigger::kInnerMarker);
+  }
 }
 
 autopilot::Sensors Crew::Sense(double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il) const {
@@ -78,7 +84,8 @@ void Crew::Act(double t, double dt, const StateVector& x, const Outputs& y, cons
     }
   }
   if (state_.throttle_target >= 0.0) {
-    const double step = tables::autopilot::kThrottleRateLimitPerS * dt;
+    const double rate_per_s = state_.throttle_rate_per_s > 0.0 ? state_.throttle_rate_per_s : tables::autopilot::kThrottleRateLimitPerS;
+    const double step = rate_per_s * dt;
     bool reached = true;
     for (double& th : base.throttle) {
       if (std::fabs(state_.throttle_target - th) <= step) {
@@ -88,7 +95,10 @@ void Crew::Act(double t, double dt, const StateVector& x, const Outputs& y, cons
         reached = false;
       }
     }
-    if (reached) state_.throttle_target = -1.0;
+    if (reached) {
+      state_.throttle_target = -1.0;
+      state_.throttle_rate_per_s = -1.0;
+    }
   }
   if (state_.speed_hold.active()) {
     const double ve_dot = have_ve_ ? (y.ve_kt - last_ve_) / dt : 0.0;

@@ -92,6 +92,7 @@ TEST(ModeLogicTest, GsManDisengagesAltHold) {
 
 TEST(AutopilotModesTest, LocalizerArmsThenTracksAndDeactivatesBeyondThreshold) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.ils.loc_error_deg = 3.0;  // beyond the capture threshold
   ap.Engage(true, true, true, s);
@@ -120,6 +121,7 @@ TEST(AutopilotModesTest, LocalizerArmsThenTracksAndDeactivatesBeyondThreshold) {
 // captured again when the error is back inside the threshold with the track near the course.
 TEST(AutopilotModesTest, LosingTheLocalizerInTheLandingRollsWingsLevelAlertsAndReArms) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.psi_deg = 45.0;
   s.ils.loc_error_deg = -1.5;
@@ -176,6 +178,7 @@ Sensors OnTheGlideslope(Autopilot* ap, double theta_deg) {
 // (approach_guard_test.cc).
 TEST(AutopilotModesTest, LosingTheLocalizerInGlideslopeTrackLeavesItForPitchAttitude) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s = OnTheGlideslope(&ap, -1.0);
   s.ils.loc_error_deg = 2.5;
   s.t_s = 1.0;
@@ -188,6 +191,7 @@ TEST(AutopilotModesTest, LosingTheLocalizerInGlideslopeTrackLeavesItForPitchAtti
 
 TEST(AutopilotModesTest, DeselectingGsAutoLeavesGlideslopeTrackAndNoFlareFollows) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s = OnTheGlideslope(&ap, -0.5);
   s.t_s = 1.0;
   ASSERT_EQ(ap.Select(Selector::kGsAuto, false, s), "");
@@ -202,6 +206,7 @@ TEST(AutopilotModesTest, DeselectingGsAutoLeavesGlideslopeTrackAndNoFlareFollows
 
 TEST(AutopilotModesTest, FlareNeedsThePitchChannel) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.ils.range_to_gs_ft = 20000.0;
   ap.Engage(true, true, true, s);
@@ -219,6 +224,7 @@ TEST(AutopilotModesTest, FlareNeedsThePitchChannel) {
 
 TEST(AutopilotModesTest, GoAroundPitchesUpWingsLevelWithEverySelectorOff) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.ils.range_to_gs_ft = 5000.0;
   s.theta_deg = 0.0;
@@ -267,6 +273,7 @@ TEST(AutopilotModesTest, GoAroundPitchesUpWingsLevelWithEverySelectorOff) {
 
 TEST(AutopilotModesTest, GsAutoSwitchesFromAltHoldAtCentrelineThenFlaresAtInnerMarker) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.ils.gs_error_deg = -0.5;  // below the path
   s.ils.range_to_gs_ft = 40000.0;
@@ -301,6 +308,7 @@ TEST(AutopilotModesTest, GsAutoSwitchesFromAltHoldAtCentrelineThenFlaresAtInnerM
 
 TEST(AutopilotModesTest, RefusalsAreLogged) {
   Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   EXPECT_NE(ap.Select(Selector::kGsAuto, true, s), "");
   ASSERT_FALSE(ap.events().empty());
