@@ -15,8 +15,10 @@ entries:
     basis: >-
       Addition beyond the report: the report flares at the inner marker, a position, so the height
       is whatever the glide-slope error makes it (the default campaign, seed 720: 92 ft mean, sd 17).
-      Radio height is the default because it is the one that lands (docs/autopilot.md "Flare and
-      retard" gives the campaign counts of both).
+      Radio height is the default because it is the one that lands: with this file's flare and the
+      retard, the tuning campaign (autoland.yaml seed 720, 200 runs; landed/outside/no
+      touchdown/crashed) gave 140/58/0/2 on radio height (engage height sd 0.04 ft) and 130/66/1/3
+      at the inner marker (engage height 91.8 ft mean, sd 16.7).
     reference: issue 24 item 1; design value
     value: 1.0
     min: 0.0
