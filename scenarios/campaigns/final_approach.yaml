@@ -22,7 +22,7 @@ environment:
   isa_deviation_degC: 0
   ils: {localizer_offset_ft: 0, glideslope_angle_error_deg: 0}
 simulation: {duration_s: 600, rate_hz: 100, output_rate_hz: 10, controls: cockpit}
-pilot: {speed_hold_keas: 180, speeds_at_weight_lbf: 185000, decrab: {height_ft: 20}}
+pilot: {speed_hold_keas: 180, speeds_at_weight_lbf: 185000}
 events:
   - when: {t_s: 0}
     do: [{engage: [pitch, roll, yaw]}, {select: localizer}, {select: alt_hold}, {select: gs_auto}]

@@ -246,11 +246,11 @@ entries:
     doc: Bank command per degree of localizer error (straight gain).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
-    basis: "25 deg of bank per deg of localizer error (times the altitude desensitization), raised from 10: at 10 the track loop had about 0.085 rad/s (0.013 deg of bank per ft off the centreline near the runway), too slow for moderate turbulence, where seeds of the off-nominal matrix touched down 50-170 ft off. With the track damping (4 deg/deg) the linear track loop near the threshold has wn about 0.19 rad/s and damping about 1.5; 12 nmi out (desensitization 1) wn 0.1 rad/s. Closed-loop: the 45 deg intercept from 2 dots at 12 nmi overshoots by 0.015 dot (9 ft) and lands 5 ft off; the steady 25 kt crosswind lands 6 ft off."
+    basis: "25 deg of bank per deg of localizer error (times the altitude desensitization), raised from 10: at 10 the track loop had about 0.085 rad/s (0.013 deg of bank per ft off the centreline near the runway), too slow for moderate turbulence, where seeds of the off-nominal matrix touched down 50-170 ft off. With the track damping (4 deg/deg) the linear track loop near the threshold has wn about 0.19 rad/s and damping about 1.5; 12 nmi out (desensitization 1) wn 0.1 rad/s. Closed-loop: the 45 deg intercept from 2 dots at 12 nmi overshoots by 0.015 dot (9 ft) and lands 5 ft off; the steady 25 kt crosswind lands 6 ft off. Raised to 40 in the autoland issue (lateral): on the tuning campaign (autoland.yaml, seed 720, 200 runs, with the runway align of align.yaml) the touchdown lateral criterion failed in 21 runs at 25 and in 15 at 40, the autoland's own lateral share at contact (lateral minus the beam's course there) sd 14.3 -> 13.2 ft; 50 with path damping 5 gave no better (8 failures, one run without a touchdown); roll loop gains of 20/8 (with 40) did better on the campaign (6 failures) but limit-cycled at +-15 deg of bank, the aileron servo at its 80 deg/s, on a short final from 1,000 ft in calm air (run_metrics_test kFlare), and were left at 10/5. b720 margins at the approach point unchanged (the localizer loop is not among its loops)."
     reference: >-
       report AUTOMATIC FLIGHT CONTROL SYSTEM (block diagrams Figures 65-67 lost, 'VARIABLES NOT
       AVAILABLE'); initial design values, tuned in the autopilot issue against b720 linearize
-    value: 25.0
+    value: 40.0
     unit: deg/deg
     min: 0.0
     max: 50.0

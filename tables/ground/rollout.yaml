@@ -162,3 +162,49 @@ entries:
     reference: report EQUATIONS (wind-axis force equations)
     value: 2.0
     unit: kt
+
+  - id: rollout_wheel_bank_gain
+    kind: constant
+    doc: Wheel per degree of bank on the rollout (+ bank right asks for left wheel).
+    source: {document: b720b-model-report, section: AIRCRAFT DESCRIPTION, text: no ground procedure given}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report (its crew procedure ends at touchdown). The crew holds the wings
+      level with the wheel after the contact: in 25 kt across, with the wheel left centred, the
+      nose wheel's alignment to the runway put 8 deg of slip on the aircraft, its dihedral effect
+      rolled it 5 deg on the struts and a nacelle struck 1.5 s after the contact. 8 deg of wheel
+      per deg is about the roll channel's attitude gain (10 deg of servo) through the gearings.
+    reference: addition beyond the report; FAA-H-8083-3 crosswind rollout (aileron into the wind)
+    value: 8.0
+    unit: deg/deg
+    min: 0.0
+    max: 40.0
+
+  - id: rollout_wheel_roll_rate_gain
+    kind: constant
+    doc: Wheel per deg/s of roll rate on the rollout.
+    source: {document: b720b-model-report, section: AIRCRAFT DESCRIPTION, text: no ground procedure given}
+    provenance: estimated
+    basis: "Addition beyond the report: half the bank gain in seconds, damping the roll on the struts."
+    reference: addition beyond the report
+    value: 4.0
+    unit: deg/degps
+    min: 0.0
+    max: 40.0
+
+  - id: rollout_wheel_sideslip_gain
+    kind: constant
+    doc: >-
+      Wheel per degree of sideslip on the rollout (+ sideslip, the wind from the right, asks for
+      right wheel: into the wind).
+    source: {document: b720b-model-report, section: AIRCRAFT DESCRIPTION, text: no ground procedure given}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report. The wheel into the wind as the slip builds, not once it has
+      rolled the aircraft: 20 deg of wheel per degree, about the align's sideslip aileron
+      (align.yaml) through the gearings; the whole 120 deg wheel at 6 deg of slip.
+    reference: addition beyond the report; FAA-H-8083-3 crosswind rollout (aileron into the wind)
+    value: 20.0
+    unit: deg/deg
+    min: 0.0
+    max: 60.0

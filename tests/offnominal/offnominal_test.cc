@@ -185,11 +185,18 @@ const Case& Named(const std::string& name) {
   throw std::runtime_error("no case " + name);
 }
 
-TEST(MatrixDetailTest, CrosswindTouchdownReportsTheCrab) {
+TEST(MatrixDetailTest, CrosswindTouchdownIsAlignedByTheAutopilot) {
   const Flown f = Fly(Named("crosswind_25"));
   ASSERT_TRUE(f.out.touchdown);
-  // 25 kt across at about 130 kt: a crab of atan(25/130), 11 deg, nose into the wind (left).
-  EXPECT_NEAR(f.out.touchdown->crab_deg, -11.0, 1.0);
+  // 25 kt across at about 130 kt: a crab of atan(25/130), 11 deg, nose into the wind (left),
+  // until the runway align (align.yaml) takes it off in the flare. In smooth air it stops at
+  // about 5 deg (measured 5.3): the slip beyond rolls the aircraft past the align's 3 deg bank
+  // limit and the align gives the rest back; the wings stay within 3 deg.
+  EXPECT_LT(f.out.touchdown->crab_deg, 0.0);
+  EXPECT_GT(f.out.touchdown->crab_deg, -6.0);
+  EXPECT_LE(std::fabs(f.out.touchdown->bank_deg), 3.0);
+  EXPECT_LE(std::fabs(f.out.touchdown->lateral_offset_ft), 27.0);
+  EXPECT_GT(FirstTime(f.out, "runway align engaged"), 0.0);
 }
 
 TEST(MatrixDetailTest, InterceptCapturesWithOneOvershootOfAtMostOneDot) {

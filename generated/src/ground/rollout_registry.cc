@@ -61,6 +61,18 @@ constexpr RegistryEntry kEntries[] = {
      "Section EQUATIONS; Text translational equations in wind axes (V, alpha, beta)", "tables/ground/rollout.yaml", "Airspeed below which a run on the ground ends: the state carries V, alpha and beta relative to the air, which are singular as the airspeed goes to zero.",
      std::span<const RegistryInput>(),
      [](const double*) { return ground::kRolloutMinAirspeedKt; }},
+    {"rollout_wheel_bank_gain", "constant", "b720::tables::ground::kRolloutWheelBankGainDegPerDeg", "deg/deg", "estimated",
+     "Section AIRCRAFT DESCRIPTION; Text no ground procedure given", "tables/ground/rollout.yaml", "Wheel per degree of bank on the rollout (+ bank right asks for left wheel).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kRolloutWheelBankGainDegPerDeg; }},
+    {"rollout_wheel_roll_rate_gain", "constant", "b720::tables::ground::kRolloutWheelRollRateGainDegPerDegps", "deg/degps", "estimated",
+     "Section AIRCRAFT DESCRIPTION; Text no ground procedure given", "tables/ground/rollout.yaml", "Wheel per deg/s of roll rate on the rollout.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kRolloutWheelRollRateGainDegPerDegps; }},
+    {"rollout_wheel_sideslip_gain", "constant", "b720::tables::ground::kRolloutWheelSideslipGainDegPerDeg", "deg/deg", "estimated",
+     "Section AIRCRAFT DESCRIPTION; Text no ground procedure given", "tables/ground/rollout.yaml", "Wheel per degree of sideslip on the rollout (+ sideslip, the wind from the right, asks for right wheel: into the wind).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return ground::kRolloutWheelSideslipGainDegPerDeg; }},
 };
 
 }  // namespace

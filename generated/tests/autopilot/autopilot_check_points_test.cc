@@ -122,7 +122,7 @@ TEST(AutopilotCheckPoints, HeadingIntegratorGain) {
 
 TEST(AutopilotCheckPoints, LocGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kLocGainDegPerDeg, 25.0);
+  ExpectClose(kLocGainDegPerDeg, 40.0);
 }
 
 TEST(AutopilotCheckPoints, LocIntegratorGain) {

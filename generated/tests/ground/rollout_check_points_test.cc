@@ -79,3 +79,18 @@ TEST(RolloutCheckPoints, RolloutMinAirspeed) {
   using namespace b720::tables::ground;
   ExpectClose(kRolloutMinAirspeedKt, 2.0);
 }
+
+TEST(RolloutCheckPoints, RolloutWheelBankGain) {
+  using namespace b720::tables::ground;
+  ExpectClose(kRolloutWheelBankGainDegPerDeg, 8.0);
+}
+
+TEST(RolloutCheckPoints, RolloutWheelRollRateGain) {
+  using namespace b720::tables::ground;
+  ExpectClose(kRolloutWheelRollRateGainDegPerDegps, 4.0);
+}
+
+TEST(RolloutCheckPoints, RolloutWheelSideslipGain) {
+  using namespace b720::tables::ground;
+  ExpectClose(kRolloutWheelSideslipGainDegPerDeg, 20.0);
+}

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "b720/tables/autopilot/align_constants.h"
 #include "b720/tables/autopilot/autopilot.h"
 #include "b720/tables/autopilot/ils_constants.h"
 #include "b720/core/units.h"
@@ -58,6 +59,9 @@ std::string Autopilot::GoAround(const Sensors& s) {
 
 double Autopilot::bank_limit_deg() const {
   if (roll_mode_ == RollMode::kLocalizer) {
+    // align.yaml: the flare's limit closing to the align's at the contact, held on the achieved
+    // bank too (the envelope below), so the path can still be held in a float.
+    if (align_.on()) return std::fmax(t::kAlignBankLimitDeg, t::kBankLimitFlareDeg * std::fmin(1.0, h_radio_ft_ / t::kFlareBankFadeHeightFt));
     if (pitch_mode_ == PitchMode::kFlare) {
       // Near the runway the limit closes in with the main-gear height: wings level at the contact.
       const double fade = std::fmin(1.0, std::fmax(t::kFlareBankFloorDeg / t::kBankLimitFlareDeg, h_radio_ft_ / t::kFlareBankFadeHeightFt));
@@ -79,6 +83,7 @@ void Autopilot::Engage(bool pitch, bool roll, bool yaw, const Sensors& s) {
     phi_ref_ = s.phi_deg;
     psi_ref_ = s.psi_deg;
     heading_integrator_deg_ = loc_integrator_deg_ = roll_integrator_deg_ = 0.0;
+    aileron_cmd_deg_ = 0.0;  // the crew centres the servo command while the channel is off
   }
   if (yaw && !yaw_on_) r_lowpass_ = s.r_degps;
   if (pitch != pitch_on_) Log(s.t_s, std::string("pitch channel ") + (pitch ? "engaged" : "disengaged"));
@@ -208,9 +213,24 @@ void Autopilot::UpdateModes(const Sensors& s) {
   }
 }
 
+void Autopilot::UpdateAlign(const Sensors& s) {
+  // The runway align (align.yaml, an addition beyond the report): in the flare under LOCALIZER
+  // track with the roll and yaw channels engaged, from its height to the contact.
+  const bool may = roll_on_ && yaw_on_ && roll_mode_ == RollMode::kLocalizer && pitch_mode_ == PitchMode::kFlare;
+  if (align_.on() && !may) {
+    align_.Disengage();
+    Log(s.t_s, "runway align off");
+  } else if (!align_.on() && may && s.h_radio_ft <= t::kAlignHeightFt &&
+             s.h_radio_ft <= t::kAlignTimeToContactS * std::fmax(-s.h_dot_fps, t::kAlignSinkFloorFps)) {
+    align_.Engage(s.ils.course_error_deg);
+    Log(s.t_s, "runway align engaged: crab " + Deg(s.ils.course_error_deg) + " to the runway heading");
+  }
+}
+
 ServoCommands Autopilot::Update(const Sensors& s, double dt) {
   h_radio_ft_ = s.h_radio_ft;
   UpdateModes(s);
+  UpdateAlign(s);
   ServoCommands c;
   // Pitch channel (Figure 66).
   if (pitch_on_) {
@@ -308,7 +328,21 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     if (std::fabs(bank_error_deg) < t::kRollIntegratorBandDeg) {
       roll_integrator_deg_ = Clamp(roll_integrator_deg_ + t::kRollIntegratorGainDegPerDegS * bank_error_deg * dt, t::kRollIntegratorLimitDeg);
     }
-    c.aileron_deg = t::kRollAttitudeGainDegPerDeg * bank_error_deg - t::kRollRateGainDegPerDegps * s.p_degps + roll_integrator_deg_;
+    // The align's roll loop is as stiff as a pilot's wheel on the slip's rolling moment (align.yaml).
+    const double k_phi = align_.on() ? t::kAlignRollGainDegPerDeg : t::kRollAttitudeGainDegPerDeg;
+    const double k_p = align_.on() ? t::kAlignRollRateGainDegPerDegps : t::kRollRateGainDegPerDegps;
+    c.aileron_deg = k_phi * bank_error_deg - k_p * s.p_degps + roll_integrator_deg_;
+    // Under LOCALIZER the limit holds on the aircraft's bank as well as on the command (align.yaml).
+    if (roll_mode_ == RollMode::kLocalizer) c.aileron_deg += BankEnvelopeAileronDeg(s.phi_deg, s.p_degps, bank_limit_deg());
+    // In the align the slip's rolling moment (dihedral effect) is met as it builds, and the
+    // whole wheel's roll control may be used; the other modes keep the servo's travel.
+    if (align_.on()) c.aileron_deg += t::kAlignSideslipAileronGainDegPerDeg * s.beta_deg;
+    c.aileron_deg = Clamp(c.aileron_deg, align_.on() ? t::kAlignAileronServoLimitDeg : t::kAileronServoLimitDeg);
+    // The servo's rate is the align's; the other modes move the command no faster than
+    // aileron_servo_rate_limit (the servo then follows it as it did at that limit).
+    const double step_deg = (align_.on() ? t::kAlignAileronServoRateLimitDegps : t::kAileronServoRateLimitDegps) * dt;
+    c.aileron_deg = aileron_cmd_deg_ + Clamp(c.aileron_deg - aileron_cmd_deg_, step_deg);
+    aileron_cmd_deg_ = c.aileron_deg;
   }
   // Yaw channel (Figure 67): washed-out yaw rate; roll command fed across during GS track.
   if (yaw_on_) {
@@ -321,6 +355,9 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     // On the glide slope and in the flare the yaw channel also works the sideslip off: + sideslip
     // (nose left of the air path) asks for nose-right rudder.
     if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) c.rudder_deg -= t::kSideslipGainDegPerDeg * s.beta_deg;
+    // The runway align yaws the nose to the runway heading with its own servo travel; the other
+    // modes keep the servo's (the actuator allows the align's, align.yaml).
+    c.rudder_deg = align_.on() ? align_.RudderServoDeg(s.ils.course_error_deg, s.r_degps, BankExcessDeg(s.phi_deg, s.p_degps, t::kAlignRudderBankLimitDeg), dt) : Clamp(c.rudder_deg, t::kServoLimitDeg);
   }
   return c;
 }

@@ -7,6 +7,7 @@
 #include "b720/tables/aero/roll.h"
 #include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/tables/aircraft/envelope_constants.h"
+#include "b720/tables/autopilot/align_constants.h"
 #include "b720/tables/autopilot/autopilot_constants.h"
 #include "b720/tables/common/axes.h"
 #include "b720/tables/controls/aileron.h"
@@ -126,8 +127,10 @@ void SurfaceDerivatives(const StateVector& x, const Controls& u, const FlightCon
   d[kRudderDeg] = (dr_cmd - x[kRudderDeg]) / tc::kRudderPcuTimeConstantS;
 
   d[kServoElevatorDeg] = ServoRate(x[kServoElevatorDeg], u.servo_elevator_cmd_deg);
-  d[kServoAileronDeg] = ServoRate(x[kServoAileronDeg], u.servo_aileron_cmd_deg, tp::kAileronServoLimitDeg, tp::kAileronServoRateLimitDegps);
-  d[kServoRudderDeg] = ServoRate(x[kServoRudderDeg], u.servo_rudder_cmd_deg);
+  d[kServoAileronDeg] = ServoRate(x[kServoAileronDeg], u.servo_aileron_cmd_deg, tables::autopilot::kAlignAileronServoLimitDeg, tables::autopilot::kAlignAileronServoRateLimitDegps);
+  // The aileron and rudder servos' travel is the runway align's; the autopilot holds its other
+  // modes to aileron_servo_limit and servo_limit (tables/autopilot/align.yaml).
+  d[kServoRudderDeg] = ServoRate(x[kServoRudderDeg], u.servo_rudder_cmd_deg, tables::autopilot::kAlignRudderServoLimitDeg);
 }
 
 void ControlForces(const StateVector& x, const Controls& u, const FlightCondition& fc, const StateVector& xdot,

@@ -5,6 +5,8 @@
 
 #include "b720/core/format.h"
 #include "b720/core/units.h"
+#include "b720/tables/autopilot/ils_constants.h"
+#include "b720/tables/controls/aileron_constants.h"
 #include "b720/tables/controls/rudder_constants.h"
 #include "b720/tables/ground/rollout_constants.h"
 #include "b720/tables/support.h"
@@ -39,9 +41,14 @@ void RolloutCrew::Step(double t, const StateVector& x, const Outputs& y, const i
     crew->Note(t, "brakes " + core::FormatNumber(tg::kRolloutBrakeFraction));
   }
   const double heading_error_deg = std::remainder(RadToDeg(x[kPsiRad]) - crew->sc.runway.heading_deg, 360.0);
-  // A heading to regain the centreline, at most the intercept limit, then steering onto it.
-  const double heading_cmd_deg = tables::ClampTo(-tg::kRolloutSteerCrossGainDegPerFt / tg::kRolloutSteerHeadingGainDegPerDeg * il.cross_ft,
-                                                 -tg::kRolloutInterceptLimitDeg, tg::kRolloutInterceptLimitDeg);
+  // Localizer guidance on the ground: the deviation from the beam's course in feet (its angle
+  // times the range to the antenna beyond the far end), as a rollout guidance receiver has it.
+  const double loc_range_ft = crew->sc.runway.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt - il.along_ft;
+  const double loc_cross_ft = std::fmax(loc_range_ft, 0.0) * std::tan(units::DegToRad(il.loc_error_deg));
+  // A heading to regain the course, at most the intercept limit, then steering onto it.
+  const double heading_cmd_deg = tables::ClampTo(
+      -tg::kRolloutSteerCrossGainDegPerFt / tg::kRolloutSteerHeadingGainDegPerDeg * loc_cross_ft,
+      -tg::kRolloutInterceptLimitDeg, tg::kRolloutInterceptLimitDeg);
   const double steer = -tg::kRolloutSteerHeadingGainDegPerDeg * (heading_error_deg - heading_cmd_deg) -
                        tg::kRolloutSteerYawRateGainDegPerDegps * RadToDeg(x[kRRadps]);
   base.nose_steer_deg = tables::ClampTo(steer, -tg::kRolloutSteerLimitDeg, tg::kRolloutSteerLimitDeg);
@@ -50,6 +57,13 @@ void RolloutCrew::Step(double t, const StateVector& x, const Outputs& y, const i
   const double rudder_deg = tables::ClampTo(-tg::kRolloutRudderPerSteerDegPerDeg * base.nose_steer_deg, -tc::kRudderLimitDeg, tc::kRudderLimitDeg);
   if (base.cockpit) base.pedal_in = rudder_deg / tc::kRudderPerPedalDegPerIn;
   else base.rudder_deg = rudder_deg;
+  // The wheel holds the wings level, into the wind as the slip builds (+ sideslip, the wind from
+  // the right, rolls the aircraft left): the slip the alignment puts on it must not lay a nacelle
+  // on the runway (rollout.yaml).
+  namespace ta = b720::tables::controls;
+  const double wheel_deg = tg::kRolloutWheelSideslipGainDegPerDeg * RadToDeg(x[kBetaRad]) - tg::kRolloutWheelBankGainDegPerDeg * RadToDeg(x[kPhiRad]) -
+                           tg::kRolloutWheelRollRateGainDegPerDegps * RadToDeg(x[kPRadps]);
+  if (base.cockpit) base.wheel_deg = tables::ClampTo(wheel_deg, -ta::kWheelTravelDeg, ta::kWheelTravelDeg);
 }
 
 }  // namespace b720::sim

@@ -12,6 +12,8 @@
 #include "b720/core/units.h"
 #include "b720/run/crew_state.h"
 #include "b720/scenario/scenario.h"
+#include "b720/tables/autopilot/ils_constants.h"
+#include "b720/tables/controls/aileron_constants.h"
 #include "b720/tables/controls/rudder_constants.h"
 #include "b720/tables/ground/rollout_constants.h"
 
@@ -28,6 +30,15 @@ Scenario Runway(double heading_deg, bool cockpit) {
   sc.u0.cockpit = cockpit;
   sc.u0.throttle.fill(0.6);
   return sc;
+}
+
+/// The localizer's signal at `cross_ft` right of the centreline on the threshold (the rollout
+/// steers on the beam, not on the true position).
+ils::IlsSignals Beam(const Scenario& sc, double cross_ft) {
+  ils::IlsSignals il{};
+  il.cross_ft = cross_ft;
+  il.loc_error_deg = units::RadToDeg(std::atan2(cross_ft, sc.runway.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt));
+  return il;
 }
 
 eom::Outputs NoseLoad(double lbf) {
@@ -92,13 +103,12 @@ TEST(RolloutCrewTest, SteersBackToTheCentrelineWithTheRudderInDirectMode) {
   RolloutCrew ro;
   eom::StateVector x{};
   x[eom::kPsiRad] = units::DegToRad(90.0);  // on the runway heading
-  ils::IlsSignals il{};
-  il.cross_ft = 20.0;  // right of the centreline
+  const ils::IlsSignals il = Beam(sc, 20.0);  // right of the centreline
   ro.Step(0.0, x, NoseLoad(1.0), il, &crew);
   // The heading wanted: back left at the cross gain (under the intercept limit), steered onto.
   const double heading_cmd_deg = -tg::kRolloutSteerCrossGainDegPerFt / tg::kRolloutSteerHeadingGainDegPerDeg * 20.0;
   ASSERT_LT(std::fabs(heading_cmd_deg), tg::kRolloutInterceptLimitDeg);
-  EXPECT_DOUBLE_EQ(crew.base.nose_steer_deg, tg::kRolloutSteerHeadingGainDegPerDeg * heading_cmd_deg);
+  EXPECT_NEAR(crew.base.nose_steer_deg, tg::kRolloutSteerHeadingGainDegPerDeg * heading_cmd_deg, 1e-9);
   EXPECT_LT(crew.base.nose_steer_deg, 0.0);  // nose left
   // + rudder is nose left, + steering nose right: the rudder goes with the nose wheel.
   EXPECT_DOUBLE_EQ(crew.base.rudder_deg, -tg::kRolloutRudderPerSteerDegPerDeg * crew.base.nose_steer_deg);
@@ -110,8 +120,7 @@ TEST(RolloutCrewTest, SteeringIsLimitedAndDampedAndUsesThePedalsInCockpitMode) {
   CrewState crew(sc);
   RolloutCrew ro;
   eom::StateVector x{};
-  ils::IlsSignals il{};
-  il.cross_ft = -500.0;  // far left: the heading wanted is the intercept limit's
+  ils::IlsSignals il = Beam(sc, -500.0);  // far left: the heading wanted is the intercept limit's
   ro.Step(0.0, x, NoseLoad(1.0), il, &crew);
   EXPECT_DOUBLE_EQ(crew.base.nose_steer_deg, tg::kRolloutSteerHeadingGainDegPerDeg * tg::kRolloutInterceptLimitDeg);
   // Turned away from the runway besides: the steering stops at its limit.
@@ -122,11 +131,30 @@ TEST(RolloutCrewTest, SteeringIsLimitedAndDampedAndUsesThePedalsInCockpitMode) {
   EXPECT_DOUBLE_EQ(crew.base.pedal_in, rudder_deg / tc::kRudderPerPedalDegPerIn);
   EXPECT_EQ(crew.base.rudder_deg, sc.u0.rudder_deg);  // cockpit: through the pedals only
   // On the centreline and heading, a yaw rate to the right is damped with left steering.
-  il.cross_ft = 0.0;
+  il = Beam(sc, 0.0);
   x[eom::kPsiRad] = 0.0;
   x[eom::kRRadps] = units::DegToRad(1.0);
   ro.Step(0.02, x, NoseLoad(1.0), il, &crew);
   EXPECT_NEAR(crew.base.nose_steer_deg, -tg::kRolloutSteerYawRateGainDegPerDegps * 1.0, 1e-12);
+}
+
+// The wheel on the rollout: into the wind as the slip builds, against a bank, at most its travel.
+TEST(RolloutCrewTest, WheelHoldsTheWingsLevelIntoTheWind) {
+  const Scenario sc = Runway(0.0, true);
+  CrewState crew(sc);
+  RolloutCrew ro;
+  eom::StateVector x{};
+  const ils::IlsSignals il = Beam(sc, 0.0);
+  x[eom::kBetaRad] = units::DegToRad(2.0);  // the wind from the right: right wheel
+  ro.Step(0.0, x, NoseLoad(1.0), il, &crew);
+  EXPECT_GT(crew.base.wheel_deg, 0.0);
+  const double into_wind_deg = crew.base.wheel_deg;
+  x[eom::kPhiRad] = units::DegToRad(1.0);  // banked right besides: less right wheel
+  ro.Step(0.01, x, NoseLoad(1.0), il, &crew);
+  EXPECT_LT(crew.base.wheel_deg, into_wind_deg);
+  x[eom::kBetaRad] = units::DegToRad(-30.0);  // far beyond: the wheel's stop
+  ro.Step(0.02, x, NoseLoad(1.0), il, &crew);
+  EXPECT_EQ(crew.base.wheel_deg, -tables::controls::kWheelTravelDeg);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "b720/tables/aircraft/envelope.h"
 #include "b720/tables/aircraft/mass.h"
 #include "b720/tables/atmosphere/atmosphere.h"
+#include "b720/tables/autopilot/align.h"
 #include "b720/tables/autopilot/autopilot.h"
 #include "b720/tables/autopilot/ils.h"
 #include "b720/tables/autopilot/pilot_aid.h"

@@ -96,7 +96,7 @@ inline constexpr double kHeadingIntegratorGainDegPerDegS = 0.02;
 
 /// Bank command per degree of localizer error (straight gain). [deg/deg]
 /// Figure 65 (estimated)
-inline constexpr double kLocGainDegPerDeg = 25.0;
+inline constexpr double kLocGainDegPerDeg = 40.0;
 
 /// Bank command per degree-second of localizer error (inside Gamma_R only). [deg/(deg*s)]
 /// Figure 65 (estimated)

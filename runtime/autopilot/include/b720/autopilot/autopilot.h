@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "b720/autopilot/align.h"
 #include "b720/autopilot/mode_logic.h"
 #include "b720/ils/ils.h"
 
@@ -71,6 +72,8 @@ class Autopilot {
   double theta_cmd_deg() const { return theta_cmd_; }
   double phi_cmd_deg() const { return phi_cmd_; }
   double flare_h_cmd_ft() const { return flare_h_cmd_; }
+  /// The flare's runway align (align.yaml, an addition beyond the report) engaged.
+  bool align_engaged() const { return align_.on(); }
   const std::vector<ModeEvent>& events() const { return events_; }
   /// Time a mode first engaged (glide-slope track, flare, localizer track), or -1.
   double gs_engaged_t() const { return t_gs_; }
@@ -84,6 +87,7 @@ class Autopilot {
   void EnterFailsafeHeading(const Sensors& s);
   void UpdateModes(const Sensors& s);
   void EnterPitch(PitchMode m, const Sensors& s);
+  void UpdateAlign(const Sensors& s);
 
   bool pitch_on_ = false, roll_on_ = false, yaw_on_ = false;
   Selection sel_;
@@ -99,12 +103,14 @@ class Autopilot {
   double alt_integrator_deg_ = 0.0, heading_integrator_deg_ = 0.0, loc_integrator_deg_ = 0.0, roll_integrator_deg_ = 0.0,
          ga_integrator_deg_ = 0.0;
   double q_lowpass_ = 0.0, r_lowpass_ = 0.0;
+  double aileron_cmd_deg_ = 0.0;  ///< the last aileron servo command (its rate limit)
   double last_gs_error_ = 0.0;
   bool have_last_gs_ = false;
   bool bank_limit_reduced_ = false;
   double flare_h0_ = 0.0, flare_h_cmd_ = 0.0, flare_psi_deg_ = 0.0;
   double h_radio_ft_ = 0.0;  ///< the last sensed main-gear height (the flare's bank limit)
   double t_gs_ = -1.0, t_flare_ = -1.0, t_flare_first_ = -1.0, t_loc_ = -1.0, t_ga_ = -1.0;
+  RunwayAlign align_;
   std::vector<ModeEvent> events_;
 };
 

@@ -3,8 +3,9 @@
 
 // The rollout crew (tables/ground/rollout.yaml): at main-gear touchdown on a run that rolls
 // out, the autopilot off (servos centred), throttles idle, speed brakes up; then each step the
-// brakes once the nose gear has been down for the delay, and nose-wheel steering (with the
-// pedals) back to the centreline and onto the runway heading.
+// brakes once the nose gear has been down for the delay, nose-wheel steering (with the pedals)
+// on the localizer's course and the runway heading, and the wheel holding the wings level into
+// the wind.
 
 #include <cmath>
 

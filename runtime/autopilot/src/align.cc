@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#include "b720/autopilot/align.h"
+
+#include <cmath>
+
+#include "b720/tables/autopilot/align_constants.h"
+
+namespace b720::autopilot {
+namespace {
+
+namespace t = b720::tables::autopilot;
+
+double Clamp(double v, double lim) noexcept { return v > lim ? lim : (v < -lim ? -lim : v); }
+
+}  // namespace
+
+double BankExcessDeg(double phi_deg, double p_degps, double limit_deg) noexcept {
+  // The roll loop lags its command: the rate says where the bank is going before it gets there.
+  const double led_deg = phi_deg + t::kBankEnvelopeLeadS * p_degps;
+  if (led_deg > limit_deg) return led_deg - limit_deg;
+  if (led_deg < -limit_deg) return led_deg + limit_deg;
+  return 0.0;
+}
+
+double BankEnvelopeAileronDeg(double phi_deg, double p_degps, double limit_deg) noexcept {
+  return -t::kBankEnvelopeGainDegPerDeg * BankExcessDeg(phi_deg, p_degps, limit_deg);
+}
+
+void RunwayAlign::Engage(double course_error_deg) noexcept {
+  on_ = true;
+  crab0_deg_ = course_error_deg;
+  heading_cmd_deg_ = course_error_deg;  // from the crab, so the rudder does not step
+}
+
+double RunwayAlign::RudderServoDeg(double course_error_deg, double r_degps, double bank_excess_deg, double dt) noexcept {
+  // Toward the runway heading while the bank is inside its limit; beyond it the command goes
+  // back toward the crab (less slip, less of the slip's rolling moment), never past the crab.
+  const double before_deg = heading_cmd_deg_;
+  // The crab kept is toward the wind (the sign of the crab at engagement).
+  const double keep_deg = std::copysign(std::fmin(t::kAlignResidualCrabDeg, std::fabs(crab0_deg_)), crab0_deg_);
+  if (bank_excess_deg == 0.0) {
+    heading_cmd_deg_ -= Clamp(heading_cmd_deg_ - keep_deg, t::kAlignDecrabRateDegps * dt);
+  } else {
+    heading_cmd_deg_ -= t::kAlignBankRelaxGainPerS * bank_excess_deg * dt;
+    heading_cmd_deg_ = std::fmin(std::fmax(heading_cmd_deg_, std::fmin(0.0, crab0_deg_)), std::fmax(0.0, crab0_deg_));
+  }
+  // A nose right of the command (+) needs nose-left (+) rudder. The rate damped is the yaw rate
+  // less the command's own: a damper on the whole rate would hold the nose against the decrab.
+  const double r_cmd_degps = dt > 0.0 ? (heading_cmd_deg_ - before_deg) / dt : 0.0;
+  const double servo = t::kAlignHeadingGainDegPerDeg * (course_error_deg - heading_cmd_deg_) + t::kAlignYawRateGainDegPerDegps * (r_degps - r_cmd_degps);
+  return Clamp(servo, t::kAlignRudderServoLimitDeg);
+}
+
+}  // namespace b720::autopilot
