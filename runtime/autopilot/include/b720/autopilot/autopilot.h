@@ -11,6 +11,7 @@
 
 #include "b720/autopilot/approach_guard.h"
 #include "b720/autopilot/flare_law.h"
+#include "b720/autopilot/align.h"
 #include "b720/autopilot/mode_logic.h"
 #include "b720/ils/ils.h"
 
@@ -102,6 +103,8 @@ class Autopilot {
   double phi_cmd_deg() const { return phi_cmd_; }
   double flare_h_cmd_ft() const { return flare_.h_cmd_ft(); }
   const FlareLaw& flare_law() const { return flare_; }
+  /// The flare's runway align (align.yaml, an addition beyond the report) engaged.
+  bool align_engaged() const { return align_.on(); }
   const std::vector<ModeEvent>& events() const { return events_; }
   /// Time a mode first engaged (glide-slope track, flare, localizer track), or -1.
   double gs_engaged_t() const { return t_gs_; }
@@ -121,6 +124,7 @@ class Autopilot {
   void CheckGates(const Sensors& s);
   void RequestGoAround(const Sensors& s, const std::string& reason, bool escape);
   double GoAroundCommand(const Sensors& s, double dt);
+  void UpdateAlign(const Sensors& s);
 
   bool pitch_on_ = false, roll_on_ = false, yaw_on_ = false;
   Selection sel_;
@@ -136,6 +140,7 @@ class Autopilot {
   double alt_integrator_deg_ = 0.0, heading_integrator_deg_ = 0.0, loc_integrator_deg_ = 0.0, roll_integrator_deg_ = 0.0,
          ga_integrator_deg_ = 0.0;
   double q_lowpass_ = 0.0, r_lowpass_ = 0.0;
+  double aileron_cmd_deg_ = 0.0;  ///< the last aileron servo command (its rate limit)
   double last_gs_error_ = 0.0;
   bool have_last_gs_ = false;
   bool bank_limit_reduced_ = false;
@@ -146,6 +151,7 @@ class Autopilot {
   bool ceiling_held_ = false;  ///< the protection's ceiling held the last pitch command (anti-windup)
   double h_radio_ft_ = 0.0;  ///< the last sensed main-gear height (the flare's bank limit)
   double t_gs_ = -1.0, t_flare_ = -1.0, t_flare_first_ = -1.0, t_loc_ = -1.0, t_ga_ = -1.0;
+  RunwayAlign align_;
   std::vector<ModeEvent> events_;
   std::vector<Alert> alerts_;
   LocalizerCapture capture_;
