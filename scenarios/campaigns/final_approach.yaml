@@ -25,7 +25,10 @@ simulation: {duration_s: 600, rate_hz: 100, output_rate_hz: 10, controls: cockpi
 # The pilot's retard (issue 24): the speed hold keeps the throttles to the retard height of main
 # gear (tables/autopilot/retard.yaml), then they close to idle at the rate that reaches idle at the
 # contact. Until issue 24 a `altitude_below_ft: 50` event (about 37 ft of gear height) chopped them.
-pilot: {speed_hold_keas: 180, speeds_at_weight_lbf: 185000, retard: {}}
+# The pilot's decrab at 20 ft, not the autopilot's runway align (which it leaves disengaged): on
+# the default campaign the align halved the lateral failures (108 -> 45 of 1,000) but doubled the
+# nacelle strikes after the contact (7 -> 16; docs/autopilot.md "Align and rollout").
+pilot: {speed_hold_keas: 180, speeds_at_weight_lbf: 185000, decrab: {height_ft: 20}, retard: {}}
 events:
   - when: {t_s: 0}
     do: [{engage: [pitch, roll, yaw]}, {select: localizer}, {select: alt_hold}, {select: gs_auto}]
