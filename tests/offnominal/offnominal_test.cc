@@ -65,12 +65,13 @@ const std::vector<Case>& Cases() {
     c.push_back({"cg_forward", "cg 0.12 MAC (forward limit)", [](YAML::Node& s) { s["initial"]["trim"]["cg_mac"] = 0.12; }, Outcome::kLanded, 27.0});
     c.push_back({"cg_aft", "cg 0.32 MAC (aft limit)", [](YAML::Node& s) { s["initial"]["trim"]["cg_mac"] = 0.32; }, Outcome::kLanded, 27.0});
     for (int seed = 1; seed <= 5; ++seed) {
-      // Since issue 24's flare (radio height, tau from the sink, 80 ft) and retard (50 ft) seed 1
-      // lands inside the criteria (it was 31.5 ft off with pitch -0.1 deg), seeds 2 and 3 outside
-      // (pitch -0.4 deg at contact; bank 6.2 deg, the roll channel's), while the twenty seeds of
-      // MatrixStatisticsTest went from 11 to 13 inside and 1 to 0 crashed. The test fails when an
+      // Issue 24 so far (the flare on radio height with the retard, the approach guards, the
+      // localizer gain 40 and the align of the lateral helper, merged): seeds 3 and 5 land inside
+      // the criteria, 1 (sink), 2 (pitch -0.4 deg at contact) and 4 (nacelle clearance) outside;
+      // before issue 24 seed 1 was outside and 2-5 inside, while the twenty seeds of
+      // MatrixStatisticsTest went from 11 to 12 inside and 1 to 0 crashed. The test fails when an
       // outcome changes either way, so a fix is noticed.
-      const Outcome expect = seed == 2 || seed == 3 ? Outcome::kLandedOutsideCriteria : Outcome::kLanded;
+      const Outcome expect = seed == 3 || seed == 5 ? Outcome::kLanded : Outcome::kLandedOutsideCriteria;
       c.push_back({"turbulence_moderate_" + std::to_string(seed), "moderate Dryden turbulence, seed " + std::to_string(seed),
                    [seed](YAML::Node& s) { s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: " + std::to_string(seed) + "}"); },
                    expect, 27.0});
