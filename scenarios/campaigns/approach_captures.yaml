@@ -36,6 +36,6 @@ dispersions:
   environment.wind_from_deg: {uniform: [0, 360]}
   environment.turbulence.w20_kt: {uniform: [15, 30]}
   environment.isa_deviation_degC: {uniform: [-20, 20]}
-  environment.ils.localizer_offset_ft: {normal: {mean: 0, sd: 12.3, min: -24.6, max: 24.6}}
+  environment.ils.localizer_offset_ft: {normal: {mean: 0, sd: 4.92, min: -9.84, max: 9.84}}
   environment.ils.glideslope_angle_error_deg: {normal: {mean: 0, sd: 0.1125, min: -0.225, max: 0.225}}
 keep: {outcomes: [crashed, landed_outside_criteria, no_touchdown], max: 20}

@@ -1,15 +1,16 @@
 name: autoland_retard_30ft
 description: >-
   The default autoland campaign (autoland.yaml: the same seed, runs and dispersions, so run i
-  has the same draws in both) with one change: the pilot retards the throttles at 30 ft
-  (final_approach.yaml's fourth event, events[3], fixed at 30 ft) instead of 50 ft. For
+  has the same draws in both) with one change: the pilot retards the throttles at 30 ft of main
+  gear (final_approach.yaml's pilot.retard, fixed at 30 ft) instead of 50 ft (tables/autopilot/
+  retard.yaml). For
   `b720 campaign compare`: docs/campaigns.md, "Breakdowns, compare and the funnel".
 scenario: final_approach.yaml
 runs: 1000
 seed: 720
 dispersions:
-  # The one change: the throttle retard's height (autolands retard at 30-50 ft: the event's comment).
-  events[3].when.altitude_below_ft: {fixed: 30}
+  # The one change: the throttle retard's height (autolands retard at 30-50 ft: retard.yaml).
+  pilot.retard.height_ft: {fixed: 30}
   # As in autoland.yaml (see there for the reasons behind each range).
   initial.trim.weight_lbf: {uniform: [130000, 175000]}
   initial.trim.cg_mac: {uniform: [0.12, 0.32]}

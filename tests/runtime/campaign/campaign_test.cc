@@ -4,10 +4,12 @@
 // records do not depend on the number of threads and are given to the writer in run order as they
 // finish (a writer that fails stops the campaign); records survive the MPI byte form exactly.
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "b720/campaign/campaign.h"
 #include "b720/campaign/executor.h"
@@ -43,6 +45,27 @@ TEST(CampaignTest, TheDefaultCampaignLoads) {
   EXPECT_EQ(c->seed, 720u);
   EXPECT_EQ(c->dispersions.size(), 9u);
   EXPECT_TRUE(c->turbulence);
+}
+
+// Every campaign shipped in scenarios/campaigns/ loads and builds its first and last runs: a base
+// scenario edited under a campaign (an event removed that a dispersion names by index) is caught
+// here, not by the user (autoland_retard_30ft.yaml named events[3] after the retard's event went).
+TEST(CampaignTest, EveryShippedCampaignBuildsItsRuns) {
+  int campaigns = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(B720_SCENARIO_DIR) + "/campaigns")) {
+    if (e.path().extension() != ".yaml") continue;
+    if (!YAML::LoadFile(e.path().string())["scenario"]) continue;  // a base scenario, not a campaign
+    ++campaigns;
+    CampaignError err;
+    const auto c = LoadCampaign(e.path().string(), &err);
+    ASSERT_TRUE(c) << e.path() << ": " << err.Format();
+    const RunBuilder b(*c);
+    for (const long i : {0L, c->runs - 1}) {
+      b720::sim::ScenarioError serr;
+      EXPECT_TRUE(b.Build(DrawRun(*c, i), &serr)) << e.path() << " run " << i << ": " << serr.Format();
+    }
+  }
+  EXPECT_GE(campaigns, 10);
 }
 
 TEST(CampaignTest, ARunScenarioCarriesItsDraws) {
