@@ -175,7 +175,7 @@ entries:
       rolled it 5 deg on the struts and a nacelle struck 1.5 s after the contact. 8 deg of wheel
       per deg is about the roll channel's attitude gain (10 deg of servo) through the gearings.
     reference: addition beyond the report; FAA-H-8083-3 crosswind rollout (aileron into the wind)
-    value: 8.0
+    value: 20.0
     unit: deg/deg
     min: 0.0
     max: 40.0
@@ -187,7 +187,7 @@ entries:
     provenance: estimated
     basis: "Addition beyond the report: half the bank gain in seconds, damping the roll on the struts."
     reference: addition beyond the report
-    value: 4.0
+    value: 8.0
     unit: deg/degps
     min: 0.0
     max: 40.0
@@ -204,7 +204,7 @@ entries:
       rolled the aircraft: 20 deg of wheel per degree, about the align's sideslip aileron
       (align.yaml) through the gearings; the whole 120 deg wheel at 6 deg of slip.
     reference: addition beyond the report; FAA-H-8083-3 crosswind rollout (aileron into the wind)
-    value: 20.0
+    value: 5.0
     unit: deg/deg
     min: 0.0
     max: 60.0

@@ -82,15 +82,15 @@ TEST(RolloutCheckPoints, RolloutMinAirspeed) {
 
 TEST(RolloutCheckPoints, RolloutWheelBankGain) {
   using namespace b720::tables::ground;
-  ExpectClose(kRolloutWheelBankGainDegPerDeg, 8.0);
+  ExpectClose(kRolloutWheelBankGainDegPerDeg, 20.0);
 }
 
 TEST(RolloutCheckPoints, RolloutWheelRollRateGain) {
   using namespace b720::tables::ground;
-  ExpectClose(kRolloutWheelRollRateGainDegPerDegps, 4.0);
+  ExpectClose(kRolloutWheelRollRateGainDegPerDegps, 8.0);
 }
 
 TEST(RolloutCheckPoints, RolloutWheelSideslipGain) {
   using namespace b720::tables::ground;
-  ExpectClose(kRolloutWheelSideslipGainDegPerDeg, 20.0);
+  ExpectClose(kRolloutWheelSideslipGainDegPerDeg, 5.0);
 }

@@ -91,17 +91,25 @@ void WatchLandingWindow(const Scenario& sc, const StateVector& x, const Outputs&
   td->side_load_ratio = td->peak_gear_load_lbf > 0.0 ? td->peak_gear_side_force_lbf / td->peak_gear_load_lbf : NAN;
 }
 
-LookAhead FlyOn(const Scenario& sc, const Environment& env, const Controls& u, const StateVector& x, double n_z_now, double window_s,
-                Touchdown* td) {
+LookAhead FlyOn(const Scenario& sc, const Environment& env, const Controls& u_held, const StateVector& x, double n_z_now, double window_s,
+                Touchdown* td, Crew* crew, const Outputs* y_now, double t0_s) {
   const double dt = 1.0 / sc.rate_hz;
   StateVector xs = x;
+  Controls u = u_held;
   auto f = [&](double, const StateVector& s, StateVector* d) { Derivatives(s, u, env, sc.options, d, nullptr); };
   LookAhead la{n_z_now, 0.0, {}};
   StateVector d;
-  Outputs yo;
+  Outputs yo = y_now != nullptr ? *y_now : Outputs{};
   const long n = std::lround(window_s * sc.rate_hz);
   const bool gear_down = xs[kGear] >= tg::kGearDownThreshold;
   for (long i = 0; i < n; ++i) {
+    if (crew != nullptr && y_now != nullptr) {
+      // The rollout crew acts after the contact as it would on a rollout: its wheel holds the
+      // wings level and its pedals and nose wheel steer (rollout.yaml), not the flare's controls.
+      const ils::IlsSignals il = ils::Compute(sc.runway, xs[kNorthFt], xs[kEastFt], xs[kAltitudeFt], RadToDeg(xs[kPsiRad]));
+      crew->Act(t0_s + i * dt, dt, xs, yo, il);
+      u = crew->base();
+    }
     Step(sc.method, f, i * dt, dt, &xs);
     Derivatives(xs, u, env, sc.options, &d, &yo);
     if (!std::isfinite(yo.n_z)) break;
@@ -180,15 +188,19 @@ void RecordTouchdown(double t, double t1, RunState* rs, Crew* crew, RunOutcome* 
     return;
   }
   // The run ends at the contact as always; the landing's load comes from flying on
-  // landing_load_window with the controls held, on a copy of the state.
-  const LookAhead la = FlyOn(sc, rs->env, rs->u, x, y.n_z, tg::kLandingLoadWindowS, &td);
+  // landing_load_window on a copy of the state, with a copy of the crew rolling out: with the
+  // flare's controls held, the rudder that held the align's slip went on yawing the aircraft and
+  // the held aileron let the gear's side force roll it onto a nacelle (docs/autopilot.md).
+  Crew look(*crew);
+  look.BeginRollout(t1, x, y, rs->il);
+  const LookAhead la = FlyOn(sc, rs->env, look.base(), x, y.n_z, tg::kLandingLoadWindowS, &td, &look, &y, t1);
   td.peak_vertical_load_factor = la.peak_n_z;
   td.peak_gear_load_lbf = std::fmax(td.peak_gear_load_lbf, la.peak_gear_load_lbf);
   td.peak_gear_load_factor = td.peak_gear_load_lbf / sc.options.mass.weight_lbf;
   if (!la.what.empty()) {
     // The landing breaks the aircraft a moment after the contact: that is the run's end.
     out->crash = MakeCrash(sc, t1 + la.dt_s,
-                           la.what + ", " + core::FormatNumber(std::round(la.dt_s * 100.0) / 100.0) + " s after the touchdown (flown on with the controls held)",
+                           la.what + ", " + core::FormatNumber(std::round(la.dt_s * 100.0) / 100.0) + " s after the touchdown (flown on by the rollout crew)",
                            la.x_crash, la.y_crash);
   }
   out->status = RunStatus::kTouchdown;

@@ -64,14 +64,14 @@ inline constexpr double kRolloutMinAirspeedKt = 2.0;
 
 /// Wheel per degree of bank on the rollout (+ bank right asks for left wheel). [deg/deg]
 /// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
-inline constexpr double kRolloutWheelBankGainDegPerDeg = 8.0;
+inline constexpr double kRolloutWheelBankGainDegPerDeg = 20.0;
 
 /// Wheel per deg/s of roll rate on the rollout. [deg/degps]
 /// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
-inline constexpr double kRolloutWheelRollRateGainDegPerDegps = 4.0;
+inline constexpr double kRolloutWheelRollRateGainDegPerDegps = 8.0;
 
 /// Wheel per degree of sideslip on the rollout (+ sideslip, the wind from the right, asks for right wheel: into the wind). [deg/deg]
 /// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
-inline constexpr double kRolloutWheelSideslipGainDegPerDeg = 20.0;
+inline constexpr double kRolloutWheelSideslipGainDegPerDeg = 5.0;
 
 }  // namespace b720::tables::ground

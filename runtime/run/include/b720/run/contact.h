@@ -62,7 +62,8 @@ void WatchRollout(double t1, const GroundProximity& g, RunState* rs, Crew* crew,
 void WatchLandingWindow(const Scenario& sc, const eom::StateVector& x, const eom::Outputs& y, Touchdown* td);
 
 /// The landing's load found by flying on: the largest n_z (and gear load) over `window_s` from `x` with the
-/// controls `u` held (on a copy: the run's own state is untouched), and whether the aircraft
+/// controls `u` held, or, given a `crew` (a copy, its rollout begun), with the crew acting on
+/// each step from the time `t0_s` and the full outputs `y_now` at `x` as on a rollout (on a copy: the run's own state is untouched), and whether the aircraft
 /// crashes within it (then `what` says how, at `x_crash`, `dt_s` after the start). Each state
 /// flown is watched into `td` (WatchLandingWindow).
 struct LookAhead {
@@ -74,6 +75,6 @@ struct LookAhead {
   eom::Outputs y_crash{};
 };
 [[nodiscard]] LookAhead FlyOn(const Scenario& sc, const eom::Environment& env, const eom::Controls& u, const eom::StateVector& x,
-                              double n_z_now, double window_s, Touchdown* td);
+                              double n_z_now, double window_s, Touchdown* td, Crew* crew = nullptr, const eom::Outputs* y_now = nullptr, double t0_s = 0.0);
 
 }  // namespace b720::sim
