@@ -4,7 +4,7 @@ description: >-
   in ALT HOLD, 80,000 ft before the threshold on the extended centreline, flaps 30 at 180 KEAS
   under LOCALIZER with GS AUTO selected; gear down at 72,000 ft, flaps 50 and 140 KEAS at the
   glide-slope capture (a stabilised approach), glide slope from its centreline, flare, the
-  pilot's decrab below 20 ft, touchdown. The campaign disperses the loading, the wind with its log profile, the Dryden
+  autopilot's runway align below 20 ft, touchdown. The campaign disperses the loading, the wind with its log profile, the Dryden
   turbulence, the temperature and the ILS beam errors (scenarios/campaigns/autoland.yaml). The
   cruise and descent of the full approach are left out: they cost two thirds of the run and
   the touchdown statistics do not see them (the planned descent ends on this state whatever the
@@ -25,10 +25,11 @@ simulation: {duration_s: 600, rate_hz: 100, output_rate_hz: 10, controls: cockpi
 # The pilot's retard (issue 24): the speed hold keeps the throttles to the retard height of main
 # gear (tables/autopilot/retard.yaml), then they close to idle at the rate that reaches idle at the
 # contact. Until issue 24 a `altitude_below_ft: 50` event (about 37 ft of gear height) chopped them.
-# The pilot's decrab at 20 ft, not the autopilot's runway align (which it leaves disengaged): on
-# the default campaign the align halved the lateral failures (108 -> 45 of 1,000) but doubled the
-# nacelle strikes after the contact (7 -> 16; docs/autopilot.md "Align and rollout").
-pilot: {speed_hold_keas: 180, speeds_at_weight_lbf: 185000, decrab: {height_ft: 20}, retard: {}}
+# The autopilot's runway align (align.yaml), not the pilot's decrab: with the landing window flown
+# by the rollout crew, the default campaign (seed 720, 1,000 runs) went 789/201/10 with the align
+# (0 nacelle strikes, 45 lateral failures) against 746/241/13 with the pilot's decrab at 20 ft
+# (4 nacelle strikes, 108 lateral failures; docs/autopilot.md "Align and rollout").
+pilot: {speed_hold_keas: 180, speeds_at_weight_lbf: 185000, retard: {}}
 events:
   - when: {t_s: 0}
     do: [{engage: [pitch, roll, yaw]}, {select: localizer}, {select: alt_hold}, {select: gs_auto}]

@@ -69,9 +69,11 @@ const std::vector<Case>& Cases() {
       // localizer gain 40 and the align of the lateral helper, merged): seeds 3 and 5 land inside
       // the criteria, 1 (sink), 2 (pitch -0.4 deg at contact) and 4 (nacelle clearance) outside;
       // before issue 24 seed 1 was outside and 2-5 inside, while the twenty seeds of
-      // MatrixStatisticsTest went from 11 to 12 inside and 1 to 0 crashed. The test fails when an
-      // outcome changes either way, so a fix is noticed.
-      const Outcome expect = seed == 3 || seed == 5 ? Outcome::kLanded : Outcome::kLandedOutsideCriteria;
+      // MatrixStatisticsTest went from 11 to 12 inside and 1 to 0 crashed. Seed 4 lands inside
+      // since the landing window is flown by the rollout crew with the wings held level (its
+      // nacelle clearance was the held controls'). The test fails when an outcome changes either
+      // way, so a fix is noticed.
+      const Outcome expect = seed == 3 || seed == 4 || seed == 5 ? Outcome::kLanded : Outcome::kLandedOutsideCriteria;
       c.push_back({"turbulence_moderate_" + std::to_string(seed), "moderate Dryden turbulence, seed " + std::to_string(seed),
                    [seed](YAML::Node& s) { s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: " + std::to_string(seed) + "}"); },
                    expect, 27.0});
@@ -318,7 +320,7 @@ TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
     }
   }
   // Raised in issue 24 (from 10 and 1): the radio-height flare and the retard give 13 and 0.
-  EXPECT_GE(inside, 12) << failed;
+  EXPECT_GE(inside, 13) << failed;
   EXPECT_LE(crashed, 0);
   std::printf("moderate turbulence, 20 seeds: %d inside the criteria, %d crashed; outside:%s\n", inside, crashed, failed.c_str());
 }
