@@ -172,8 +172,12 @@ entries:
       Addition beyond the report (its crew procedure ends at touchdown). The crew holds the wings
       level with the wheel after the contact: in 25 kt across, with the wheel left centred, the
       nose wheel's alignment to the runway put 8 deg of slip on the aircraft, its dihedral effect
-      rolled it 5 deg on the struts and a nacelle struck 1.5 s after the contact. 8 deg of wheel
-      per deg is about the roll channel's attitude gain (10 deg of servo) through the gearings.
+      rolled it 5 deg on the struts and a nacelle struck 1.5 s after the contact. 20 deg of wheel
+      per deg (8 until the landing window was flown by this crew, issue 24): with 8 and the
+      sideslip term at 20 the wheel went full into the wind, the spoilers on that side opened and
+      the aircraft rolled 5 deg onto its upwind main gear and inboard nacelle 2 s after the
+      contact (25 kt crosswind, 100 runs of limit_conditions' two crosswind points with stop:
+      stopped: 12 crashed -> 1, none on a nacelle).
     reference: addition beyond the report; FAA-H-8083-3 crosswind rollout (aileron into the wind)
     value: 20.0
     unit: deg/deg
@@ -185,7 +189,7 @@ entries:
     doc: Wheel per deg/s of roll rate on the rollout.
     source: {document: b720b-model-report, section: AIRCRAFT DESCRIPTION, text: no ground procedure given}
     provenance: estimated
-    basis: "Addition beyond the report: half the bank gain in seconds, damping the roll on the struts."
+    basis: "Addition beyond the report: 0.4 of the bank gain in seconds (8 deg/deg/s, 4 before issue 24's landing-window change), damping the roll on the struts."
     reference: addition beyond the report
     value: 8.0
     unit: deg/degps
@@ -201,8 +205,10 @@ entries:
     provenance: estimated
     basis: >-
       Addition beyond the report. The wheel into the wind as the slip builds, not once it has
-      rolled the aircraft: 20 deg of wheel per degree, about the align's sideslip aileron
-      (align.yaml) through the gearings; the whole 120 deg wheel at 6 deg of slip.
+      rolled the aircraft, but a quarter of the bank gain: 5 deg of wheel per degree (20 until
+      issue 24's landing window: the whole 120 deg wheel at 6 deg of slip laid the upwind inboard
+      nacelle on the runway, see rollout_wheel_bank_gain), so that the wings are held level and
+      1 deg of bank balances 4 deg of slip.
     reference: addition beyond the report; FAA-H-8083-3 crosswind rollout (aileron into the wind)
     value: 5.0
     unit: deg/deg

@@ -157,4 +157,21 @@ TEST(RolloutCrewTest, WheelHoldsTheWingsLevelIntoTheWind) {
   EXPECT_EQ(crew.base.wheel_deg, -tables::controls::kWheelTravelDeg);
 }
 
+// After an aligned contact in 25 kt across the slip is about 8 deg: with the wings already 3 deg
+// down into the wind the wheel works against the bank, not further into the wind (a wheel full
+// into the wind rolled the aircraft onto its upwind main gear and inboard nacelle).
+TEST(RolloutCrewTest, WheelLevelsAWingAlreadyDownIntoTheWind) {
+  const Scenario sc = Runway(0.0, true);
+  CrewState crew(sc);
+  RolloutCrew ro;
+  eom::StateVector x{};
+  x[eom::kBetaRad] = units::DegToRad(8.0);  // the wind from the right
+  x[eom::kPhiRad] = units::DegToRad(3.0);   // right wing down, into it
+  ro.Step(0.0, x, NoseLoad(1.0), Beam(sc, 0.0), &crew);
+  EXPECT_LT(crew.base.wheel_deg, 0.0);
+  x[eom::kPhiRad] = units::DegToRad(-3.0);  // the other wing down: the wheel rolls it back, right
+  ro.Step(0.01, x, NoseLoad(1.0), Beam(sc, 0.0), &crew);
+  EXPECT_GT(crew.base.wheel_deg, 0.0);
+}
+
 }  // namespace
