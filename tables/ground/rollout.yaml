@@ -11,7 +11,7 @@ entries:
     doc: >-
       Time after main-gear touchdown over which the landing's peak load factor is taken
       (touchdown.peak_vertical_load_factor). With simulation.stop = touchdown the run flies on this
-      long with the controls held to find it, then reports the touchdown as always.
+      long with a copy of the rollout crew acting to find it, then reports the touchdown as always.
     source: {document: b720b-model-report, section: AIRCRAFT DESCRIPTION, text: no ground procedure given}
     provenance: estimated
     basis: >-
@@ -177,7 +177,7 @@ entries:
       sideslip term at 20 the wheel went full into the wind, the spoilers on that side opened and
       the aircraft rolled 5 deg onto its upwind main gear and inboard nacelle 2 s after the
       contact (25 kt crosswind, 100 runs of limit_conditions' two crosswind points with stop:
-      stopped: 12 crashed -> 1, none on a nacelle).
+      stopped and the align from 40 ft: 12 crashed -> 1, none on a nacelle).
     reference: addition beyond the report; FAA-H-8083-3 crosswind rollout (aileron into the wind)
     value: 20.0
     unit: deg/deg

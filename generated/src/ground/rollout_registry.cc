@@ -14,7 +14,7 @@ namespace {
 
 constexpr RegistryEntry kEntries[] = {
     {"landing_load_window", "constant", "b720::tables::ground::kLandingLoadWindowS", "s", "estimated",
-     "Section AIRCRAFT DESCRIPTION; Text no ground procedure given", "tables/ground/rollout.yaml", "Time after main-gear touchdown over which the landing's peak load factor is taken (touchdown.peak_vertical_load_factor). With simulation.stop = touchdown the run flies on this long with the controls held to find it, then reports the touchdown as always.",
+     "Section AIRCRAFT DESCRIPTION; Text no ground procedure given", "tables/ground/rollout.yaml", "Time after main-gear touchdown over which the landing's peak load factor is taken (touchdown.peak_vertical_load_factor). With simulation.stop = touchdown the run flies on this long with a copy of the rollout crew acting to find it, then reports the touchdown as always.",
      std::span<const RegistryInput>(),
      [](const double*) { return ground::kLandingLoadWindowS; }},
     {"rollout_speed_brake", "constant", "b720::tables::ground::kRolloutSpeedBrakeDeg", "deg", "estimated",

@@ -14,7 +14,7 @@ static_assert(B720_TABLES_ABI == 1, "Regenerate: python3 -m b720gen --write");
 
 namespace b720::tables::ground {
 
-/// Time after main-gear touchdown over which the landing's peak load factor is taken (touchdown.peak_vertical_load_factor). With simulation.stop = touchdown the run flies on this long with the controls held to find it, then reports the touchdown as always. [s]
+/// Time after main-gear touchdown over which the landing's peak load factor is taken (touchdown.peak_vertical_load_factor). With simulation.stop = touchdown the run flies on this long with a copy of the rollout crew acting to find it, then reports the touchdown as always. [s]
 /// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
 inline constexpr double kLandingLoadWindowS = 1.5;
 
