@@ -261,7 +261,13 @@ target_link_libraries(b720_bench PRIVATE b720_output b720_campaign b720_realtime
 target_compile_definitions(b720_bench PRIVATE B720_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
                                               B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
                                               B720_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
-add_custom_target(bench COMMAND $<TARGET_FILE:b720_bench> DEPENDS b720_bench USES_TERMINAL)
+# b720_step_instructions: the bounded work callgrind counts (issue 27), printed after the times.
+add_executable(b720_step_instructions bench/step_instructions.cc)
+target_link_libraries(b720_step_instructions PRIVATE b720_campaign)
+target_compile_definitions(b720_step_instructions PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+add_custom_target(bench COMMAND $<TARGET_FILE:b720_bench>
+                  COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/bench/callgrind_steps.py $<TARGET_FILE:b720_step_instructions>
+                  DEPENDS b720_bench b720_step_instructions USES_TERMINAL)
 add_test(NAME bench_machine_readable_stdout
          COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/bench/check_machine_readable.py $<TARGET_FILE:b720_bench>)
 set_tests_properties(bench_machine_readable_stdout PROPERTIES TIMEOUT 30)
