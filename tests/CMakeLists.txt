@@ -182,7 +182,8 @@ target_compile_definitions(realtime_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SO
 gtest_discover_tests(realtime_test TEST_PREFIX "realtime." DISCOVERY_MODE PRE_TEST)  # ctest -R realtime
 
 # Environment: Dryden turbulence statistics, spectra, laws and determinism.
-add_executable(environment_test runtime/environment/turbulence_test.cc)
+add_executable(environment_test runtime/environment/turbulence_test.cc runtime/environment/turbulence_exact_test.cc)
+set_source_files_properties(runtime/environment/turbulence_exact_test.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(environment_test PRIVATE b720_model GTest::gtest_main)
 gtest_discover_tests(environment_test DISCOVERY_MODE PRE_TEST)
 

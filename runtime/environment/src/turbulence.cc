@@ -68,6 +68,10 @@ struct Moments {
   double j0, j1, j2;
 };
 
+struct SecondOrderStep {
+  double lh, e, l11, l21, l22;
+};
+
 Moments ExpMoments(double x) noexcept {
   if (x < 1.0) {
     // sum_n (-x)^n / (n! (n + k + 1)): alternating, |terms| below 1/20! < 2^-61 by n = 20.
@@ -77,11 +81,18 @@ Moments ExpMoments(double x) noexcept {
       for (int i = 0; i < kTerms + 2; ++i) r[i] = 1.0 / (i + 1);
       return r;
     }();
+    // The loop stops once a term leaves all three sums as they are whether added or subtracted:
+    // every later term is no larger (x < 1, and the rounded products can only shrink), and
+    // rounding is monotonic, so adding them would change no bit. At 100 Hz x is about 0.005
+    // near the ground: some 7 terms, not 21.
     double term = 1.0, j0 = 0.0, j1 = 0.0, j2 = 0.0;
     for (int n = 0; n < kTerms; ++n) {
-      j0 += term * kRecip[n];
-      j1 += term * kRecip[n + 1];
-      j2 += term * kRecip[n + 2];
+      const double t0 = term * kRecip[n], t1 = term * kRecip[n + 1], t2 = term * kRecip[n + 2];
+      const double a0 = std::fabs(t0), a1 = std::fabs(t1), a2 = std::fabs(t2);
+      if (j0 + a0 == j0 && j0 - a0 == j0 && j1 + a1 == j1 && j1 - a1 == j1 && j2 + a2 == j2 && j2 - a2 == j2) break;
+      j0 += t0;
+      j1 += t1;
+      j2 += t2;
       term *= -x * kRecip[n];
     }
     return {j0, j1, j2};
@@ -104,6 +115,20 @@ double DrydenOutput(double x1, double x2) noexcept {
 double StepLagFoh(double z, double w0, double w1, double r) noexcept {
   const double one_minus_e = -std::expm1(-r);
   return (1.0 - one_minus_e) * z + one_minus_e * w0 + (w1 - w0) * (1.0 - one_minus_e / r);
+}
+
+// One step's coefficients of a unit-variance second-order Dryden filter, lh = lambda h = V h/L:
+// the transition exp(-lh) [[1, lh], [0, 1]] and the Cholesky factor of the noise covariance Q.
+SecondOrderStep SecondOrderStepFor(double lh) noexcept {
+  const Moments j = ExpMoments(2.0 * lh);
+  const double q11 = lh * lh * lh * j.j2, q12 = lh * lh * j.j1, q22 = lh * j.j0;
+  SecondOrderStep c;
+  c.lh = lh;
+  c.l11 = std::sqrt(q11);
+  c.l21 = c.l11 > 0.0 ? q12 / c.l11 : 0.0;
+  c.l22 = std::sqrt(std::max(q22 - c.l21 * c.l21, 0.0));
+  c.e = std::exp(-lh);
+  return c;
 }
 
 double PoeExponent(TurbulenceSpec::Intensity i) noexcept {
@@ -190,29 +215,35 @@ DrydenTurbulence::DrydenTurbulence(const TurbulenceSpec& spec, double wing_span_
       noise_u_(spec.seed, kStreamU),
       noise_v_(spec.seed, kStreamV),
       noise_w_(spec.seed, kStreamW),
-      noise_p_(spec.seed, kStreamP) {}
+      noise_p_(spec.seed, kStreamP),
+      low_end_(LowAt(tt::kTurbulenceLowAltitudeCeilingFt)),
+      high_end_(HighAt(tt::kTurbulenceMediumAltitudeFloorFt)) {}
+
+// MIL-F-8785C 3.7.3.1: boundary-layer laws from W20 and the height.
+TurbulenceParameters DrydenTurbulence::LowAt(double h_ft) const noexcept {
+  const double sigma_w_fps = spec_.sigma_fps ? *spec_.sigma_fps : tt::kTurbulenceSigmaWPerW20 * units::KtToFps(w20_kt_);
+  const double ratio = spec_.sigma_fps ? 1.0 : tt::TurbulenceLowIntensityRatioUv(h_ft);
+  const double l_uv_ft = tt::TurbulenceLowScaleLengthUv(h_ft);
+  return TurbulenceParameters{ratio * sigma_w_fps, ratio * sigma_w_fps, sigma_w_fps, l_uv_ft, l_uv_ft, h_ft};
+}
+
+// MIL-F-8785C 3.7.2.1: isotropic, L = 1750 ft, sigma from the exceedance chart (Figure 7).
+TurbulenceParameters DrydenTurbulence::HighAt(double h_ft) const noexcept {
+  const double s_fps = spec_.sigma_fps ? *spec_.sigma_fps : tt::TurbulenceSigmaPoe(poe_exponent_, h_ft);
+  const double l_ft = tt::kTurbulenceHighScaleLengthFt;
+  return TurbulenceParameters{s_fps, s_fps, s_fps, l_ft, l_ft, l_ft};
+}
 
 TurbulenceParameters DrydenTurbulence::ParametersAt(double h_agl_ft) const noexcept {
   const double h_ft = std::max(h_agl_ft, tt::kTurbulenceMinimumHeightFt);
-  // MIL-F-8785C 3.7.3.1: boundary-layer laws from W20 and the height.
-  const auto low = [this](double hh_ft) {
-    const double sigma_w_fps = spec_.sigma_fps ? *spec_.sigma_fps : tt::kTurbulenceSigmaWPerW20 * units::KtToFps(w20_kt_);
-    const double ratio = spec_.sigma_fps ? 1.0 : tt::TurbulenceLowIntensityRatioUv(hh_ft);
-    const double l_uv_ft = tt::TurbulenceLowScaleLengthUv(hh_ft);
-    return TurbulenceParameters{ratio * sigma_w_fps, ratio * sigma_w_fps, sigma_w_fps, l_uv_ft, l_uv_ft, hh_ft};
-  };
-  // MIL-F-8785C 3.7.2.1: isotropic, L = 1750 ft, sigma from the exceedance chart (Figure 7).
-  const auto high = [this](double hh_ft) {
-    const double s_fps = spec_.sigma_fps ? *spec_.sigma_fps : tt::TurbulenceSigmaPoe(poe_exponent_, hh_ft);
-    const double l_ft = tt::kTurbulenceHighScaleLengthFt;
-    return TurbulenceParameters{s_fps, s_fps, s_fps, l_ft, l_ft, l_ft};
-  };
   const double lo_ft = tt::kTurbulenceLowAltitudeCeilingFt, hi_ft = tt::kTurbulenceMediumAltitudeFloorFt;
-  if (h_ft <= lo_ft) return low(h_ft);
-  if (h_ft >= hi_ft) return high(h_ft);
-  // Between 1000 and 2000 ft: linear in height between the two models' end values.
+  if (h_ft <= lo_ft) return LowAt(h_ft);
+  if (h_ft >= hi_ft) return HighAt(h_ft);
+  // Between 1000 and 2000 ft: linear in height between the two models' end values (worked out
+  // once, at construction: the same calls on the same heights, so the same bits).
   const double f = (h_ft - lo_ft) / (hi_ft - lo_ft);
-  const TurbulenceParameters a = low(lo_ft), b = high(hi_ft);
+  const TurbulenceParameters& a = low_end_;
+  const TurbulenceParameters& b = high_end_;
   const auto mix = [f](double x, double y) { return x * (1.0 - f) + y * f; };
   return {mix(a.sigma_u_fps, b.sigma_u_fps), mix(a.sigma_v_fps, b.sigma_v_fps), mix(a.sigma_w_fps, b.sigma_w_fps),
           mix(a.l_u_ft, b.l_u_ft),           mix(a.l_v_ft, b.l_v_ft),           mix(a.l_w_ft, b.l_w_ft)};
@@ -220,12 +251,15 @@ TurbulenceParameters DrydenTurbulence::ParametersAt(double h_agl_ft) const noexc
 
 double DrydenTurbulence::SigmaPRadpsAt(double h_agl_ft) const noexcept { return SigmaP(ParametersAt(h_agl_ft)); }
 
-double DrydenTurbulence::SigmaP(const TurbulenceParameters& prm) const noexcept {
+double DrydenTurbulence::SigmaPPerSigmaW(double l_w_ft) const noexcept {
   // int_0^inf Phi_p d omega with the lag pole T_p = k b/(pi V): pi/(2 T_p) cancels the 1/V.
-  const double k = tt::kTurbulencePitchLagSpanFactor, b_ft = wing_span_ft_, l_ft = prm.l_w_ft;
-  const double shape = std::pow(std::numbers::pi * l_ft / (k * b_ft), tt::kTurbulenceRollSpectrumExponent);
-  return prm.sigma_w_fps *
-         std::sqrt(tt::kTurbulenceRollSpectrumFactor * shape * std::numbers::pi * std::numbers::pi / (2.0 * k * b_ft * l_ft));
+  const double k = tt::kTurbulencePitchLagSpanFactor, b_ft = wing_span_ft_;
+  const double shape = std::pow(std::numbers::pi * l_w_ft / (k * b_ft), tt::kTurbulenceRollSpectrumExponent);
+  return std::sqrt(tt::kTurbulenceRollSpectrumFactor * shape * std::numbers::pi * std::numbers::pi / (2.0 * k * b_ft * l_w_ft));
+}
+
+double DrydenTurbulence::SigmaP(const TurbulenceParameters& prm) const noexcept {
+  return prm.sigma_w_fps * SigmaPPerSigmaW(prm.l_w_ft);
 }
 
 void DrydenTurbulence::Start() noexcept {
@@ -254,30 +288,35 @@ TurbulenceSample DrydenTurbulence::Next(double h_agl_ft, double v_fps) noexcept 
   if (first) {
     Start();
   } else {
-    x_u_ = StepFirstOrder(x_u_, v * h_s / prm.l_u_ft, noise_u_.Next());
+    // The coefficients of the v and w filters, shared where the scale lengths are the same bits
+    // (above 2000 ft), and their exp(-V h/L) with u's (L_u = L_v at every height): the same
+    // operations on the same operands, so the same bits as working each one out.
+    const SecondOrderStep cv = SecondOrderStepFor(v * h_s / prm.l_v_ft);
+    const SecondOrderStep cw = prm.l_w_ft == prm.l_v_ft ? cv : SecondOrderStepFor(v * h_s / prm.l_w_ft);
+    const double r_u = v * h_s / prm.l_u_ft;
+    const double a_u = prm.l_u_ft == prm.l_v_ft ? cv.e : std::exp(-r_u);
+    x_u_ = a_u * x_u_ + std::sqrt(-std::expm1(-2.0 * r_u)) * noise_u_.Next();
     x_p_ = StepFirstOrder(x_p_, h_s / t_p_s, noise_p_.Next());
-    const auto step2 = [h_s, v](SecondOrder& s, double l_ft, NormalStream& noise) {
-      const double lh = v * h_s / l_ft;  // lambda h
-      const Moments j = ExpMoments(2.0 * lh);
-      const double q11 = lh * lh * lh * j.j2, q12 = lh * lh * j.j1, q22 = lh * j.j0;
-      const double l11 = std::sqrt(q11);
-      const double l21 = l11 > 0.0 ? q12 / l11 : 0.0;
-      const double l22 = std::sqrt(std::max(q22 - l21 * l21, 0.0));
+    const auto step2 = [](SecondOrder& s, const SecondOrderStep& c, NormalStream& noise) {
       const double n1 = noise.Next(), n2 = noise.Next();
-      const double e = std::exp(-lh);
-      const double x1 = e * (s.x1 + lh * s.x2) + l11 * n1;
-      const double x2 = e * s.x2 + l21 * n1 + l22 * n2;
+      const double x1 = c.e * (s.x1 + c.lh * s.x2) + c.l11 * n1;
+      const double x2 = c.e * s.x2 + c.l21 * n1 + c.l22 * n2;
       s.x1 = x1;
       s.x2 = x2;
     };
-    step2(x_v_, prm.l_v_ft, noise_v_);
-    step2(x_w_, prm.l_w_ft, noise_w_);
+    step2(x_v_, cv, noise_v_);
+    step2(x_w_, cw, noise_w_);
   }
   TurbulenceSample out;
   out.u_fps = prm.sigma_u_fps * x_u_;
   out.v_fps = prm.sigma_v_fps * DrydenOutput(x_v_.x1, x_v_.x2);
   out.w_fps = prm.sigma_w_fps * DrydenOutput(x_w_.x1, x_w_.x2);
-  out.p_radps = SigmaP(prm) * x_p_;
+  // sigma_p / sigma_w depends on L_w alone (a pow): kept while L_w keeps its bits (above 2000 ft).
+  if (!(prm.l_w_ft == sigma_p_l_w_ft_)) {
+    sigma_p_per_sigma_w_ = SigmaPPerSigmaW(prm.l_w_ft);
+    sigma_p_l_w_ft_ = prm.l_w_ft;
+  }
+  out.p_radps = prm.sigma_w_fps * sigma_p_per_sigma_w_ * x_p_;
   if (first) {
     z_q_fps_ = out.w_fps;
     z_r_fps_ = out.v_fps;

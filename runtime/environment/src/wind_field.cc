@@ -44,7 +44,15 @@ Profile ShearProfile(const WindShear& s, double height_ft) noexcept {
   Profile p{};
   if (s.model == WindShear::Model::kLog) {
     // MIL-F-8785C 3.7.3: u(h) = W20 ln(h/z0) / ln(20/z0), the reference height generalised.
-    const double denominator = std::log(s.reference_height_ft / s.z0_ft);
+    // ln(h_ref/z0) is the profile's constant: worked out when h_ref or z0 changes (per thread:
+    // campaign runs fly side by side), so an evaluation takes one log, not two.
+    thread_local double cached_ref_ft = -1.0, cached_z0_ft = -1.0, cached_denominator = 0.0;
+    if (!(s.reference_height_ft == cached_ref_ft && s.z0_ft == cached_z0_ft)) {
+      cached_denominator = std::log(s.reference_height_ft / s.z0_ft);
+      cached_ref_ft = s.reference_height_ft;
+      cached_z0_ft = s.z0_ft;
+    }
+    const double denominator = cached_denominator;
     p.factor = std::log(h / s.z0_ft) / denominator;
     p.slope_per_ft = held ? 0.0 : 1.0 / (h * denominator);
   } else {

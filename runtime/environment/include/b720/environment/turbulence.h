@@ -123,6 +123,9 @@ class DrydenTurbulence {
   };
   void Start() noexcept;
   [[nodiscard]] double SigmaP(const TurbulenceParameters& prm) const noexcept;
+  [[nodiscard]] double SigmaPPerSigmaW(double l_w_ft) const noexcept;
+  [[nodiscard]] TurbulenceParameters LowAt(double h_ft) const noexcept;   // below 1000 ft
+  [[nodiscard]] TurbulenceParameters HighAt(double h_ft) const noexcept;  // above 2000 ft
 
   TurbulenceSpec spec_;
   double wing_span_ft_;
@@ -130,6 +133,9 @@ class DrydenTurbulence {
   double w20_kt_;          // low-altitude W20 in effect
   double poe_exponent_;    // -log10(probability of exceedance) of the intensity
   NormalStream noise_u_, noise_v_, noise_w_, noise_p_;
+  TurbulenceParameters low_end_, high_end_;  // the two laws at the ends of the 1000-2000 ft blend
+  double sigma_p_l_w_ft_ = -1.0;             // L_w of sigma_p_per_sigma_w_ (none yet: -1)
+  double sigma_p_per_sigma_w_ = 0.0;
   bool started_ = false;
   double x_u_ = 0.0, x_p_ = 0.0;  // unit-variance first-order states
   SecondOrder x_v_, x_w_;
