@@ -112,6 +112,7 @@ add_executable(runtime_test
   runtime/eom/rigid_body_test.cc
   runtime/eom/physics_test.cc
   runtime/eom/sensor_outputs_test.cc
+  runtime/eom/kinematics_memo_test.cc
   runtime/eom/sincos_test.cc
   runtime/aero/configuration_terms_test.cc
   runtime/sim/trim_test.cc

@@ -15,7 +15,9 @@
 
 #include "b720/model/aircraft_model.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "b720/aero/coefficients.h"
 #include "b720/atmosphere/air_data.h"
@@ -70,17 +72,38 @@ struct Kinematics {
   bool uniform_wind;
 };
 
-/// `heading` false takes psi as 0 (its sine and cosine then cost nothing): v_ned_fps.x and .y
-/// are then not the aircraft's, v_ned_fps.z (independent of psi) is, and it is all the sensors need.
-Kinematics ComputeKinematics(const StateVector& x, const Environment& env, const ModelOptions& opt, bool heading) noexcept {
-  Kinematics k;  // every field is set below (no zero-fill: this runs four times a step)
+/// The air the aerodynamics see and its air data: the state's, less the turbulence and gusts
+/// when there are any. Needs k's body velocities and trig of alpha.
+void ComputeAirPart(const StateVector& x, const Environment& env, Kinematics& k) noexcept {
+  const double vt_fps = x[kTrueAirspeedFps];
+  const AirDisturbance& d = env.disturbance;
+  if (d.any) {
+    const double u_a_fps = k.u_fps - d.u_fps, v_a_fps = k.v_fps - d.v_fps, w_a_fps = k.w_fps - d.w_fps;
+    k.vt_a_fps = std::sqrt(u_a_fps * u_a_fps + v_a_fps * v_a_fps + w_a_fps * w_a_fps);
+    k.alpha_a_rad = std::atan2(w_a_fps, u_a_fps);
+    k.beta_a_rad = std::asin(v_a_fps / k.vt_a_fps);
+    const SinCos aa = SinCosOf(k.alpha_a_rad);
+    k.ca_a = aa.c;
+    k.sa_a = aa.s;
+  } else {
+    k.vt_a_fps = vt_fps;
+    k.alpha_a_rad = x[kAlphaRad];
+    k.beta_a_rad = x[kBetaRad];
+    k.ca_a = k.ca;
+    k.sa_a = k.sa;
+  }
+  k.air = atmosphere::ComputeAirData(x[kAltitudeFt], env.delta_t_degR, k.vt_a_fps);
+}
+
+/// Everything but the air part: what follows from the state, the wind field, the runway and the cg.
+void ComputeStatePart(const StateVector& x, const Environment& env, const ModelOptions& opt, Kinematics& k) noexcept {
   const double vt_fps = x[kTrueAirspeedFps], alpha_rad = x[kAlphaRad], beta_rad = x[kBetaRad];
   const SinCos a = SinCosOf(alpha_rad), b = SinCosOf(beta_rad);
   k.ca = a.c;
   k.sa = a.s;
   k.cb = b.c;
   k.sb = b.s;
-  k.e = MakeEulerTrig(x[kPhiRad], x[kThetaRad], heading ? x[kPsiRad] : 0.0);
+  k.e = MakeEulerTrig(x[kPhiRad], x[kThetaRad], x[kPsiRad]);
   // Body velocities from the wind-axis variables (report BODY AXIS VELOCITIES).
   k.u_fps = vt_fps * k.ca * k.cb;
   k.v_fps = vt_fps * k.sb;
@@ -95,23 +118,6 @@ Kinematics ComputeKinematics(const StateVector& x, const Environment& env, const
   } else {
     k.wind = environment::MeanWindAt(env.wind, x[kNorthFt], x[kEastFt], x[kAltitudeFt] - env.runway_elevation_ft);
   }
-  const AirDisturbance& d = env.disturbance;
-  if (d.any) {
-    const double u_a_fps = k.u_fps - d.u_fps, v_a_fps = k.v_fps - d.v_fps, w_a_fps = k.w_fps - d.w_fps;
-    k.vt_a_fps = std::sqrt(u_a_fps * u_a_fps + v_a_fps * v_a_fps + w_a_fps * w_a_fps);
-    k.alpha_a_rad = std::atan2(w_a_fps, u_a_fps);
-    k.beta_a_rad = std::asin(v_a_fps / k.vt_a_fps);
-    const SinCos aa = SinCosOf(k.alpha_a_rad);
-    k.ca_a = aa.c;
-    k.sa_a = aa.s;
-  } else {
-    k.vt_a_fps = vt_fps;
-    k.alpha_a_rad = alpha_rad;
-    k.beta_a_rad = beta_rad;
-    k.ca_a = k.ca;
-    k.sa_a = k.sa;
-  }
-  k.air = atmosphere::ComputeAirData(x[kAltitudeFt], env.delta_t_degR, k.vt_a_fps);
   // Height of the lower main-gear contact point (tables/ground/gear.yaml, moved by the run's
   // cg) above the runway, and the ground-effect factor.
   // Only the heights here (every evaluation); the lower wheel's coordinates for the rate are
@@ -126,7 +132,65 @@ Kinematics ComputeKinematics(const StateVector& x, const Environment& env, const
   k.euler_dot_radps = EulerRates(k.e, Vec3{x[kPRadps], x[kQRadps], x[kRRadps]});
   // Navigation equations, air-relative part: ned_R_b v_b (Table 2.5-1); the wind is added in Derivatives.
   k.v_ned_fps = BodyToNed(k.e, Vec3{k.u_fps, k.v_fps, k.w_fps});
-  return k;
+}
+
+/// A run senses the state it has just integrated to (SensorOutputs) and then starts the next
+/// step's RK4 at that same state: the state part of the kinematics is kept from the first for
+/// the second (issue 27). Kept per thread (campaign runs fly side by side) and used only when
+/// everything it was worked out from has the same bits: the whole state, the wind field, the
+/// runway elevation and the cg. The air part is redone unless both were in calm air at the
+/// same temperature (the step's turbulence is drawn in between).
+struct KinematicsMemo {
+  bool valid = false;
+  bool air_calm = false;  // k's air part was worked out with no disturbance at delta_t_degR
+  double delta_t_degR = 0.0, runway_elevation_ft = 0.0, cg_aft_ft = 0.0;
+  StateVector x{};
+  environment::WindField wind{};
+  Kinematics k;
+};
+thread_local KinematicsMemo memo;
+
+bool SameBits(double a, double b) noexcept { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+bool SameWind(const environment::WindField& a, const environment::WindField& b) noexcept {
+  const environment::WindShear &sa = a.shear, &sb = b.shear;
+  const environment::Microburst &ma = a.microburst, &mb = b.microburst;
+  return SameBits(a.steady_north_fps, b.steady_north_fps) && SameBits(a.steady_east_fps, b.steady_east_fps) &&
+         SameBits(a.steady_down_fps, b.steady_down_fps) && sa.model == sb.model &&
+         SameBits(sa.reference_height_ft, sb.reference_height_ft) && SameBits(sa.z0_ft, sb.z0_ft) &&
+         SameBits(sa.exponent, sb.exponent) && ma.on == mb.on && SameBits(ma.center_north_ft, mb.center_north_ft) &&
+         SameBits(ma.center_east_ft, mb.center_east_ft) && SameBits(ma.radius_ft, mb.radius_ft) &&
+         SameBits(ma.max_outflow_kt, mb.max_outflow_kt) && SameBits(ma.altitude_of_max_ft, mb.altitude_of_max_ft);
+}
+
+// SameWind compares every field: a field added to WindField must be added there too.
+struct WindFieldFieldsCompared {
+  double steady_north_fps, steady_east_fps, steady_down_fps;
+  environment::WindShear::Model model;
+  double reference_height_ft, z0_ft, exponent;
+  bool on;
+  double center_north_ft, center_east_ft, radius_ft, max_outflow_kt, altitude_of_max_ft;
+};
+static_assert(sizeof(environment::WindField) == sizeof(WindFieldFieldsCompared), "SameWind must compare every WindField field");
+
+/// The memo's kinematics when it was worked out at this (x, env, opt), with the air part
+/// brought to this env; null otherwise.
+const Kinematics* FromMemo(const StateVector& x, const Environment& env, const ModelOptions& opt) noexcept {
+  KinematicsMemo& m = memo;
+  if (!m.valid) return nullptr;
+  for (std::size_t i = 0; i < kStateCount; ++i) {
+    if (!SameBits(x[i], m.x[i])) return nullptr;
+  }
+  if (!SameBits(env.runway_elevation_ft, m.runway_elevation_ft) || !SameBits(opt.mass.cg_aft_of_reference_ft, m.cg_aft_ft) ||
+      !SameWind(env.wind, m.wind)) {
+    return nullptr;
+  }
+  if (!(m.air_calm && !env.disturbance.any && SameBits(env.delta_t_degR, m.delta_t_degR))) {
+    ComputeAirPart(x, env, m.k);
+    m.air_calm = !env.disturbance.any;
+    m.delta_t_degR = env.delta_t_degR;
+  }
+  return &m.k;
 }
 
 /// The outputs that need no aerodynamics and no heading: air data, velocities, heights, surfaces.
@@ -174,7 +238,19 @@ double OutboardAirbrake(const StateVector& x) noexcept {
 }  // namespace
 
 void SensorOutputs(const StateVector& x, const Controls& u, const Environment& env, const ModelOptions& opt, Outputs* y) noexcept {
-  const Kinematics k = ComputeKinematics(x, env, opt, false);
+  // With the heading (psi's trig, which nothing here reads), so the next step's first
+  // derivative can take the state part from the memo.
+  KinematicsMemo& m = memo;
+  ComputeStatePart(x, env, opt, m.k);
+  ComputeAirPart(x, env, m.k);
+  m.valid = true;
+  m.air_calm = !env.disturbance.any;
+  m.delta_t_degR = env.delta_t_degR;
+  m.runway_elevation_ft = env.runway_elevation_ft;
+  m.cg_aft_ft = opt.mass.cg_aft_of_reference_ft;
+  m.x = x;
+  m.wind = env.wind;
+  const Kinematics& k = m.k;
   FillKinematicOutputs(k, fcs::SurfacePositions(x, u, k.air.ve_kt), x[kAirbrakeDeg], OutboardAirbrake(x), y);
 }
 
@@ -185,7 +261,14 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   const double vt_fps = x[kTrueAirspeedFps];
   const Vec3 w_b_radps{x[kPRadps], x[kQRadps], x[kRRadps]};
   const double h_ft = x[kAltitudeFt];
-  const Kinematics k = ComputeKinematics(x, env, opt, true);
+  Kinematics k_here;  // filled only when the memo does not serve
+  const Kinematics* kept = FromMemo(x, env, opt);
+  if (kept == nullptr) {
+    ComputeStatePart(x, env, opt, k_here);
+    ComputeAirPart(x, env, k_here);
+    kept = &k_here;
+  }
+  const Kinematics& k = *kept;
   const double cb = k.cb;
   const EulerTrig& e = k.e;
   const double u_fps = k.u_fps, v_fps = k.v_fps, w_fps = k.w_fps;
@@ -343,7 +426,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   d[kPRadps] = w_dot_b_radps2.x;
   d[kQRadps] = w_dot_b_radps2.y;
   d[kRRadps] = w_dot_b_radps2.z;
-  // Kinematic equations (above, in ComputeKinematics).
+  // Kinematic equations (above, in ComputeStatePart).
   d[kPhiRad] = euler_dot_radps.x;
   d[kThetaRad] = euler_dot_radps.y;
   d[kPsiRad] = euler_dot_radps.z;
