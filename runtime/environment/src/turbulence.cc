@@ -38,6 +38,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <utility>
 #include <cmath>
 #include <limits>
@@ -156,7 +157,18 @@ double DeterministicLog(double x) noexcept {
   if (x == std::numeric_limits<double>::infinity()) return x;
   // x = m 2^e, m in [sqrt(1/2), sqrt(2)); frexp/ldexp are exact.
   int e = 0;
-  double m = std::frexp(x, &e);  // [0.5, 1)
+  double m = 0.0;  // [0.5, 1)
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+  const int biased = static_cast<int>(bits >> 52);  // x > 0: no sign bit
+  if (biased != 0) {
+    // A normal number: frexp's result read off the bits (the same exact split, no libm call).
+    constexpr std::uint64_t kMantissa = (std::uint64_t{1} << 52) - 1;
+    constexpr std::uint64_t kHalfExponent = std::bit_cast<std::uint64_t>(0.5);
+    m = std::bit_cast<double>((bits & kMantissa) | kHalfExponent);
+    e = biased - (static_cast<int>(kHalfExponent >> 52));
+  } else {
+    m = std::frexp(x, &e);  // subnormal
+  }
   if (m < std::numbers::sqrt2 / 2.0) {
     m = m * 2.0;  // exact
     --e;

@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
+#include <limits>
 #include <cmath>
 #include <numbers>
 
@@ -153,6 +156,38 @@ TEST(DrydenExactStepTest, SameBitsWithAnExplicitSigma) {
   spec.seed = 5;
   spec.sigma_fps = 6.0;
   ExpectSameBits(spec, 0.01);
+}
+
+// DeterministicLog as written before issue 27 (std::frexp for the split); the split now read off
+// the bits for normal numbers must give the same result everywhere.
+double FrexpLog(double x) {
+  int e = 0;
+  double m = std::frexp(x, &e);
+  if (m < std::numbers::sqrt2 / 2.0) {
+    m = m * 2.0;
+    --e;
+  }
+  const double f = m - 1.0;
+  const double s = f / (2.0 + f);
+  const double z = s * s;
+  double poly = 2.0 / 25.0;
+  for (int k = 11; k >= 1; --k) poly = 2.0 / (2 * k + 1) + z * poly;
+  const double r = z * poly;
+  const double hfsq = 0.5 * f * f;
+  const double log_m = f - (hfsq - s * (hfsq + r));
+  constexpr double kLn2Hi = 6.93147180369123816490e-01;
+  constexpr double kLn2Lo = 1.90821492927058770002e-10;
+  const double de = static_cast<double>(e);
+  return de * kLn2Hi + (de * kLn2Lo + log_m);
+}
+
+TEST(DrydenExactStepTest, DeterministicLogSplitsAsFrexpDid) {
+  for (double x = std::numeric_limits<double>::denorm_min(); x < 1e300; x = std::max(x * 1.0137, std::nextafter(x, 1e300))) {
+    for (double y : {x, std::nextafter(x, 0.0), x * 0.70710678118654757}) {
+      if (!(y > 0.0)) continue;  // DeterministicLog gives -inf and NaN there, as it did
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(b720::environment::DeterministicLog(y)), std::bit_cast<std::uint64_t>(FrexpLog(y))) << y;
+    }
+  }
 }
 
 }  // namespace
