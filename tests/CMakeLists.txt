@@ -112,6 +112,7 @@ add_executable(runtime_test
   runtime/eom/rigid_body_test.cc
   runtime/eom/physics_test.cc
   runtime/eom/sensor_outputs_test.cc
+  runtime/eom/kinematics_memo_test.cc
   runtime/eom/sincos_test.cc
   runtime/aero/configuration_terms_test.cc
   runtime/sim/trim_test.cc
@@ -182,7 +183,8 @@ target_compile_definitions(realtime_test PRIVATE B720_SCENARIO_DIR="${PROJECT_SO
 gtest_discover_tests(realtime_test TEST_PREFIX "realtime." DISCOVERY_MODE PRE_TEST)  # ctest -R realtime
 
 # Environment: Dryden turbulence statistics, spectra, laws and determinism.
-add_executable(environment_test runtime/environment/turbulence_test.cc)
+add_executable(environment_test runtime/environment/turbulence_test.cc runtime/environment/turbulence_exact_test.cc)
+set_source_files_properties(runtime/environment/turbulence_exact_test.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(environment_test PRIVATE b720_model GTest::gtest_main)
 gtest_discover_tests(environment_test DISCOVERY_MODE PRE_TEST)
 
@@ -261,7 +263,13 @@ target_link_libraries(b720_bench PRIVATE b720_output b720_campaign b720_realtime
 target_compile_definitions(b720_bench PRIVATE B720_TABLES_DIR="${PROJECT_SOURCE_DIR}/tables"
                                               B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
                                               B720_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
-add_custom_target(bench COMMAND $<TARGET_FILE:b720_bench> DEPENDS b720_bench USES_TERMINAL)
+# b720_step_instructions: the bounded work callgrind counts (issue 27), printed after the times.
+add_executable(b720_step_instructions bench/step_instructions.cc)
+target_link_libraries(b720_step_instructions PRIVATE b720_campaign)
+target_compile_definitions(b720_step_instructions PRIVATE B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+add_custom_target(bench COMMAND $<TARGET_FILE:b720_bench>
+                  COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/bench/callgrind_steps.py $<TARGET_FILE:b720_step_instructions>
+                  DEPENDS b720_bench b720_step_instructions USES_TERMINAL)
 add_test(NAME bench_machine_readable_stdout
          COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/bench/check_machine_readable.py $<TARGET_FILE:b720_bench>)
 set_tests_properties(bench_machine_readable_stdout PROPERTIES TIMEOUT 30)
