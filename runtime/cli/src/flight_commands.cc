@@ -15,6 +15,7 @@
 #include "b720/cli/exit_status.h"
 #include "b720/cli/option_checks.h"
 #include "b720/cli/terminal_text.h"
+#include "b720/cli/trim_json.h"
 #include "b720/state/state.h"
 #include "b720/run/envelope.h"
 #include "b720/output/json.h"
@@ -37,19 +38,6 @@ namespace {
 using namespace b720::sim;
 using namespace b720::eom;
 using units::RadToDeg;
-
-struct TrimArgs {
-  TrimRequest req;
-  std::string gear = "up";
-  std::string pitch = "stabilizer";
-  double mach = -1.0, keas = -1.0;
-  double weight_lbf = b720::tables::aircraft::kDefaultWeightLbf, cg_mac = b720::tables::aircraft::kCgPosition;
-  double isa_deviation_degC = 0.0;
-  std::vector<int> failed_engines;
-  ModelOptions opt;
-  bool json = false;
-  bool allow_outside_data = false;
-};
 
 struct RunArgs {
   std::string scenario, csv, summary, expect;
@@ -91,86 +79,6 @@ void AddTrimOptions(CLI::App* c, TrimArgs* a) {
               "Exit 0 even when the trimmed point lies outside the model's data (tables/aircraft/envelope.yaml)");
 }
 
-bool Finish(TrimArgs* a) {
-  // Each number is finite and in its range: FiniteIn checked it as it was parsed.
-  if ((a->mach > 0.0) == (a->keas > 0.0)) {
-    std::cerr << "b720: error: give exactly one of --mach or --keas (positive)\n";
-    return false;
-  }
-  a->req.mach = a->mach;
-  a->req.keas = a->keas > 0.0 ? a->keas : 0.0;
-  a->req.gear_down = a->gear == "down";
-  a->req.pitch_trim = a->pitch == "elevator" ? PitchTrim::kElevator : PitchTrim::kStabilizer;
-  if (const std::string why = aircraft::CheckLoading(a->weight_lbf, a->cg_mac); !why.empty()) {
-    std::cerr << "b720: error: " << why << "\n";
-    return false;
-  }
-  a->opt.mass = aircraft::MakeMassProperties(a->weight_lbf, a->cg_mac);
-  a->req.env.delta_t_degR = units::DegCToDegR(a->isa_deviation_degC);
-  for (int n : a->failed_engines) {
-    if (a->req.engine_failed[n - 1]) {
-      std::cerr << "b720: error: --failed-engine " << n << " is given twice\n";
-      return false;
-    }
-    a->req.engine_failed[n - 1] = true;
-  }
-  if (a->failed_engines.size() >= 4) {
-    std::cerr << "b720: error: at most three engines can fail\n";
-    return false;
-  }
-  return true;
-}
-
-void WriteTrimJson(JsonWriter& j, const TrimResult& r) {
-  j.Key("converged").Value(r.converged);
-  j.Key("message").Value(r.message);
-  j.Key("iterations").Value(r.iterations);
-  j.Key("residual").Value(r.residual);
-  j.Key("altitude_ft").Value(r.x[kAltitudeFt]);
-  j.Key("airspeed_fps").Value(r.x[kTrueAirspeedFps]);
-  j.Key("mach").Value(r.y.mach);
-  j.Key("ve_kt").Value(r.y.ve_kt);
-  j.Key("alpha_deg").Value(RadToDeg(r.x[kAlphaRad]));
-  j.Key("beta_deg").Value(RadToDeg(r.x[kBetaRad]));
-  j.Key("theta_deg").Value(RadToDeg(r.x[kThetaRad]));
-  j.Key("phi_deg").Value(RadToDeg(r.x[kPhiRad]));
-  j.Key("gamma_deg").Value(RadToDeg(r.y.gamma_rad));
-  j.Key("turn_rate_degps").Value(RadToDeg(r.turn_rate_radps));
-  j.Key("elevator_deg").Value(r.u.elevator_deg);
-  j.Key("stabilizer_deg").Value(r.x[kStabilizerDeg]);
-  j.Key("aileron_deg").Value(r.u.aileron_deg);
-  j.Key("rudder_deg").Value(r.u.rudder_deg);
-  j.Key("throttle").BeginArray();
-  for (double t : r.u.throttle) j.Value(t);
-  j.EndArray();
-  j.Key("thrust_lbf").BeginArray();
-  for (int i = 0; i < 4; ++i) j.Value(r.x[kThrust1Lbf + i]);
-  j.EndArray();
-  j.Key("c_l").Value(r.y.c_l);
-  j.Key("c_d").Value(r.y.c_d);
-  j.Key("n_z").Value(r.y.n_z);
-}
-
-// Where a converged trim lies outside the report's flight regime: tables/aircraft/envelope.yaml,
-// the limits a run's envelope monitor uses. The data are not valid there (the lift data, for
-// one, are extrapolated beyond their last alpha), so a trim found there is no answer to trust.
-std::vector<EnvelopeViolation> DataViolations(const TrimResult& r) {
-  return r.converged ? EnvelopeViolations(r.x, r.y) : std::vector<EnvelopeViolation>{};
-}
-
-// within_data is null when the trim did not converge: there is no trimmed point to judge.
-void WriteDataJson(JsonWriter& j, const TrimResult& r, const std::vector<EnvelopeViolation>& v) {
-  j.Key("within_data");
-  if (r.converged) j.Value(v.empty());
-  else j.Null();
-  j.Key("envelope_violations").BeginArray();
-  for (const auto& e : v) {
-    j.BeginObject().Key("variable").Value(e.variable).Key("value").Value(e.value).Key("min").Value(e.min);
-    j.Key("max").Value(e.max).Key("limit").Value(e.limit).EndObject();
-  }
-  j.EndArray();
-}
-
 std::string ViolationList(const std::vector<EnvelopeViolation>& v) {
   std::string s;
   char buf[160];
@@ -197,16 +105,14 @@ void PrintDataLine(const std::vector<EnvelopeViolation>& v) {
 }
 
 int RunTrim(TrimArgs& a) {
-  if (!Finish(&a)) return kExitUsage;
+  if (std::string why; !FinishTrimArgs(&a, &why)) {
+    std::cerr << "b720: error: " << why << "\n";
+    return kExitUsage;
+  }
   const TrimResult r = Trim(a.req, a.opt);
   const auto outside = DataViolations(r);
   if (a.json) {
-    JsonWriter j;
-    j.BeginObject();
-    WriteTrimJson(j, r);
-    WriteDataJson(j, r, outside);
-    j.EndObject();
-    std::cout << j.str() << "\n";
+    std::cout << TrimJson(r, outside) << "\n";
   } else {
     std::printf("trim %s at %.0f ft, %.1f KEAS (Mach %.3f), flaps %.0f, gear %s, gamma %.2f deg, bank %.1f deg\n",
                 r.converged ? "converged" : "FAILED", r.x[kAltitudeFt], r.y.ve_kt, r.y.mach, a.req.flaps_deg, a.gear.c_str(),
@@ -227,7 +133,10 @@ int RunTrim(TrimArgs& a) {
 }
 
 int RunLinearize(TrimArgs& a) {
-  if (!Finish(&a)) return kExitUsage;
+  if (std::string why; !FinishTrimArgs(&a, &why)) {
+    std::cerr << "b720: error: " << why << "\n";
+    return kExitUsage;
+  }
   const TrimResult r = Trim(a.req, a.opt);
   if (!r.converged) {
     std::cerr << "b720 linearize: error: trim failed: " << r.message << "\n";
@@ -236,42 +145,7 @@ int RunLinearize(TrimArgs& a) {
   const auto outside = DataViolations(r);
   const Linearization lin = Linearize(r.x, r.u, a.req.env, a.opt);
   if (a.json) {
-    JsonWriter j;
-    j.BeginObject();
-    WriteDataJson(j, r, outside);
-    j.Key("trim").BeginObject();
-    WriteTrimJson(j, r);
-    j.EndObject();
-    j.Key("modes").BeginArray();
-    for (const auto& m : lin.modes) {
-      j.BeginObject().Key("name").Value(m.name).Key("wn_rad_s").Value(m.wn_radps).Key("zeta").Value(m.zeta);
-      j.Key("eigenvalue_re").Value(m.eigenvalue_re).Key("eigenvalue_im").Value(m.eigenvalue_im);
-      j.Key("t_half_s").Value(m.t_half_s).Key("t_double_s").Value(m.t_double_s).EndObject();
-    }
-    j.EndArray();
-    auto mat = [&](const char* name, const Eigen::MatrixXd& m) {
-      j.Key(name).BeginArray();
-      for (int i = 0; i < m.rows(); ++i) {
-        j.BeginArray();
-        for (int k = 0; k < m.cols(); ++k) j.Value(m(i, k));
-        j.EndArray();
-      }
-      j.EndArray();
-    };
-    mat("A", lin.a);
-    mat("B", lin.b);
-    mat("C", lin.c);
-    mat("D", lin.d);
-    auto names = [&](const char* key, const std::vector<std::string>& v) {
-      j.Key(key).BeginArray();
-      for (const auto& s : v) j.Value(s);
-      j.EndArray();
-    };
-    names("states", lin.states);
-    names("inputs", lin.inputs);
-    names("outputs", lin.outputs);
-    j.EndObject();
-    std::cout << j.str() << "\n";
+    std::cout << LinearizeJson(r, outside, lin) << "\n";
     std::fflush(stdout);
     return ReportOutsideData("linearize", outside, a.allow_outside_data);
   }
@@ -289,7 +163,10 @@ int RunLinearize(TrimArgs& a) {
 }
 
 int RunMargins(TrimArgs& a) {
-  if (!Finish(&a)) return kExitUsage;
+  if (std::string why; !FinishTrimArgs(&a, &why)) {
+    std::cerr << "b720: error: " << why << "\n";
+    return kExitUsage;
+  }
   const TrimResult r = Trim(a.req, a.opt);
   if (!r.converged) {
     std::cerr << "b720 margins: error: trim failed: " << r.message << "\n";

@@ -13,8 +13,9 @@ namespace {
 using namespace b720::eom;
 using units::RadToDeg;
 
-// The row's values in column order (the header's order).
-std::array<double, kCsvColumns> RowValues(double t, const StateVector& x, const Controls& u, const Outputs& y, const RowExtras& e) {
+}  // namespace
+
+std::array<double, kCsvColumns> CsvRowValues(double t, const StateVector& x, const Controls& u, const Outputs& y, const RowExtras& e) {
   return {t, x[kNorthFt], x[kEastFt], x[kAltitudeFt], x[kTrueAirspeedFps], RadToDeg(x[kAlphaRad]), RadToDeg(x[kBetaRad]), RadToDeg(x[kPRadps]),
                          RadToDeg(x[kQRadps]), RadToDeg(x[kRRadps]), RadToDeg(x[kPhiRad]), RadToDeg(x[kThetaRad]), RadToDeg(x[kPsiRad]),
                          y.u_fps, y.v_fps, y.w_fps, y.qbar_psf, y.mach, y.ve_kt, y.c_l, y.c_d, y.c_y, y.c_roll, y.c_m, y.c_n,
@@ -37,8 +38,6 @@ std::array<double, kCsvColumns> RowValues(double t, const StateVector& x, const 
                          std::remainder(RadToDeg(x[kPsiRad] - y.track_rad), 360.0), e.stall_warning ? 1.0 : 0.0};
 }
 
-}  // namespace
-
 std::string CsvHeader() {
   return "t_s,north_ft,east_ft,h_ft,V_fps,alpha_deg,beta_deg,p_degps,q_degps,r_degps,phi_deg,theta_deg,psi_deg,"
          "u_fps,v_fps,w_fps,qbar_psf,mach,ve_kt,c_l,c_d,c_y,c_roll,c_m,c_n,"
@@ -56,7 +55,7 @@ std::string CsvHeader() {
 }
 
 void AppendCsvRow(std::string* o, double t, const StateVector& x, const Controls& u, const Outputs& y, const RowExtras& e) {
-  const auto vals = RowValues(t, x, u, y, e);
+  const auto vals = CsvRowValues(t, x, u, y, e);
   char buf[32];
   for (int c = 0; c < kCsvColumns; ++c) {
     if (c > 0) o->push_back(',');
@@ -67,7 +66,7 @@ void AppendCsvRow(std::string* o, double t, const StateVector& x, const Controls
 }
 
 void CsvRowFormatter::Append(std::string* o, double t, const StateVector& x, const Controls& u, const Outputs& y, const RowExtras& e) {
-  const auto vals = RowValues(t, x, u, y, e);
+  const auto vals = CsvRowValues(t, x, u, y, e);
   // A shortest double is at most 24 characters: the row fits a fixed buffer, appended once.
   char row[kCsvColumns * (sizeof(Cell::text) + 1) + 1];
   char* p = row;

@@ -19,6 +19,11 @@ inline constexpr int kCsvColumns = 104;
 /// CSV header (names carry units).
 std::string CsvHeader();
 
+/// A row's values in the header's column order, as doubles (NaN: the empty "not applicable"
+/// field); the Python module's trajectory arrays take them without the text round trip.
+std::array<double, kCsvColumns> CsvRowValues(double t_s, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y,
+                                             const RowExtras& e);
+
 /// One row, every value through std::to_chars: the reference formatting.
 void AppendCsvRow(std::string* out, double t_s, const eom::StateVector& x, const eom::Controls& u, const eom::Outputs& y,
                   const RowExtras& e);
