@@ -41,9 +41,21 @@ if(B720_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
+# `import b720` (issue 25; Debian pybind11-dev, python3-numpy): python/, above every floor.
+# The module is a shared object, so the floors' static libraries are compiled position
+# independent; linked into the b720 executable the linker relaxes the GOT and TLS accesses back
+# to direct ones, and -fno-semantic-interposition keeps GCC's inlining as without -fPIC.
+option(B720_PYTHON_MODULE "Build the Python module b720 (build/python/b720)" ON)
+if(B720_PYTHON_MODULE AND NOT B720_FUZZ)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 include(cmake/codegen.cmake)
 
 add_subdirectory(runtime)
+if(B720_PYTHON_MODULE AND NOT B720_FUZZ)
+  add_subdirectory(python)
+endif()
 
 include(CTest)
 if(BUILD_TESTING AND NOT B720_FUZZ)

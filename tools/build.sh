@@ -6,3 +6,4 @@ cd "$(dirname "$0")/.."
 bash tools/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DB720_MPI=ON >/dev/null
 cmake --build build -j2
+bash tools/link_python.sh

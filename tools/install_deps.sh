@@ -10,6 +10,8 @@ pkgs=(cmake make g++ libeigen3-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev
       libopenmpi-dev openmpi-bin   # b720 campaign on MPI ranks (-DB720_MPI=ON, tools/build.sh)
       slurm-wlm munge              # the sbatch script's test through a one-node Slurm (tests/campaign)
       libcpp-httplib-dev nlohmann-json3-dev   # b720 fly's panel server and its JSON commands
+      pybind11-dev python3-pybind11 python3-numpy   # the Python module `import b720` (python/)
+      python3-pandas               # b720.Result.to_pandas, campaign(as_pandas=True) and their tests
       chromium)                    # the panel's test in a real browser (tests/realtime)
 locales=(de_DE.UTF-8 fr_FR.UTF-8)
 sudo=""

@@ -233,6 +233,12 @@ RunResult RunScenarioToFiles(const Scenario& sc, const RunOptions& opt, std::ost
       if (buf.size() > (1 << 20)) flush();
     };
   }
+  if (opt.row_sink) {
+    sink = [&, csv_sink = std::move(sink)](double t, const StateVector& x, const Controls& u, const Outputs& y, const RowExtras& e) {
+      if (csv_sink) csv_sink(t, x, u, y, e);
+      opt.row_sink(t, x, u, y, e);
+    };
+  }
   res.outcome = Simulate(sc, sink, core::StopRequested());
   flush();
   // A failed output write takes precedence over how the run ended (exit 2), and the summary,

@@ -22,6 +22,8 @@ struct RunOptions {
   std::optional<Outcome> expect;  ///< --expect: exit 4 unless the outcome is this
   /// --max-output-mb: a CSV estimated larger than this [MB, 10^6 bytes] is refused before the run.
   double max_output_mb = tables::common::kCsvOutputMaxMb;
+  /// Besides the CSV, each row handed to this too (the Python module's trajectory arrays).
+  RowSink row_sink;
 };
 
 struct RunResult {
