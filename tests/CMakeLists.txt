@@ -281,3 +281,10 @@ add_test(NAME architecture_layers
          COMMAND ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/architecture/test_layers.py
                  ${PROJECT_SOURCE_DIR}/tests/architecture/test_file_sizes.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/architecture)
+
+# The Python module against the command, value for value (tests/python; python/).
+if(TARGET _b720)
+  add_test(NAME python_module
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python B720_BIN=$<TARGET_FILE:b720>
+                   ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+endif()
