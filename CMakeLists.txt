@@ -57,6 +57,9 @@ if(B720_PYTHON_MODULE AND NOT B720_FUZZ)
   add_subdirectory(python)
 endif()
 
+# cmake --install, find_package(b720), cpack -G DEB (cmake/install.cmake).
+include(cmake/install.cmake)
+
 include(CTest)
 if(BUILD_TESTING AND NOT B720_FUZZ)
   add_subdirectory(tests)

@@ -32,5 +32,5 @@ add_custom_target(b720_codegen DEPENDS ${B720_CODEGEN_STAMP})
 # The generated data layer: header-only typed functions plus the id registry for tools.
 add_library(b720_tables STATIC ${PROJECT_SOURCE_DIR}/generated/src/registry.cc ${B720_REGISTRY_SOURCES})
 add_dependencies(b720_tables b720_codegen)
-target_include_directories(b720_tables PUBLIC ${PROJECT_SOURCE_DIR}/generated/include)
+target_include_directories(b720_tables PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/generated/include> $<INSTALL_INTERFACE:include>)
 target_compile_features(b720_tables PUBLIC cxx_std_20)

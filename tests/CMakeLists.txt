@@ -288,3 +288,11 @@ if(TARGET _b720)
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python B720_BIN=$<TARGET_FILE:b720>
                    ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
 endif()
+
+# cmake --install with find_package(b720) from a consumer, and the .deb unpacked and flown
+# (tests/install; cmake/install.cmake).
+if(TARGET _b720)
+  add_test(NAME install_package
+           COMMAND ${CMAKE_COMMAND} -E env B720_BUILD_DIR=${PROJECT_BINARY_DIR} B720_BIN=$<TARGET_FILE:b720>
+                   ${B720_PYTHON} -B -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/install)
+endif()

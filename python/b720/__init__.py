@@ -172,7 +172,7 @@ class Simulation:
     @property
     def state(self):
         """The current sample as a dict keyed by the CSV's column names."""
-        return dict(zip(COLUMNS, self._s.row().tolist()))
+        return dict(zip(COLUMNS, self._s.row()))
 
     @property
     def outcome(self):
