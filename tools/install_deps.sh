@@ -12,6 +12,8 @@ pkgs=(cmake make g++ libeigen3-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev
       libcpp-httplib-dev nlohmann-json3-dev   # b720 fly's panel server and its JSON commands
       pybind11-dev python3-pybind11 python3-numpy   # the Python module `import b720` (python/)
       python3-pandas               # b720.Result.to_pandas, campaign(as_pandas=True) and their tests
+      jupyter-nbconvert python3-nbformat python3-ipykernel   # docs/notebooks/approach.ipynb, executed by tests/python
+      python3-distributed          # tools/dask_sweep.py on a dask.distributed cluster (a LocalCluster in tests/python)
       chromium)                    # the panel's test in a real browser (tests/realtime)
 locales=(de_DE.UTF-8 fr_FR.UTF-8)
 sudo=""
