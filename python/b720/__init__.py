@@ -20,7 +20,7 @@ import numpy as _np
 from . import _b720
 from ._errors import ScenarioError
 
-__all__ = ["run", "Result", "Simulation", "trim", "linearize", "campaign", "coeff", "coeff_list", "ScenarioError", "COLUMNS"]
+__all__ = ["run", "Result", "Simulation", "trim", "linearize", "campaign", "campaign_rows", "campaign_header", "campaign_info", "coeff", "coeff_list", "ScenarioError", "COLUMNS"]
 
 #: The CSV's column names, in its order (``b720 run -o``'s header).
 COLUMNS = tuple(_b720._csv_columns())
@@ -269,6 +269,24 @@ def _parse_runs_csv(text):
         except ValueError:
             table[name] = _np.array(col, dtype=object)
     return table
+
+
+def campaign_rows(campaign, runs, *, jobs=1):
+    """Runs ``runs`` (indices) of a campaign file: their runs.csv lines as text, without the header,
+    byte for byte those of ``b720 campaign`` (tools/dask_sweep.py flies a campaign in such shares)."""
+    text, _ = _b720._campaign(_os.fspath(campaign), int(jobs), None, [int(i) for i in runs])
+    return text.split("\n", 1)[1]
+
+
+def campaign_info(campaign):
+    """A campaign file as loaded: name, runs (a sweep's points x runs per point), seed, points."""
+    return _b720._campaign_info(_os.fspath(campaign))
+
+
+def campaign_header(campaign):
+    """runs.csv's header line of a campaign file (no runs flown)."""
+    text, _ = _b720._campaign(_os.fspath(campaign), 1, None, [])
+    return text
 
 
 def campaign(campaign, *, jobs=None, progress=None, as_pandas=False):

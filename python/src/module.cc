@@ -191,7 +191,8 @@ py::list CoeffList() {
 
 /// A campaign flown as `b720 campaign` flies it (Execute on threads), its runs.csv text and
 /// summary.json text; `progress(done, total)` on this thread, with the GIL, every quarter second.
-py::tuple Campaign(const std::string& path, int jobs, const py::object& progress) {
+/// `only`: these runs alone (a share of the campaign, tools/dask_sweep.py), in this order.
+py::tuple Campaign(const std::string& path, int jobs, const py::object& progress, const std::optional<std::vector<long>>& only) {
   campaign::CampaignError ce;
   std::optional<campaign::Campaign> c;
   {
@@ -201,6 +202,12 @@ py::tuple Campaign(const std::string& path, int jobs, const py::object& progress
   if (!c) RaiseScenarioError(ce.Format(), ce.file, ce.line, ce.column, "", ce.message);
   std::vector<long> runs(static_cast<std::size_t>(c->runs));
   for (long i = 0; i < c->runs; ++i) runs[static_cast<std::size_t>(i)] = i;
+  if (only) {
+    for (long i : *only) {
+      if (i < 0 || i >= c->runs) throw py::index_error("run " + std::to_string(i) + ": the campaign has runs 0 to " + std::to_string(c->runs - 1));
+    }
+    runs = *only;
+  }
   campaign::ExecuteOptions opt;
   opt.threads = jobs;
   std::optional<py::error_already_set> progress_error;
@@ -226,6 +233,14 @@ py::tuple Campaign(const std::string& path, int jobs, const py::object& progress
   return py::make_tuple(csv, summary);
 }
 
+/// A campaign file's name and number of runs (a sweep's points x runs per point), as loaded.
+py::dict CampaignInfo(const std::string& path) {
+  campaign::CampaignError ce;
+  const std::optional<campaign::Campaign> c = campaign::LoadCampaign(path, &ce);
+  if (!c) RaiseScenarioError(ce.Format(), ce.file, ce.line, ce.column, "", ce.message);
+  return py::dict(py::arg("name") = c->name, py::arg("runs") = c->runs, py::arg("seed") = c->seed, py::arg("points") = c->points);
+}
+
 }  // namespace
 }  // namespace b720::py_module
 
@@ -239,6 +254,7 @@ PYBIND11_MODULE(_b720, m) {
   m.def("_coeff_inputs", &CoeffInputs);
   m.def("_coeff_eval", &CoeffEval);
   m.def("_coeff_list", &CoeffList);
-  m.def("_campaign", &Campaign, py::arg("path"), py::arg("jobs"), py::arg("progress"));
+  m.def("_campaign", &Campaign, py::arg("path"), py::arg("jobs"), py::arg("progress"), py::arg("runs") = py::none());
+  m.def("_campaign_info", &CampaignInfo);
   BindSimulation(m);
 }
