@@ -75,3 +75,15 @@ def test_debian_package(tmp_path, reference):
     code = "import b720, sys, json; print(json.dumps(b720.run(sys.argv[1]).summary['touchdown']))"
     td = json.loads(sh(sys.executable, "-c", code, usr / "share/b720/scenarios/approach.yaml", cwd=run_dir, env=env))
     assert td == ref_summary["touchdown"]
+
+
+def test_pip_install_in_venv(tmp_path):
+    """pip install --no-build-isolation . offline in a --system-site-packages venv (setup.py builds with CMake)."""
+    venv = tmp_path / "venv"
+    sh(sys.executable, "-m", "venv", "--system-site-packages", venv)
+    env = dict(os.environ, B720_BUILD_DIR=str(BUILD), PIP_NO_INDEX="1", PIP_DISABLE_PIP_VERSION_CHECK="1")
+    env.pop("PYTHONPATH", None)
+    sh(venv / "bin/pip", "install", "--no-build-isolation", "--no-index", ROOT, env=env, cwd=tmp_path)
+    code = "import b720, sys; print(b720.__file__); print(b720.run(sys.argv[1]).outcome)"
+    lines = sh(venv / "bin/python", "-c", code, ROOT / "scenarios/approach.yaml", cwd=tmp_path, env=env).split()
+    assert lines[0].startswith(str(venv)) and lines[1] == "landed"
