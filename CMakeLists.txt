@@ -55,6 +55,10 @@ include(cmake/codegen.cmake)
 add_subdirectory(runtime)
 if(B720_PYTHON_MODULE AND NOT B720_FUZZ)
   add_subdirectory(python)
+  # The aero floor's one thread_local (LocateAxes' memo, every evaluation): in the shared module
+  # -fPIC would reach it through __tls_get_addr; initial-exec keeps it one load (176 bytes of
+  # static TLS, within glibc's surplus for a dlopen'd module).
+  target_compile_options(b720_aero PRIVATE -ftls-model=initial-exec)
 endif()
 
 # cmake --install, find_package(b720), cpack -G DEB (cmake/install.cmake).
