@@ -45,15 +45,16 @@ endif()
 # The module is a shared object, so the floors' static libraries are compiled position
 # independent; linked into the b720 executable the linker relaxes the GOT and TLS accesses back
 # to direct ones, and -fno-semantic-interposition keeps GCC's inlining as without -fPIC.
+# Not under the sanitizers (a module built with ASan needs its runtime preloaded into python3).
 option(B720_PYTHON_MODULE "Build the Python module b720 (build/python/b720)" ON)
-if(B720_PYTHON_MODULE AND NOT B720_FUZZ)
+if(B720_PYTHON_MODULE AND NOT B720_FUZZ AND NOT B720_SANITIZE)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   add_compile_options(-fno-semantic-interposition)
 endif()
 include(cmake/codegen.cmake)
 
 add_subdirectory(runtime)
-if(B720_PYTHON_MODULE AND NOT B720_FUZZ)
+if(B720_PYTHON_MODULE AND NOT B720_FUZZ AND NOT B720_SANITIZE)
   add_subdirectory(python)
   # The aero floor's one thread_local (LocateAxes' memo, every evaluation): in the shared module
   # -fPIC would reach it through __tls_get_addr; initial-exec keeps it one load (176 bytes of
