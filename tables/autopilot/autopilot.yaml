@@ -423,7 +423,7 @@ entries:
       landed/outside/crashed/left_model) at 80 ft: h_F -15 127/68/3/2, -30 135/61/2/2. -40 until
       issue 24 (the inner-marker flare near 100 ft, tau fixed at 10 s).
     reference: report FLARE MODE; design value
-    value: -30.0
+    value: -20.0
     min: -100.0
     max: 0.0
     unit: ft
@@ -740,12 +740,10 @@ entries:
     unit: fps
   - id: flare_pitch_down_limit
     kind: constant
-    documentation_only: true
-    documentation_only_reason: "Superseded in issue 24: the flare's path command never goes below its engagement attitude (flare_law.cc), only the bounded gust term (flare.yaml flare_load_factor_limit) acts below it; kept as the record of the earlier law."
-    doc: Most the flare may lower the pitch command below the attitude it started at.
+    doc: Most the flare may lower its path command below the attitude it started at (the height schedule, flare.yaml flare_height_schedule; the exponential in time never goes below it).
     source: {document: b720b-model-report, section: "FLARE MODE"}
     provenance: estimated
-    basis: "2 deg. A flare starting above its exponential (an updraft at the inner marker, matrix seed 15 of a wider sample: 133 ft, climbing) otherwise commanded 5 deg nose down from the height error alone, the sink reached 30 ft/s and the recovery ballooned and struck at 20 ft/s."
+    basis: "2 deg. A flare starting above its exponential (an updraft at the inner marker, matrix seed 15 of a wider sample: 133 ft, climbing) otherwise commanded 5 deg nose down from the height error alone, the sink reached 30 ft/s and the recovery ballooned and struck at 20 ft/s. Issue 24: the height schedule commands no more sink than the engagement's, so below the engagement attitude it acts only against an updraft that has taken the sink away (without it the aircraft floated 20-32 s, 3,400-4,700 ft past the threshold; tuning campaign seed 720)."
     reference: autoland issue (moderate-turbulence sample)
     value: 2.0
     min: 0.0

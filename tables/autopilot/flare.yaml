@@ -25,6 +25,76 @@ entries:
     max: 1.0
     unit: "1"
 
+  - id: flare_height_schedule
+    kind: constant
+    doc: >-
+      Which schedule the flare's exponential runs on: 1 the height the aircraft has (the sink owed
+      is -(h - h_F)/tau, the exponential's differential equation), 0 the time since engagement (the
+      report's h_F + (h0 - h_F) e^(-t/tau), with its height error).
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report, whose exponential is written in time. Undisturbed, both are the
+      same curve. Disturbed, the time schedule turns a gust that lifts the aircraft into a height
+      error that its floor (never below the engagement attitude) can only wait out: on the tuning
+      campaign (autoland.yaml seed 720, 300 runs) all 29 touchdown-distance failures were long,
+      after flares of 20-32 s (one: an 8.8 ft/s updraft at 65 ft took the sink to 0.75 ft/s, the
+      aircraft floated 27 s and touched down 3,770 ft past the threshold). On height, the sink owed
+      depends only on the height, and the law may lower the nose (at most flare_pitch_down_limit,
+      autopilot.yaml) to get it back; see docs/autopilot.md "Flare and retard" for the counts.
+    reference: issue 24 item 1; design value
+    value: 1.0
+    min: 0.0
+    max: 1.0
+    unit: "1"
+
+  - id: flare_sink_integrator_gain
+    kind: constant
+    doc: Pitch command per foot of the integrated sink error of the height schedule (the height the aircraft is behind or ahead of its schedule).
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: the height schedule has no height error, so the sink error's
+      integral stands for it (the report's flare_gain on the height error, autopilot.yaml, in the
+      time schedule). Chosen on the tuning campaign: docs/autopilot.md "Flare and retard".
+    reference: issue 24 item 1; design value
+    value: 0.15
+    min: 0.0
+    max: 2.0
+    unit: deg/ft
+
+  - id: flare_sink_integrator_limit
+    kind: constant
+    doc: Most the integrated sink error moves the height schedule's pitch command, either way.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: bounds the integral's memory of a gust (a balloon or a drop) so
+      that it cannot pitch the aircraft beyond a few degrees of the engagement attitude.
+    reference: issue 24 item 1; design value
+    value: 3.0
+    min: 0.0
+    max: 10.0
+    unit: deg
+
+  - id: flare_pitch_down_fade_height
+    kind: constant
+    doc: Main-gear height below which the height schedule's allowance below the engagement attitude (autopilot.yaml flare_pitch_down_limit) fades linearly to none at the runway.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report. In the ground effect (below about half the span) the sink falls
+      without any pitch; the height schedule read that as an updraft and lowered the nose, and the
+      ground effect's nose-down moment then took the attitude to 0 deg at 10 ft (the calm default
+      approach) and to nose-gear-first contacts (28 of 300 pitch failures on the tuning campaign
+      with the full allowance at every height). Chosen on the tuning campaign: docs/autopilot.md
+      "Flare and retard".
+    reference: issue 24 item 1; design value
+    value: 25.0
+    min: 1.0
+    max: 200.0
+    unit: ft
+
   - id: flare_engage_height
     kind: constant
     doc: Main-gear height (radio altimeter, with its errors) at which FLARE engages under the radio-height trigger.
@@ -39,7 +109,7 @@ entries:
       100 ft (h_F -15): 121/75/2/2, 54 (long landings). The retard at 30 ft and 50 ft engagement
       had floated 85 of 200 past the box.
     reference: issue 24 item 1; design value
-    value: 80.0
+    value: 60.0
     min: 10.0
     max: 200.0
     unit: ft

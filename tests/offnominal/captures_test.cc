@@ -78,10 +78,9 @@ TEST_P(CaptureSetTest, NoCrashAndNoSilentLoss) {
   EXPECT_NE(f.out.outcome, Outcome::kCrashed) << f.out.message;
   // Known to land outside the criteria, each with its reason, until the open item is mended; the
   // test fails when one of them lands inside, so the list does not go stale.
-  static const std::map<std::string, std::string> kKnownOutside = {
-      {"intercept_90_left_15nmi", "2,701 ft past the threshold, 1 ft beyond the box: the flare's float (issue 24, open)"},
-      {"intercept_90_right_15nmi", "2,701 ft past the threshold, 1 ft beyond the box: the flare's float (issue 24, open)"},
-  };
+  // Empty since the flare's height schedule (flare.yaml): the two 90 deg intercepts at 15 nmi had
+  // floated to 2,701 ft, 1 ft beyond the box.
+  static const std::map<std::string, std::string> kKnownOutside = {};
   if (const auto known = kKnownOutside.find(GetParam()); known != kKnownOutside.end()) {
     EXPECT_EQ(f.out.outcome, Outcome::kLandedOutsideCriteria) << "known outside (" << known->second << "), now "
                                                               << b720::sim::OutcomeName(f.out.outcome) << ": update kKnownOutside";

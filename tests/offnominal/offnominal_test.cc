@@ -72,8 +72,9 @@ const std::vector<Case>& Cases() {
       // MatrixStatisticsTest went from 11 to 12 inside and 1 to 0 crashed. Seed 4 lands inside
       // since the landing window is flown by the rollout crew with the wings held level (its
       // nacelle clearance was the held controls'). The test fails when an outcome changes either
-      // way, so a fix is noticed.
-      const Outcome expect = seed == 3 || seed == 4 || seed == 5 ? Outcome::kLanded : Outcome::kLandedOutsideCriteria;
+      // way, so a fix is noticed. With the glide slope's vertical-speed path and the flare's height
+      // schedule (flare.yaml) seeds 1 and 2 land inside and 5 outside.
+      const Outcome expect = seed != 5 ? Outcome::kLanded : Outcome::kLandedOutsideCriteria;
       c.push_back({"turbulence_moderate_" + std::to_string(seed), "moderate Dryden turbulence, seed " + std::to_string(seed),
                    [seed](YAML::Node& s) { s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: " + std::to_string(seed) + "}"); },
                    expect, 27.0});
@@ -320,7 +321,7 @@ TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
     }
   }
   // Raised in issue 24 (from 10 and 1): the radio-height flare and the retard give 13 and 0.
-  EXPECT_GE(inside, 13) << failed;
+  EXPECT_GE(inside, 14) << failed;  // 14 measured with the flare's height schedule and the glide-slope damper (13 before)
   EXPECT_LE(crashed, 0);
   std::printf("moderate turbulence, 20 seeds: %d inside the criteria, %d crashed; outside:%s\n", inside, crashed, failed.c_str());
 }

@@ -38,4 +38,8 @@ def test_executes_and_draws(tmp_path):
                 pngs.append(p)
     assert len(pngs) == 4  # the approach, the flare, the eigenvalues, the sweep
     text = "".join(o.get("text", "") for c in nb.cells for o in c.get("outputs", []))
-    assert "touchdown at t = 940.84 s" in text
+    # The notebook flies the README's default approach: the same touchdown line (readme_quickstart
+    # ties the README's line to `b720 run`).
+    readme = (ROOT / "README.md").read_text()
+    line = next(l for l in readme.splitlines() if l.startswith("approach: touchdown at t = "))
+    assert line.split(" (")[0].removeprefix("approach: ") in text

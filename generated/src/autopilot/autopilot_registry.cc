@@ -240,7 +240,7 @@ constexpr RegistryEntry kEntries[] = {
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kFlareMaxSinkFps; }},
     {"flare_pitch_down_limit", "constant", "b720::tables::autopilot::kFlarePitchDownLimitDeg", "deg", "estimated",
-     "Section FLARE MODE", "tables/autopilot/autopilot.yaml", "Most the flare may lower the pitch command below the attitude it started at.",
+     "Section FLARE MODE", "tables/autopilot/autopilot.yaml", "Most the flare may lower its path command below the attitude it started at (the height schedule, flare.yaml flare_height_schedule; the exponential in time never goes below it).",
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kFlarePitchDownLimitDeg; }},
 };

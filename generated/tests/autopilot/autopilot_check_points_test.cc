@@ -177,7 +177,7 @@ TEST(AutopilotCheckPoints, GlideslopeCapturePitchStep) {
 
 TEST(AutopilotCheckPoints, FlareFinalAltitude) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kFlareFinalAltitudeFt, -30.0);
+  ExpectClose(kFlareFinalAltitudeFt, -20.0);
 }
 
 TEST(AutopilotCheckPoints, FlareTimeConstant) {

@@ -25,9 +25,29 @@ TEST(FlareCheckPoints, FlareTriggerRadioHeight) {
   ExpectClose(kFlareTriggerRadioHeight, 1.0);
 }
 
+TEST(FlareCheckPoints, FlareHeightSchedule) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlareHeightSchedule, 1.0);
+}
+
+TEST(FlareCheckPoints, FlareSinkIntegratorGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlareSinkIntegratorGainDegPerFt, 0.15);
+}
+
+TEST(FlareCheckPoints, FlareSinkIntegratorLimit) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlareSinkIntegratorLimitDeg, 3.0);
+}
+
+TEST(FlareCheckPoints, FlarePitchDownFadeHeight) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlarePitchDownFadeHeightFt, 25.0);
+}
+
 TEST(FlareCheckPoints, FlareEngageHeight) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kFlareEngageHeightFt, 80.0);
+  ExpectClose(kFlareEngageHeightFt, 60.0);
 }
 
 TEST(FlareCheckPoints, FlareTauMin) {

@@ -122,6 +122,7 @@ void Autopilot::EnterPitch(PitchMode m, const Sensors& s) {
     case PitchMode::kGlideslope:
       // The integrator carries over from ALT HOLD (report: the same integrator serves both).
       theta_base_ = s.theta_deg + t::kGlideslopeCapturePitchStepDeg;
+      gs_damper_.Reset();
       if (t_gs_ < 0.0) t_gs_ = s.t_s;
       break;
     case PitchMode::kFlare:
@@ -290,6 +291,8 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         const double below_ft = -s.ils.range_to_gs_ft * std::tan(units::DegToRad(s.ils.gs_error_deg));
         if (!(ceiling_held_ && below_ft > 0.0)) alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * below_ft * dt;
         theta_cmd_ = theta_base_ + t::kGlideslopeGainDegPerFt * below_ft + alt_integrator_deg_;
+        // The vertical-speed path (glideslope_damper.h, issue 24): damps, and meets a gust at once.
+        theta_cmd_ += gs_damper_.CommandDeg(s.h_dot_fps, s.ground_speed_fps, dt);
         // The capture limiter (GS MAN, GS AUTO from above): rate and bounds; the integrator holds
         // while it limits (anti-windup).
         bool limited = false;

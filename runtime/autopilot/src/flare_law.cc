@@ -47,24 +47,51 @@ void FlareLaw::Engage(double t_s, double h_ft, double sink_fps) {
   tau_s_ = std::fmin(t::kFlareTauMaxS, std::fmax(t::kFlareTauMinS, tau));
   h_cmd_ft_ = h_ft;
   integral_deg_ = 0.0;
+  sink_integral_deg_ = 0.0;
+}
+
+double FlareLaw::PathCommandDeg(double t_s, double h_ft, double h_dot_fps, double dt, double* h_dot_cmd_fps) {
+  const double hf = t::kFlareFinalAltitudeFt;
+  if (t::kFlareHeightSchedule < 0.5) {
+    // The report's exponential in time: a gust that lifts the aircraft above it leaves a height
+    // error the law can only meet by waiting (the path command's floor), so the flare floats.
+    const double decay = std::exp(-(t_s - t0_s_) / tau_s_);
+    h_cmd_ft_ = hf + (h0_ft_ - hf) * decay;
+    *h_dot_cmd_fps = -(h0_ft_ - hf) * decay / tau_s_;
+    const double theta_deg = theta0_deg_ + t::kFlareGainDegPerFt * (h_cmd_ft_ - h_ft) + t::kFlareRateGainDegPerFps * (*h_dot_cmd_fps - h_dot_fps);
+    return std::fmax(theta_deg, theta0_deg_);
+  }
+  // The same exponential as its differential equation, h_dot = -(h - h_F)/tau, on the height the
+  // aircraft has: the sink it commands is never more than the engagement's (no push-over), and a
+  // gust that lifts or drops the aircraft changes only the sink owed at the new height, not a
+  // debt against the clock. The sink error's integral stands for the height error, both ways.
+  h_cmd_ft_ = h_ft;
+  // The engagement's sink, (h0 - h_F)/tau: the sensed one unless tau met a bound.
+  const double sink_cmd_fps = std::fmin((h0_ft_ - hf) / tau_s_, std::fmax(0.0, (h_ft - hf) / tau_s_));
+  *h_dot_cmd_fps = -sink_cmd_fps;
+  const double rate_error_fps = *h_dot_cmd_fps - h_dot_fps;  // + : sinking faster than owed
+  sink_integral_deg_ += t::kFlareSinkIntegratorGainDegPerFt * rate_error_fps * dt;
+  sink_integral_deg_ = std::fmin(t::kFlareSinkIntegratorLimitDeg, std::fmax(-t::kFlareSinkIntegratorLimitDeg, sink_integral_deg_));
+  const double theta_deg = theta0_deg_ + t::kFlareRateGainDegPerFps * rate_error_fps + sink_integral_deg_;
+  // Below the engagement attitude only as far as a gust's rejection needs (autopilot.yaml), and
+  // less so near the runway: there the ground effect takes the sink away, which is the flare's
+  // work, not an updraft's, and a nose lowered against it lands on the nose wheel.
+  const double fade = std::fmin(1.0, std::fmax(0.0, h_ft / t::kFlarePitchDownFadeHeightFt));
+  return std::fmax(theta_deg, theta0_deg_ - t::kFlarePitchDownLimitDeg * fade);
 }
 
 double FlareLaw::Command(double t_s, double h_ft, double h_dot_fps, double theta_deg, double dt) {
-  const double hf = t::kFlareFinalAltitudeFt;
-  const double decay = std::exp(-(t_s - t0_s_) / tau_s_);
-  h_cmd_ft_ = hf + (h0_ft_ - hf) * decay;
-  const double h_dot_cmd_fps = -(h0_ft_ - hf) * decay / tau_s_;  // the exponential's own rate
-  // Its vertical acceleration, as load factor: what the aircraft pulls flying the curve exactly.
-  const double n_z_cmd = 1.0 + (h0_ft_ - hf) * decay / (tau_s_ * tau_s_) / tables::aircraft::kGravityFps2;
+  double h_dot_cmd_fps = 0.0;
+  const double path_deg = PathCommandDeg(t_s, h_ft, h_dot_fps, dt, &h_dot_cmd_fps);
+  // The curve's vertical acceleration, as load factor: what the aircraft pulls flying it exactly
+  // (d/dt of -(h - h_F)/tau is the sink over tau, on either schedule).
+  const double n_z_cmd = 1.0 + (-h_dot_cmd_fps) / tau_s_ / tables::aircraft::kGravityFps2;
   TrackLoadFactor(h_dot_fps, dt);
-  const double h_e_ft = h_cmd_ft_ - h_ft;
-  const double theta_path_deg = theta0_deg_ + t::kFlareGainDegPerFt * h_e_ft + t::kFlareRateGainDegPerFps * (h_dot_cmd_fps - h_dot_fps);
   // The gust term acts about the floored path command, both ways and bounded: a downdraft (less
   // load factor than the curve's) pitches up at once, an updraft or a headwind gust down a little.
   const double gust_deg =
       std::fmax(-t::kFlareLoadFactorLimitDeg, std::fmin(t::kFlareLoadFactorLimitDeg, t::kFlareLoadFactorGainDeg * (n_z_cmd - n_z_lag_)));
-  // The path command only pitches up: never below the attitude it engaged at.
-  const double law_deg = std::fmax(theta_path_deg, theta0_deg_) + gust_deg;
+  const double law_deg = path_deg + gust_deg;
   // The attitude loop is proportional: the ground effect's nose-down moment leaves the attitude
   // below its command. The integral takes that out, and only adds nose up (it cannot lower the
   // command below the law's, which a balloon's nose-high attitude would otherwise do).

@@ -60,14 +60,29 @@ TEST(FlareLawTest, NoPitchDownAtEngagementAndTheCommandRisesAsTheSinkIsKept) {
   EXPECT_GT(last, theta0 + 1.0);
 }
 
-TEST(FlareLawTest, AboveTheCurveThePathCommandStaysAtTheEngagementAttitude) {
+TEST(FlareLawTest, AboveItsScheduleTheNoseComesDownBoundedAndLessNearTheRunway) {
+  // The default schedule is the height's (flare.yaml flare_height_schedule): on the report's
+  // clock instead, an updraft that lifted the aircraft left it floating at the engagement attitude.
+  ASSERT_GE(t::kFlareHeightSchedule, 0.5);
   const double theta0 = 3.0;
   FlareLaw f = Engaged(80.0, 12.0, theta0);
-  // Climbing well above the curve (a balloon) in 1 g with the attitude on its command: the path
-  // command would ask for nose down; it stays at the engagement attitude less at most the gust term.
+  // Climbing (an updraft took the sink away) in 1 g with the attitude on its command: the sink
+  // owed at this height asks for the nose down, which comes, but no lower than the pitch-down
+  // limit and the gust term allow.
+  double lowest = theta0;
   for (int i = 1; i <= 300; ++i) {
     const double c = f.Command(i * 0.01, 80.0 + i * 0.05, 5.0, theta0, 0.01);
-    EXPECT_GE(c, theta0 - t::kFlareLoadFactorLimitDeg - 1e-9);
+    EXPECT_GE(c, theta0 - t::kFlarePitchDownLimitDeg - t::kFlareLoadFactorLimitDeg - 1e-9) << "step " << i;
+    lowest = std::fmin(lowest, c);
+  }
+  EXPECT_LT(lowest, theta0 - 0.5 * t::kFlarePitchDownLimitDeg);
+  // Level at a few feet (the ground effect took the sink away): the allowance has faded with the
+  // height, so the nose stays within a fifth of it (and the gust term) of the engagement attitude.
+  const double h_ft = 0.2 * t::kFlarePitchDownFadeHeightFt;
+  FlareLaw low = Engaged(80.0, 12.0, theta0);
+  for (int i = 1; i <= 300; ++i) {
+    const double c = low.Command(i * 0.01, h_ft, 0.0, theta0, 0.01);
+    EXPECT_GE(c, theta0 - 0.2 * t::kFlarePitchDownLimitDeg - t::kFlareLoadFactorLimitDeg - 1e-9) << "step " << i;
   }
 }
 

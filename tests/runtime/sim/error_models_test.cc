@@ -21,6 +21,7 @@
 #include "b720/run/runner.h"
 #include "b720/scenario/scenario.h"
 #include "b720/tables/aircraft/aircraft_constants.h"
+#include "b720/tables/autopilot/flare_constants.h"
 #include "b720/tables/autopilot/ils_constants.h"
 #include "b720/tables/autopilot/sensor_errors_constants.h"
 #include "b720/tables/common/error_model_limits_constants.h"
@@ -247,12 +248,18 @@ TEST(RadioAltimeterRunTest, ABiasMovesTheDecisionHeightAndTheFlare) {
   EXPECT_NEAR(biased.h_gear_at_decision_ft, 140.0, 0.3);
   // The flare engages on the reading (radio-height trigger): 10 ft lower with the bias.
   EXPECT_NEAR(nominal.h_gear_at_flare_ft - biased.h_gear_at_flare_ft, 10.0, 0.5);
-  // Since issue 24 the flare's tau follows the sink at the engagement and its rate term flies the
-  // exponential's own rate, so a reading 10 ft high no longer puts the wheels down sooner and
-  // harder (with the report's fixed tau it was about 200 ft shorter and 0.5 ft/s harder): the
-  // touchdown stays within 300 ft and 1.5 ft/s of the nominal.
-  EXPECT_NEAR(biased.out.touchdown->distance_past_threshold_ft, nominal.out.touchdown->distance_past_threshold_ft, 300.0);
-  EXPECT_NEAR(biased.out.touchdown->sink_rate_fps, nominal.out.touchdown->sink_rate_fps, 1.5);
+  // The flare runs on the height it reads (flare.yaml flare_height_schedule): a reading 10 ft high
+  // owes 10 ft / tau more sink at the true contact, tau (4-10 s) being fixed at the engagement, so
+  // the wheels come down sooner and harder by about that much. (On the report's clock the bias
+  // moved the touchdown less, 300 ft and 1.5 ft/s, but an updraft made the flare float.) A 10 ft
+  // bias is several times a radio altimeter's error below 100 ft, whose error model scenarios
+  // disperse separately (sensors.radio_altimeter).
+  EXPECT_LT(biased.out.touchdown->distance_past_threshold_ft, nominal.out.touchdown->distance_past_threshold_ft);
+  EXPECT_GT(biased.out.touchdown->sink_rate_fps, nominal.out.touchdown->sink_rate_fps);
+  const double more_fps = biased.out.touchdown->sink_rate_fps - nominal.out.touchdown->sink_rate_fps;
+  EXPECT_GT(more_fps, 10.0 / tables::autopilot::kFlareTauMaxS - 0.5);
+  EXPECT_LT(more_fps, 10.0 / tables::autopilot::kFlareTauMinS + 0.5);
+  EXPECT_NEAR(biased.out.touchdown->distance_past_threshold_ft, nominal.out.touchdown->distance_past_threshold_ft, 500.0);
 }
 
 TEST(RadioAltimeterRunTest, ZeroErrorsFlyTheNominalRunByteForByte) {

@@ -25,6 +25,7 @@
 #include "b720/tables/autopilot/approach_guard.h"
 #include "b720/tables/autopilot/autopilot.h"
 #include "b720/tables/autopilot/flare.h"
+#include "b720/tables/autopilot/glideslope_damper.h"
 #include "b720/tables/autopilot/ils.h"
 #include "b720/tables/autopilot/pilot_aid.h"
 #include "b720/tables/autopilot/retard.h"

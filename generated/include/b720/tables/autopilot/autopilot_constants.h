@@ -140,7 +140,7 @@ inline constexpr double kGlideslopeCapturePitchStepDeg = -3.0;
 
 /// Preset final altitude h_F of the exponential flare ('unspecified'), as main-gear height above the runway. [ft]
 /// Figure 66 (estimated)
-inline constexpr double kFlareFinalAltitudeFt = -30.0;
+inline constexpr double kFlareFinalAltitudeFt = -20.0;
 
 /// Preset flare time constant tau ('unspecified'). [s]
 /// Figure 66 (estimated)
@@ -226,7 +226,7 @@ inline constexpr double kSideslipGainDegPerDeg = 6.0;
 /// Section FLARE MODE (estimated)
 inline constexpr double kFlareMaxSinkFps = 15.0;
 
-/// Most the flare may lower the pitch command below the attitude it started at. [deg]
+/// Most the flare may lower its path command below the attitude it started at (the height schedule, flare.yaml flare_height_schedule; the exponential in time never goes below it). [deg]
 /// Section FLARE MODE (estimated)
 inline constexpr double kFlarePitchDownLimitDeg = 2.0;
 

@@ -18,9 +18,25 @@ namespace b720::tables::autopilot {
 /// Section FLARE MODE (estimated)
 inline constexpr double kFlareTriggerRadioHeight = 1.0;
 
+/// Which schedule the flare's exponential runs on: 1 the height the aircraft has (the sink owed is -(h - h_F)/tau, the exponential's differential equation), 0 the time since engagement (the report's h_F + (h0 - h_F) e^(-t/tau), with its height error). [1]
+/// Section FLARE MODE (estimated)
+inline constexpr double kFlareHeightSchedule = 1.0;
+
+/// Pitch command per foot of the integrated sink error of the height schedule (the height the aircraft is behind or ahead of its schedule). [deg/ft]
+/// Section FLARE MODE (estimated)
+inline constexpr double kFlareSinkIntegratorGainDegPerFt = 0.15;
+
+/// Most the integrated sink error moves the height schedule's pitch command, either way. [deg]
+/// Section FLARE MODE (estimated)
+inline constexpr double kFlareSinkIntegratorLimitDeg = 3.0;
+
+/// Main-gear height below which the height schedule's allowance below the engagement attitude (autopilot.yaml flare_pitch_down_limit) fades linearly to none at the runway. [ft]
+/// Section FLARE MODE (estimated)
+inline constexpr double kFlarePitchDownFadeHeightFt = 25.0;
+
 /// Main-gear height (radio altimeter, with its errors) at which FLARE engages under the radio-height trigger. [ft]
 /// Section FLARE MODE (estimated)
-inline constexpr double kFlareEngageHeightFt = 80.0;
+inline constexpr double kFlareEngageHeightFt = 60.0;
 
 /// Shortest time constant the flare takes at engagement (tau = (h0 - h_F) / sink0, bounded). [s]
 /// Section FLARE MODE (estimated)

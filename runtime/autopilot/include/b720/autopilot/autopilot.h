@@ -11,6 +11,7 @@
 
 #include "b720/autopilot/approach_guard.h"
 #include "b720/autopilot/flare_law.h"
+#include "b720/autopilot/glideslope_damper.h"
 #include "b720/autopilot/align.h"
 #include "b720/autopilot/mode_logic.h"
 #include "b720/ils/ils.h"
@@ -156,6 +157,7 @@ class Autopilot {
   std::vector<Alert> alerts_;
   LocalizerCapture capture_;
   GlideslopeLimiter gs_limiter_;
+  GlideslopeDamper gs_damper_;
   ShearMonitor shear_;
   std::string ga_reason_, ga_request_;
   bool escape_ = false, escape_request_ = false, ga_guarded_ = false, shear_alerted_ = false;

@@ -33,6 +33,10 @@ class FlareLaw {
 
  private:
   double t0_s_ = 0.0, h0_ft_ = 0.0, tau_s_ = 1.0, theta0_deg_ = 0.0;
+  /// The law's command before the gust term and the attitude integral, and the sink it owes now
+  /// (flare.yaml flare_height_schedule: the report's exponential in time, or on height).
+  double PathCommandDeg(double t_s, double h_ft, double h_dot_fps, double dt, double* h_dot_cmd_fps);
+  double sink_integral_deg_ = 0.0;
   /// Tracks the lagged vertical acceleration from the vertical speed (as load factor).
   void TrackLoadFactor(double h_dot_fps, double dt);
   double h_cmd_ft_ = 0.0, n_z_lag_ = 1.0, theta_lag_deg_ = 0.0, integral_deg_ = 0.0, h_dot_last_fps_ = 0.0;
