@@ -2,8 +2,9 @@ concern: flare
 doc: >-
   The autoland's pitch side beyond the report's FLARE MODE text (issue 24): the flare's trigger on
   radio height, its time constant chosen at engagement from the sensed sink, its load-factor
-  feedback, and the alpha protection of every pitch mode. The report's exponential law and its
-  h_F (autopilot.yaml flare_final_altitude) stay; every entry here is an addition beyond the report.
+  feedback, its height schedule, and the alpha protection of every pitch mode. The report's
+  exponential law and its h_F (autopilot.yaml flare_final_altitude) stay (the height schedule flies
+  the same curve on height, not on the clock); every entry here is an addition beyond the report.
 entries:
   - id: flare_trigger_radio_height
     kind: constant

@@ -5,7 +5,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The autoland's pitch side beyond the report's FLARE MODE text (issue 24): the flare's trigger on radio height, its time constant chosen at engagement from the sensed sink, its load-factor feedback, and the alpha protection of every pitch mode. The report's exponential law and its h_F (autopilot.yaml flare_final_altitude) stay; every entry here is an addition beyond the report.
+// The autoland's pitch side beyond the report's FLARE MODE text (issue 24): the flare's trigger on radio height, its time constant chosen at engagement from the sensed sink, its load-factor feedback, its height schedule, and the alpha protection of every pitch mode. The report's exponential law and its h_F (autopilot.yaml flare_final_altitude) stay (the height schedule flies the same curve on height, not on the clock); every entry here is an addition beyond the report.
 
 #include <cmath>
 

@@ -2,10 +2,13 @@
 #pragma once
 
 // The flare's pitch command (report FLARE MODE, with the additions of issue 24): the report's
-// exponential h_F + (h0 - h_F) e^(-t/tau) on main-gear height, its time constant chosen at
-// engagement so that the exponential's sink equals the sensed sink (no push-over), a command
-// that never falls below the engagement attitude, and normal-load-factor feedback that resists a
-// vertical gust before it becomes a sink error. Constants: tables/autopilot/{autopilot,flare}.yaml.
+// exponential h_F + (h0 - h_F) e^(-t/tau) on main-gear height, flown by default as its
+// differential equation on the height the aircraft has (flare.yaml flare_height_schedule), its
+// time constant chosen at engagement so that the exponential's sink equals the sensed sink (no
+// push-over), a path command that goes below the engagement attitude only by a bounded allowance
+// that fades near the runway (none on the clock's schedule), and normal-load-factor feedback that
+// resists a vertical gust before it becomes a sink error.
+// Constants: tables/autopilot/{autopilot,flare}.yaml.
 
 namespace b720::autopilot {
 
