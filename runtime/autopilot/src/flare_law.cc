@@ -45,7 +45,6 @@ void FlareLaw::Engage(double t_s, double h_ft, double sink_fps) {
   // Not sinking (an updraft at the engagement): the report's preset tau.
   const double tau = sink_fps > 0.0 ? (h_ft - hf) / sink_fps : t::kFlareTimeConstantS;
   tau_s_ = std::fmin(t::kFlareTauMaxS, std::fmax(t::kFlareTauMinS, tau));
-  h_cmd_ft_ = h_ft;
   integral_deg_ = 0.0;
   sink_integral_deg_ = 0.0;
 }
@@ -56,16 +55,15 @@ double FlareLaw::PathCommandDeg(double t_s, double h_ft, double h_dot_fps, doubl
     // The report's exponential in time: a gust that lifts the aircraft above it leaves a height
     // error the law can only meet by waiting (the path command's floor), so the flare floats.
     const double decay = std::exp(-(t_s - t0_s_) / tau_s_);
-    h_cmd_ft_ = hf + (h0_ft_ - hf) * decay;
+    const double h_cmd_ft = hf + (h0_ft_ - hf) * decay;
     *h_dot_cmd_fps = -(h0_ft_ - hf) * decay / tau_s_;
-    const double theta_deg = theta0_deg_ + t::kFlareGainDegPerFt * (h_cmd_ft_ - h_ft) + t::kFlareRateGainDegPerFps * (*h_dot_cmd_fps - h_dot_fps);
+    const double theta_deg = theta0_deg_ + t::kFlareGainDegPerFt * (h_cmd_ft - h_ft) + t::kFlareRateGainDegPerFps * (*h_dot_cmd_fps - h_dot_fps);
     return std::fmax(theta_deg, theta0_deg_);
   }
   // The same exponential as its differential equation, h_dot = -(h - h_F)/tau, on the height the
   // aircraft has: the sink it commands is never more than the engagement's (no push-over), and a
   // gust that lifts or drops the aircraft changes only the sink owed at the new height, not a
   // debt against the clock. The sink error's integral stands for the height error, both ways.
-  h_cmd_ft_ = h_ft;
   // The engagement's sink, (h0 - h_F)/tau: the sensed one unless tau met a bound.
   const double sink_cmd_fps = std::fmin((h0_ft_ - hf) / tau_s_, std::fmax(0.0, (h_ft - hf) / tau_s_));
   *h_dot_cmd_fps = -sink_cmd_fps;

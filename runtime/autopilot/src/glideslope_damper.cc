@@ -23,8 +23,7 @@ double GlideslopeDamper::CommandDeg(double h_dot_fps, double vg_fps, double dt_s
     slow_fps_ = inertial_fps;
   }
   slow_fps_ += (inertial_fps - slow_fps_) * std::fmin(1.0, dt_s / t::kGlideslopeDamperWashoutS);
-  rate_fps_ = inertial_fps - slow_fps_;
-  return t::kGlideslopeDamperGainDegPerFps * rate_fps_;
+  return t::kGlideslopeDamperGainDegPerFps * (inertial_fps - slow_fps_);
 }
 
 }  // namespace b720::autopilot

@@ -102,7 +102,6 @@ class Autopilot {
   double bank_limit_deg() const;
   double theta_cmd_deg() const { return theta_cmd_; }
   double phi_cmd_deg() const { return phi_cmd_; }
-  double flare_h_cmd_ft() const { return flare_.h_cmd_ft(); }
   const FlareLaw& flare_law() const { return flare_; }
   /// The flare's runway align (align.yaml, an addition beyond the report) engaged.
   bool align_engaged() const { return align_.on(); }

@@ -30,7 +30,6 @@ class FlareLaw {
   /// load factor is 1 + the vertical speed's lagged rate / g (an integral of the attitude error,
   /// nose up only, holds the command against the ground effect's nose-down moment).
   double Command(double t_s, double h_ft, double h_dot_fps, double theta_deg, double dt);
-  double h_cmd_ft() const { return h_cmd_ft_; }
   double tau_s() const { return tau_s_; }
   double theta0_deg() const { return theta0_deg_; }
 
@@ -42,7 +41,7 @@ class FlareLaw {
   double sink_integral_deg_ = 0.0;
   /// Tracks the lagged vertical acceleration from the vertical speed (as load factor).
   void TrackLoadFactor(double h_dot_fps, double dt);
-  double h_cmd_ft_ = 0.0, n_z_lag_ = 1.0, theta_lag_deg_ = 0.0, integral_deg_ = 0.0, h_dot_last_fps_ = 0.0;
+  double n_z_lag_ = 1.0, theta_lag_deg_ = 0.0, integral_deg_ = 0.0, h_dot_last_fps_ = 0.0;
   bool have_theta_ = false;
 };
 

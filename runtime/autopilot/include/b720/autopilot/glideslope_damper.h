@@ -15,12 +15,10 @@ class GlideslopeDamper {
   /// Pitch command increment [deg] from the inertial vertical speed `h_dot_fps` (+ up) and the
   /// ground speed `vg_fps`; called every step of glide-slope track.
   double CommandDeg(double h_dot_fps, double vg_fps, double dt_s) noexcept;
-  /// The washed-out rate at which the aircraft is going below the path [ft/s].
-  [[nodiscard]] double below_rate_fps() const noexcept { return rate_fps_; }
 
  private:
   bool have_ = false;
-  double slow_fps_ = 0.0, rate_fps_ = 0.0;
+  double slow_fps_ = 0.0;
 };
 
 }  // namespace b720::autopilot
