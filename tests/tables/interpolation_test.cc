@@ -3,6 +3,8 @@
 // behave as declared, and NaN inputs give NaN without touching memory out of bounds.
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -56,6 +58,31 @@ TEST(PrelookupTest, SharedAxisGivesSameResult) {
   const auto h = common::LocateAltitudeTable11(7500.0);
   EXPECT_DOUBLE_EQ(aero::Dcl0MachAltitudeAt(mach, h), aero::Dcl0MachAltitude(0.33, 7500.0));
   EXPECT_DOUBLE_EQ(aero::DclaMachAltitudeAt(mach, h), aero::DclaMachAltitude(0.33, 7500.0));
+}
+
+// A shared position is clamped once, at its prelookup (issue 27): its fc must be ClampFrac of its
+// f bit for bit, inside, at and beyond the ends and for NaN, or every clamp table on the axis moves.
+TEST(PrelookupTest, SharedPositionCarriesItsClampedFraction) {
+  const auto bits = [](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
+  for (double flap_deg : {-10.0, -0.0, 0.0, 12.5, 30.0, 41.0, 50.0, 65.0, std::numeric_limits<double>::quiet_NaN()}) {
+    const auto p = common::LocateFlapThree(flap_deg);
+    EXPECT_EQ(bits(p.fc), bits(ClampFrac(p.f))) << flap_deg;
+    // The table read through the position agrees with the clamped input (flaps clamp at 0 and 50).
+    if (!std::isnan(flap_deg)) {
+      const double clamped_deg = flap_deg < 0.0 ? 0.0 : (flap_deg > 50.0 ? 50.0 : flap_deg);
+      EXPECT_EQ(aero::ClBasicAt(6.0, p), aero::ClBasic(6.0, clamped_deg)) << flap_deg;
+    }
+  }
+  for (double h_ft : {-500.0, 0.0, 7500.0, 20000.0, 30000.0}) {
+    const auto h = common::LocateAltitudeTable11(h_ft);
+    EXPECT_EQ(bits(h.fc), bits(ClampFrac(h.f))) << h_ft;
+    EXPECT_GE(h.fc, 0.0);
+    EXPECT_LE(h.fc, 1.0);
+  }
 }
 
 }  // namespace

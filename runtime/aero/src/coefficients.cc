@@ -69,7 +69,7 @@ void LocateAxes(AeroCondition* cp, double spoiler_deg) noexcept {
   c.spoiler_sign = spoiler_deg >= 0.0 ? 1.0 : -1.0;
   c.mach_t11 = tc::LocateMachTable11(c.mach);
   // Read only by the flaps-up airbrake terms, which are looked up only with a brake out.
-  c.mach_ab = c.airbrake_inboard_deg > 0.0 || c.airbrake_outboard_deg > 0.0 ? tc::LocateMachAirbrake(c.mach) : tc::MachAirbrakeIndex{0, 0.0};
+  c.mach_ab = c.airbrake_inboard_deg > 0.0 || c.airbrake_outboard_deg > 0.0 ? tc::LocateMachAirbrake(c.mach) : tc::MachAirbrakeIndex{0, 0.0, 0.0};
   c.mach2 = tc::LocateMachTwo(c.mach);
   c.h_t11 = tc::LocateAltitudeTable11(c.h_ft);
   c.h2 = tc::LocateAltitudeTwo(c.h_ft);

@@ -20,7 +20,7 @@ using namespace b720::aero;
 bool Same(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
 template <class P>
 bool SamePos(const P& a, const P& b) {
-  return a.i == b.i && Same(a.f, b.f);
+  return a.i == b.i && Same(a.f, b.f) && Same(a.fc, b.fc);
 }
 
 bool SamePositions(const AeroCondition& a, const AeroCondition& b) {

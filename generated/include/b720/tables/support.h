@@ -9,6 +9,7 @@
 // Every Locate* returns the segment i in [0, N-2] and the unclamped fraction f,
 // so one prelookup of a shared axis serves tables with different out-of-range
 // policies: each table applies its own policy to f (ClampFrac/LinearFrac/ErrorFrac).
+// A shared axis's position also carries f clamped once (fc), which the clamping tables read.
 // NaN inputs give NaN outputs and never an out-of-bounds index.
 
 #include <limits>

@@ -121,8 +121,8 @@ inline constexpr double kDcdSideslipData[27] = {
 /// 10 x 5 x 2 breakpoints, trilinear, linear / clamp / clamp; c_l: shared prelookup cl_drag, flap: shared prelookup flap_five, le_flap: shared prelookup le_flap_position
 [[nodiscard]] inline double CdBasicAt(b720::tables::common::ClDragIndex c_l, b720::tables::common::FlapFiveIndex flap, b720::tables::common::LeFlapPositionIndex le_flap) noexcept {
   const double f0 = LinearFrac(c_l.f);
-  const double f1 = ClampFrac(flap.f);
-  const double f2 = ClampFrac(le_flap.f);
+  const double f1 = flap.fc;
+  const double f2 = le_flap.fc;
   const double* d = detail_drag::kCdBasicData + c_l.i * 10 + flap.i * 2 + le_flap.i;
   return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[2], d[3])), Lerp(f1, Lerp(f2, d[10], d[11]), Lerp(f2, d[12], d[13])));
 }
@@ -140,7 +140,7 @@ inline constexpr double kDcdSideslipData[27] = {
 /// 10 x 3 breakpoints, bilinear, linear / clamp; c_l: shared prelookup cl_drag, flap: shared prelookup flap_three
 [[nodiscard]] inline double DcdGroundEffectBarAt(b720::tables::common::ClDragIndex c_l, b720::tables::common::FlapThreeIndex flap) noexcept {
   const double f0 = LinearFrac(c_l.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f1 = flap.fc;
   const double* d = detail_drag::kDcdGroundEffectBarData + c_l.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -158,7 +158,7 @@ inline constexpr double kDcdSideslipData[27] = {
 /// 4 x 5 breakpoints, bilinear, clamp / clamp; airbrake: shared prelookup airbrake_four, c_l: uniform search
 [[nodiscard]] inline double DcdAirbrakeFlapsUpAt(b720::tables::common::AirbrakeFourIndex airbrake, double c_l) noexcept {
   const Index p1 = LocateUniform<5>(c_l, detail_drag::kDcdAirbrakeFlapsUpAxis1, 0.0, 5.0);
-  const double f0 = ClampFrac(airbrake.f);
+  const double f0 = airbrake.fc;
   const double f1 = ClampFrac(p1.f);
   const double* d = detail_drag::kDcdAirbrakeFlapsUpData + airbrake.i * 5 + p1.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[5], d[6]));
@@ -176,8 +176,8 @@ inline constexpr double kDcdSideslipData[27] = {
 /// @return dc_d_ab [1]
 /// 4 x 3 breakpoints, bilinear, clamp / clamp; airbrake: shared prelookup airbrake_four, flap: shared prelookup flap_down_three
 [[nodiscard]] inline double DcdAirbrakeFlapsDownAt(b720::tables::common::AirbrakeFourIndex airbrake, b720::tables::common::FlapDownThreeIndex flap) noexcept {
-  const double f0 = ClampFrac(airbrake.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f0 = airbrake.fc;
+  const double f1 = flap.fc;
   const double* d = detail_drag::kDcdAirbrakeFlapsDownData + airbrake.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -195,7 +195,7 @@ inline constexpr double kDcdSideslipData[27] = {
 /// 9 x 3 breakpoints, bilinear, clamp / clamp; beta: shared prelookup beta_nine, rudder: unrolled search
 [[nodiscard]] inline double DcdSideslipAt(b720::tables::common::BetaNineIndex beta, double rudder_deg) noexcept {
   const Index p1 = LocateUnrolled<3>(rudder_deg, detail_drag::kDcdSideslipAxis1);
-  const double f0 = ClampFrac(beta.f);
+  const double f0 = beta.fc;
   const double f1 = ClampFrac(p1.f);
   const double* d = detail_drag::kDcdSideslipData + beta.i * 3 + p1.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));

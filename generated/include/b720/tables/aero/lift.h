@@ -106,7 +106,7 @@ inline constexpr double kDclAirbrakeFlapsDownData[21] = {
 [[nodiscard]] inline double ClBasicAt(double alpha_deg, b720::tables::common::FlapThreeIndex flap) noexcept {
   const Index p0 = LocateUnrolled<7>(alpha_deg, detail_lift::kClBasicAxis0);
   const double f0 = LinearFrac(p0.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f1 = flap.fc;
   const double* d = detail_lift::kClBasicData + p0.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -123,8 +123,8 @@ inline constexpr double kDclAirbrakeFlapsDownData[21] = {
 /// @return dc_l0 [1]
 /// 3 x 3 breakpoints, bilinear, clamp / clamp; mach: shared prelookup mach_table11, h: shared prelookup altitude_table11
 [[nodiscard]] inline double Dcl0MachAltitudeAt(b720::tables::common::MachTable11Index mach, b720::tables::common::AltitudeTable11Index h) noexcept {
-  const double f0 = ClampFrac(mach.f);
-  const double f1 = ClampFrac(h.f);
+  const double f0 = mach.fc;
+  const double f1 = h.fc;
   const double* d = detail_lift::kDcl0MachAltitudeData + mach.i * 3 + h.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -141,8 +141,8 @@ inline constexpr double kDclAirbrakeFlapsDownData[21] = {
 /// @return dc_la_per_deg [1/deg]
 /// 3 x 3 breakpoints, bilinear, clamp / clamp; mach: shared prelookup mach_table11, h: shared prelookup altitude_table11
 [[nodiscard]] inline double DclaMachAltitudeAt(b720::tables::common::MachTable11Index mach, b720::tables::common::AltitudeTable11Index h) noexcept {
-  const double f0 = ClampFrac(mach.f);
-  const double f1 = ClampFrac(h.f);
+  const double f0 = mach.fc;
+  const double f1 = h.fc;
   const double* d = detail_lift::kDclaMachAltitudeData + mach.i * 3 + h.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -171,9 +171,9 @@ inline constexpr double kDclAirbrakeFlapsDownData[21] = {
 /// @return dc_l_ab [1]
 /// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: shared prelookup airbrake_seven, mach: shared prelookup mach_airbrake, h: shared prelookup altitude_table11
 [[nodiscard]] inline double DclAirbrakeInboardFlapsUpAt(b720::tables::common::AirbrakeSevenIndex airbrake, b720::tables::common::MachAirbrakeIndex mach, b720::tables::common::AltitudeTable11Index h) noexcept {
-  const double f0 = ClampFrac(airbrake.f);
-  const double f1 = ClampFrac(mach.f);
-  const double f2 = ClampFrac(h.f);
+  const double f0 = airbrake.fc;
+  const double f1 = mach.fc;
+  const double f2 = h.fc;
   const double* d = detail_lift::kDclAirbrakeInboardFlapsUpData + airbrake.i * 9 + mach.i * 3 + h.i;
   return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[3], d[4])), Lerp(f1, Lerp(f2, d[9], d[10]), Lerp(f2, d[12], d[13])));
 }
@@ -191,9 +191,9 @@ inline constexpr double kDclAirbrakeFlapsDownData[21] = {
 /// @return dc_l_ab [1]
 /// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: shared prelookup airbrake_seven, mach: shared prelookup mach_airbrake, h: shared prelookup altitude_table11
 [[nodiscard]] inline double DclAirbrakeOutboardFlapsUpAt(b720::tables::common::AirbrakeSevenIndex airbrake, b720::tables::common::MachAirbrakeIndex mach, b720::tables::common::AltitudeTable11Index h) noexcept {
-  const double f0 = ClampFrac(airbrake.f);
-  const double f1 = ClampFrac(mach.f);
-  const double f2 = ClampFrac(h.f);
+  const double f0 = airbrake.fc;
+  const double f1 = mach.fc;
+  const double f2 = h.fc;
   const double* d = detail_lift::kDclAirbrakeOutboardFlapsUpData + airbrake.i * 9 + mach.i * 3 + h.i;
   return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[3], d[4])), Lerp(f1, Lerp(f2, d[9], d[10]), Lerp(f2, d[12], d[13])));
 }
@@ -210,8 +210,8 @@ inline constexpr double kDclAirbrakeFlapsDownData[21] = {
 /// @return dc_l_ab [1]
 /// 7 x 3 breakpoints, bilinear, clamp / clamp; airbrake: shared prelookup airbrake_seven, flap: shared prelookup flap_down_three
 [[nodiscard]] inline double DclAirbrakeFlapsDownAt(b720::tables::common::AirbrakeSevenIndex airbrake, b720::tables::common::FlapDownThreeIndex flap) noexcept {
-  const double f0 = ClampFrac(airbrake.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f0 = airbrake.fc;
+  const double f1 = flap.fc;
   const double* d = detail_lift::kDclAirbrakeFlapsDownData + airbrake.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }

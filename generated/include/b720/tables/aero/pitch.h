@@ -131,8 +131,8 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 [[nodiscard]] inline double CmBasicAt(double alpha_deg, b720::tables::common::FlapFiveIndex flap, b720::tables::common::LeFlapPositionIndex le_flap) noexcept {
   const Index p0 = LocateUnrolled<8>(alpha_deg, detail_pitch::kCmBasicAxis0);
   const double f0 = LinearFrac(p0.f);
-  const double f1 = ClampFrac(flap.f);
-  const double f2 = ClampFrac(le_flap.f);
+  const double f1 = flap.fc;
+  const double f2 = le_flap.fc;
   const double* d = detail_pitch::kCmBasicData + p0.i * 10 + flap.i * 2 + le_flap.i;
   return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[2], d[3])), Lerp(f1, Lerp(f2, d[10], d[11]), Lerp(f2, d[12], d[13])));
 }
@@ -201,7 +201,7 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 [[nodiscard]] inline double DcmAlphaCgShiftAt(double mach, b720::tables::common::AltitudeTable11Index h) noexcept {
   const Index p0 = LocateUnrolled<4>(mach, detail_pitch::kDcmAlphaCgShiftAxis0);
   const double f0 = ClampFrac(p0.f);
-  const double f1 = ClampFrac(h.f);
+  const double f1 = h.fc;
   const double* d = detail_pitch::kDcmAlphaCgShiftData + p0.i * 3 + h.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -229,9 +229,9 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 /// @return dc_m_ab [1]
 /// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: shared prelookup airbrake_seven, mach: shared prelookup mach_airbrake, h: shared prelookup altitude_table11
 [[nodiscard]] inline double DcmAirbrakeInboardFlapsUpAt(b720::tables::common::AirbrakeSevenIndex airbrake, b720::tables::common::MachAirbrakeIndex mach, b720::tables::common::AltitudeTable11Index h) noexcept {
-  const double f0 = ClampFrac(airbrake.f);
-  const double f1 = ClampFrac(mach.f);
-  const double f2 = ClampFrac(h.f);
+  const double f0 = airbrake.fc;
+  const double f1 = mach.fc;
+  const double f2 = h.fc;
   const double* d = detail_pitch::kDcmAirbrakeInboardFlapsUpData + airbrake.i * 9 + mach.i * 3 + h.i;
   return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[3], d[4])), Lerp(f1, Lerp(f2, d[9], d[10]), Lerp(f2, d[12], d[13])));
 }
@@ -249,9 +249,9 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 /// @return dc_m_ab [1]
 /// 7 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; airbrake: shared prelookup airbrake_seven, mach: shared prelookup mach_airbrake, h: shared prelookup altitude_table11
 [[nodiscard]] inline double DcmAirbrakeOutboardFlapsUpAt(b720::tables::common::AirbrakeSevenIndex airbrake, b720::tables::common::MachAirbrakeIndex mach, b720::tables::common::AltitudeTable11Index h) noexcept {
-  const double f0 = ClampFrac(airbrake.f);
-  const double f1 = ClampFrac(mach.f);
-  const double f2 = ClampFrac(h.f);
+  const double f0 = airbrake.fc;
+  const double f1 = mach.fc;
+  const double f2 = h.fc;
   const double* d = detail_pitch::kDcmAirbrakeOutboardFlapsUpData + airbrake.i * 9 + mach.i * 3 + h.i;
   return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[3], d[4])), Lerp(f1, Lerp(f2, d[9], d[10]), Lerp(f2, d[12], d[13])));
 }
@@ -267,7 +267,7 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 /// @return dc_m_ab [1]
 /// 7 breakpoints, linear, clamp; airbrake: shared prelookup airbrake_seven
 [[nodiscard]] inline double DcmAirbrakeFlapsDownAt(b720::tables::common::AirbrakeSevenIndex airbrake) noexcept {
-  const double f0 = ClampFrac(airbrake.f);
+  const double f0 = airbrake.fc;
   const double* d = detail_pitch::kDcmAirbrakeFlapsDownData + airbrake.i;
   return Lerp(f0, d[0], d[1]);
 }

@@ -96,8 +96,8 @@ inline constexpr double kSpoilerAeroelasticRatioData[21] = {
 /// 9 x 5 x 3 breakpoints, trilinear, linear / clamp / clamp; beta: shared prelookup beta_nine, c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
 [[nodiscard]] inline double ClSideslipAt(b720::tables::common::BetaNineIndex beta, b720::tables::common::ClLateralIndex c_l, b720::tables::common::FlapThreeIndex flap) noexcept {
   const double f0 = LinearFrac(beta.f);
-  const double f1 = ClampFrac(c_l.f);
-  const double f2 = ClampFrac(flap.f);
+  const double f1 = c_l.fc;
+  const double f2 = flap.fc;
   const double* d = detail_roll::kClSideslipData + beta.i * 15 + c_l.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[3], d[4])), Lerp(f1, Lerp(f2, d[15], d[16]), Lerp(f2, d[18], d[19])));
 }
@@ -135,7 +135,7 @@ inline constexpr double kSpoilerAeroelasticRatioData[21] = {
 [[nodiscard]] inline double DclSpoilerBarAt(double spoiler_deg, b720::tables::common::FlapThreeIndex flap) noexcept {
   const Index p0 = LocateUnrolled<7>(spoiler_deg, detail_roll::kDclSpoilerBarAxis0);
   const double f0 = ClampFrac(p0.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f1 = flap.fc;
   const double* d = detail_roll::kDclSpoilerBarData + p0.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -154,7 +154,7 @@ inline constexpr double kSpoilerAeroelasticRatioData[21] = {
 [[nodiscard]] inline double SpoilerAeroelasticRatioAt(double ve_kt, b720::tables::common::AltitudeTable11Index h) noexcept {
   const Index p0 = LocateUniform<7>(ve_kt, detail_roll::kSpoilerAeroelasticRatioAxis0, 100.0, 0.02);
   const double f0 = ClampFrac(p0.f);
-  const double f1 = ClampFrac(h.f);
+  const double f1 = h.fc;
   const double* d = detail_roll::kSpoilerAeroelasticRatioData + p0.i * 3 + h.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }

@@ -77,8 +77,8 @@ inline constexpr double kCyWheelData[15] = {
 /// @return c_y_beta_per_deg [1/deg]
 /// 5 x 3 breakpoints, bilinear, clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
 [[nodiscard]] inline double CySideslipAt(b720::tables::common::ClLateralIndex c_l, b720::tables::common::FlapThreeIndex flap) noexcept {
-  const double f0 = ClampFrac(c_l.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f0 = c_l.fc;
+  const double f1 = flap.fc;
   const double* d = detail_side::kCySideslipData + c_l.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -97,10 +97,10 @@ inline constexpr double kCyWheelData[15] = {
 /// @return c_y_p_per_deg [1/deg]
 /// 5 x 3 x 2 x 2 breakpoints, 4-linear, clamp / clamp / clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three, mach: shared prelookup mach_two, h: shared prelookup altitude_two
 [[nodiscard]] inline double CyRollRateAt(b720::tables::common::ClLateralIndex c_l, b720::tables::common::FlapThreeIndex flap, b720::tables::common::MachTwoIndex mach, b720::tables::common::AltitudeTwoIndex h) noexcept {
-  const double f0 = ClampFrac(c_l.f);
-  const double f1 = ClampFrac(flap.f);
-  const double f2 = ClampFrac(mach.f);
-  const double f3 = ClampFrac(h.f);
+  const double f0 = c_l.fc;
+  const double f1 = flap.fc;
+  const double f2 = mach.fc;
+  const double f3 = h.fc;
   const double* d = detail_side::kCyRollRateData + c_l.i * 12 + flap.i * 4 + mach.i * 2 + h.i;
   return Lerp(f0, Lerp(f1, Lerp(f2, Lerp(f3, d[0], d[1]), Lerp(f3, d[2], d[3])), Lerp(f2, Lerp(f3, d[4], d[5]), Lerp(f3, d[6], d[7]))), Lerp(f1, Lerp(f2, Lerp(f3, d[12], d[13]), Lerp(f3, d[14], d[15])), Lerp(f2, Lerp(f3, d[16], d[17]), Lerp(f3, d[18], d[19]))));
 }
@@ -116,7 +116,7 @@ inline constexpr double kCyWheelData[15] = {
 /// @return c_y_r_per_deg [1/deg]
 /// 5 breakpoints, linear, clamp; c_l: shared prelookup cl_lateral
 [[nodiscard]] inline double CyYawRateAt(b720::tables::common::ClLateralIndex c_l) noexcept {
-  const double f0 = ClampFrac(c_l.f);
+  const double f0 = c_l.fc;
   const double* d = detail_side::kCyYawRateData + c_l.i;
   return Lerp(f0, d[0], d[1]);
 }
@@ -133,8 +133,8 @@ inline constexpr double kCyWheelData[15] = {
 /// @return c_y_dw_per_deg [1/deg]
 /// 5 x 3 breakpoints, bilinear, clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
 [[nodiscard]] inline double CyWheelAt(b720::tables::common::ClLateralIndex c_l, b720::tables::common::FlapThreeIndex flap) noexcept {
-  const double f0 = ClampFrac(c_l.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f0 = c_l.fc;
+  const double f1 = flap.fc;
   const double* d = detail_side::kCyWheelData + c_l.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }

@@ -56,7 +56,7 @@ inline constexpr double kStallWarningAlphaData[3] = {
 [[nodiscard]] inline double DclStallAt(double alpha_deg, b720::tables::common::FlapThreeIndex flap) noexcept {
   const Index p0 = LocateUnrolled<7>(alpha_deg, detail_stall::kDclStallAxis0);
   const double f0 = ClampFrac(p0.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f1 = flap.fc;
   const double* d = detail_stall::kDclStallData + p0.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -75,7 +75,7 @@ inline constexpr double kStallWarningAlphaData[3] = {
 [[nodiscard]] inline double DcdStallAt(double alpha_deg, b720::tables::common::FlapThreeIndex flap) noexcept {
   const Index p0 = LocateUnrolled<7>(alpha_deg, detail_stall::kDcdStallAxis0);
   const double f0 = ClampFrac(p0.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f1 = flap.fc;
   const double* d = detail_stall::kDcdStallData + p0.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -103,7 +103,7 @@ inline constexpr double kStallWarningAlphaData[3] = {
 /// @return alpha_stall_warning_deg [deg]
 /// 3 breakpoints, linear, clamp; flap: shared prelookup flap_three
 [[nodiscard]] inline double StallWarningAlphaAt(b720::tables::common::FlapThreeIndex flap) noexcept {
-  const double f0 = ClampFrac(flap.f);
+  const double f0 = flap.fc;
   const double* d = detail_stall::kStallWarningAlphaData + flap.i;
   return Lerp(f0, d[0], d[1]);
 }

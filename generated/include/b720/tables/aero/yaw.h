@@ -67,9 +67,9 @@ inline constexpr double kCnWheelData[15] = {
 /// @return c_n_beta_per_deg [1/deg]
 /// 5 x 3 x 2 breakpoints, trilinear, clamp / clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three, gear: shared prelookup gear_position
 [[nodiscard]] inline double CnSideslipAt(b720::tables::common::ClLateralIndex c_l, b720::tables::common::FlapThreeIndex flap, b720::tables::common::GearPositionIndex gear) noexcept {
-  const double f0 = ClampFrac(c_l.f);
-  const double f1 = ClampFrac(flap.f);
-  const double f2 = ClampFrac(gear.f);
+  const double f0 = c_l.fc;
+  const double f1 = flap.fc;
+  const double f2 = gear.fc;
   const double* d = detail_yaw::kCnSideslipData + c_l.i * 6 + flap.i * 2 + gear.i;
   return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[2], d[3])), Lerp(f1, Lerp(f2, d[6], d[7]), Lerp(f2, d[8], d[9])));
 }
@@ -86,8 +86,8 @@ inline constexpr double kCnWheelData[15] = {
 /// @return c_n_p_per_deg [1/deg]
 /// 5 x 3 breakpoints, bilinear, clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
 [[nodiscard]] inline double CnRollRateAt(b720::tables::common::ClLateralIndex c_l, b720::tables::common::FlapThreeIndex flap) noexcept {
-  const double f0 = ClampFrac(c_l.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f0 = c_l.fc;
+  const double f1 = flap.fc;
   const double* d = detail_yaw::kCnRollRateData + c_l.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -104,8 +104,8 @@ inline constexpr double kCnWheelData[15] = {
 /// @return c_n_r_per_deg [1/deg]
 /// 5 x 3 breakpoints, bilinear, clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
 [[nodiscard]] inline double CnYawRateAt(b720::tables::common::ClLateralIndex c_l, b720::tables::common::FlapThreeIndex flap) noexcept {
-  const double f0 = ClampFrac(c_l.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f0 = c_l.fc;
+  const double f1 = flap.fc;
   const double* d = detail_yaw::kCnYawRateData + c_l.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
@@ -122,8 +122,8 @@ inline constexpr double kCnWheelData[15] = {
 /// @return c_n_dw_per_deg [1/deg]
 /// 5 x 3 breakpoints, bilinear, clamp / clamp; c_l: shared prelookup cl_lateral, flap: shared prelookup flap_three
 [[nodiscard]] inline double CnWheelAt(b720::tables::common::ClLateralIndex c_l, b720::tables::common::FlapThreeIndex flap) noexcept {
-  const double f0 = ClampFrac(c_l.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f0 = c_l.fc;
+  const double f1 = flap.fc;
   const double* d = detail_yaw::kCnWheelData + c_l.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }

@@ -109,7 +109,7 @@ inline constexpr double kAileronTabHingeData[15] = {
 [[nodiscard]] inline double AileronTabHingeAt(double tab_deg, b720::tables::common::FlapThreeIndex flap) noexcept {
   const Index p0 = LocateUniform<5>(tab_deg, detail_aileron::kAileronTabHingeAxis0, -20.0, 0.1);
   const double f0 = LinearFrac(p0.f);
-  const double f1 = ClampFrac(flap.f);
+  const double f1 = flap.fc;
   const double* d = detail_aileron::kAileronTabHingeData + p0.i * 3 + flap.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }

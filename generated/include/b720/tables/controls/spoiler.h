@@ -61,7 +61,7 @@ inline constexpr double kOutboardAirbrakeFlapScheduleData[2] = {
 /// @return spoiler_deg [deg]
 /// 4 breakpoints, linear, clamp; wheel: shared prelookup spoiler_wheel
 [[nodiscard]] inline double SpoilerPerWheelAt(b720::tables::common::SpoilerWheelIndex wheel) noexcept {
-  const double f0 = ClampFrac(wheel.f);
+  const double f0 = wheel.fc;
   const double* d = detail_spoiler::kSpoilerPerWheelData + wheel.i;
   return Lerp(f0, d[0], d[1]);
 }
@@ -78,8 +78,8 @@ inline constexpr double kOutboardAirbrakeFlapScheduleData[2] = {
 /// @return spoiler_deg [deg]
 /// 4 x 4 breakpoints, bilinear, clamp / clamp; wheel: shared prelookup spoiler_wheel, airbrake: shared prelookup airbrake_four
 [[nodiscard]] inline double SpoilerUpWingWithAirbrakeAt(b720::tables::common::SpoilerWheelIndex wheel, b720::tables::common::AirbrakeFourIndex airbrake) noexcept {
-  const double f0 = ClampFrac(wheel.f);
-  const double f1 = ClampFrac(airbrake.f);
+  const double f0 = wheel.fc;
+  const double f1 = airbrake.fc;
   const double* d = detail_spoiler::kSpoilerUpWingWithAirbrakeData + wheel.i * 4 + airbrake.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[4], d[5]));
 }
@@ -96,8 +96,8 @@ inline constexpr double kOutboardAirbrakeFlapScheduleData[2] = {
 /// @return spoiler_deg [deg]
 /// 4 x 4 breakpoints, bilinear, clamp / clamp; wheel: shared prelookup spoiler_wheel, airbrake: shared prelookup airbrake_four
 [[nodiscard]] inline double SpoilerDownWingWithAirbrakeAt(b720::tables::common::SpoilerWheelIndex wheel, b720::tables::common::AirbrakeFourIndex airbrake) noexcept {
-  const double f0 = ClampFrac(wheel.f);
-  const double f1 = ClampFrac(airbrake.f);
+  const double f0 = wheel.fc;
+  const double f1 = airbrake.fc;
   const double* d = detail_spoiler::kSpoilerDownWingWithAirbrakeData + wheel.i * 4 + airbrake.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[4], d[5]));
 }

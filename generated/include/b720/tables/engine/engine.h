@@ -77,9 +77,9 @@ inline constexpr double kEngineSpoolTimeConstantData[4] = {
 /// @return thrust_lbf [lbf]
 /// 6 x 3 x 3 breakpoints, trilinear, clamp / clamp / clamp; throttle: shared prelookup throttle_six, mach: shared prelookup mach_table11, h: shared prelookup altitude_table11
 [[nodiscard]] inline double EngineThrustAt(b720::tables::common::ThrottleSixIndex throttle, b720::tables::common::MachTable11Index mach, b720::tables::common::AltitudeTable11Index h) noexcept {
-  const double f0 = ClampFrac(throttle.f);
-  const double f1 = ClampFrac(mach.f);
-  const double f2 = ClampFrac(h.f);
+  const double f0 = throttle.fc;
+  const double f1 = mach.fc;
+  const double f2 = h.fc;
   const double* d = detail_engine::kEngineThrustData + throttle.i * 9 + mach.i * 3 + h.i;
   return Lerp(f0, Lerp(f1, Lerp(f2, d[0], d[1]), Lerp(f2, d[3], d[4])), Lerp(f1, Lerp(f2, d[9], d[10]), Lerp(f2, d[12], d[13])));
 }
@@ -146,7 +146,7 @@ inline constexpr double kEngineSpoolTimeConstantData[4] = {
 [[nodiscard]] inline double EngineFuelFlowAt(double thrust_lbf, b720::tables::common::MachTable11Index mach) noexcept {
   const Index p0 = LocateUnrolled<6>(thrust_lbf, detail_engine::kEngineFuelFlowAxis0);
   const double f0 = LinearFrac(p0.f);
-  const double f1 = ClampFrac(mach.f);
+  const double f1 = mach.fc;
   const double* d = detail_engine::kEngineFuelFlowData + p0.i * 3 + mach.i;
   return Lerp(f0, Lerp(f1, d[0], d[1]), Lerp(f1, d[3], d[4]));
 }
