@@ -256,4 +256,7 @@ entries:
         when_any: ["airbrake_inboard > 0", "airbrake_outboard > 0"]
       - [gear, dcd_gear]
       - [{dcd_sideslip: {beta: beta_drag9, rudder: rudder_magnitude}}]
-      - [dcd_stall]
+      # Zero at and below the lift data's end (16 deg, stall.yaml; StallTablesTest), so looked up only
+      # past it: the same +0.0 there without the search (issue 27).
+      - factors: [dcd_stall]
+        when: ["alpha > 16"]

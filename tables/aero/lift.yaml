@@ -319,4 +319,7 @@ entries:
       - factors: [w_down, dcl_airbrake_flaps_down_both]
         when: ["w_down > 0"]
         when_any: ["airbrake_inboard > 0", "airbrake_outboard > 0"]
-      - [dcl_stall]
+      # Zero at and below the lift data's end (16 deg, stall.yaml; StallTablesTest), so looked up only
+      # past it: the same +0.0 there without the search (issue 27).
+      - factors: [dcl_stall]
+        when: ["alpha > 16"]

@@ -426,7 +426,10 @@ entries:
       - [c_over_2v, cm_alpha_dot, alpha_dot]
       - [c_over_2v, cm_theta_dot, q]
       - [dcm_thrust]
-      - [dcm_stall]
+      # Zero at and below the lift data's end (16 deg, stall.yaml; StallTablesTest), so looked up only
+      # past it: the same +0.0 there without the search (issue 27).
+      - factors: [dcm_stall]
+        when: ["alpha > 16"]
 
   - id: dcm_cg_transfer
     kind: buildup

@@ -5,6 +5,7 @@
 
 #include "b720/analysis/stall.h"
 
+#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -36,6 +37,10 @@ TEST(StallTablesTest, IncrementsAreZeroInsideTheLiftData) {
       EXPECT_EQ(ta::DclStall(a, f), 0.0) << "alpha " << a << " flaps " << f;
       EXPECT_EQ(ta::DcdStall(a, f), 0.0) << "alpha " << a << " flaps " << f;
       EXPECT_EQ(ta::DcmStall(a), 0.0) << "alpha " << a;
+      // +0.0, not -0.0: the build-ups look the increments up only past 16 deg and add +0.0 below,
+      // which is the same sum bit for bit only if the tables give +0.0 there (issue 27).
+      EXPECT_FALSE(std::signbit(ta::DclStall(a, f)) || std::signbit(ta::DcdStall(a, f)) || std::signbit(ta::DcmStall(a)))
+          << "alpha " << a << " flaps " << f;
     }
   }
 }

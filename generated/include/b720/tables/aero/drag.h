@@ -236,7 +236,7 @@ inline constexpr double kDcdSideslipData[27] = {
 ///   w_down * dcd_airbrake_flaps_down_both [when w_down > 0.0 and (airbrake_inboard > 0.0 or airbrake_outboard > 0.0)]
 ///   gear * dcd_gear
 ///   dcd_sideslip
-///   dcd_stall
+///   dcd_stall [when alpha > 16.0]
 [[nodiscard]] inline double DragCoefficient(const AeroCondition& c) noexcept {
   return CdBasicAt(c.cl_drag, c.flap5, c.le_flap_pos)
          + kDcdMach
@@ -245,7 +245,7 @@ inline constexpr double kDcdSideslipData[27] = {
          + (c.w_down > 0.0 && (c.airbrake_inboard_deg > 0.0 || c.airbrake_outboard_deg > 0.0) ? c.w_down * DcdAirbrakeFlapsDownBoth(c) : 0.0)
          + c.gear * kDcdGear
          + DcdSideslipAt(c.beta_drag9, c.rudder_magnitude_deg)
-         + DcdStallAt(c.alpha_deg, c.flap3);
+         + (c.alpha_deg > 16.0 ? DcdStallAt(c.alpha_deg, c.flap3) : 0.0);
 }
 
 }  // namespace b720::tables::aero

@@ -279,7 +279,7 @@ inline constexpr double kDclAirbrakeFlapsDownData[21] = {
 ///   dcl_ground_effect
 ///   airbrake_flaps_up_weight * dcl_airbrake_flaps_up_both [when w_down < 1.0 and (airbrake_inboard > 0.0 or airbrake_outboard > 0.0)]
 ///   w_down * dcl_airbrake_flaps_down_both [when w_down > 0.0 and (airbrake_inboard > 0.0 or airbrake_outboard > 0.0)]
-///   dcl_stall
+///   dcl_stall [when alpha > 16.0]
 [[nodiscard]] inline double LiftCoefficient(const AeroCondition& c) noexcept {
   return ClBasicAt(c.alpha_deg, c.flap3)
          + Dcl0MachAltitudeAt(c.mach_t11, c.h_t11)
@@ -289,7 +289,7 @@ inline constexpr double kDclAirbrakeFlapsDownData[21] = {
          + DclGroundEffect(c.k_ge, c.flap_deg, c.alpha_deg)
          + (c.w_down < 1.0 && (c.airbrake_inboard_deg > 0.0 || c.airbrake_outboard_deg > 0.0) ? AirbrakeFlapsUpWeight(c.w_down) * DclAirbrakeFlapsUpBoth(c) : 0.0)
          + (c.w_down > 0.0 && (c.airbrake_inboard_deg > 0.0 || c.airbrake_outboard_deg > 0.0) ? c.w_down * DclAirbrakeFlapsDownBoth(c) : 0.0)
-         + DclStallAt(c.alpha_deg, c.flap3);
+         + (c.alpha_deg > 16.0 ? DclStallAt(c.alpha_deg, c.flap3) : 0.0);
 }
 
 }  // namespace b720::tables::aero

@@ -354,7 +354,7 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
 ///   c_over_2v * cm_alpha_dot * alpha_dot
 ///   c_over_2v * cm_theta_dot * q
 ///   dcm_thrust
-///   dcm_stall
+///   dcm_stall [when alpha > 16.0]
 [[nodiscard]] inline double PitchingMomentCoefficient(const AeroCondition& c) noexcept {
   return CmBasicAt(c.alpha_deg, c.flap5, c.le_flap_pos)
          + Dcm0MachAltitude(c.mach, c.h_ft)
@@ -368,7 +368,7 @@ inline constexpr double kDcmAirbrakeFlapsDownData[7] = {
          + c.c_over_2v_s * CmAlphaDot(c.mach, c.h_ft) * c.alpha_dot_degps
          + c.c_over_2v_s * CmThetaDot(c.mach, c.h_ft) * c.q_degps
          + DcmThrust(c.t1_lbf, c.t2_lbf, c.t3_lbf, c.t4_lbf, c.ve_kt)
-         + DcmStall(c.alpha_deg);
+         + (c.alpha_deg > 16.0 ? DcmStall(c.alpha_deg) : 0.0);
 }
 
 /// The cg-shift terms of Table 6 (Table 15 and the dCm(a/c) formula): zero at the data's .25 MAC reference, added by the runtime only when the cg is elsewhere.
