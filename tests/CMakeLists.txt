@@ -127,7 +127,8 @@ add_executable(runtime_test
   runtime/aircraft/mass_properties_test.cc
   runtime/sim/weather_run_test.cc
   runtime/sim/error_models_test.cc
-  runtime/sim/rollout_test.cc)
+  runtime/sim/rollout_test.cc
+  runtime/ils/runway_terms_test.cc)
 target_link_libraries(runtime_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(runtime_test PRIVATE B720_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(runtime_test DISCOVERY_MODE PRE_TEST)

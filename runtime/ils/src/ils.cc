@@ -2,6 +2,8 @@
 #include "b720/ils/ils.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "b720/tables/autopilot/ils_constants.h"
 #include "b720/core/units.h"
@@ -14,20 +16,64 @@ double ReceiverDots(double error_deg, double full_scale_deg) noexcept {
   return d > full ? full : (d < -full ? -full : d);
 }
 
-IlsSignals Compute(const Runway& rwy, double north_ft, double east_ft, double h_ft, double psi_deg) noexcept {
+namespace {
+
+/// What depends on the runway alone (its heading's sine and cosine, the localizer's distance,
+/// offset and full-scale angles): a run asks once a step about one runway, so the last one is
+/// kept per thread and reused while its heading, length and offset keep their bits, exactly
+/// the values worked out again (two atan2 and a sine/cosine a call otherwise; issue 27).
+struct RunwayTerms {
+  double cos_hdg, sin_hdg, loc_x_ft, loc_offset_deg, loc_full_scale_deg;
+};
+
+RunwayTerms ComputeRunwayTerms(const Runway& rwy) noexcept {
   namespace ti = b720::tables::autopilot;
   using units::DegToRad;
   using units::RadToDeg;
-  IlsSignals s{};
+  RunwayTerms t;
   const double hdg = DegToRad(rwy.heading_deg);
-  const double dn = north_ft - rwy.threshold_north_ft, de = east_ft - rwy.threshold_east_ft;
-  s.along_ft = dn * std::cos(hdg) + de * std::sin(hdg);
-  s.cross_ft = -dn * std::sin(hdg) + de * std::cos(hdg);
-  s.height_ft = h_ft - rwy.elevation_ft;
+  t.cos_hdg = std::cos(hdg);
+  t.sin_hdg = std::sin(hdg);
   // Localizer antenna beyond the far end; its course is the runway centreline.
-  const double loc_x = rwy.length_ft + ti::kLocalizerBeyondFarEndFt;
-  s.loc_error_deg = RadToDeg(std::atan2(s.cross_ft, loc_x - s.along_ft)) - RadToDeg(std::atan2(rwy.localizer_offset_ft, loc_x));
-  s.loc_full_scale_deg = RadToDeg(std::atan2(0.5 * ti::kLocalizerWidthAtThresholdFt, loc_x));
+  t.loc_x_ft = rwy.length_ft + ti::kLocalizerBeyondFarEndFt;
+  t.loc_offset_deg = RadToDeg(std::atan2(rwy.localizer_offset_ft, t.loc_x_ft));
+  t.loc_full_scale_deg = RadToDeg(std::atan2(0.5 * ti::kLocalizerWidthAtThresholdFt, t.loc_x_ft));
+  return t;
+}
+
+const RunwayTerms& TermsFor(const Runway& rwy) noexcept {
+  // Trivially constructible, so zero-initialized (valid == false) with no access guard.
+  struct Memo {
+    std::uint64_t key[3];
+    bool valid;
+    RunwayTerms terms;
+  };
+  thread_local Memo memo;
+  std::uint64_t key[3];
+  std::memcpy(&key[0], &rwy.heading_deg, 8);
+  std::memcpy(&key[1], &rwy.length_ft, 8);
+  std::memcpy(&key[2], &rwy.localizer_offset_ft, 8);
+  if (!memo.valid || std::memcmp(key, memo.key, sizeof key) != 0) {
+    memo.terms = ComputeRunwayTerms(rwy);
+    std::memcpy(memo.key, key, sizeof key);
+    memo.valid = true;
+  }
+  return memo.terms;
+}
+
+}  // namespace
+
+IlsSignals Compute(const Runway& rwy, double north_ft, double east_ft, double h_ft, double psi_deg) noexcept {
+  namespace ti = b720::tables::autopilot;
+  using units::RadToDeg;
+  IlsSignals s{};
+  const RunwayTerms& t = TermsFor(rwy);
+  const double dn = north_ft - rwy.threshold_north_ft, de = east_ft - rwy.threshold_east_ft;
+  s.along_ft = dn * t.cos_hdg + de * t.sin_hdg;
+  s.cross_ft = -dn * t.sin_hdg + de * t.cos_hdg;
+  s.height_ft = h_ft - rwy.elevation_ft;
+  s.loc_error_deg = RadToDeg(std::atan2(s.cross_ft, t.loc_x_ft - s.along_ft)) - t.loc_offset_deg;
+  s.loc_full_scale_deg = t.loc_full_scale_deg;
   // Glide slope: elevation angle seen from the antenna abeam the aim point.
   s.range_to_gs_ft = std::hypot(rwy.glideslope_antenna_past_threshold_ft - s.along_ft, s.cross_ft);
   s.gs_error_deg = RadToDeg(std::atan2(s.height_ft, s.range_to_gs_ft)) - (ti::kGlideslopeAngleDeg + rwy.glideslope_angle_error_deg);
