@@ -296,7 +296,9 @@ TEST(MatrixDetailTest, DecisionHeightContinuesOnTheBeamsAndGoesAroundOffThem) {
 // so that a change of a gain's last digit does not trip it but losing an eighth of the landings
 // does. The criteria missed are printed. Since issue 24's approach gates a run may also end in a
 // go-around with its reason and alert (seed 16: the glide slope at full scale between 1,000 and
-// 500 ft; it had landed inside): 11 of 20 inside, 1 go-around, 0 crashed.
+// 500 ft; it had landed inside): 11 of 20 inside, 1 go-around, 0 crashed. Since the landing
+// monitor (landing_monitor.yaml) seeds 7 and 19 go around 61-62 ft above the glide path at
+// 212-285 ft: 13 inside (one of the two had landed inside), 3 go-arounds, 0 crashed.
 TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
   int inside = 0, crashed = 0;
   std::string failed;
@@ -321,7 +323,10 @@ TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
     }
   }
   // Raised in issue 24 (from 10 and 1): the radio-height flare and the retard give 13 and 0.
-  EXPECT_GE(inside, 14) << failed;  // 14 measured with the flare's height schedule and the glide-slope damper (13 before)
+  // 14 measured with the flare's height schedule and the glide-slope damper (13 before); 13 with the
+  // landing monitor, whose glide-path limit sends one landing inside around (a go-around is not a
+  // landing: the price of catching the severe runs' crashes, docs/autopilot.md "The landing monitor").
+  EXPECT_GE(inside, 13) << failed;
   EXPECT_LE(crashed, 0);
   std::printf("moderate turbulence, 20 seeds: %d inside the criteria, %d crashed; outside:%s\n", inside, crashed, failed.c_str());
 }

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "b720/autopilot/autopilot.h"
+#include "b720/core/units.h"
 #include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/autopilot_constants.h"
 
@@ -100,8 +101,15 @@ void Autopilot::CheckGates(const Sensors& s) {
     if (h > t::kShearAlertFloorHeightFt) RequestGoAround(s, "wind shear: " + why, true);
     else RaiseAlert(s.t_s, "wind shear", why + "; below the escape floor, landing");
   }
-  if (!approach || !ga_request_.empty() || h < t::kApproachGateFloorHeightFt) return;
   const bool gs_track = pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare;
+  // Below the gates down to the commit height, the landing monitor (landing_monitor.h) judges a
+  // tracked approach; it sees every step so its persistence timers restart when it may not act.
+  const std::string why = landing_monitor_.Check(LandingMonitorInput{
+      s.t_s, h, s.h_dot_fps, s.ils.range_to_gs_ft * std::tan(units::DegToRad(s.ils.gs_error_deg)),
+      LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.phi_deg, s.alpha_deg, s.alpha_warning_deg,
+      approach && gs_track && roll_mode_ == RollMode::kLocalizer, pitch_mode_ == PitchMode::kGlideslope});
+  if (!why.empty() && ga_request_.empty()) RequestGoAround(s, why, false);
+  if (!approach || !ga_request_.empty() || h < t::kApproachGateFloorHeightFt) return;
   if (h < t::kApproachGateHeightFt && sel_.localizer && roll_mode_ != RollMode::kLocalizer) {
     RequestGoAround(s, "no localizer capture by " + Ft(t::kApproachGateHeightFt), false);
   } else if (h < t::kApproachGateHeightFt && (sel_.gs_auto || sel_.gs_man) && !gs_track) {

@@ -306,7 +306,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         break;
     }
     // Alpha and speed protection in every pitch mode (issue 24, flare.yaml).
-    const double ceiling_deg = protection_.CeilingDeg(s.theta_deg, s.alpha_deg, s.flap_deg, s.ve_kt, dt);
+    const double ceiling_deg = protection_.CeilingDeg(s.theta_deg, s.alpha_deg, s.alpha_warning_deg, s.ve_kt, dt);
     ceiling_held_ = theta_cmd_ > ceiling_deg;
     theta_cmd_ = std::fmin(theta_cmd_, ceiling_deg);
     // Attitude hold's reference stops at the ceiling too, so a pilot's command does not wind up past it.

@@ -3,7 +3,6 @@
 
 #include <cmath>
 
-#include "b720/tables/aero/stall.h"
 #include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/tables/autopilot/autopilot_constants.h"
 #include "b720/tables/autopilot/flare_constants.h"
@@ -98,10 +97,10 @@ double FlareLaw::Command(double t_s, double h_ft, double h_dot_fps, double theta
   return law_deg + integral_deg_;
 }
 
-double PitchProtection::CeilingDeg(double theta_deg, double alpha_deg, double flap_deg, double ve_kt, double dt) {
+double PitchProtection::CeilingDeg(double theta_deg, double alpha_deg, double alpha_warning_deg, double ve_kt, double dt) {
   if (!have_) Reset(alpha_deg);
   alpha_lag_deg_ += (alpha_deg - alpha_lag_deg_) * std::fmin(1.0, dt / t::kAlphaProtectionLagS);
-  const double alpha_max_deg = tables::aero::StallWarningAlpha(flap_deg) - t::kAlphaProtectionMarginDeg;
+  const double alpha_max_deg = alpha_warning_deg - t::kAlphaProtectionMarginDeg;
   // No airspeed sensed (0, a Sensors without it): no speed floor.
   const double slow_kt = ve_kt > 0.0 ? std::fmax(0.0, t::kSpeedProtectionSpeedKt - ve_kt) : 0.0;
   return theta_deg - alpha_lag_deg_ + alpha_max_deg - t::kSpeedProtectionGainDegPerKt * slow_kt;

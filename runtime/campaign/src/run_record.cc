@@ -86,6 +86,13 @@ RunRecord RunOne(const Campaign& c, const RunBuilder& b, long run, const volatil
     r.message = why;
   }
   else if (out.outcome != landing::Outcome::kLanded && out.outcome != landing::Outcome::kLandedOutsideCriteria) r.message = out.message;
+  // A go-around is counted with its reason (a guard's, or commanded): the outcome stays what the
+  // flight came to (no touchdown, or the touchdown it could not avoid, judged as any other).
+  if (out.t_go_around_s >= 0.0) {
+    char when[48];
+    std::snprintf(when, sizeof when, "go-around at %.1f s (", out.t_go_around_s);
+    r.message = (r.message.empty() ? "" : r.message + "; ") + when + out.go_around_reason + ")";
+  }
   return r;
 }
 

@@ -34,9 +34,8 @@ autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector&
   s.tas_fps = x[kTrueAirspeedFps];
   s.alpha_deg = RadToDeg(x[kAlphaRad]);
   s.alpha_warning_deg = StallWarningAlphaDeg(x[kFlapDeg]);
-  // The pitch protection's: the airspeed and the flaps (the stall warning's alpha goes with them).
+  // The pitch protection's speed floor.
   s.ve_kt = y.ve_kt;
-  s.flap_deg = x[kFlapDeg];
   return s;
 }
 

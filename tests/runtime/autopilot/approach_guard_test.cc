@@ -12,6 +12,7 @@
 #include "b720/autopilot/autopilot.h"
 #include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/tables/autopilot/approach_guard_constants.h"
+#include "b720/tables/autopilot/landing_monitor_constants.h"
 #include "b720/tables/autopilot/autopilot_constants.h"
 
 namespace {
@@ -120,6 +121,30 @@ TEST(ApproachGuardTest, ALossBelowTheGateAsksForAGoAroundWithItsReason) {
   EXPECT_EQ(ap.go_around_reason(), ap.alerts().back().why);
   EXPECT_TRUE(ap.guarded_go_around());
   EXPECT_TRUE(ap.go_around_request().empty());
+}
+
+TEST(ApproachGuardTest, TheLandingMonitorAsksForAGoAroundBelowTheGatesNotBelowTheCommitHeight) {
+  // On the glide slope at 200 ft a downdraft's sink past the monitor's limit: the go-around with
+  // the monitor's reason; the same sink below the commit height lands.
+  for (const double h_ft : {200.0, 0.6 * t::kLandingCommitHeightFt}) {
+    Autopilot ap;
+    Sensors s = Tracking(&ap, 0.0);
+    s.t_s = 1.0;
+    ap.Update(s, 0.01);
+    ASSERT_EQ(ap.pitch_mode(), PitchMode::kGlideslope);
+    s.h_radio_ft = s.h_ft = h_ft;
+    s.h_dot_fps = -(t::kLandingMonitorSinkFps + 4.0);
+    for (int i = 0; i < 200 && ap.go_around_request().empty(); ++i) {
+      s.t_s += 0.01;
+      ap.Update(s, 0.01);
+    }
+    if (h_ft > t::kLandingCommitHeightFt) {
+      EXPECT_NE(ap.go_around_request().find("landing monitor: sink"), std::string::npos) << ap.go_around_request();
+      EXPECT_EQ(ap.alerts().back().what, "go-around");
+    } else {
+      EXPECT_EQ(ap.go_around_request(), "") << "at " << h_ft << " ft";
+    }
+  }
 }
 
 TEST(ApproachGuardTest, NoGlideslopeCaptureByTheGateAsksForAGoAroundButNotOnTheRunway) {

@@ -118,13 +118,13 @@ TEST(PitchProtectionTest, CeilingHoldsAlphaBelowTheStallWarning) {
   const double flap = 50.0, warn = tables::aero::StallWarningAlpha(flap);
   // Steady: the ceiling is the flight path plus the largest alpha allowed, below the warning.
   double c = 0.0;
-  for (int i = 0; i < 500; ++i) c = p.CeilingDeg(5.0, 4.0, flap, 140.0, 0.01);
+  for (int i = 0; i < 500; ++i) c = p.CeilingDeg(5.0, 4.0, warn, 140.0, 0.01);
   EXPECT_NEAR(c - (5.0 - 4.0), warn - t::kAlphaProtectionMarginDeg, 1e-6);
   EXPECT_LE(c - (5.0 - 4.0), warn + 1e-9);
   // Slow: the ceiling comes down further.
   PitchProtection slow;
   double cs = 0.0;
-  for (int i = 0; i < 500; ++i) cs = slow.CeilingDeg(5.0, 4.0, flap, t::kSpeedProtectionSpeedKt - 10.0, 0.01);
+  for (int i = 0; i < 500; ++i) cs = slow.CeilingDeg(5.0, 4.0, warn, t::kSpeedProtectionSpeedKt - 10.0, 0.01);
   EXPECT_LT(cs, c - 1.0);
 }
 
@@ -139,7 +139,7 @@ TEST(AutopilotFlareTest, RadioHeightTriggerEngagesAtTheHeightNotTheMarker) {
   s.h_dot_fps = -12.0;
   s.alpha_deg = 3.0;
   s.ve_kt = 140.0;
-  s.flap_deg = 50.0;
+  s.alpha_warning_deg = tables::aero::StallWarningAlpha(50.0);
   s.ils.range_to_gs_ft = 10000.0;
   ap.Select(Selector::kGsMan, true, s);
   ap.Engage(true, false, false, s);

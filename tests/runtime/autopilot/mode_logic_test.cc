@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "b720/autopilot/autopilot.h"
+#include "b720/tables/aero/stall.h"
 #include "b720/tables/autopilot/autopilot_constants.h"
 
 namespace {
@@ -227,6 +228,10 @@ TEST(AutopilotModesTest, GoAroundPitchesUpWingsLevelWithEverySelectorOff) {
   ap.SetFlareTrigger(FlareTrigger::kInnerMarker);  // these cases check the report's mode logic (Table 23)
   Sensors s{};
   s.ils.range_to_gs_ft = 5000.0;
+  // The approach's angle of attack and speed, far from the pitch protection's ceiling.
+  s.alpha_deg = 4.0;
+  s.alpha_warning_deg = b720::tables::aero::StallWarningAlpha(50.0);
+  s.ve_kt = 140.0;
   s.theta_deg = 0.0;
   s.psi_deg = 10.0;
   s.phi_deg = 3.0;

@@ -12,6 +12,7 @@
 #include "b720/autopilot/approach_guard.h"
 #include "b720/autopilot/flare_law.h"
 #include "b720/autopilot/glideslope_damper.h"
+#include "b720/autopilot/landing_monitor.h"
 #include "b720/autopilot/align.h"
 #include "b720/autopilot/mode_logic.h"
 #include "b720/ils/ils.h"
@@ -39,10 +40,10 @@ struct Sensors {
   double vn_fps = 0.0, ve_fps = 0.0;  ///< ground velocity north and east (inertial)
   double tas_fps = 0.0;            ///< true airspeed
   double alpha_deg = 0.0;          ///< angle of attack (vane)
-  double alpha_warning_deg = 0.0;  ///< the stall warning's angle at the present flaps
-  // The pitch protection's (issue 24): equivalent airspeed and flap angle (the stall
-  // warning's alpha goes with the flaps).
-  double ve_kt = 0.0, flap_deg = 0.0;
+  /// The stall warning's angle at the present flaps: the pitch protection's ceiling, the shear
+  /// escape's and the landing monitor's limit (one source: run/stall_warning.h).
+  double alpha_warning_deg = 0.0;
+  double ve_kt = 0.0;  ///< equivalent airspeed (the pitch protection's speed floor)
 };
 
 struct ServoCommands {
@@ -158,6 +159,7 @@ class Autopilot {
   GlideslopeLimiter gs_limiter_;
   GlideslopeDamper gs_damper_;
   ShearMonitor shear_;
+  LandingMonitor landing_monitor_;  ///< below the gates to the commit height (landing_monitor.h)
   std::string ga_reason_, ga_request_;
   bool escape_ = false, escape_request_ = false, ga_guarded_ = false, shear_alerted_ = false;
 };

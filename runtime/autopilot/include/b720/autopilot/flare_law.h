@@ -51,8 +51,9 @@ class FlareLaw {
 class PitchProtection {
  public:
   void Reset(double alpha_deg) { alpha_lag_deg_ = alpha_deg; have_ = true; }
-  /// Largest pitch command [deg] allowed now.
-  double CeilingDeg(double theta_deg, double alpha_deg, double flap_deg, double ve_kt, double dt);
+  /// Largest pitch command [deg] allowed now, below the stall warning's angle `alpha_warning_deg`
+  /// (the one the crew's warning sounds at, Sensors::alpha_warning_deg).
+  double CeilingDeg(double theta_deg, double alpha_deg, double alpha_warning_deg, double ve_kt, double dt);
 
  private:
   double alpha_lag_deg_ = 0.0;

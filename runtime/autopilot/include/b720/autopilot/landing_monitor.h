@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The landing monitor (issue 24 item 6, an addition beyond the report; values in
+// tables/autopilot/landing_monitor.yaml): between its ceiling and the commit height, an approach
+// tracking both beams that leaves what lands goes around with its reason. Below the commit
+// height the landing is committed (a go-around from there touches down anyway).
+
+#include <string>
+
+namespace b720::autopilot {
+
+/// What the monitor judges at one step, as sensed.
+struct LandingMonitorInput {
+  double t_s;
+  double h_radio_ft;            ///< main-gear height
+  double h_dot_fps;             ///< + up
+  double glidepath_above_ft;    ///< + above the glide path (the beam's error times its range)
+  double lateral_ft;            ///< + right of the centreline (the localizer's error times its range)
+  double phi_deg;               ///< bank
+  double alpha_deg, alpha_warning_deg;
+  bool tracking;                ///< LOCALIZER track with glide-slope track or the flare
+  bool glideslope_track;        ///< glide-slope track (the path is judged), not the flare
+};
+
+class LandingMonitor {
+ public:
+  /// The reason to go around now ("" for none): a limit exceeded for the persistence time
+  /// inside the monitor's window while tracking. Outside it the timers restart.
+  std::string Check(const LandingMonitorInput& in);
+
+ private:
+  enum Limit { kGlidepath, kSink, kBank, kLateral, kAlpha, kLimits };
+  double since_s_[kLimits] = {-1.0, -1.0, -1.0, -1.0, -1.0};
+};
+
+}  // namespace b720::autopilot

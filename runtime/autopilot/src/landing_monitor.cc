@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+// The landing monitor's limits (landing_monitor.h); each reason names the limit and the height.
+
+#include "b720/autopilot/landing_monitor.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "b720/tables/autopilot/landing_monitor_constants.h"
+
+namespace b720::autopilot {
+namespace {
+
+namespace t = b720::tables::autopilot;
+
+std::string Reason(const char* what, double value, const char* unit, double limit, double h_ft) {
+  char b[160];
+  std::snprintf(b, sizeof(b), "landing monitor: %s %.1f %s beyond %.1f at %.0f ft", what, value, unit, limit, h_ft);
+  return b;
+}
+
+}  // namespace
+
+std::string LandingMonitor::Check(const LandingMonitorInput& in) {
+  const double h = in.h_radio_ft;
+  const bool window = in.tracking && h < t::kLandingMonitorCeilingHeightFt && h > t::kLandingCommitHeightFt;
+  const bool path = window && in.glideslope_track && h > t::kLandingMonitorGlidepathFloorHeightFt;
+  const double sink_fps = -in.h_dot_fps;
+  const double alpha_over_deg = in.alpha_deg - in.alpha_warning_deg;
+  const bool over[kLimits] = {
+      path && std::fabs(in.glidepath_above_ft) > t::kLandingMonitorGlidepathDeviationFt,
+      window && sink_fps > t::kLandingMonitorSinkFps,
+      window && std::fabs(in.phi_deg) > t::kLandingMonitorBankDeg,
+      window && std::fabs(in.lateral_ft) > t::kLandingMonitorLateralFt,
+      window && alpha_over_deg > t::kLandingMonitorAlphaExcessDeg,
+  };
+  for (int k = 0; k < kLimits; ++k) {
+    if (!over[k]) {
+      since_s_[k] = -1.0;
+      continue;
+    }
+    if (since_s_[k] < 0.0) since_s_[k] = in.t_s;
+    const double persist_s = k == kGlidepath ? t::kLandingMonitorGlidepathPersistenceS : t::kLandingMonitorPersistenceS;
+    if (in.t_s - since_s_[k] < persist_s) continue;
+    switch (k) {
+      case kGlidepath:
+        return Reason(in.glidepath_above_ft > 0.0 ? "above the glide path by" : "below the glide path by", std::fabs(in.glidepath_above_ft), "ft",
+                      t::kLandingMonitorGlidepathDeviationFt, h);
+      case kSink: return Reason("sink", sink_fps, "ft/s", t::kLandingMonitorSinkFps, h);
+      case kBank: return Reason("bank", std::fabs(in.phi_deg), "deg", t::kLandingMonitorBankDeg, h);
+      case kLateral: return Reason("off the centreline by", std::fabs(in.lateral_ft), "ft", t::kLandingMonitorLateralFt, h);
+      default: return Reason("alpha above the stall warning's by", alpha_over_deg, "deg", t::kLandingMonitorAlphaExcessDeg, h);
+    }
+  }
+  return "";
+}
+
+}  // namespace b720::autopilot
