@@ -79,7 +79,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 533};
+  return ProvenanceCounts{149, 20, 535};
 }
 
 }  // namespace b720::tables

@@ -49,6 +49,25 @@ entries:
     max: 1.0
     unit: "1"
 
+  - id: flare_sink_cap_sensed
+    kind: constant
+    doc: >-
+      The most sink the height schedule owes: 1 the sink sensed at engagement (at least the curve's
+      touchdown sink -h_F/tau), 0 the curve's own sink at engagement, (h0 - h_F)/tau.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report. With 0, tau is chosen from the sensed sink and bounded
+      (flare_tau_min/max), so a slow arrival (an updraft at the engagement, 7 ft/s) got tau 10 s,
+      a curve owing more sink than it had (a push-over) and a flare of 14 s floating past the box;
+      with 1, tau can be the design's for every arrival and the cap keeps the no-push-over promise.
+      Measured: docs/autopilot.md "Flare and retard".
+    reference: issue 24 item 1; design value
+    value: 1.0
+    min: 0.0
+    max: 1.0
+    unit: "1"
+
   - id: flare_sink_integrator_gain
     kind: constant
     doc: Pitch command per foot of the integrated sink error of the height schedule (the height the aircraft is behind or ahead of its schedule).
@@ -115,18 +134,40 @@ entries:
     max: 200.0
     unit: ft
 
+  - id: flare_touchdown_attitude_min
+    kind: constant
+    doc: >-
+      Floor on the flare's pitch command at the runway, reached at 0 ft and faded in from
+      flare_pitch_down_fade_height: the nose held up for a main-gear touchdown.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report. The campaign's criterion wants the attitude at contact at least
+      0 deg (landing.yaml touchdown_pitch_min); a gust that lowered the nose near the runway touched
+      down at -0.1 to -0.5 deg. Measured: docs/autopilot.md "Flare and retard".
+    reference: issue 24 item 1; design value
+    value: 3
+    min: -5.0
+    max: 10.0
+    unit: deg
+
   - id: flare_tau_min
     kind: constant
     doc: Shortest time constant the flare takes at engagement (tau = (h0 - h_F) / sink0, bounded).
     source: {document: b720b-model-report, section: "FLARE MODE"}
     provenance: estimated
     basis: >-
-      Addition beyond the report: the time constant is chosen at engagement so that the
-      exponential's sink equals the sensed sink (no push-over). A gust that has the aircraft sinking
-      fast at the engagement would give a short tau, a hard pull and a fast touchdown sink |h_F|/tau;
-      the bound holds that design sink at touchdown to |h_F|/tau_min.
+      Addition beyond the report: the time constant may be chosen at engagement from the sensed
+      sink within [flare_tau_min, flare_tau_max]. Since issue 24's third session both bounds are
+      6.7 s, the design curve's (60 ft at the nominal 12 ft/s to h_F -20 ft: 80 / 12), so every
+      arrival flies the same curve and lands at its design sink |h_F| / tau = 3 ft/s; the sensed
+      sink cap (flare_sink_cap_sensed) keeps a slow arrival from being pushed over. Until then
+      4-10 s: a fast arrival got a short tau and a hard contact (sink0 / 4), a slow one tau 10 s
+      and a curve owing more sink than it had. Tuning campaign (autoland.yaml seed 720, 300 runs,
+      landed/outside/crashed, with the cap): 4-10 s 254/41/5, 6.7 s 253/43/4 (sink failures 10 ->
+      7); the gain is in the sink at contact of the fast arrivals, the counts are within noise.
     reference: issue 24 item 1; design value
-    value: 4.0
+    value: 6.7
     min: 0.5
     max: 30.0
     unit: s
@@ -137,10 +178,10 @@ entries:
     source: {document: b720b-model-report, section: "FLARE MODE"}
     provenance: estimated
     basis: >-
-      Addition beyond the report: an aircraft barely sinking at the engagement (an updraft) would
-      otherwise get an exponential that floats far down the runway.
+      Addition beyond the report: see flare_tau_min (both 6.7 s since issue 24's third session;
+      10 s before, which had an aircraft barely sinking at the engagement float far down the runway).
     reference: issue 24 item 1; design value
-    value: 10.0
+    value: 6.7
     min: 0.5
     max: 60.0
     unit: s
@@ -161,7 +202,7 @@ entries:
       floor 126/68/5/1, 52; outside it within 1 deg 139/55/5/1, 37; nose up only 128/66/5/1, 50;
       10 deg/g within 2 deg 140/56/3/1, 31; 15 within 3: 138/58/3/1, 32; 20 within 4: 132/64/3/1, 39.
     reference: issue 24 item 1; design value
-    value: 10.0
+    value: 10
     min: 0.0
     max: 50.0
     unit: deg
@@ -176,9 +217,12 @@ entries:
       attitude; the gust term may take the command up to this much below it while an updraft or a
       headwind gust lifts the aircraft (a gust response, not a push-over onto the curve). Measured
       with flare_load_factor_gain (its basis): a nose-up-only term landed 128 of 200, a 2 deg
-      two-sided one 140.
+      two-sided one 140. Since issue 24's third session the nose-down side fades below
+      flare_pitch_down_fade_height as the path command's allowance does (tuning campaign, seed 720,
+      300 runs, with flare_touchdown_attitude_min 2 deg: touchdown-pitch failures 9 -> 3, distance
+      failures 12 -> 15). 4 deg with the gain at 20 landed 257/42/1 but 20 touched down nose low.
     reference: issue 24 item 1; design value
-    value: 2.0
+    value: 2
     min: 0.0
     max: 10.0
     unit: deg
@@ -240,7 +284,11 @@ entries:
       Addition beyond the report: the proportional attitude loop leaves the attitude below its
       command under the ground effect's nose-down moment (tuning campaign: with no feed-forward 52
       of 200 touchdowns nose down, below 0 deg). The integral, held between 0 and its limit, takes
-      that error out without the feed-forward's float.
+      that error out without the feed-forward's float. Since issue 24's third session it grows only
+      while the aircraft sinks faster than the schedule owes (or to come down toward a command below
+      the attitude): a floater held off at 8 ft by a winding integral touched down 3,025 ft past the
+      threshold. Tuning campaign (seed 720, 300 runs, landed/outside/crashed): always growing
+      253/43/4 (distance failures 21), held while floating 259/38/3 (12).
     reference: issue 24 item 1; design value
     value: 0.5
     min: 0.0

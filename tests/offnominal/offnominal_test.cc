@@ -73,8 +73,10 @@ const std::vector<Case>& Cases() {
       // since the landing window is flown by the rollout crew with the wings held level (its
       // nacelle clearance was the held controls'). The test fails when an outcome changes either
       // way, so a fix is noticed. With the glide slope's vertical-speed path and the flare's height
-      // schedule (flare.yaml) seeds 1 and 2 land inside and 5 outside.
-      const Outcome expect = seed != 5 ? Outcome::kLanded : Outcome::kLandedOutsideCriteria;
+      // schedule (flare.yaml) seeds 1 and 2 land inside and 5 outside. With the flare's sensed
+      // sink cap, fixed tau and the attitude integral held while floating (issue 24's third
+      // session) seed 1 lands 31.4 ft off the centreline (lateral, outside; 2-4 inside).
+      const Outcome expect = seed != 5 && seed != 1 ? Outcome::kLanded : Outcome::kLandedOutsideCriteria;
       c.push_back({"turbulence_moderate_" + std::to_string(seed), "moderate Dryden turbulence, seed " + std::to_string(seed),
                    [seed](YAML::Node& s) { s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: " + std::to_string(seed) + "}"); },
                    expect, 27.0});

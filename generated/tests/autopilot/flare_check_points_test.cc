@@ -30,6 +30,11 @@ TEST(FlareCheckPoints, FlareHeightSchedule) {
   ExpectClose(kFlareHeightSchedule, 1.0);
 }
 
+TEST(FlareCheckPoints, FlareSinkCapSensed) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlareSinkCapSensed, 1.0);
+}
+
 TEST(FlareCheckPoints, FlareSinkIntegratorGain) {
   using namespace b720::tables::autopilot;
   ExpectClose(kFlareSinkIntegratorGainDegPerFt, 0.15);
@@ -50,14 +55,19 @@ TEST(FlareCheckPoints, FlareEngageHeight) {
   ExpectClose(kFlareEngageHeightFt, 60.0);
 }
 
+TEST(FlareCheckPoints, FlareTouchdownAttitudeMin) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kFlareTouchdownAttitudeMinDeg, 3.0);
+}
+
 TEST(FlareCheckPoints, FlareTauMin) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kFlareTauMinS, 4.0);
+  ExpectClose(kFlareTauMinS, 6.7);
 }
 
 TEST(FlareCheckPoints, FlareTauMax) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kFlareTauMaxS, 10.0);
+  ExpectClose(kFlareTauMaxS, 6.7);
 }
 
 TEST(FlareCheckPoints, FlareLoadFactorGain) {

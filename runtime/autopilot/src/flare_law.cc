@@ -44,6 +44,12 @@ void FlareLaw::Engage(double t_s, double h_ft, double sink_fps) {
   // Not sinking (an updraft at the engagement): the report's preset tau.
   const double tau = sink_fps > 0.0 ? (h_ft - hf) / sink_fps : t::kFlareTimeConstantS;
   tau_s_ = std::fmin(t::kFlareTauMaxS, std::fmax(t::kFlareTauMinS, tau));
+  // The most sink the height schedule may owe: the curve's own at engagement, or (flare.yaml
+  // flare_sink_cap_sensed) the sensed sink, at least the curve's sink at touchdown. With tau
+  // bounded, the curve's own exceeds a slow arrival's sink (a push-over), and a short tau lands a
+  // fast arrival hard; the sensed cap lets tau be the design's whatever the arrival.
+  const double curve_fps = (h_ft - hf) / tau_s_;
+  sink_cap_fps_ = t::kFlareSinkCapSensed >= 0.5 ? std::fmin(curve_fps, std::fmax(sink_fps, -hf / tau_s_)) : curve_fps;
   integral_deg_ = 0.0;
   sink_integral_deg_ = 0.0;
 }
@@ -63,8 +69,7 @@ double FlareLaw::PathCommandDeg(double t_s, double h_ft, double h_dot_fps, doubl
   // aircraft has: the sink it commands is never more than the engagement's (no push-over), and a
   // gust that lifts or drops the aircraft changes only the sink owed at the new height, not a
   // debt against the clock. The sink error's integral stands for the height error, both ways.
-  // The engagement's sink, (h0 - h_F)/tau: the sensed one unless tau met a bound.
-  const double sink_cmd_fps = std::fmin((h0_ft_ - hf) / tau_s_, std::fmax(0.0, (h_ft - hf) / tau_s_));
+  const double sink_cmd_fps = std::fmin(sink_cap_fps_, std::fmax(0.0, (h_ft - hf) / tau_s_));
   *h_dot_cmd_fps = -sink_cmd_fps;
   const double rate_error_fps = *h_dot_cmd_fps - h_dot_fps;  // + : sinking faster than owed
   sink_integral_deg_ += t::kFlareSinkIntegratorGainDegPerFt * rate_error_fps * dt;
@@ -86,15 +91,23 @@ double FlareLaw::Command(double t_s, double h_ft, double h_dot_fps, double theta
   TrackLoadFactor(h_dot_fps, dt);
   // The gust term acts about the floored path command, both ways and bounded: a downdraft (less
   // load factor than the curve's) pitches up at once, an updraft or a headwind gust down a little.
+  // Nose down it fades near the runway as the path command's allowance does: there an updraft
+  // lowered the nose onto the runway (touchdown attitude below 0 deg).
+  const double fade = std::fmin(1.0, std::fmax(0.0, h_ft / t::kFlarePitchDownFadeHeightFt));
   const double gust_deg =
-      std::fmax(-t::kFlareLoadFactorLimitDeg, std::fmin(t::kFlareLoadFactorLimitDeg, t::kFlareLoadFactorGainDeg * (n_z_cmd - n_z_lag_)));
+      std::fmax(-t::kFlareLoadFactorLimitDeg * fade, std::fmin(t::kFlareLoadFactorLimitDeg, t::kFlareLoadFactorGainDeg * (n_z_cmd - n_z_lag_)));
   const double law_deg = path_deg + gust_deg;
   // The attitude loop is proportional: the ground effect's nose-down moment leaves the attitude
   // below its command. The integral takes that out, and only adds nose up (it cannot lower the
   // command below the law's, which a balloon's nose-high attitude would otherwise do).
-  integral_deg_ += t::kFlareAttitudeIntegratorGainPerS * (law_deg - theta_deg) * dt;
+  // It grows only while the aircraft sinks faster than the schedule owes: floating above the
+  // schedule, the attitude it lacks is what lets it come down, and a growing integral held a
+  // floater off at 8 ft for 5 s (the tuning campaign's run 219, 3,025 ft past the threshold).
+  if (h_dot_cmd_fps > h_dot_fps || law_deg < theta_deg) integral_deg_ += t::kFlareAttitudeIntegratorGainPerS * (law_deg - theta_deg) * dt;
   integral_deg_ = std::fmin(t::kFlareAttitudeIntegratorLimitDeg, std::fmax(0.0, integral_deg_));
-  return law_deg + integral_deg_;
+  // Near the runway the nose is held at least at the touchdown attitude's floor, rising as the
+  // pitch-down allowance fades: the main gear, not the nose gear, meets the runway.
+  return std::fmax(law_deg + integral_deg_, t::kFlareTouchdownAttitudeMinDeg * (1.0 - fade));
 }
 
 double PitchProtection::CeilingDeg(double theta_deg, double alpha_deg, double alpha_warning_deg, double ve_kt, double dt) {

@@ -113,6 +113,51 @@ TEST(FlareLawTest, TheAttitudeIntegralOnlyAddsNoseUp) {
   EXPECT_GE(c_high, theta0 - t::kFlareLoadFactorLimitDeg);
 }
 
+TEST(FlareLawTest, ASlowArrivalIsNeverOwedMoreSinkThanItHas) {
+  // flare.yaml flare_sink_cap_sensed: an arrival sinking at half the curve's design sink keeps
+  // its sink at its attitude and is never pushed over to meet the curve.
+  ASSERT_GE(t::kFlareSinkCapSensed, 0.5);
+  const double theta0 = 3.0, h0 = 60.0;
+  const double sink = 0.5 * (h0 - t::kFlareFinalAltitudeFt) / t::kFlareTauMaxS;
+  FlareLaw f = Engaged(h0, sink, theta0);
+  double h = h0;
+  for (int i = 1; i <= 300; ++i) {
+    h -= sink * 0.01;
+    const double c = f.Command(i * 0.01, h, -sink, theta0, 0.01);
+    EXPECT_GE(c, theta0 - 1e-9) << "step " << i;
+  }
+}
+
+TEST(FlareLawTest, AFloaterDoesNotWindTheAttitudeIntegral) {
+  // Both held 2 deg below their command at 8 ft: the one sinking faster than the schedule owes
+  // gets the integral's nose up, the one floating level (the ground effect) does not. Compared
+  // from 2 s on, after the load-factor term's transient (its 0.3 s lag) from the engagement's sink.
+  const double theta0 = 3.0, h_ft = 8.0;
+  FlareLaw sinking = Engaged(60.0, 12.0, theta0), floating = Engaged(60.0, 12.0, theta0);
+  double s1 = 0.0, f1 = 0.0, s3 = 0.0, f3 = 0.0;
+  for (int i = 1; i <= 400; ++i) {
+    const double s = sinking.Command(i * 0.01, h_ft, -12.0, theta0 - 2.0, 0.01);
+    const double f = floating.Command(i * 0.01, h_ft, 0.0, theta0 - 2.0, 0.01);
+    if (i == 200) s1 = s, f1 = f;
+    s3 = s, f3 = f;
+  }
+  EXPECT_GT(s3 - s1, 0.3);
+  EXPECT_LT(f3 - f1, 0.05);
+}
+
+TEST(FlareLawTest, AtTheRunwayTheNoseIsHeldAtTheTouchdownFloor) {
+  // Engaged nose-low (a fast arrival at 0 deg) and floating with an updraft's load factor near
+  // the runway: the command does not go below the floor faded in toward 0 ft.
+  const double theta0 = 0.0;
+  FlareLaw f = Engaged(60.0, 12.0, theta0);
+  for (int i = 1; i <= 200; ++i) {
+    const double h_ft = 1.0;
+    const double c = f.Command(i * 0.01, h_ft, 2.0 * i * 0.01, theta0, 0.01);  // rising, an updraft
+    const double fade = h_ft / t::kFlarePitchDownFadeHeightFt;
+    EXPECT_GE(c, t::kFlareTouchdownAttitudeMinDeg * (1.0 - fade) - 1e-9) << "step " << i;
+  }
+}
+
 TEST(PitchProtectionTest, CeilingHoldsAlphaBelowTheStallWarning) {
   PitchProtection p;
   const double flap = 50.0, warn = tables::aero::StallWarningAlpha(flap);

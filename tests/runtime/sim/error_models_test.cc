@@ -249,16 +249,19 @@ TEST(RadioAltimeterRunTest, ABiasMovesTheDecisionHeightAndTheFlare) {
   // The flare engages on the reading (radio-height trigger): 10 ft lower with the bias.
   EXPECT_NEAR(nominal.h_gear_at_flare_ft - biased.h_gear_at_flare_ft, 10.0, 0.5);
   // The flare runs on the height it reads (flare.yaml flare_height_schedule): a reading 10 ft high
-  // owes 10 ft / tau more sink at the true contact, tau (4-10 s) being fixed at the engagement, so
-  // the wheels come down sooner and harder by about that much. (On the report's clock the bias
-  // moved the touchdown less, 300 ft and 1.5 ft/s, but an updraft made the flare float.) A 10 ft
-  // bias is several times a radio altimeter's error below 100 ft, whose error model scenarios
-  // disperse separately (sensors.radio_altimeter).
+  // owes 10 ft / tau more sink at the true contact (tau fixed at the engagement), and the nose-down
+  // allowances that fade near the runway and the touchdown attitude's floor fade on the reading
+  // too, so at the true contact the law still acts as at 10 ft: the wheels come down sooner and
+  // harder, measured 3.8 ft/s more (1.4 -> 5.2) since issue 24's third session, 2.5 ft/s above the
+  // schedule's own 10 / tau. (On the report's clock the bias moved the touchdown less, 300 ft and
+  // 1.5 ft/s, but an updraft made the flare float.) A 10 ft bias is several times a radio
+  // altimeter's error below 100 ft, whose error model scenarios disperse separately
+  // (sensors.radio_altimeter).
   EXPECT_LT(biased.out.touchdown->distance_past_threshold_ft, nominal.out.touchdown->distance_past_threshold_ft);
   EXPECT_GT(biased.out.touchdown->sink_rate_fps, nominal.out.touchdown->sink_rate_fps);
   const double more_fps = biased.out.touchdown->sink_rate_fps - nominal.out.touchdown->sink_rate_fps;
   EXPECT_GT(more_fps, 10.0 / tables::autopilot::kFlareTauMaxS - 0.5);
-  EXPECT_LT(more_fps, 10.0 / tables::autopilot::kFlareTauMinS + 0.5);
+  EXPECT_LT(more_fps, 10.0 / tables::autopilot::kFlareTauMinS + 3.0);
   EXPECT_NEAR(biased.out.touchdown->distance_past_threshold_ft, nominal.out.touchdown->distance_past_threshold_ft, 500.0);
 }
 

@@ -22,6 +22,10 @@ inline constexpr double kFlareTriggerRadioHeight = 1.0;
 /// Section FLARE MODE (estimated)
 inline constexpr double kFlareHeightSchedule = 1.0;
 
+/// The most sink the height schedule owes: 1 the sink sensed at engagement (at least the curve's touchdown sink -h_F/tau), 0 the curve's own sink at engagement, (h0 - h_F)/tau. [1]
+/// Section FLARE MODE (estimated)
+inline constexpr double kFlareSinkCapSensed = 1.0;
+
 /// Pitch command per foot of the integrated sink error of the height schedule (the height the aircraft is behind or ahead of its schedule). [deg/ft]
 /// Section FLARE MODE (estimated)
 inline constexpr double kFlareSinkIntegratorGainDegPerFt = 0.15;
@@ -38,13 +42,17 @@ inline constexpr double kFlarePitchDownFadeHeightFt = 25.0;
 /// Section FLARE MODE (estimated)
 inline constexpr double kFlareEngageHeightFt = 60.0;
 
+/// Floor on the flare's pitch command at the runway, reached at 0 ft and faded in from flare_pitch_down_fade_height: the nose held up for a main-gear touchdown. [deg]
+/// Section FLARE MODE (estimated)
+inline constexpr double kFlareTouchdownAttitudeMinDeg = 3.0;
+
 /// Shortest time constant the flare takes at engagement (tau = (h0 - h_F) / sink0, bounded). [s]
 /// Section FLARE MODE (estimated)
-inline constexpr double kFlareTauMinS = 4.0;
+inline constexpr double kFlareTauMinS = 6.7;
 
 /// Longest time constant the flare takes at engagement. [s]
 /// Section FLARE MODE (estimated)
-inline constexpr double kFlareTauMaxS = 10.0;
+inline constexpr double kFlareTauMaxS = 6.7;
 
 /// Flare pitch command per g of normal load factor below the exponential's own (+ nose up when the aircraft pulls less than the law asks, as a downdraft makes it). [deg]
 /// Section FLARE MODE (estimated)

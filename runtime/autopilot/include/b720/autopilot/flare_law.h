@@ -4,10 +4,11 @@
 // The flare's pitch command (report FLARE MODE, with the additions of issue 24): the report's
 // exponential h_F + (h0 - h_F) e^(-t/tau) on main-gear height, flown by default as its
 // differential equation on the height the aircraft has (flare.yaml flare_height_schedule), its
-// time constant chosen at engagement so that the exponential's sink equals the sensed sink (no
-// push-over), a path command that goes below the engagement attitude only by a bounded allowance
-// that fades near the runway (none on the clock's schedule), and normal-load-factor feedback that
-// resists a vertical gust before it becomes a sink error.
+// time constant the design's (or chosen from the sensed sink, within bounds) and the sink it owes
+// never more than the sensed sink at engagement (no push-over), a path command that goes below the
+// engagement attitude only by a bounded allowance that fades near the runway (none on the clock's
+// schedule), normal-load-factor feedback that resists a vertical gust before it becomes a sink
+// error, and a floor on the attitude at the runway.
 // Constants: tables/autopilot/{autopilot,flare}.yaml.
 
 namespace b720::autopilot {
@@ -34,7 +35,7 @@ class FlareLaw {
   double theta0_deg() const { return theta0_deg_; }
 
  private:
-  double t0_s_ = 0.0, h0_ft_ = 0.0, tau_s_ = 1.0, theta0_deg_ = 0.0;
+  double t0_s_ = 0.0, h0_ft_ = 0.0, tau_s_ = 1.0, theta0_deg_ = 0.0, sink_cap_fps_ = 0.0;
   /// The law's command before the gust term and the attitude integral, and the sink it owes now
   /// (flare.yaml flare_height_schedule: the report's exponential in time, or on height).
   double PathCommandDeg(double t_s, double h_ft, double h_dot_fps, double dt, double* h_dot_cmd_fps);
