@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 """The approach-capture set (issue 24 items 6 and 7): writes its scenarios into scenarios/captures/
 from scenarios/campaigns/final_approach.yaml, flies each with `b720 run`, and prints the table of
-docs/autopilot.md "Captures, alerts and shear" from the CSVs and summaries.
+docs/autoland.md "Captures, alerts and shear" from the CSVs and summaries.
 
     tools/approach_captures.py --b720 build/b720 --out out/captures [--write-scenarios] [--only NAME]
 

@@ -3,7 +3,7 @@ description: >-
   Issue 24 item 6 as a campaign: the glide slope from 1, 2 and 3 dots above, 10 nmi out on the
   localizer in the landing configuration, with GS MAN (scenarios/captures/above_*_gs_man.yaml,
   whose start altitudes the sweep sets), each flown 20 times with the default campaign's
-  dispersions (autoland.yaml) less the lateral start offset. Results: docs/autopilot.md
+  dispersions (autoland.yaml) less the lateral start offset. Results: docs/autoland.md
   "Captures, alerts and shear".
 scenario: ../captures/above_1dot_gs_man.yaml
 seed: 9001

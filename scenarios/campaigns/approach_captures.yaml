@@ -5,7 +5,7 @@ description: >-
   tools/approach_captures.py) as a `paths:` sweep of 16 points over the start's heading, position
   and altitude, each flown 10 times with the default campaign's dispersions (autoland.yaml:
   loading, 0-25 kt of wind from any direction, W20 15-30 kt turbulence, temperature, ILS beam
-  errors). Results: docs/autopilot.md "Captures, alerts and shear".
+  errors). Results: docs/autoland.md "Captures, alerts and shear".
 scenario: ../captures/intercept_90_left_8nmi.yaml
 seed: 9001
 runs_per_point: 10

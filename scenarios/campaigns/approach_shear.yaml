@@ -4,7 +4,7 @@ description: >-
   at 250 ft) centred 4, 2 and 1 nmi before the threshold on the final, with 20, 30 and 40 kt of
   maximum outflow, each point flown 10 times with the default campaign's dispersions
   (autoland.yaml). Every run must land inside the criteria or escape with its alert. Results:
-  docs/autopilot.md "Captures, alerts and shear".
+  docs/autoland.md "Captures, alerts and shear".
 scenario: ../captures/microburst_2nmi.yaml
 seed: 9001
 runs_per_point: 10

@@ -8,7 +8,7 @@ description: >-
   turbulence, the temperature and the ILS beam errors (scenarios/campaigns/autoland.yaml). The
   cruise and descent of the full approach are left out: they cost two thirds of the run and
   the touchdown statistics do not see them (the planned descent ends on this state whatever the
-  wind: docs/autopilot.md).
+  wind: docs/autoland.md).
 initial:
   trim: {altitude_ft: 3000, keas: 180, flaps_deg: 30, gear: up, heading_deg: 0, weight_lbf: 185000, cg_mac: 0.25}
   north_ft: -80000
@@ -28,7 +28,7 @@ simulation: {duration_s: 600, rate_hz: 100, output_rate_hz: 10, controls: cockpi
 # The autopilot's runway align (align.yaml), not the pilot's decrab: with the landing window flown
 # by the rollout crew, the default campaign (seed 720, 1,000 runs) went 789/201/10 with the align
 # (0 nacelle strikes, 45 lateral failures) against 746/241/13 with the pilot's decrab at 20 ft
-# (4 nacelle strikes, 108 lateral failures; docs/autopilot.md "Align and rollout").
+# (4 nacelle strikes, 108 lateral failures; docs/autoland.md "Align and rollout").
 pilot: {speed_hold_keas: 180, speeds_at_weight_lbf: 185000, retard: {}}
 events:
   - when: {t_s: 0}

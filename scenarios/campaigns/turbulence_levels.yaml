@@ -6,7 +6,7 @@ description: >-
   nothing else dispersed: each run differs from its neighbours at a level by its turbulence seed
   (and its sensors' seed) alone. Issue 24's measure of the autoland in turbulence: light 20/20,
   moderate at least 19/20 inside the criteria; severe: no stall, no left_model, every run landing
-  inside or going around with its reason. Results: docs/autopilot.md.
+  inside or going around with its reason. Results: docs/autoland.md.
 scenario: final_approach.yaml
 seed: 24
 runs_per_point: 20

@@ -18,7 +18,7 @@ entries:
       or decrab in the last seconds; here the yaw comes off at this height, and the wing-down
       bank holds the slip's side force only up to the align bank limit, so the slip must be
       short. Chosen on the tuning campaign (autoland.yaml, seed 720, 200 runs) and the 25 kt
-      crosswind in light turbulence: see docs/autopilot.md "Align and rollout".
+      crosswind in light turbulence: see docs/autoland.md "Align and rollout".
     reference: addition beyond the report; public autoland practice (align/decrab in the flare)
     value: 20.0
     unit: ft

@@ -42,7 +42,7 @@ entries:
       after flares of 20-32 s (one: an 8.8 ft/s updraft at 65 ft took the sink to 0.75 ft/s, the
       aircraft floated 27 s and touched down 3,770 ft past the threshold). On height, the sink owed
       depends only on the height, and the law may lower the nose (at most flare_pitch_down_limit,
-      autopilot.yaml) to get it back; see docs/autopilot.md "Flare and retard" for the counts.
+      autopilot.yaml) to get it back; see docs/autoland.md "Flare and retard" for the counts.
     reference: issue 24 item 1; design value
     value: 1.0
     min: 0.0
@@ -61,7 +61,7 @@ entries:
       (flare_tau_min/max), so a slow arrival (an updraft at the engagement, 7 ft/s) got tau 10 s,
       a curve owing more sink than it had (a push-over) and a flare of 14 s floating past the box;
       with 1, tau can be the design's for every arrival and the cap keeps the no-push-over promise.
-      Measured: docs/autopilot.md "Flare and retard".
+      Measured: docs/autoland.md "Flare and retard".
     reference: issue 24 item 1; design value
     value: 1.0
     min: 0.0
@@ -76,7 +76,7 @@ entries:
     basis: >-
       Addition beyond the report: the height schedule has no height error, so the sink error's
       integral stands for it (the report's flare_gain on the height error, autopilot.yaml, in the
-      time schedule). Chosen on the tuning campaign: docs/autopilot.md "Flare and retard".
+      time schedule). Chosen on the tuning campaign: docs/autoland.md "Flare and retard".
     reference: issue 24 item 1; design value
     value: 0.15
     min: 0.0
@@ -107,7 +107,7 @@ entries:
       without any pitch; the height schedule read that as an updraft and lowered the nose, and the
       ground effect's nose-down moment then took the attitude to 0 deg at 10 ft (the calm default
       approach) and to nose-gear-first contacts (28 of 300 pitch failures on the tuning campaign
-      with the full allowance at every height). Chosen on the tuning campaign: docs/autopilot.md
+      with the full allowance at every height). Chosen on the tuning campaign: docs/autoland.md
       "Flare and retard".
     reference: issue 24 item 1; design value
     value: 25.0
@@ -144,7 +144,7 @@ entries:
     basis: >-
       Addition beyond the report. The campaign's criterion wants the attitude at contact at least
       0 deg (landing.yaml touchdown_pitch_min); a gust that lowered the nose near the runway touched
-      down at -0.1 to -0.5 deg. Measured: docs/autopilot.md "Flare and retard".
+      down at -0.1 to -0.5 deg. Measured: docs/autoland.md "Flare and retard".
     reference: issue 24 item 1; design value
     value: 3
     min: -5.0

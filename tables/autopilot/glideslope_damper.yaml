@@ -18,7 +18,7 @@ entries:
       T s^2 + (1 + V Kv) s + V K = 0 (V the speed in ft/s, T the path's lag to the attitude, about
       1.5 s at approach, gains in rad): a rate gain Kv of a few tenths of a deg per ft/s damps it and
       resists a vertical gust at once. Chosen on the tuning campaign (autoland.yaml, seed 720, 300
-      runs): see docs/autopilot.md "Glide-slope gust rejection".
+      runs): see docs/autoland.md "Glide-slope gust rejection".
     reference: issue 24 item 2; design value
     value: 0.3
     min: 0.0

@@ -7,7 +7,7 @@ doc: >-
   height the landing is committed: a go-around from there touches down anyway. The report's
   autopilot has none of it; each value says what chose it (the 20-seed turbulence_levels
   campaign, tuned on its moderate and severe seeds; the cost on the default campaign in
-  docs/autopilot.md).
+  docs/autoland.md).
 entries:
   - id: landing_monitor_ceiling_height
     kind: constant
@@ -36,7 +36,7 @@ entries:
       49, 33 and 12 ft of gear height and climbs away; from 30 ft (17 ft of gear height when
       commanded) it touches down before the climb. From 50 ft a go-around that meets a 20 ft/s
       sink loses more; below it, it lands anyway.
-    reference: issue 24 items 3, 6; docs/autopilot.md "Captures, alerts and shear"
+    reference: issue 24 items 3, 6; docs/autoland.md "Captures, alerts and shear"
     value: 50.0
     min: 0.0
     max: 300.0

@@ -327,7 +327,7 @@ TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
   // Raised in issue 24 (from 10 and 1): the radio-height flare and the retard give 13 and 0.
   // 14 measured with the flare's height schedule and the glide-slope damper (13 before); 13 with the
   // landing monitor, whose glide-path limit sends one landing inside around (a go-around is not a
-  // landing: the price of catching the severe runs' crashes, docs/autopilot.md "The landing monitor").
+  // landing: the price of catching the severe runs' crashes, docs/autoland.md "The landing monitor").
   EXPECT_GE(inside, 13) << failed;
   EXPECT_LE(crashed, 0);
   std::printf("moderate turbulence, 20 seeds: %d inside the criteria, %d crashed; outside:%s\n", inside, crashed, failed.c_str());

@@ -190,7 +190,7 @@ void RecordTouchdown(double t, double t1, RunState* rs, Crew* crew, RunOutcome* 
   // The run ends at the contact as always; the landing's load comes from flying on
   // landing_load_window on a copy of the state, with a copy of the crew rolling out: with the
   // flare's controls held, the rudder that held the align's slip went on yawing the aircraft and
-  // the held aileron let the gear's side force roll it onto a nacelle (docs/autopilot.md).
+  // the held aileron let the gear's side force roll it onto a nacelle (docs/autoland.md).
   Crew look(*crew);
   look.BeginRollout(t1, x, y, rs->il);
   const LookAhead la = FlyOn(sc, rs->env, look.base(), x, y.n_z, tg::kLandingLoadWindowS, &td, &look, &y, t1);

@@ -5,7 +5,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The landing monitor (issue 24 item 6, an addition beyond the report): below the approach gates' 500 ft and down to the commit height, an approach in glide-slope track or the flare under LOCALIZER track that is leaving what lands (the glide path by many feet, a sink, a bank, the centreline, the stall warning's angle of attack) goes around with its reason. Below the commit height the landing is committed: a go-around from there touches down anyway. The report's autopilot has none of it; each value says what chose it (the 20-seed turbulence_levels campaign, tuned on its moderate and severe seeds; the cost on the default campaign in docs/autopilot.md).
+// The landing monitor (issue 24 item 6, an addition beyond the report): below the approach gates' 500 ft and down to the commit height, an approach in glide-slope track or the flare under LOCALIZER track that is leaving what lands (the glide path by many feet, a sink, a bank, the centreline, the stall warning's angle of attack) goes around with its reason. Below the commit height the landing is committed: a go-around from there touches down anyway. The report's autopilot has none of it; each value says what chose it (the 20-seed turbulence_levels campaign, tuned on its moderate and severe seeds; the cost on the default campaign in docs/autoland.md).
 
 #include <cmath>
 
