@@ -4,10 +4,9 @@
 #include "b720/aero/coefficients.h"
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <iterator>
 
+#include "b720/core/bit_memo.h"
 #include "b720/tables/aero/drag.h"
 #include "b720/tables/aero/lift.h"
 #include "b720/tables/aero/pitch.h"
@@ -42,25 +41,10 @@ ConfigurationTerms ComputeConfigurationTerms(double flap_deg, double le_flap, do
 
 void LocateAxes(AeroCondition* cp, double spoiler_deg) noexcept {
   AeroCondition& c = *cp;
-  // Trivially constructible, so the thread_local is zero-initialized (valid == false) with no
-  // per-access initialization guard.
-  struct Memo {
-    std::uint64_t key[4];
-    bool valid;
-    ConfigurationTerms terms;
-  };
-  thread_local Memo memo;
-  std::uint64_t key[4];
-  std::memcpy(&key[0], &c.flap_deg, 8);
-  std::memcpy(&key[1], &c.le_flap, 8);
-  std::memcpy(&key[2], &c.airbrake_inboard_deg, 8);
-  std::memcpy(&key[3], &c.airbrake_outboard_deg, 8);
-  if (!memo.valid || std::memcmp(key, memo.key, sizeof key) != 0) {
-    memo.terms = ComputeConfigurationTerms(c.flap_deg, c.le_flap, c.airbrake_inboard_deg, c.airbrake_outboard_deg);
-    std::memcpy(memo.key, key, sizeof key);
-    memo.valid = true;
-  }
-  const ConfigurationTerms& cfg = memo.terms;
+  thread_local core::BitMemo<4, ConfigurationTerms> memo;
+  const ConfigurationTerms& cfg = memo.Get({c.flap_deg, c.le_flap, c.airbrake_inboard_deg, c.airbrake_outboard_deg}, [&] {
+    return ComputeConfigurationTerms(c.flap_deg, c.le_flap, c.airbrake_inboard_deg, c.airbrake_outboard_deg);
+  });
   // Table 14 is given for right rudder only; mirror it for left rudder.
   c.beta_drag_deg = c.rudder_deg >= 0.0 ? c.beta_deg : -c.beta_deg;
   c.w_down = cfg.w_down;

@@ -2,10 +2,9 @@
 #include "b720/ils/ils.h"
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 
 #include "b720/tables/autopilot/ils_constants.h"
+#include "b720/core/bit_memo.h"
 #include "b720/core/units.h"
 
 namespace b720::ils {
@@ -42,23 +41,8 @@ RunwayTerms ComputeRunwayTerms(const Runway& rwy) noexcept {
 }
 
 const RunwayTerms& TermsFor(const Runway& rwy) noexcept {
-  // Trivially constructible, so zero-initialized (valid == false) with no access guard.
-  struct Memo {
-    std::uint64_t key[3];
-    bool valid;
-    RunwayTerms terms;
-  };
-  thread_local Memo memo;
-  std::uint64_t key[3];
-  std::memcpy(&key[0], &rwy.heading_deg, 8);
-  std::memcpy(&key[1], &rwy.length_ft, 8);
-  std::memcpy(&key[2], &rwy.localizer_offset_ft, 8);
-  if (!memo.valid || std::memcmp(key, memo.key, sizeof key) != 0) {
-    memo.terms = ComputeRunwayTerms(rwy);
-    std::memcpy(memo.key, key, sizeof key);
-    memo.valid = true;
-  }
-  return memo.terms;
+  thread_local core::BitMemo<3, RunwayTerms> memo;
+  return memo.Get({rwy.heading_deg, rwy.length_ft, rwy.localizer_offset_ft}, [&] { return ComputeRunwayTerms(rwy); });
 }
 
 }  // namespace
