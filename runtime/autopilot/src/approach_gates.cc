@@ -8,7 +8,6 @@
 #include <cstdio>
 
 #include "b720/autopilot/autopilot.h"
-#include "b720/core/units.h"
 #include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/autopilot_constants.h"
 
@@ -105,7 +104,7 @@ void Autopilot::CheckGates(const Sensors& s) {
   // Below the gates down to the commit height, the landing monitor (landing_monitor.h) judges a
   // tracked approach; it sees every step so its persistence timers restart when it may not act.
   const std::string why = landing_monitor_.Check(LandingMonitorInput{
-      s.t_s, h, s.h_dot_fps, s.ils.range_to_gs_ft * std::tan(units::DegToRad(s.ils.gs_error_deg)),
+      s.t_s, h, s.h_dot_fps, ils::AboveGlidepathFt(s.ils),
       LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.phi_deg, s.alpha_deg, s.alpha_warning_deg,
       approach && gs_track && roll_mode_ == RollMode::kLocalizer, pitch_mode_ == PitchMode::kGlideslope});
   if (!why.empty() && ga_request_.empty()) RequestGoAround(s, why, false);

@@ -12,7 +12,6 @@
 #include "b720/tables/autopilot/autopilot.h"
 #include "b720/tables/autopilot/flare_constants.h"
 #include "b720/tables/autopilot/ils_constants.h"
-#include "b720/core/units.h"
 
 namespace b720::autopilot {
 namespace {
@@ -288,7 +287,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       }
       case PitchMode::kGlideslope: {
         // Angular error times range: feet below (+) the path; desensitizes as the beam narrows.
-        const double below_ft = -s.ils.range_to_gs_ft * std::tan(units::DegToRad(s.ils.gs_error_deg));
+        const double below_ft = -ils::AboveGlidepathFt(s.ils);
         if (!(ceiling_held_ && below_ft > 0.0)) alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * below_ft * dt;
         theta_cmd_ = theta_base_ + t::kGlideslopeGainDegPerFt * below_ft + alt_integrator_deg_;
         // The vertical-speed path (glideslope_damper.h, issue 24): damps, and meets a gust at once.

@@ -10,6 +10,9 @@
 namespace b720::autopilot {
 namespace {
 namespace t = b720::tables::autopilot;
+
+/// 1 at and above the fade height, 0 at the runway: how much of the nose-down allowances is left.
+double PitchDownFade(double h_ft) noexcept { return std::fmin(1.0, std::fmax(0.0, h_ft / t::kFlarePitchDownFadeHeightFt)); }
 }  // namespace
 
 FlareTrigger DefaultFlareTrigger() noexcept {
@@ -78,8 +81,7 @@ double FlareLaw::PathCommandDeg(double t_s, double h_ft, double h_dot_fps, doubl
   // Below the engagement attitude only as far as a gust's rejection needs (autopilot.yaml), and
   // less so near the runway: there the ground effect takes the sink away, which is the flare's
   // work, not an updraft's, and a nose lowered against it lands on the nose wheel.
-  const double fade = std::fmin(1.0, std::fmax(0.0, h_ft / t::kFlarePitchDownFadeHeightFt));
-  return std::fmax(theta_deg, theta0_deg_ - t::kFlarePitchDownLimitDeg * fade);
+  return std::fmax(theta_deg, theta0_deg_ - t::kFlarePitchDownLimitDeg * PitchDownFade(h_ft));
 }
 
 double FlareLaw::Command(double t_s, double h_ft, double h_dot_fps, double theta_deg, double dt) {
@@ -93,7 +95,7 @@ double FlareLaw::Command(double t_s, double h_ft, double h_dot_fps, double theta
   // load factor than the curve's) pitches up at once, an updraft or a headwind gust down a little.
   // Nose down it fades near the runway as the path command's allowance does: there an updraft
   // lowered the nose onto the runway (touchdown attitude below 0 deg).
-  const double fade = std::fmin(1.0, std::fmax(0.0, h_ft / t::kFlarePitchDownFadeHeightFt));
+  const double fade = PitchDownFade(h_ft);
   const double gust_deg =
       std::fmax(-t::kFlareLoadFactorLimitDeg * fade, std::fmin(t::kFlareLoadFactorLimitDeg, t::kFlareLoadFactorGainDeg * (n_z_cmd - n_z_lag_)));
   const double law_deg = path_deg + gust_deg;

@@ -5,6 +5,9 @@
 // angular deviations and receiver outputs (dots, clipped at full scale), marker passage.
 // Geometry constants in tables/autopilot/ils.yaml; the runway itself comes from the scenario.
 
+#include <cmath>
+
+#include "b720/core/units.h"
 #include "b720/tables/autopilot/ils_constants.h"
 #include "b720/tables/common/scenario_limits_constants.h"
 
@@ -47,6 +50,12 @@ struct IlsSignals {
   double course_error_deg;  ///< heading minus runway heading, wrapped to +-180
   Marker last_marker_passed;
 };
+
+/// Height above the glide path [ft] at the glide-slope angle error and the range to its antenna
+/// (+ above): what the glide-slope track and the landing monitor judge the beam error in.
+[[nodiscard]] inline double AboveGlidepathFt(const IlsSignals& s) noexcept {
+  return s.range_to_gs_ft * std::tan(units::DegToRad(s.gs_error_deg));
+}
 
 /// A receiver's output in dots for a deviation `error_deg` with full scale `full_scale_deg`,
 /// clipped at full scale (receiver_full_scale_dots).
