@@ -18,6 +18,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "b720/aero/coefficients.h"
 #include "b720/atmosphere/air_data.h"
@@ -178,9 +179,9 @@ static_assert(sizeof(environment::WindField) == sizeof(WindFieldFieldsCompared),
 const Kinematics* FromMemo(const StateVector& x, const Environment& env, const ModelOptions& opt) noexcept {
   KinematicsMemo& m = memo;
   if (!m.valid) return nullptr;
-  for (std::size_t i = 0; i < kStateCount; ++i) {
-    if (!SameBits(x[i], m.x[i])) return nullptr;
-  }
+  // The whole state's bits at once (equal bytes are equal bits): a compare per element cost
+  // about 230 instructions a step at the first stage, where it goes to the end.
+  if (std::memcmp(x.data(), m.x.data(), sizeof(double) * kStateCount) != 0) return nullptr;
   if (!SameBits(env.runway_elevation_ft, m.runway_elevation_ft) || !SameBits(opt.mass.cg_aft_of_reference_ft, m.cg_aft_ft) ||
       !SameWind(env.wind, m.wind)) {
     return nullptr;

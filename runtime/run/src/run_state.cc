@@ -69,8 +69,10 @@ RunState::RunState(const Scenario& scenario)
       x(scenario.x0),
       x_prev(scenario.x0) {}
 
-void Sample(double t, const Controls& base, RunState* rs) {
-  rs->u = ControlsAt(rs->sc, base, t);
+void Sample(double t, const Controls& base, RunState* rs) { SampleWith(ControlsAt(rs->sc, base, t), rs); }
+
+void SampleWith(const Controls& u, RunState* rs) {
+  rs->u = u;
   SensorOutputs(rs->x, rs->u, rs->env, rs->sc.options, &rs->y);
   rs->il = ils::Compute(rs->sc.runway, rs->x[kNorthFt], rs->x[kEastFt], rs->x[kAltitudeFt], RadToDeg(rs->x[kPsiRad]));
 }

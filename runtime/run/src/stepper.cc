@@ -131,7 +131,10 @@ bool Stepper::Step(const volatile int* stop, LiveLink* live) {
   }
   // Every step the crew, the envelope monitor and the touchdown detector read only the
   // sensed outputs; the full set is made where a phase needs it.
-  Sample(t1, crew.base(), &rs);
+  // Without timed inputs the controls do not depend on the time, and the crew has not acted
+  // since u_step was worked out from the same base: they are u_step, without a second ControlsAt.
+  if (rs.timed_inputs) Sample(t1, crew.base(), &rs);
+  else SampleWith(rs.u_step, &rs);
   CheckStallWarning(t1, &rs);
   CheckEnvelope(t1, rs, &monitor_, &out);
   const GroundProximity ground = Proximity(&rs);

@@ -89,6 +89,8 @@ struct RunState {
 /// The sensed outputs (no aerodynamics: bit for bit the full set's values) and the ILS at `t`,
 /// with the controls `base` plus the scheduled inputs.
 void Sample(double t, const eom::Controls& base, RunState* rs);
+/// The same with the controls already worked out (`u`: what ControlsAt gives at `t`).
+void SampleWith(const eom::Controls& u, RunState* rs);
 /// The full outputs (a CSV row, the summary, the ground's and domain's checks) at this step.
 void FullOutputs(RunState* rs);
 /// The same, unless `y` holds them already.
