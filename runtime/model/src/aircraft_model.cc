@@ -255,6 +255,16 @@ void SensorOutputs(const StateVector& x, const Controls& u, const Environment& e
   FillKinematicOutputs(k, fcs::SurfacePositions(x, u, k.air.ve_kt), x[kAirbrakeDeg], OutboardAirbrake(x), y);
 }
 
+bool KeptAirVelocityNed(const StateVector& x, const Outputs& y, Vec3* v_ned_fps) noexcept {
+  const KinematicsMemo& m = memo;
+  if (!m.valid || !SameBits(y.u_fps, m.k.u_fps) || !SameBits(y.v_fps, m.k.v_fps) || !SameBits(y.w_fps, m.k.w_fps) ||
+      std::memcmp(x.data(), m.x.data(), sizeof(double) * kStateCount) != 0) {
+    return false;
+  }
+  *v_ned_fps = m.k.v_ned_fps;
+  return true;
+}
+
 double ScheduledLeFlap(double flap_cmd_deg) noexcept { return flap_cmd_deg > 0.0 ? 1.0 : 0.0; }
 
 void Derivatives(const StateVector& x, const Controls& u, const Environment& env, const ModelOptions& opt,

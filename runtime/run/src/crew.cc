@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "b720/core/units.h"
+#include "b720/model/aircraft_model.h"
 #include "b720/run/actions.h"
 #include "b720/run/stall_warning.h"
 #include "b720/tables/autopilot/ils_constants.h"
@@ -16,7 +17,10 @@ using namespace b720::eom;
 using units::RadToDeg;
 
 Vec3 GroundVelocity(const StateVector& x, const Outputs& y) noexcept {
-  const Vec3 v = BodyToNed(x[kPhiRad], x[kThetaRad], x[kPsiRad], Vec3{y.u_fps, y.v_fps, y.w_fps});
+  // The model's sensing at this state has the rotation already (issue 27): the Euler trig and
+  // the product, about 170 instructions a step, are not done twice.
+  Vec3 v;
+  if (!KeptAirVelocityNed(x, y, &v)) v = BodyToNed(x[kPhiRad], x[kThetaRad], x[kPsiRad], Vec3{y.u_fps, y.v_fps, y.w_fps});
   return Vec3{v.x + y.wind_north_fps, v.y + y.wind_east_fps, v.z + y.wind_down_fps};
 }
 

@@ -78,4 +78,22 @@ TEST(KinematicsMemoTest, DerivativesAfterSensingGiveTheSameBits) {
   }
 }
 
+// The crew's ground velocity takes the sensing's rotation only when it was of this state and
+// these body velocities: it must be BodyToNed's bits then, and refused otherwise.
+TEST(KinematicsMemoTest, KeptAirVelocityIsTheRotationOfThisState) {
+  const Case c = Approach();
+  Outputs y{};
+  SensorOutputs(c.x, c.u, c.env, c.opt, &y);
+  Vec3 kept{};
+  ASSERT_TRUE(KeptAirVelocityNed(c.x, y, &kept));
+  const Vec3 fresh = BodyToNed(c.x[kPhiRad], c.x[kThetaRad], c.x[kPsiRad], Vec3{y.u_fps, y.v_fps, y.w_fps});
+  EXPECT_EQ(std::memcmp(&kept, &fresh, sizeof(Vec3)), 0);
+  StateVector turned = c.x;
+  turned[kPsiRad] += 0.3;
+  EXPECT_FALSE(KeptAirVelocityNed(turned, y, &kept));  // another state
+  Outputs other = y;
+  other.v_fps += 1.0;
+  EXPECT_FALSE(KeptAirVelocityNed(c.x, other, &kept));  // another sensing's velocities
+}
+
 }  // namespace
