@@ -74,8 +74,9 @@ struct Kinematics {
 };
 
 /// The air the aerodynamics see and its air data: the state's, less the turbulence and gusts
-/// when there are any. Needs k's body velocities and trig of alpha.
-void ComputeAirPart(const StateVector& x, const Environment& env, Kinematics& k) noexcept {
+/// when there are any. Needs k's body velocities and trig of alpha. The speeds and angles here,
+/// the air data in ComputeAirPart.
+void ComputeAirAngles(const StateVector& x, const Environment& env, Kinematics& k) noexcept {
   const double vt_fps = x[kTrueAirspeedFps];
   const AirDisturbance& d = env.disturbance;
   if (d.any) {
@@ -93,6 +94,10 @@ void ComputeAirPart(const StateVector& x, const Environment& env, Kinematics& k)
     k.ca_a = k.ca;
     k.sa_a = k.sa;
   }
+}
+
+void ComputeAirPart(const StateVector& x, const Environment& env, Kinematics& k) noexcept {
+  ComputeAirAngles(x, env, k);
   k.air = atmosphere::ComputeAirData(x[kAltitudeFt], env.delta_t_degR, k.vt_a_fps);
 }
 
@@ -187,7 +192,9 @@ const Kinematics* FromMemo(const StateVector& x, const Environment& env, const M
     return nullptr;
   }
   if (!(m.air_calm && !env.disturbance.any && SameBits(env.delta_t_degR, m.delta_t_degR))) {
-    ComputeAirPart(x, env, m.k);
+    // At the memo's altitude: its pressure (a `pow`) stands; the turbulence moves only the speeds.
+    ComputeAirAngles(x, env, m.k);
+    m.k.air = atmosphere::ComputeAirDataAtPressure(x[kAltitudeFt], env.delta_t_degR, m.k.vt_a_fps, m.k.air.pressure_psf);
     m.air_calm = !env.disturbance.any;
     m.delta_t_degR = env.delta_t_degR;
   }

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "b720/analysis/trim.h"
+#include "b720/atmosphere/air_data.h"
 #include "b720/model/aircraft_model.h"
 #include "../../common/reference_conditions.h"
 
@@ -94,6 +95,22 @@ TEST(KinematicsMemoTest, KeptAirVelocityIsTheRotationOfThisState) {
   Outputs other = y;
   other.v_fps += 1.0;
   EXPECT_FALSE(KeptAirVelocityNed(c.x, other, &kept));  // another sensing's velocities
+}
+
+// The memo's turbulent stage 1 keeps the pressure at its altitude and redoes the rest: every
+// field must be the fresh air data's, below and above the tropopause, hot or cold, slow or fast.
+TEST(KinematicsMemoTest, AirDataAtAKeptPressureIsTheFreshAirData) {
+  for (double h_ft : {-500.0, 0.0, 1500.3, 20000.0, 36089.0, 40000.0}) {
+    for (double dt_degR : {-20.0, 0.0, 18.0}) {
+      for (double v_fps : {120.0, 236.7, 700.0}) {
+        const b720::atmosphere::AirData fresh = b720::atmosphere::ComputeAirData(h_ft, dt_degR, v_fps);
+        // The pressure as the memo holds it: worked out at another speed and temperature.
+        const double kept_psf = b720::atmosphere::ComputeAirData(h_ft, 0.0, 300.0).pressure_psf;
+        const b720::atmosphere::AirData kept = b720::atmosphere::ComputeAirDataAtPressure(h_ft, dt_degR, v_fps, kept_psf);
+        EXPECT_EQ(std::memcmp(&fresh, &kept, sizeof fresh), 0) << h_ft << " ft, " << dt_degR << " degR, " << v_fps << " ft/s";
+      }
+    }
+  }
 }
 
 }  // namespace

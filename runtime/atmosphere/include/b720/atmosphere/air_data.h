@@ -18,5 +18,8 @@ struct AirData {
 
 /// Air data at geopotential altitude h_ft, temperature offset delta_t_degR and true airspeed v_fps.
 [[nodiscard]] AirData ComputeAirData(double h_ft, double delta_t_degR, double v_fps) noexcept;
+/// The same with the static pressure at h_ft already known (`pressure_psf`, what
+/// ComputeAirData works out there: its one `pow`), bit for bit.
+[[nodiscard]] AirData ComputeAirDataAtPressure(double h_ft, double delta_t_degR, double v_fps, double pressure_psf) noexcept;
 
 }  // namespace b720::atmosphere
