@@ -53,6 +53,11 @@ std::vector<EnvelopeViolation> EnvelopeViolations(const eom::StateVector& x, con
 bool EnvelopeMonitor::Check(double t_s, const eom::StateVector& x, const eom::Outputs& y) {
   double values[kVariables];
   Values(x, y, values);
+  // Inside everywhere now and before (almost every sample): no crossing to record. The twelve
+  // tests without a branch each, then the loop below only when something is or was outside.
+  bool now_out = false;
+  for (int i = 0; i < kVariables; ++i) now_out |= Outside(i, values[i]);
+  if (!now_out && !any_outside_) return false;
   bool any = false;
   for (int i = 0; i < kVariables; ++i) {
     const double v = values[i];
@@ -63,6 +68,7 @@ bool EnvelopeMonitor::Check(double t_s, const eom::StateVector& x, const eom::Ou
     }
     any = any || out;
   }
+  any_outside_ = any;
   return any;
 }
 

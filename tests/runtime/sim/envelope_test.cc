@@ -65,6 +65,30 @@ TEST(EnvelopeViolationsTest, AgreesWithTheMonitorAndCountsNanAsOutside) {
   EXPECT_EQ(m.events()[1].variable, "mach");
 }
 
+// Samples inside everywhere record nothing (the monitor's quick path), and a variable that
+// leaves and comes back records both crossings: the way back in after the quick path's samples
+// too.
+TEST(EnvelopeViolationsTest, MonitorRecordsTheWayOutAndBackIn) {
+  const TrimResult t = Trim(b720::testing::CruiseTrim());
+  EnvelopeMonitor m;
+  EXPECT_FALSE(m.Check(0.0, t.x, t.y));
+  EXPECT_FALSE(m.Check(0.1, t.x, t.y));
+  EXPECT_TRUE(m.events().empty());
+  b720::eom::StateVector low = t.x;
+  low[b720::eom::kAltitudeFt] = -100000.0;
+  EXPECT_TRUE(m.Check(0.2, low, t.y));
+  EXPECT_TRUE(m.Check(0.3, low, t.y));
+  EXPECT_FALSE(m.Check(0.4, t.x, t.y));
+  EXPECT_FALSE(m.Check(0.5, t.x, t.y));
+  ASSERT_EQ(m.events().size(), 2u);
+  EXPECT_EQ(m.events()[0].variable, "h_ft");
+  EXPECT_TRUE(m.events()[0].left);
+  EXPECT_EQ(m.events()[0].t_s, 0.2);
+  EXPECT_EQ(m.events()[1].variable, "h_ft");
+  EXPECT_FALSE(m.events()[1].left);
+  EXPECT_EQ(m.events()[1].t_s, 0.4);
+}
+
 // Within the envelope is within the lift data: the envelope is the tighter of the two, so
 // checking it also keeps a trim off the extrapolated or clamped ends of Tables 10-12.
 TEST(EnvelopeViolationsTest, EnvelopeLiesWithinTheLiftData) {

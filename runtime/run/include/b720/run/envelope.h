@@ -42,6 +42,7 @@ class EnvelopeMonitor {
 
  private:
   std::array<bool, kVariables> outside_{};
+  bool any_outside_ = false;  ///< some outside_ is true (the last Check's result)
   std::vector<EnvelopeEvent> events_;
 };
 
