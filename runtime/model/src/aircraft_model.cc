@@ -264,8 +264,9 @@ void SensorOutputs(const StateVector& x, const Controls& u, const Environment& e
 
 bool KeptAirVelocityNed(const StateVector& x, const Outputs& y, Vec3* v_ned_fps) noexcept {
   const KinematicsMemo& m = memo;
+  // The rotation reads only the three angles and the three velocities: their bits suffice.
   if (!m.valid || !SameBits(y.u_fps, m.k.u_fps) || !SameBits(y.v_fps, m.k.v_fps) || !SameBits(y.w_fps, m.k.w_fps) ||
-      std::memcmp(x.data(), m.x.data(), sizeof(double) * kStateCount) != 0) {
+      !SameBits(x[kPhiRad], m.x[kPhiRad]) || !SameBits(x[kThetaRad], m.x[kThetaRad]) || !SameBits(x[kPsiRad], m.x[kPsiRad])) {
     return false;
   }
   *v_ned_fps = m.k.v_ned_fps;

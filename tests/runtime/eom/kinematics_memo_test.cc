@@ -89,9 +89,17 @@ TEST(KinematicsMemoTest, KeptAirVelocityIsTheRotationOfThisState) {
   ASSERT_TRUE(KeptAirVelocityNed(c.x, y, &kept));
   const Vec3 fresh = BodyToNed(c.x[kPhiRad], c.x[kThetaRad], c.x[kPsiRad], Vec3{y.u_fps, y.v_fps, y.w_fps});
   EXPECT_EQ(std::memcmp(&kept, &fresh, sizeof(Vec3)), 0);
-  StateVector turned = c.x;
-  turned[kPsiRad] += 0.3;
-  EXPECT_FALSE(KeptAirVelocityNed(turned, y, &kept));  // another state
+  for (std::size_t angle : {kPhiRad, kThetaRad, kPsiRad}) {
+    StateVector turned = c.x;
+    turned[angle] += 1e-9;
+    EXPECT_FALSE(KeptAirVelocityNed(turned, y, &kept)) << angle;  // another attitude
+  }
+  // The rest of the state plays no part in the rotation: kept, and still BodyToNed's bits.
+  StateVector higher = c.x;
+  higher[kAltitudeFt] += 10.0;
+  higher[kQRadps] = 0.02;
+  ASSERT_TRUE(KeptAirVelocityNed(higher, y, &kept));
+  EXPECT_EQ(std::memcmp(&kept, &fresh, sizeof(Vec3)), 0);
   Outputs other = y;
   other.v_fps += 1.0;
   EXPECT_FALSE(KeptAirVelocityNed(c.x, other, &kept));  // another sensing's velocities

@@ -21,8 +21,9 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
 void SensorOutputs(const StateVector& x, const Controls& u, const Environment& env, const ModelOptions& opt, Outputs* y) noexcept;
 
 /// The body velocity (y's u, v, w) rotated into NED at x's Euler angles, as this thread's last
-/// SensorOutputs worked it out, when that was at x's bits and gave y's velocities (then it is
-/// what BodyToNed gives, bit for bit): true and `*v_ned_fps` set; false otherwise.
+/// SensorOutputs worked it out, when that was at the bits of x's three angles and gave y's
+/// velocities (then it is what BodyToNed gives, bit for bit): true and `*v_ned_fps` set; false
+/// otherwise.
 [[nodiscard]] bool KeptAirVelocityNed(const StateVector& x, const Outputs& y, Vec3* v_ned_fps) noexcept;
 
 /// Leading-edge flap position the flap lever schedules (extended whenever trailing-edge flaps are out).
