@@ -219,7 +219,7 @@ entries:
       with flare_load_factor_gain (its basis): a nose-up-only term landed 128 of 200, a 2 deg
       two-sided one 140. Since issue 24's third session the nose-down side fades below
       flare_pitch_down_fade_height as the path command's allowance does (tuning campaign, seed 720,
-      300 runs, with flare_touchdown_attitude_min 2 deg: touchdown-pitch failures 9 -> 3, distance
+      300 runs, with flare_touchdown_attitude_min then believed 2 deg but committed at 3 deg (fourth session: 2 deg 254/39/2, 3 deg 253/40/2, the same within the campaign's scatter): touchdown-pitch failures 9 -> 3, distance
       failures 12 -> 15). 4 deg with the gain at 20 landed 257/42/1 but 20 touched down nose low.
     reference: issue 24 item 1; design value
     value: 2
