@@ -167,7 +167,7 @@ entries:
 
   - id: align_aileron_servo_limit
     kind: constant
-    doc: Aileron-servo travel in the align (the other modes keep aileron_servo_limit).
+    doc: Aileron-servo travel in the align and the flare under LOCALIZER (the other modes keep aileron_servo_limit).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
     basis: >-
@@ -175,7 +175,7 @@ entries:
       the tab gearings' ratio (.366 / .278), 158 deg of servo, the inboard aileron at its 17 deg
       stop and the spoilers the wheel opens. In 25 kt across, with the 80 deg of
       aileron_servo_limit (12.5 deg of aileron), a 4.5 deg slip rolled the aircraft to 9 deg of
-      bank against the full servo and a nacelle struck.
+      bank against the full servo and a nacelle struck. Since the lateral session of issue 24 the flare under LOCALIZER flies this too, from the flare's engagement (autopilot.cc `stiff`): with the approach's roll loop a gust at 30-35 ft rolled the aircraft to 9 deg of bank against the full 80 deg servo and the drift went uncorrected (tuning run 186 of autoland.yaml seed 720, 300 runs: 72 ft off at the contact); with the align's loop from the flare's start the tuning campaign's lateral failures went 12 -> 2 (docs/autoland.md "Align and rollout").
     reference: addition beyond the report; tables/controls/aileron.yaml wheel_travel, ail_tab_per_wheel, ail_tab_per_servo
     value: 158.0
     unit: deg
@@ -234,14 +234,14 @@ entries:
 
   - id: align_aileron_servo_rate_limit
     kind: constant
-    doc: Aileron-servo rate in the align (the other modes keep aileron_servo_rate_limit).
+    doc: Aileron-servo rate in the align and the flare under LOCALIZER (the other modes keep aileron_servo_rate_limit).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
     basis: >-
       Addition beyond the report. A pilot's wheel has no servo rate: in moderate turbulence the
       align's roll loop at 80 deg/s swung the servo +45 to -93 deg in 1.5 s, rate-limited, and the
       bank oscillated -4.6 to +7.6 deg into a nacelle strike (tuning run 165). 200 deg/s crosses
-      the whole 158 deg travel in under a second, as a pilot's hands do.
+      the whole 158 deg travel in under a second, as a pilot's hands do. Since the lateral session of issue 24 the flare under LOCALIZER flies this too, from the flare's engagement (autopilot.cc `stiff`): with the approach's roll loop a gust at 30-35 ft rolled the aircraft to 9 deg of bank against the full 80 deg servo and the drift went uncorrected (tuning run 186 of autoland.yaml seed 720, 300 runs: 72 ft off at the contact); with the align's loop from the flare's start the tuning campaign's lateral failures went 12 -> 2 (docs/autoland.md "Align and rollout").
     reference: addition beyond the report
     value: 200.0
     unit: degps
@@ -250,14 +250,14 @@ entries:
 
   - id: align_roll_gain
     kind: constant
-    doc: Aileron servo per degree of bank error in the align (roll_attitude_gain elsewhere).
+    doc: Aileron servo per degree of bank error in the align and the flare under LOCALIZER (roll_attitude_gain elsewhere).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
     basis: >-
       Addition beyond the report. The scenario pilot's decrab wheel (pilot_aid.yaml
       decrab_roll_gain, 15 deg of wheel per deg) through the gearings (.366 / .278): 20 deg of
       servo per deg. With the approach's 10 the slip's rolling moment and the gusts of moderate
-      turbulence held 4-6 deg of bank for seconds against the command.
+      turbulence held 4-6 deg of bank for seconds against the command. Since the lateral session of issue 24 the flare under LOCALIZER flies this too, from the flare's engagement (autopilot.cc `stiff`): with the approach's roll loop a gust at 30-35 ft rolled the aircraft to 9 deg of bank against the full 80 deg servo and the drift went uncorrected (tuning run 186 of autoland.yaml seed 720, 300 runs: 72 ft off at the contact); with the align's loop from the flare's start the tuning campaign's lateral failures went 12 -> 2 (docs/autoland.md "Align and rollout").
     reference: addition beyond the report; tables/autopilot/pilot_aid.yaml decrab_roll_gain
     value: 20.0
     unit: deg/deg
@@ -266,12 +266,12 @@ entries:
 
   - id: align_roll_rate_gain
     kind: constant
-    doc: Aileron servo per deg/s of roll rate in the align (roll_rate_gain elsewhere).
+    doc: Aileron servo per deg/s of roll rate in the align and the flare under LOCALIZER (roll_rate_gain elsewhere).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
     basis: >-
       Addition beyond the report. The scenario pilot's decrab_roll_rate_gain (6 deg of wheel per
-      deg/s) through the gearings: 8 deg of servo per deg/s, damping align_roll_gain.
+      deg/s) through the gearings: 8 deg of servo per deg/s, damping align_roll_gain. Since the lateral session of issue 24 the flare under LOCALIZER flies this too, from the flare's engagement (autopilot.cc `stiff`): with the approach's roll loop a gust at 30-35 ft rolled the aircraft to 9 deg of bank against the full 80 deg servo and the drift went uncorrected (tuning run 186 of autoland.yaml seed 720, 300 runs: 72 ft off at the contact); with the align's loop from the flare's start the tuning campaign's lateral failures went 12 -> 2 (docs/autoland.md "Align and rollout").
     reference: addition beyond the report; tables/autopilot/pilot_aid.yaml decrab_roll_rate_gain
     value: 8.0
     unit: deg/degps

@@ -75,8 +75,10 @@ const std::vector<Case>& Cases() {
       // way, so a fix is noticed. With the glide slope's vertical-speed path and the flare's height
       // schedule (flare.yaml) seeds 1 and 2 land inside and 5 outside. With the flare's sensed
       // sink cap, fixed tau and the attitude integral held while floating (issue 24's third
-      // session) seed 1 lands 31.4 ft off the centreline (lateral, outside; 2-4 inside).
-      const Outcome expect = seed != 5 && seed != 1 ? Outcome::kLanded : Outcome::kLandedOutsideCriteria;
+      // session) seed 1 lands 31.4 ft off the centreline (lateral, outside; 2-4 inside). With the
+      // flare's roll loop the align's and the localizer's complementary path (localizer_blend.yaml,
+      // the lateral session) all five land inside.
+      const Outcome expect = Outcome::kLanded;
       c.push_back({"turbulence_moderate_" + std::to_string(seed), "moderate Dryden turbulence, seed " + std::to_string(seed),
                    [seed](YAML::Node& s) { s["environment"]["turbulence"] = Event("{model: dryden, intensity: moderate, seed: " + std::to_string(seed) + "}"); },
                    expect, 27.0});
@@ -328,7 +330,10 @@ TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
   // 14 measured with the flare's height schedule and the glide-slope damper (13 before); 13 with the
   // landing monitor, whose glide-path limit sends one landing inside around (a go-around is not a
   // landing: the price of catching the severe runs' crashes, docs/autoland.md "The landing monitor").
-  EXPECT_GE(inside, 13) << failed;
+  // 16 with the flare's roll loop the align's and the localizer's complementary path (the lateral
+  // session; 3 go-arounds and 1 long landing left, none lateral); raised to 15, one below, so a
+  // last-digit change elsewhere does not trip it.
+  EXPECT_GE(inside, 15) << failed;
   EXPECT_LE(crashed, 0);
   std::printf("moderate turbulence, 20 seeds: %d inside the criteria, %d crashed; outside:%s\n", inside, crashed, failed.c_str());
 }

@@ -126,6 +126,7 @@ void Autopilot::EnterPitch(PitchMode m, const Sensors& s) {
       break;
     case PitchMode::kFlare:
       flare_psi_deg_ = s.psi_deg;
+      loc_blend_.StartFlare();
       flare_.Engage(s.t_s, s.h_radio_ft, -s.h_dot_fps);
       t_flare_ = s.t_s;
       if (t_flare_first_ < 0.0) t_flare_first_ = s.t_s;
@@ -329,6 +330,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     switch (roll_mode_) {
       case RollMode::kAttitude:
       case RollMode::kLocalizerArmed:
+        loc_blend_.Reset();
         if (capture_.active()) {  // the localizer capture path (approach_guard.h)
           phi_cmd = capture_.BankDeg(LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.track_error_deg, s.ground_speed_fps);
           break;
@@ -340,13 +342,16 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         }
         [[fallthrough]];  // armed after the fail-safe: the heading hold goes on until the capture
       case RollMode::kHeading: {
+        loc_blend_.Reset();
         const double err = std::remainder(psi_ref_ - s.psi_deg, 360.0);
         heading_integrator_deg_ += t::kHeadingIntegratorGainDegPerDegS * err * dt;
         phi_cmd = t::kHeadingGainDegPerDeg * err + heading_integrator_deg_;
         break;
       }
       case RollMode::kLocalizer: {
-        const double e = s.ils.loc_error_deg * tables::autopilot::LocDesensitization(s.h_radio_ft);
+        // Near the runway the beam's error blended with the inertial cross-track speed (localizer_blend.h).
+        loc_blend_.Update(LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.track_error_deg, s.ground_speed_fps, dt);
+        const double e = loc_blend_.LawErrorDeg(s.ils.loc_error_deg, s.loc_range_ft, s.h_radio_ft) * tables::autopilot::LocDesensitization(s.h_radio_ft);
         // The integrator runs only while |error| < Gamma_R (report LOCALIZER).
         if (std::fabs(s.ils.loc_error_deg) < t::kLocIntegratorWindowDeg) loc_integrator_deg_ += t::kLocIntegratorGainDegPerDegS * e * dt;
         // Path damping from the ground track's error to the runway course. The report assumes
@@ -367,18 +372,21 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       roll_integrator_deg_ = Clamp(roll_integrator_deg_ + t::kRollIntegratorGainDegPerDegS * bank_error_deg * dt, t::kRollIntegratorLimitDeg);
     }
     // The align's roll loop is as stiff as a pilot's wheel on the slip's rolling moment (align.yaml).
-    const double k_phi = align_.on() ? t::kAlignRollGainDegPerDeg : t::kRollAttitudeGainDegPerDeg;
-    const double k_p = align_.on() ? t::kAlignRollRateGainDegPerDegps : t::kRollRateGainDegPerDegps;
+    // So is the flare's under LOCALIZER (align.yaml): near the runway the bank, held within a few
+    // degrees, is what steers the path, and the default loop let gusts roll the aircraft past it.
+    const bool stiff = align_.on() || (pitch_mode_ == PitchMode::kFlare && roll_mode_ == RollMode::kLocalizer);
+    const double k_phi = stiff ? t::kAlignRollGainDegPerDeg : t::kRollAttitudeGainDegPerDeg;
+    const double k_p = stiff ? t::kAlignRollRateGainDegPerDegps : t::kRollRateGainDegPerDegps;
     c.aileron_deg = k_phi * bank_error_deg - k_p * s.p_degps + roll_integrator_deg_;
     // Under LOCALIZER the limit holds on the aircraft's bank as well as on the command (align.yaml).
     if (roll_mode_ == RollMode::kLocalizer) c.aileron_deg += BankEnvelopeAileronDeg(s.phi_deg, s.p_degps, bank_limit_deg());
     // In the align the slip's rolling moment (dihedral effect) is met as it builds, and the
     // whole wheel's roll control may be used; the other modes keep the servo's travel.
     if (align_.on()) c.aileron_deg += t::kAlignSideslipAileronGainDegPerDeg * s.beta_deg;
-    c.aileron_deg = Clamp(c.aileron_deg, align_.on() ? t::kAlignAileronServoLimitDeg : t::kAileronServoLimitDeg);
+    c.aileron_deg = Clamp(c.aileron_deg, stiff ? t::kAlignAileronServoLimitDeg : t::kAileronServoLimitDeg);
     // The servo's rate is the align's; the other modes move the command no faster than
     // aileron_servo_rate_limit (the servo then follows it as it did at that limit).
-    const double step_deg = (align_.on() ? t::kAlignAileronServoRateLimitDegps : t::kAileronServoRateLimitDegps) * dt;
+    const double step_deg = (stiff ? t::kAlignAileronServoRateLimitDegps : t::kAileronServoRateLimitDegps) * dt;
     c.aileron_deg = aileron_cmd_deg_ + Clamp(c.aileron_deg - aileron_cmd_deg_, step_deg);
     aileron_cmd_deg_ = c.aileron_deg;
   }
@@ -389,13 +397,18 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) c.rudder_deg -= t::kRollToYawCrossfeedDegPerDeg * phi_cmd_;
     // In the flare the yaw channel also holds the heading it had at the flare's start (the crab):
     // gusts then yaw the aircraft less, and its track wanders less in the last seconds.
-    if (pitch_mode_ == PitchMode::kFlare) c.rudder_deg += t::kFlareHeadingGainDegPerDeg * std::remainder(s.psi_deg - flare_psi_deg_, 360.0);
+    // Under LOCALIZER that heading moves to steer the track onto the centreline (localizer_blend.h).
+    double steer_deg = 0.0;
+    if (pitch_mode_ == PitchMode::kFlare) {
+      if (roll_mode_ == RollMode::kLocalizer) steer_deg = loc_blend_.FlareHeadingOffsetDeg(s.ground_speed_fps, dt);
+      c.rudder_deg += t::kFlareHeadingGainDegPerDeg * std::remainder(s.psi_deg - flare_psi_deg_ - steer_deg, 360.0);
+    }
     // On the glide slope and in the flare the yaw channel also works the sideslip off: + sideslip
     // (nose left of the air path) asks for nose-right rudder.
     if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) c.rudder_deg -= t::kSideslipGainDegPerDeg * s.beta_deg;
     // The runway align yaws the nose to the runway heading with its own servo travel; the other
     // modes keep the servo's (the actuator allows the align's, align.yaml).
-    c.rudder_deg = align_.on() ? align_.RudderServoDeg(s.ils.course_error_deg, s.r_degps, BankExcessDeg(s.phi_deg, s.p_degps, t::kAlignRudderBankLimitDeg), dt) : Clamp(c.rudder_deg, t::kServoLimitDeg);
+    c.rudder_deg = align_.on() ? align_.RudderServoDeg(s.ils.course_error_deg - steer_deg, s.r_degps, BankExcessDeg(s.phi_deg, s.p_degps, t::kAlignRudderBankLimitDeg), dt) : Clamp(c.rudder_deg, t::kServoLimitDeg);
   }
   return c;
 }

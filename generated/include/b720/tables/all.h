@@ -28,6 +28,7 @@
 #include "b720/tables/autopilot/glideslope_damper.h"
 #include "b720/tables/autopilot/ils.h"
 #include "b720/tables/autopilot/landing_monitor.h"
+#include "b720/tables/autopilot/localizer_blend.h"
 #include "b720/tables/autopilot/pilot_aid.h"
 #include "b720/tables/autopilot/retard.h"
 #include "b720/tables/autopilot/sensor_errors.h"

@@ -54,7 +54,7 @@ inline constexpr double kAlignRudderBankLimitDeg = 3.0;
 /// Figure 67 (estimated)
 inline constexpr double kAlignBankRelaxGainPerS = 2.0;
 
-/// Aileron-servo travel in the align (the other modes keep aileron_servo_limit). [deg]
+/// Aileron-servo travel in the align and the flare under LOCALIZER (the other modes keep aileron_servo_limit). [deg]
 /// Figure 65 (estimated)
 inline constexpr double kAlignAileronServoLimitDeg = 158.0;
 
@@ -70,15 +70,15 @@ inline constexpr double kAlignSinkFloorFps = 1.0;
 /// Figure 65 (estimated)
 inline constexpr double kAlignSideslipAileronGainDegPerDeg = 12.0;
 
-/// Aileron-servo rate in the align (the other modes keep aileron_servo_rate_limit). [degps]
+/// Aileron-servo rate in the align and the flare under LOCALIZER (the other modes keep aileron_servo_rate_limit). [degps]
 /// Figure 65 (estimated)
 inline constexpr double kAlignAileronServoRateLimitDegps = 200.0;
 
-/// Aileron servo per degree of bank error in the align (roll_attitude_gain elsewhere). [deg/deg]
+/// Aileron servo per degree of bank error in the align and the flare under LOCALIZER (roll_attitude_gain elsewhere). [deg/deg]
 /// Figure 65 (estimated)
 inline constexpr double kAlignRollGainDegPerDeg = 20.0;
 
-/// Aileron servo per deg/s of roll rate in the align (roll_rate_gain elsewhere). [deg/degps]
+/// Aileron servo per deg/s of roll rate in the align and the flare under LOCALIZER (roll_rate_gain elsewhere). [deg/degps]
 /// Figure 65 (estimated)
 inline constexpr double kAlignRollRateGainDegPerDegps = 8.0;
 

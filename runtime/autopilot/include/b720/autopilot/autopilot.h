@@ -13,6 +13,7 @@
 #include "b720/autopilot/flare_law.h"
 #include "b720/autopilot/glideslope_damper.h"
 #include "b720/autopilot/landing_monitor.h"
+#include "b720/autopilot/localizer_blend.h"
 #include "b720/autopilot/align.h"
 #include "b720/autopilot/mode_logic.h"
 #include "b720/ils/ils.h"
@@ -158,6 +159,7 @@ class Autopilot {
   LocalizerCapture capture_;
   GlideslopeLimiter gs_limiter_;
   GlideslopeDamper gs_damper_;
+  LocalizerBlend loc_blend_;  ///< the localizer's complementary path (localizer_blend.h)
   ShearMonitor shear_;
   LandingMonitor landing_monitor_;  ///< below the gates to the commit height (landing_monitor.h)
   std::string ga_reason_, ga_request_;
