@@ -12,13 +12,15 @@ namespace t = b720::tables::autopilot;
 
 double Clamp(double v, double lim) noexcept { return v > lim ? lim : (v < -lim ? -lim : v); }
 
-// 0 above `top_ft`, 1 below `bottom_ft`, linear between.
-double Weight(double h_ft, double bottom_ft, double top_ft) noexcept {
-  if (h_ft <= bottom_ft) return 1.0;
+}  // namespace
+
+double LocalizerBlendWeight(double h_ft, double bottom_ft, double top_ft) noexcept {
+  // The top first: a top height of 0 (or one below the bottom) turns the law's blend off, as
+  // docs/autoland.md says; tested the other way round it left the blend whole below the bottom.
   if (h_ft >= top_ft) return 0.0;
+  if (h_ft <= bottom_ft) return 1.0;
   return (top_ft - h_ft) / (top_ft - bottom_ft);
 }
-}  // namespace
 
 void LocalizerBlend::Update(double beam_ft, double track_error_deg, double vg_fps, double dt_s) noexcept {
   const double inertial_fps = vg_fps * std::sin(units::DegToRad(track_error_deg));
@@ -39,7 +41,7 @@ void LocalizerBlend::Update(double beam_ft, double track_error_deg, double vg_fp
 
 double LocalizerBlend::LawErrorDeg(double beam_error_deg, double range_ft, double h_ft) const noexcept {
   if (!have_ || range_ft <= 0.0) return beam_error_deg;  // no range, no offset in feet: the beam's error
-  const double w = Weight(h_ft, t::kLocalizerBlendBottomHeightFt, t::kLocalizerBlendTopHeightFt);
+  const double w = LocalizerBlendWeight(h_ft, t::kLocalizerBlendBottomHeightFt, t::kLocalizerBlendTopHeightFt);
   const double blend_deg = units::RadToDeg(std::atan2(y_ft_, range_ft));
   return w * blend_deg + (1.0 - w) * beam_error_deg;
 }

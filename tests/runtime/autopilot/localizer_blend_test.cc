@@ -62,6 +62,15 @@ TEST(LocalizerBlendTest, TheLawTakesTheBeamAboveTheBlendAndTheBlendBelow) {
   EXPECT_LT(std::fabs(b.LawErrorDeg(beam_deg, range_ft, t::kLocalizerBlendBottomHeightFt - 1.0)), 0.1 * beam_deg);
 }
 
+// The heights' weight as tables/autopilot/localizer_blend.yaml sets it, and a top height of 0
+// turning the blend off (docs/autoland.md's "top height 0"), not leaving it whole below the bottom.
+TEST(LocalizerBlendTest, TheWeightFadesInBetweenTheHeightsAndATopOfZeroTurnsItOff) {
+  EXPECT_EQ(LocalizerBlendWeight(350.0, 200.0, 300.0), 0.0);
+  EXPECT_EQ(LocalizerBlendWeight(250.0, 200.0, 300.0), 0.5);
+  EXPECT_EQ(LocalizerBlendWeight(150.0, 200.0, 300.0), 1.0);
+  for (double h_ft : {0.0, 50.0, 150.0, 250.0}) EXPECT_EQ(LocalizerBlendWeight(h_ft, 200.0, 0.0), 0.0) << h_ft;
+}
+
 TEST(LocalizerBlendTest, TheFlareRudderPathTurnsTheTrackBackBoundedAndRateLimited) {
   LocalizerBlend b;
   for (int i = 0; i < Steps(30.0); ++i) b.Update(100.0, 0.0, kVgFps, kDt);  // 100 ft right, not closing

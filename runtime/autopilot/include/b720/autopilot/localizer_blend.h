@@ -12,6 +12,11 @@
 
 namespace b720::autopilot {
 
+/// The blend's share of the localizer law's input at main-gear height `h_ft`: 0 at or above
+/// `top_ft`, 1 at or below `bottom_ft`, linear between; 0 everywhere when `top_ft` is 0 (the
+/// blend off) or below `bottom_ft`.
+[[nodiscard]] double LocalizerBlendWeight(double h_ft, double bottom_ft, double top_ft) noexcept;
+
 class LocalizerBlend {
  public:
   void Reset() noexcept { have_ = false; }
