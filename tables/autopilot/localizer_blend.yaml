@@ -18,7 +18,7 @@ entries:
     basis: >-
       Addition beyond the report. Slower than a gust's drift (seconds) so the inertial speed
       carries it, faster than the approach below 300 ft (about 20 s) so the beam still sets where
-      the aircraft goes; beam bends of 1,000 ft (4-5 s of flight) are then attenuated about 2:1.
+      the aircraft goes; a beam bend of 1,000 ft wavelength (4.7 s of flight at 125 kt) is then attenuated 3.4:1, one of 2,000 ft 1.8:1 (the beam's path to the estimate, (2 tau s + 1) / (tau s + 1)^2).
     reference: issue 24; design value
     value: 5.0
     min: 0.5
@@ -30,7 +30,7 @@ entries:
     doc: Main-gear height above which the localizer law takes the beam's error alone (the blend fades in below it).
     source: {document: b720b-model-report, section: LOCALIZER, text: no rate or inertial term given}
     provenance: estimated
-    basis: "Addition beyond the report: the last 300 ft (about 20 s), where the brief of issue 24 asks for gust rejection; above it the report's law as it was."
+    basis: "Addition beyond the report: the last 300 ft (about 20 s), where the brief of issue 24 asks for gust rejection; above it the report's law as it was. Measured in the lateral session (tuning campaign, autoland.yaml seed 720, 300 runs): with the top and bottom heights 0 (the law without the blend) 2 lateral failures, lateral sd 8.9 ft, 260 inside, the same as at 300 ft; certification.yaml (300 runs, beam bends and receiver noise) 13 lateral failures with and without. No measured gain yet (docs/autoland.md 'Align and rollout'); 0 turns the law's part off."
     reference: issue 24; design value
     value: 300.0
     min: 0.0
