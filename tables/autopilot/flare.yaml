@@ -76,9 +76,16 @@ entries:
     basis: >-
       Addition beyond the report: the height schedule has no height error, so the sink error's
       integral stands for it (the report's flare_gain on the height error, autopilot.yaml, in the
-      time schedule). Chosen on the tuning campaign: docs/autoland.md "Flare and retard".
+      time schedule). 0.15 (the report's flare_gain) until issue 24's fourth session: the
+      integral wound up in the pull-up, the sink was arrested to 1-3 ft/s at 20 ft, below the
+      schedule's 6, and the unwinding lowered the nose at idle (the hard contacts re-flown in
+      docs/flare_tuning.md "Fourth session"). Tuning campaign (seed 720, 300 runs, landed / outside
+      / crashed, sink / pitch failures): 0.25 255/36/4 15/3, 0.15 260/33/2 11/1, 0.08 265/27/3 6/2,
+      0.04 264/30/1 5/4, 0 265/29/1 4/6; at 1,000 runs, 0.15 -> 0.04: seed 720 876/105/8 ->
+      877/104/8 (sink failures 30 -> 19, pitch 9 -> 14, sink p99 11.5 -> 10.6 ft/s), the report
+      seed 9001 863/115/10 -> 871/109/8 (sink 38 -> 22, pitch 11 -> 11); 0 gave pitch 21 and 21.
     reference: issue 24 item 1; design value
-    value: 0.15
+    value: 0.04
     min: 0.0
     max: 2.0
     unit: deg/ft

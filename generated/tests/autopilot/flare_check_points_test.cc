@@ -37,7 +37,7 @@ TEST(FlareCheckPoints, FlareSinkCapSensed) {
 
 TEST(FlareCheckPoints, FlareSinkIntegratorGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kFlareSinkIntegratorGainDegPerFt, 0.15);
+  ExpectClose(kFlareSinkIntegratorGainDegPerFt, 0.04);
 }
 
 TEST(FlareCheckPoints, FlareSinkIntegratorLimit) {

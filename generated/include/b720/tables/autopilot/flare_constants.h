@@ -28,7 +28,7 @@ inline constexpr double kFlareSinkCapSensed = 1.0;
 
 /// Pitch command per foot of the integrated sink error of the height schedule (the height the aircraft is behind or ahead of its schedule). [deg/ft]
 /// Section FLARE MODE (estimated)
-inline constexpr double kFlareSinkIntegratorGainDegPerFt = 0.15;
+inline constexpr double kFlareSinkIntegratorGainDegPerFt = 0.04;
 
 /// Most the integrated sink error moves the height schedule's pitch command, either way. [deg]
 /// Section FLARE MODE (estimated)
