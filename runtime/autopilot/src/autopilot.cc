@@ -96,6 +96,7 @@ void Autopilot::Engage(bool pitch, bool roll, bool yaw, const Sensors& s) {
     phi_ref_ = s.phi_deg;
     psi_ref_ = s.psi_deg;
     heading_integrator_deg_ = loc_integrator_deg_ = roll_integrator_deg_ = 0.0;
+    loc_blend_.Reset();  // its estimate is stale after the channel was off
     aileron_cmd_deg_ = 0.0;  // the crew centres the servo command while the channel is off
   }
   if (yaw && !yaw_on_) r_lowpass_ = s.r_degps;
@@ -400,7 +401,9 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     // Under LOCALIZER that heading moves to steer the track onto the centreline (localizer_blend.h).
     double steer_deg = 0.0;
     if (pitch_mode_ == PitchMode::kFlare) {
-      if (roll_mode_ == RollMode::kLocalizer) steer_deg = loc_blend_.FlareHeadingOffsetDeg(s.ground_speed_fps, dt);
+      // Only while the roll channel flies LOCALIZER: the blend is updated there, and a roll
+      // channel switched off would leave the rudder steering on a frozen estimate.
+      if (roll_on_ && roll_mode_ == RollMode::kLocalizer) steer_deg = loc_blend_.FlareHeadingOffsetDeg(s.ground_speed_fps, dt);
       c.rudder_deg += t::kFlareHeadingGainDegPerDeg * std::remainder(s.psi_deg - flare_psi_deg_ - steer_deg, 360.0);
     }
     // On the glide slope and in the flare the yaw channel also works the sideslip off: + sideslip
