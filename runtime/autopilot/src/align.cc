@@ -3,15 +3,12 @@
 
 #include <cmath>
 
+#include "b720/autopilot/symmetric_clamp.h"
 #include "b720/tables/autopilot/align_constants.h"
 
 namespace b720::autopilot {
 namespace {
-
 namespace t = b720::tables::autopilot;
-
-double Clamp(double v, double lim) noexcept { return v > lim ? lim : (v < -lim ? -lim : v); }
-
 }  // namespace
 
 double BankExcessDeg(double phi_deg, double p_degps, double limit_deg) noexcept {

@@ -2,6 +2,7 @@
 // Sign conventions: + elevator servo pitches nose down, + aileron servo rolls right,
 // + rudder servo yaws nose left (report derivative signs, docs/equations.md).
 
+#include "b720/autopilot/symmetric_clamp.h"
 #include "b720/autopilot/autopilot.h"
 
 #include <cmath>
@@ -15,11 +16,7 @@
 
 namespace b720::autopilot {
 namespace {
-
 namespace t = b720::tables::autopilot;
-
-double Clamp(double v, double lim) noexcept { return v > lim ? lim : (v < -lim ? -lim : v); }
-
 }  // namespace
 
 void Autopilot::Log(double time, std::string what) { events_.push_back(ModeEvent{time, std::move(what)}); }

@@ -3,15 +3,13 @@
 
 #include <cmath>
 
+#include "b720/autopilot/symmetric_clamp.h"
 #include "b720/core/units.h"
 #include "b720/tables/autopilot/localizer_blend_constants.h"
 
 namespace b720::autopilot {
 namespace {
 namespace t = b720::tables::autopilot;
-
-double Clamp(double v, double lim) noexcept { return v > lim ? lim : (v < -lim ? -lim : v); }
-
 }  // namespace
 
 double LocalizerBlendWeight(double h_ft, double bottom_ft, double top_ft) noexcept {
