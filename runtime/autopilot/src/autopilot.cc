@@ -2,12 +2,12 @@
 // Sign conventions: + elevator servo pitches nose down, + aileron servo rolls right,
 // + rudder servo yaws nose left (report derivative signs, docs/equations.md).
 
-#include "b720/autopilot/symmetric_clamp.h"
 #include "b720/autopilot/autopilot.h"
 
 #include <cmath>
 #include <cstdio>
 
+#include "b720/autopilot/symmetric_clamp.h"
 #include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/align_constants.h"
 #include "b720/tables/autopilot/autopilot.h"
