@@ -85,6 +85,10 @@ constexpr RegistryEntry kEntries[] = {
      "Section FLARE MODE", "tables/autopilot/align.yaml", "Crab the align leaves, toward the wind (its heading command ends this far from the runway heading).",
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kAlignResidualCrabDeg; }},
+    {"align_upwind_bank_per_crab", "constant", "b720::tables::autopilot::kAlignUpwindBankPerCrabDegPerDeg", "deg/deg", "estimated",
+     "Section FLARE MODE; Text no decrab given", "tables/autopilot/align.yaml", "Bank command added in the align per degree of crab (+ nose right of the runway, the wind from the right: + right wing down), inside the align's bank limit.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kAlignUpwindBankPerCrabDegPerDeg; }},
 };
 
 }  // namespace

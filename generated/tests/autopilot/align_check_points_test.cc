@@ -102,10 +102,15 @@ TEST(AlignCheckPoints, AlignRollGain) {
 
 TEST(AlignCheckPoints, AlignRollRateGain) {
   using namespace b720::tables::autopilot;
-  ExpectClose(kAlignRollRateGainDegPerDegps, 8.0);
+  ExpectClose(kAlignRollRateGainDegPerDegps, 30.0);
 }
 
 TEST(AlignCheckPoints, AlignResidualCrab) {
   using namespace b720::tables::autopilot;
   ExpectClose(kAlignResidualCrabDeg, 3.0);
+}
+
+TEST(AlignCheckPoints, AlignUpwindBankPerCrab) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kAlignUpwindBankPerCrabDegPerDeg, 0.5);
 }

@@ -26,6 +26,8 @@ double BankEnvelopeAileronDeg(double phi_deg, double p_degps, double limit_deg) 
   return -t::kBankEnvelopeGainDegPerDeg * BankExcessDeg(phi_deg, p_degps, limit_deg);
 }
 
+double UpwindBankDeg(double course_error_deg) noexcept { return t::kAlignUpwindBankPerCrabDegPerDeg * course_error_deg; }
+
 void RunwayAlign::Engage(double course_error_deg) noexcept {
   on_ = true;
   crab0_deg_ = course_error_deg;

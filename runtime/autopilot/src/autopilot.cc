@@ -362,6 +362,9 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         break;
       }
     }
+    // In the align the upwind wing goes down with the crab left: the tyres' side force at the
+    // contact rolls the aircraft downwind (align.yaml align_upwind_bank_per_crab).
+    if (align_.on() && roll_mode_ == RollMode::kLocalizer) phi_cmd += UpwindBankDeg(s.ils.course_error_deg);
     phi_cmd_ = Clamp(phi_cmd, bank_limit_deg());
     // A low-gain integral of the bank error carries a steady rolling moment (an engine out, a
     // rudder held against it) so the bank follows its command; held to a share of the servo.

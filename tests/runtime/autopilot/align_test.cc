@@ -21,6 +21,14 @@ TEST(BankEnvelopeTest, ActsOnlyBeyondTheLimitAndAgainstTheBank) {
   EXPECT_DOUBLE_EQ(BankExcessDeg(-4.0, 0.0, 2.5), -1.5);
 }
 
+TEST(UpwindBankTest, PutsTheUpwindWingDownInProportionToTheCrab) {
+  EXPECT_EQ(UpwindBankDeg(0.0), 0.0);
+  // Crabbed nose right (+), into a wind from the right: the right wing down (+ bank).
+  EXPECT_GT(UpwindBankDeg(7.0), 0.0);
+  EXPECT_LT(UpwindBankDeg(-7.0), 0.0);
+  EXPECT_NEAR(UpwindBankDeg(-10.0), -2.0 * UpwindBankDeg(5.0), 1e-12);
+}
+
 TEST(RunwayAlignTest, TakesTheCrabOffAtItsRateAndKeepsTheResidualTowardTheWind) {
   RunwayAlign a;
   EXPECT_FALSE(a.on());

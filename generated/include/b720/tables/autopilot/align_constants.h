@@ -80,10 +80,14 @@ inline constexpr double kAlignRollGainDegPerDeg = 20.0;
 
 /// Aileron servo per deg/s of roll rate in the align and the flare under LOCALIZER (roll_rate_gain elsewhere). [deg/degps]
 /// Figure 65 (estimated)
-inline constexpr double kAlignRollRateGainDegPerDegps = 8.0;
+inline constexpr double kAlignRollRateGainDegPerDegps = 30.0;
 
 /// Crab the align leaves, toward the wind (its heading command ends this far from the runway heading). [deg]
 /// Section FLARE MODE (estimated)
 inline constexpr double kAlignResidualCrabDeg = 3.0;
+
+/// Bank command added in the align per degree of crab (+ nose right of the runway, the wind from the right: + right wing down), inside the align's bank limit. [deg/deg]
+/// Section FLARE MODE; Text no decrab given (estimated)
+inline constexpr double kAlignUpwindBankPerCrabDegPerDeg = 0.5;
 
 }  // namespace b720::tables::autopilot

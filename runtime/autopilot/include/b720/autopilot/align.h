@@ -14,6 +14,9 @@ namespace b720::autopilot {
 /// Aileron servo that opposes the bank once the led bank is beyond +-limit_deg (0 inside it):
 /// the limit holds on the aircraft's bank, not only on the command.
 [[nodiscard]] double BankEnvelopeAileronDeg(double phi_deg, double p_degps, double limit_deg) noexcept;
+/// The align's bank command bias for the crab left (+ nose right of the runway: + right wing
+/// down, the upwind wing): the tyres' side force at the contact rolls the aircraft downwind.
+[[nodiscard]] double UpwindBankDeg(double course_error_deg) noexcept;
 
 /// The runway align's yaw: the heading command moves from the crab at engagement to the runway
 /// heading at the align's rate, and the rudder servo holds the nose on it.
