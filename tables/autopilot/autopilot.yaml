@@ -175,6 +175,38 @@ entries:
     min: 0.0
     max: 10.0
 
+  - id: roll_attitude_gain_localizer
+    kind: constant
+    doc: Aileron servo per degree of bank error under LOCALIZER track, above the flare (roll_attitude_gain elsewhere).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report (issue 24, seventh session). The localizer track loop crosses at
+      0.31-0.37 rad/s, above the roll loop's 0.26-0.36 with 10 / 5, and kept 21-38 deg of phase
+      (b720 margins, its localizer row); 20 / 15 gives it 46.6 deg or more at every tuning point.
+      Scheduled on the mode so the heading hold and the capture keep the roll loop of the report's
+      other modes (docs/lateral_tuning.md "Seventh session").
+    reference: addition beyond the report; docs/lateral_tuning.md
+    value: 20.0
+    unit: deg/deg
+    min: 0.0
+    max: 40.0
+
+  - id: roll_rate_gain_localizer
+    kind: constant
+    doc: Aileron servo per deg/s of roll rate under LOCALIZER track, above the flare (roll_rate_gain elsewhere).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report (issue 24, seventh session): damps roll_attitude_gain_localizer;
+      20 / 8 limit-cycled on a short final against the servo's rate in the autoland issue, 20 / 15
+      and 20 / 20 did not (docs/lateral_tuning.md "Sixth session").
+    reference: addition beyond the report; docs/lateral_tuning.md
+    value: 15.0
+    unit: deg/degps
+    min: 0.0
+    max: 40.0
+
   - id: roll_integrator_gain
     kind: constant
     doc: Aileron servo per degree-second of bank error (the roll loop's integral).

@@ -95,6 +95,16 @@ TEST(AutopilotCheckPoints, RollRateGain) {
   ExpectClose(kRollRateGainDegPerDegps, 5.0);
 }
 
+TEST(AutopilotCheckPoints, RollAttitudeGainLocalizer) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kRollAttitudeGainLocalizerDegPerDeg, 20.0);
+}
+
+TEST(AutopilotCheckPoints, RollRateGainLocalizer) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kRollRateGainLocalizerDegPerDegps, 15.0);
+}
+
 TEST(AutopilotCheckPoints, RollIntegratorGain) {
   using namespace b720::tables::autopilot;
   ExpectClose(kRollIntegratorGainDegPerDegS, 0.5);

@@ -210,13 +210,13 @@ LoopMargins LocalizerTrackMargins(const Linearization& lin, double h_ft, double 
   const double e_per_ft = kD / range_ft * t::LocDesensitization(h_ft);  // deg of law error per ft off
   const int east = b.at(kEastFt);
   b.a()(b.extra(0), east) = t::kLocIntegratorGainDegPerDegS * e_per_ft;  // I' = K_i D e
-  b.c()(b.at(kPhiRad)) = -t::kRollAttitudeGainDegPerDeg * kD;
-  b.c()(b.at(kPRadps)) = -t::kRollRateGainDegPerDegps * kD;
-  b.c()(east) = -t::kRollAttitudeGainDegPerDeg * t::kLocGainDegPerDeg * e_per_ft;
-  b.c()(b.extra(0)) = -t::kRollAttitudeGainDegPerDeg;
+  b.c()(b.at(kPhiRad)) = -t::kRollAttitudeGainLocalizerDegPerDeg * kD;
+  b.c()(b.at(kPRadps)) = -t::kRollRateGainLocalizerDegPerDegps * kD;
+  b.c()(east) = -t::kRollAttitudeGainLocalizerDegPerDeg * t::kLocGainDegPerDeg * e_per_ft;
+  b.c()(b.extra(0)) = -t::kRollAttitudeGainLocalizerDegPerDeg;
   // chi [deg] = cross-track speed / ground speed; the cross-track speed is the east row of A.
   for (int j = 0; j < static_cast<int>(kLatTrack.size()); ++j) {
-    b.c()(j) += -t::kRollAttitudeGainDegPerDeg * t::kLocPathDampingGainDegPerDeg * kD / ground_speed_fps * lin.a(kEastFt, kLatTrack[j]);
+    b.c()(j) += -t::kRollAttitudeGainLocalizerDegPerDeg * t::kLocPathDampingGainDegPerDeg * kD / ground_speed_fps * lin.a(kEastFt, kLatTrack[j]);
   }
   return Analyse(b.Done("localizer track (with roll loop)"));
 }

@@ -377,8 +377,11 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     // So is the flare's under LOCALIZER (align.yaml): near the runway the bank, held within a few
     // degrees, is what steers the path, and the default loop let gusts roll the aircraft past it.
     const bool stiff = align_.on() || (pitch_mode_ == PitchMode::kFlare && roll_mode_ == RollMode::kLocalizer);
-    const double k_phi = stiff ? t::kAlignRollGainDegPerDeg : t::kRollAttitudeGainDegPerDeg;
-    const double k_p = stiff ? t::kAlignRollRateGainDegPerDegps : t::kRollRateGainDegPerDegps;
+    // Under LOCALIZER track the roll loop is faster than the track loop around it (autopilot.yaml
+    // roll_attitude_gain_localizer: the track loop's phase margin).
+    const bool loc = roll_mode_ == RollMode::kLocalizer;
+    const double k_phi = stiff ? t::kAlignRollGainDegPerDeg : loc ? t::kRollAttitudeGainLocalizerDegPerDeg : t::kRollAttitudeGainDegPerDeg;
+    const double k_p = stiff ? t::kAlignRollRateGainDegPerDegps : loc ? t::kRollRateGainLocalizerDegPerDegps : t::kRollRateGainDegPerDegps;
     c.aileron_deg = k_phi * bank_error_deg - k_p * s.p_degps + roll_integrator_deg_;
     // Under LOCALIZER the limit holds on the aircraft's bank as well as on the command (align.yaml).
     if (roll_mode_ == RollMode::kLocalizer) c.aileron_deg += BankEnvelopeAileronDeg(s.phi_deg, s.p_degps, bank_limit_deg());

@@ -59,4 +59,15 @@ TEST(MarginsTest, LocalizerTrackLoopStiffensNearTheAntenna) {
   EXPECT_LT(m_lo.phase_margin_deg, m_hi.phase_margin_deg);
 }
 
+TEST(MarginsTest, LocalizerTrackLoopHoldsFortyFiveDegreesOnTheApproachAndAtFiftyFeet) {
+  // Issue 24's 45 deg: the roll loop under LOCALIZER (autopilot.yaml roll_attitude_gain_localizer)
+  // is faster than the track loop around it. With the other modes' 10 / 5 it held 37 / 21 deg.
+  for (const double h_ft : {1500.0, 300.0, 50.0}) {
+    const Point p = Approach(h_ft);
+    const LoopMargins m = LocalizerTrackMargins(p.lin, p.h_ft, p.vg_fps);
+    EXPECT_GE(m.phase_margin_deg, 45.0) << h_ft << " ft";
+    EXPECT_GE(m.gain_margin_db, 6.0) << h_ft << " ft";
+  }
+}
+
 }  // namespace

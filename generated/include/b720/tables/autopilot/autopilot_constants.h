@@ -74,6 +74,14 @@ inline constexpr double kRollAttitudeGainDegPerDeg = 10.0;
 /// Figure 65 (estimated)
 inline constexpr double kRollRateGainDegPerDegps = 5.0;
 
+/// Aileron servo per degree of bank error under LOCALIZER track, above the flare (roll_attitude_gain elsewhere). [deg/deg]
+/// Figure 65 (estimated)
+inline constexpr double kRollAttitudeGainLocalizerDegPerDeg = 20.0;
+
+/// Aileron servo per deg/s of roll rate under LOCALIZER track, above the flare (roll_rate_gain elsewhere). [deg/degps]
+/// Figure 65 (estimated)
+inline constexpr double kRollRateGainLocalizerDegPerDegps = 15.0;
+
 /// Aileron servo per degree-second of bank error (the roll loop's integral). [deg/(deg*s)]
 /// Figure 65 (estimated)
 inline constexpr double kRollIntegratorGainDegPerDegS = 0.5;
