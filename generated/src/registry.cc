@@ -80,7 +80,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 554};
+  return ProvenanceCounts{149, 20, 555};
 }
 
 }  // namespace b720::tables

@@ -232,6 +232,25 @@ entries:
     min: 0.0
     max: 60.0
 
+  - id: align_yaw_rate_aileron_gain
+    kind: constant
+    doc: >-
+      Aileron servo per deg/s of yaw rate in the align (+ yaw rate, nose right, asks for left
+      aileron): the roll due to yaw rate of the decrab met as it builds.
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report (issue 24, seventh session). The report's roll due to yaw rate
+      (roll.yaml cl_yaw_rate, .0062 /deg at CL 1.2 flaps 50, times b/2V = .31 s) is .0019 per
+      deg/s, about half the dihedral effect's .0037 per deg of slip (cl_sideslip, -.211 /rad): so
+      half align_sideslip_aileron_gain per deg/s. The decrab's 4 deg/s yaw rate rolled the wings
+      before the bank error called the aileron (docs/lateral_tuning.md, fifth session, run 105).
+    reference: addition beyond the report; tables/aero/roll.yaml cl_yaw_rate, cl_sideslip
+    value: 6.0
+    unit: deg/degps
+    min: 0.0
+    max: 40.0
+
   - id: align_aileron_servo_rate_limit
     kind: constant
     doc: Aileron-servo rate in the align and the flare under LOCALIZER (the other modes keep aileron_servo_rate_limit).

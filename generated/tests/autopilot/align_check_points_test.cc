@@ -90,6 +90,11 @@ TEST(AlignCheckPoints, AlignSideslipAileronGain) {
   ExpectClose(kAlignSideslipAileronGainDegPerDeg, 12.0);
 }
 
+TEST(AlignCheckPoints, AlignYawRateAileronGain) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kAlignYawRateAileronGainDegPerDegps, 6.0);
+}
+
 TEST(AlignCheckPoints, AlignAileronServoRateLimit) {
   using namespace b720::tables::autopilot;
   ExpectClose(kAlignAileronServoRateLimitDegps, 200.0);

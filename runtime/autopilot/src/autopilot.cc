@@ -385,9 +385,10 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     c.aileron_deg = k_phi * bank_error_deg - k_p * s.p_degps + roll_integrator_deg_;
     // Under LOCALIZER the limit holds on the aircraft's bank as well as on the command (align.yaml).
     if (roll_mode_ == RollMode::kLocalizer) c.aileron_deg += BankEnvelopeAileronDeg(s.phi_deg, s.p_degps, bank_limit_deg());
-    // In the align the slip's rolling moment (dihedral effect) is met as it builds, and the
-    // whole wheel's roll control may be used; the other modes keep the servo's travel.
-    if (align_.on()) c.aileron_deg += t::kAlignSideslipAileronGainDegPerDeg * s.beta_deg;
+    // In the align the slip's rolling moment (dihedral effect) and the decrab's roll due to yaw
+    // rate are met as they build, and the whole wheel's roll control may be used; the other modes
+    // keep the servo's travel.
+    if (align_.on()) c.aileron_deg += t::kAlignSideslipAileronGainDegPerDeg * s.beta_deg - t::kAlignYawRateAileronGainDegPerDegps * s.r_degps;
     c.aileron_deg = Clamp(c.aileron_deg, stiff ? t::kAlignAileronServoLimitDeg : t::kAileronServoLimitDeg);
     // The servo's rate is the align's; the other modes move the command no faster than
     // aileron_servo_rate_limit (the servo then follows it as it did at that limit).

@@ -70,6 +70,10 @@ inline constexpr double kAlignSinkFloorFps = 1.0;
 /// Figure 65 (estimated)
 inline constexpr double kAlignSideslipAileronGainDegPerDeg = 12.0;
 
+/// Aileron servo per deg/s of yaw rate in the align (+ yaw rate, nose right, asks for left aileron): the roll due to yaw rate of the decrab met as it builds. [deg/degps]
+/// Figure 65 (estimated)
+inline constexpr double kAlignYawRateAileronGainDegPerDegps = 6.0;
+
 /// Aileron-servo rate in the align and the flare under LOCALIZER (the other modes keep aileron_servo_rate_limit). [degps]
 /// Figure 65 (estimated)
 inline constexpr double kAlignAileronServoRateLimitDegps = 200.0;
