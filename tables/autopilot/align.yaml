@@ -245,6 +245,9 @@ entries:
       deg/s, about half the dihedral effect's .0037 per deg of slip (cl_sideslip, -.211 /rad): so
       half align_sideslip_aileron_gain per deg/s. The decrab's 4 deg/s yaw rate rolled the wings
       before the bank error called the aileron (docs/lateral_tuning.md, fifth session, run 105).
+      Measured (seventh session): at 25 kt across (limit_conditions.yaml seed 720) the bank at
+      the contact, + upwind, mean 1.34 -> 1.70 deg, worst downwind -3.9 -> -3.5 deg; the crab
+      unchanged.
     reference: addition beyond the report; tables/aero/roll.yaml cl_yaw_rate, cl_sideslip
     value: 6.0
     unit: deg/degps

@@ -185,7 +185,9 @@ entries:
       0.31-0.37 rad/s, above the roll loop's 0.26-0.36 with 10 / 5, and kept 21-38 deg of phase
       (b720 margins, its localizer row); 20 / 15 gives it 46.6 deg or more at every tuning point.
       Scheduled on the mode so the heading hold and the capture keep the roll loop of the report's
-      other modes (docs/lateral_tuning.md "Seventh session").
+      other modes. Measured (docs/lateral_tuning.md "Seventh session"): lateral failures on
+      autoland.yaml seed 720 / 9001 (1,000 runs each) 9 / 7 -> 2 / 3, inside 953 -> 960 / 949 ->
+      948, the flare's criteria within their scatter.
     reference: addition beyond the report; docs/lateral_tuning.md
     value: 20.0
     unit: deg/deg
