@@ -110,10 +110,16 @@ void RunMetricsWatch::Row(double t_s, const StateVector& x, const Controls& u, c
     flare_min_h_ft_ = h;
     balloon_ft_ = 0.0;
     max_flare_sink_fps_ = sink;
+    flare_max_pitch_rad_ = x[kThetaRad];
+    pitch_down_rad_ = 0.0;
   } else if (in_flare) {
     flare_min_h_ft_ = std::fmin(flare_min_h_ft_, h);
     balloon_ft_ = std::fmax(balloon_ft_, h - flare_min_h_ft_);
     max_flare_sink_fps_ = std::fmax(max_flare_sink_fps_, sink);
+    // A flare only pitches up (issue 24): any fall of the attitude below its highest since the
+    // engagement is the push-over or relapse this measures.
+    flare_max_pitch_rad_ = std::fmax(flare_max_pitch_rad_, x[kThetaRad]);
+    pitch_down_rad_ = std::fmax(pitch_down_rad_, flare_max_pitch_rad_ - x[kThetaRad]);
   }
   contact_ = h <= 0.0 || y.weight_on_wheels;
   have_prev_ = true;
@@ -147,6 +153,7 @@ void RunMetricsWatch::Finish(const sim::RunOutcome& out, std::array<double, kMet
     m[kFlareSpeedLoss] = Lerp(flare_ve0_, flare_ve1_, f) - t.ve_kt;
     m[kMaxFlareSink] = std::fmax(max_flare_sink_fps_, t.sink_rate_fps);
     m[kFlareBalloon] = balloon_ft_;
+    m[kFlarePitchDown] = units::RadToDeg(pitch_down_rad_);
   }
   // Idle at contact, reached by a reduction that was not undone: its start is the retard (NaN:
   // not at idle, or idle all along).

@@ -156,18 +156,22 @@ TEST(RunMetricsTest, AFlownApproachAgreesWithItsOwnRows) {
 }
 
 // Synthetic rows: up the runway 100 ft a row, 10 ft lower a row with a flare from 60 ft and a
-// climb of 5 ft from 40 ft; the throttles up once (undone), then cut in two moves from 45 ft.
+// climb of 5 ft from 40 ft; the throttles up once (undone), then cut in two moves from 45 ft; the
+// attitude rises through the flare with two falls (1.5 and 0.5 deg below its highest so far),
+// after a 4 deg fall before the flare that does not count.
 TEST(RunMetricsTest, SyntheticRowsGiveTheGatesBalloonAndRetard) {
   const sim::Scenario sc = Load(kFlare);
   RunMetricsWatch watch(sc);
   const std::vector<double> h = {120, 110, 100, 90, 80, 70, 60, 50, 45, 40, 43, 45, 30, 20, 10, 0};
   const std::vector<double> thr = {.5, .6, .5, .5, .5, .5, .5, .5, .3, .0, .0, .0, .0, .0, .0, .0};
+  const std::vector<double> pitch_deg = {6, 2, 2, 2, 2, 2, 3, 5, 6, 4.5, 5, 7, 6.5, 8, 8, 8};
   for (std::size_t i = 0; i < h.size(); ++i) {
     eom::StateVector x{};
     eom::Controls u;
     eom::Outputs y{};
     sim::RowExtras e{};
     u.throttle.fill(thr[i]);
+    x[eom::kThetaRad] = units::DegToRad(pitch_deg[i]);
     y.h_gear_ft = h[i];
     y.h_dot_gear_fps = -(5.0 + i);  // the sink grows a foot per second a row
     y.ve_kt = 140.0 - i;
@@ -194,14 +198,20 @@ TEST(RunMetricsTest, SyntheticRowsGiveTheGatesBalloonAndRetard) {
   EXPECT_DOUBLE_EQ(m[kFlareToContact], 0.95);
   EXPECT_DOUBLE_EQ(m[kFlareSpeedLoss], 134.5 - 124.0);
   EXPECT_DOUBLE_EQ(m[kFlareBalloon], 5.0);   // 40 -> 45 ft
+  EXPECT_NEAR(m[kFlarePitchDown], 1.5, 1e-12);  // 6 -> 4.5 deg at 40 ft
   EXPECT_DOUBLE_EQ(m[kMaxFlareSink], 20.0);  // the last row's
   EXPECT_DOUBLE_EQ(m[kRetardHeight], 45.0);  // not 100 ft, where a reduction was held level
   EXPECT_DOUBLE_EQ(m[kDrift], -1.0);         // track = heading - crab, against runway 0
   EXPECT_NEAR(m[kW20], 10.0, 1e-9);          // the scenario's steady wind, no shear
   EXPECT_DOUBLE_EQ(m[kHeadwind], 0.0);       // the rows carry no wind
-  // The wheels (3 ft behind the cg at this cg) pass the threshold 3 ft into the 43 -> 45 ft row pair.
-  const double behind_ft = -(tables::ground::kMainGearXFt + sc.options.mass.cg_aft_of_reference_ft);
-  EXPECT_NEAR(m[kThresholdHeight], 43.0 + behind_ft / 100.0 * 2.0, 1e-9);
+  // The wheels (about 3 ft behind the cg at this cg, the arm pitched with the body) pass the
+  // threshold a few feet into the 43 -> 45 ft row pair.
+  const double arm_x_ft = tables::ground::kMainGearXFt + sc.options.mass.cg_aft_of_reference_ft;
+  const auto along = [&](int i) {
+    const double th = units::DegToRad(pitch_deg[i]);
+    return -1000.0 + 100.0 * i + arm_x_ft * std::cos(th) + tables::ground::kMainGearZFt * std::sin(th);
+  };
+  EXPECT_NEAR(m[kThresholdHeight], 43.0 + 2.0 * along(10) / (along(10) - along(11)), 1e-9);
 }
 
 }  // namespace

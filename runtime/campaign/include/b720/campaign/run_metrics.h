@@ -2,8 +2,8 @@
 #pragma once
 
 // A campaign run's metrics from its output rows (docs/campaigns.md "Run metrics"): the largest
-// beam deviations, the flare (engage height, time to contact, largest sink, balloon, speed
-// loss), the sink at landing.yaml's gates, the throttle retard, the threshold crossing, the
+// beam deviations, the flare (engage height, time to contact, largest sink, balloon, pitch-down,
+// speed loss), the sink at landing.yaml's gates, the throttle retard, the threshold crossing, the
 // wind along and across the runway, and from the touchdown record the drift and the landing
 // window's side load, clearances and outboard gear. Fed every output row, so it costs a few
 // comparisons a row; nothing is stored per row.
@@ -43,10 +43,12 @@ class RunMetricsWatch {
   // The sink gates; the wind at the middle gate; w20 at the low gate; the threshold.
   std::array<Gate, 3> sink_;
   double headwind_kt_ = NAN, crosswind_kt_ = NAN, w20_kt_ = NAN, threshold_h_ft_ = NAN;
-  // The flare: the rows either side of its engagement, its lowest gear height so far, its balloon and sink.
+  // The flare: the rows either side of its engagement, its lowest gear height so far, its balloon and
+  // sink, its highest pitch attitude so far and the largest fall below it.
   bool flare_ = false;
   double flare_t0_ = NAN, flare_h0_ = NAN, flare_ve0_ = NAN, flare_t1_ = NAN, flare_h1_ = NAN, flare_ve1_ = NAN;
   double flare_min_h_ft_ = NAN, balloon_ft_ = NAN, max_flare_sink_fps_ = NAN;
+  double flare_max_pitch_rad_ = NAN, pitch_down_rad_ = NAN;
   // The throttles' last reduction: where its stretch of falling rows began, whether one is going on.
   bool throttle_falling_ = false;
   double retard_h_ft_ = NAN, throttle_last_ = NAN;
