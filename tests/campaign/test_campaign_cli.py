@@ -8,6 +8,7 @@ the runs done; progress is a redrawn bar on a terminal and a line per 10 % off o
 import csv
 import io
 import json
+import math
 import os
 import pty
 import shutil
@@ -50,9 +51,13 @@ def test_forty_runs_all_judged(j1):
     assert summary["runs_done"] == 40 and summary["interrupted"] is False
     assert sum(summary["outcomes"].values()) == 40
     assert summary["outcomes"]["landed"] + summary["outcomes"]["landed_outside_criteria"] > 30
-    # The choice was drawn with its weights (1, 2, 1, 2): every value appears.
-    assert set(summary["dispersions"]["environment.wind_from_deg"]) == {"0", "90", "180", "270"}
+    # The choice was drawn with its weights (1, 2, 1): every value appears.
+    assert set(summary["dispersions"]["pilot.decrab.height_ft"]) == {"15", "20", "30"}
     assert all(r["environment.ils.glideslope_angle_error_deg"] == "0.1" for r in rs)
+    # The tailwind limit redrew some runs (their draws, not only their count, go through -j 2 and MPI).
+    assert sum(int(r["wind_redraw"]) > 0 for r in rs) >= 2
+    tail = [-float(r["environment.wind_speed_kt"]) * math.cos(math.radians(float(r["environment.wind_from_deg"]))) for r in rs]
+    assert max(tail) <= 10.0  # the runway heads north: a wind from 180 is all tailwind
 
 
 def test_two_threads_give_the_same_bytes(j1, tmp_path):
