@@ -259,6 +259,9 @@ void WatchRollout(double t1, const GroundProximity& g, RunState* rs, Crew* crew,
     ro.t_excursion_s = t1;
     ro.excursion_distance_past_threshold_ft = il.along_ft;
     ro.excursion_lateral_offset_ft = il.cross_ft;
+    // Under simulation.stop: duration the run rolls on after its stop: leaving the runway then
+    // is an excursion too, and the stop on the runway no longer stands.
+    ro.stopped_on_runway = false;
     crew->Note(t1, il.along_ft > sc.runway.length_ft ? "runway excursion: past the far end" : "runway excursion: off the side");
   }
   if (!ro.stopped && y.weight_on_wheels && y.ground_speed_fps < units::KtToFps(tg::kRolloutStopGroundSpeedKt)) {

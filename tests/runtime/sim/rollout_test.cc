@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "b720/ground/oleo.h"
+#include "b720/run/contact.h"
+#include "b720/run/crew.h"
+#include "b720/run/run_state.h"
 #include "b720/run/runner.h"
 #include "b720/scenario/scenario.h"
 #include "b720/tables/ground/rollout_constants.h"
@@ -138,6 +141,33 @@ TEST(RolloutTest, DurationInCalmAirEndsStoppedWhenAtRest) {
   ASSERT_TRUE(o.rollout);
   EXPECT_TRUE(o.rollout->stopped);
   EXPECT_NE(o.message.find("at rest"), std::string::npos) << o.message;
+}
+
+// The rollout's record step by step (contact.cc WatchRollout), on states set by hand: a stop on
+// the runway, then (simulation.stop: duration rolls on) the cg off the side of the paved runway.
+TEST(RolloutTest, AnExcursionAfterTheStopUnderDurationClearsStoppedOnRunway) {
+  const sim::Scenario sc = Load(ShortFinal("duration"));
+  sim::RunState rs(sc);
+  sim::Crew crew(sc);
+  sim::RunOutcome out;
+  out.touchdown = sim::Touchdown{};
+  out.touchdown->t_s = 0.0;
+  out.rollout = sim::Rollout{};
+  rs.y.weight_on_wheels = true;
+  rs.y.ground_speed_fps = 0.0;
+  rs.y.airspeed_fps = 20.0;  // above the airspeed floor: the run goes on
+  rs.il.along_ft = 0.5 * sc.runway.length_ft;
+  rs.il.cross_ft = 0.0;
+  const sim::GroundProximity g{true, true, true};
+  const double t_s = 2.0 * tables::ground::kLandingLoadWindowS;  // past the landing window
+  sim::WatchRollout(t_s, g, &rs, &crew, &out);
+  ASSERT_EQ(out.status, sim::RunStatus::kCompleted) << out.message;  // duration: not ended at the stop
+  EXPECT_TRUE(out.rollout->stopped);
+  EXPECT_TRUE(out.rollout->stopped_on_runway);
+  rs.il.cross_ft = sc.runway.width_ft;  // half a width beyond the edge
+  sim::WatchRollout(t_s + 1.0, g, &rs, &crew, &out);
+  EXPECT_FALSE(std::isnan(out.rollout->t_excursion_s));
+  EXPECT_FALSE(out.rollout->stopped_on_runway);
 }
 
 TEST(RolloutTest, AHardLandingThatBottomsTheGearIsACrashEvenWithStopAtTouchdown) {
