@@ -38,18 +38,17 @@ double ToTableLimits(const C& c, const C& table) noexcept {
 /// The rollout's metrics and criteria from its record (run `sc`, touchdown `t`).
 void RecordRollout(const sim::Scenario& sc, const sim::Touchdown& t, const sim::Rollout& ro, bool crashed, RunRecord* r) {
   std::array<double, kMetrics>& m = r->metrics;
-  // The clearances stay infinite when the run ended in the contact's step (no rollout step was
-  // watched): then the largest offsets and the excursion were not measured either (NaN, not 0).
-  const bool watched = std::isfinite(ro.min_nacelle_clearance_ft);
+  // A run that ended in the contact's step watched no rollout step: its offsets, clearances and
+  // excursion were not measured (NaN, not 0).
+  const bool watched = ro.watched;
   const double left = !watched ? NAN : std::isnan(ro.t_excursion_s) ? 0.0 : 1.0;
   m[kRolloutMaxLateral] = watched ? ro.max_lateral_offset_ft : NAN;
   m[kRolloutMaxOutboardGear] = watched ? ro.max_outboard_gear_from_centreline_ft : NAN;
   m[kRolloutStopLateral] = ro.stop_lateral_offset_ft;
   m[kRolloutStopDistance] = ro.stop_distance_past_threshold_ft;
   m[kRolloutTimeToStop] = ro.stopped ? ro.t_stop_s - t.t_s : NAN;
-  // Infinite: the run ended in the contact's step (no rollout step watched).
-  m[kRolloutMinNacelleClearance] = std::isfinite(ro.min_nacelle_clearance_ft) ? ro.min_nacelle_clearance_ft : NAN;
-  m[kRolloutMinWingtipClearance] = std::isfinite(ro.min_wingtip_clearance_ft) ? ro.min_wingtip_clearance_ft : NAN;
+  m[kRolloutMinNacelleClearance] = watched ? ro.min_nacelle_clearance_ft : NAN;
+  m[kRolloutMinWingtipClearance] = watched ? ro.min_wingtip_clearance_ft : NAN;
   m[kRolloutLeftRunway] = left;
   // A strike ends the run as crashed whenever it comes (a stop: duration run rolls on after its
   // stop): only a stop on the runway with no strike passes.

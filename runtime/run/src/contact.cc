@@ -240,6 +240,7 @@ void WatchRollout(double t1, const GroundProximity& g, RunState* rs, Crew* crew,
   const Outputs& y = rs->y;
   const ils::IlsSignals& il = rs->il;
   Rollout& ro = *out->rollout;
+  ro.watched = true;
   if (t1 <= out->touchdown->t_s + tg::kLandingLoadWindowS) {
     Touchdown& td = *out->touchdown;
     td.peak_vertical_load_factor = std::fmax(td.peak_vertical_load_factor, y.n_z);

@@ -153,6 +153,7 @@ TEST(RolloutTest, AnExcursionAfterTheStopUnderDurationClearsStoppedOnRunway) {
   out.touchdown = sim::Touchdown{};
   out.touchdown->t_s = 0.0;
   out.rollout = sim::Rollout{};
+  EXPECT_FALSE(out.rollout->watched);
   rs.y.weight_on_wheels = true;
   rs.y.ground_speed_fps = 0.0;
   rs.y.airspeed_fps = 20.0;  // above the airspeed floor: the run goes on
@@ -162,6 +163,7 @@ TEST(RolloutTest, AnExcursionAfterTheStopUnderDurationClearsStoppedOnRunway) {
   const double t_s = 2.0 * tables::ground::kLandingLoadWindowS;  // past the landing window
   sim::WatchRollout(t_s, g, &rs, &crew, &out);
   ASSERT_EQ(out.status, sim::RunStatus::kCompleted) << out.message;  // duration: not ended at the stop
+  EXPECT_TRUE(out.rollout->watched);
   EXPECT_TRUE(out.rollout->stopped);
   EXPECT_TRUE(out.rollout->stopped_on_runway);
   rs.il.cross_ft = sc.runway.width_ft;  // half a width beyond the edge

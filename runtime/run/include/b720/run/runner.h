@@ -82,6 +82,9 @@ struct Rollout {
   /// wingtip's least height above the runway.
   double max_outboard_gear_from_centreline_ft = 0.0;
   double min_nacelle_clearance_ft = INFINITY, min_wingtip_clearance_ft = INFINITY;
+  /// A rollout step was watched (false when the run ended in the contact's own step: then the
+  /// offsets, clearances and the excursion were not measured).
+  bool watched = false;
 };
 
 /// kStopped: came to rest (simulation.stop: stopped). kCrashed: airframe strike or a strut beyond
