@@ -34,6 +34,27 @@ entries:
     value: 60.0
     unit: deg
 
+  - id: ground_spoiler_rate
+    kind: constant
+    doc: >-
+      Rate of the speed-brake panels with weight on the wheels (the ground spoilers that
+      rollout_speed_brake raises at main-gear contact); in flight they move at envelope.yaml
+      airbrake_rate.
+    source: {document: b720b-model-report, section: DEFINITION OF FLIGHT REGIME, text: rate of change ... not available}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report (issue 24 item 5). Jet-transport ground spoilers dump the lift
+      within about 1-2 s of main-gear spin-up (no 707/720 figure found; estimated): 60 deg/s, the
+      full 60 deg in 1 s, against the in-flight 30 deg/s (2 s), which left c_l at 1.0-1.4 for the
+      first second on the wheels: the mains unloaded or bounced while the decrab's 8-10 deg of slip
+      rolled the aircraft onto an inboard nacelle against the full wheel (docs/rollout.md). The
+      panels' actuators are the roll spoilers', which this model moves faster still.
+    reference: addition beyond the report; rollout_crosswind.yaml seed 720 (docs/rollout.md)
+    value: 60.0
+    min: 1.0
+    max: 200.0
+    unit: deg/s
+
   - id: rollout_brake_fraction
     kind: constant
     doc: Wheel brakes applied on the rollout, fraction of maximum braking.

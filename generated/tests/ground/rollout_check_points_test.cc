@@ -30,6 +30,11 @@ TEST(RolloutCheckPoints, RolloutSpeedBrake) {
   ExpectClose(kRolloutSpeedBrakeDeg, 60.0);
 }
 
+TEST(RolloutCheckPoints, GroundSpoilerRate) {
+  using namespace b720::tables::ground;
+  ExpectClose(kGroundSpoilerRateDegps, 60.0);
+}
+
 TEST(RolloutCheckPoints, RolloutBrakeFraction) {
   using namespace b720::tables::ground;
   ExpectClose(kRolloutBrakeFraction, 0.5);

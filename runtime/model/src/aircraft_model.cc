@@ -28,6 +28,7 @@
 #include "b720/fcs/flight_controls.h"
 #include "b720/ground/gear.h"
 #include "b720/tables/ground/gear_constants.h"
+#include "b720/tables/ground/rollout_constants.h"
 #include "b720/tables/aero/ground_effect.h"
 #include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/tables/aircraft/domain_constants.h"
@@ -486,7 +487,9 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   namespace te = b720::tables::aircraft;
   d[kFlapDeg] = Slew(x[kFlapDeg], u.flap_cmd_deg, te::kFlapRateDegps);
   d[kGear] = Slew(x[kGear], u.gear_cmd, 1.0 / te::kGearTransitTimeS);
-  d[kAirbrakeDeg] = Slew(x[kAirbrakeDeg], u.airbrake_cmd_deg, te::kAirbrakeRateDegps);
+  // With weight on the wheels the panels are the ground spoilers, which dump the lift faster.
+  const double airbrake_rate_degps = gear_checked && gear.weight_on_wheels ? tables::ground::kGroundSpoilerRateDegps : te::kAirbrakeRateDegps;
+  d[kAirbrakeDeg] = Slew(x[kAirbrakeDeg], u.airbrake_cmd_deg, airbrake_rate_degps);
   const double le_cmd = u.le_flap_cmd < 0.0 ? ScheduledLeFlap(u.flap_cmd_deg) : u.le_flap_cmd;
   d[kLeFlap] = Slew(x[kLeFlap], le_cmd, 1.0 / te::kLeFlapTransitTimeS);
   d[kStabilizerDeg] = Slew(x[kStabilizerDeg], u.stabilizer_cmd_deg, tables::controls::kStabilizerTrimRateDegps);

@@ -22,6 +22,10 @@ inline constexpr double kLandingLoadWindowS = 1.5;
 /// Figure 3; Text Speed brakes (delta_s): 0 deg to 60 deg (estimated)
 inline constexpr double kRolloutSpeedBrakeDeg = 60.0;
 
+/// Rate of the speed-brake panels with weight on the wheels (the ground spoilers that rollout_speed_brake raises at main-gear contact); in flight they move at envelope.yaml airbrake_rate. [deg/s]
+/// Section DEFINITION OF FLIGHT REGIME; Text rate of change ... not available (estimated)
+inline constexpr double kGroundSpoilerRateDegps = 60.0;
+
 /// Wheel brakes applied on the rollout, fraction of maximum braking. [1]
 /// Section AIRCRAFT DESCRIPTION; Text no ground procedure given (estimated)
 inline constexpr double kRolloutBrakeFraction = 0.5;
