@@ -240,6 +240,7 @@ void WatchRollout(double t1, const GroundProximity& g, RunState* rs, Crew* crew,
   const Outputs& y = rs->y;
   const ils::IlsSignals& il = rs->il;
   Rollout& ro = *out->rollout;
+  ro.watched = true;
   if (t1 <= out->touchdown->t_s + tg::kLandingLoadWindowS) {
     Touchdown& td = *out->touchdown;
     td.peak_vertical_load_factor = std::fmax(td.peak_vertical_load_factor, y.n_z);
@@ -259,6 +260,9 @@ void WatchRollout(double t1, const GroundProximity& g, RunState* rs, Crew* crew,
     ro.t_excursion_s = t1;
     ro.excursion_distance_past_threshold_ft = il.along_ft;
     ro.excursion_lateral_offset_ft = il.cross_ft;
+    // Under simulation.stop: duration the run rolls on after its stop: leaving the runway then
+    // is an excursion too, and the stop on the runway no longer stands.
+    ro.stopped_on_runway = false;
     crew->Note(t1, il.along_ft > sc.runway.length_ft ? "runway excursion: past the far end" : "runway excursion: off the side");
   }
   if (!ro.stopped && y.weight_on_wheels && y.ground_speed_fps < units::KtToFps(tg::kRolloutStopGroundSpeedKt)) {
