@@ -187,6 +187,9 @@ const Kinematics* FromMemo(const StateVector& x, const Environment& env, const M
   if (!m.valid) return nullptr;
   // The whole state's bits at once (equal bytes are equal bits): a compare per element cost
   // about 230 instructions a step at the first stage, where it goes to the end.
+  // The airspeed first: at RK4 stages 2-4 it differs (about 15 instructions of the memcmp's
+  // call and setup a miss, three a step).
+  if (!SameBits(x[kTrueAirspeedFps], m.x[kTrueAirspeedFps])) return nullptr;
   if (std::memcmp(x.data(), m.x.data(), sizeof(double) * kStateCount) != 0) return nullptr;
   if (!SameBits(env.runway_elevation_ft, m.runway_elevation_ft) || !SameBits(opt.mass.cg_aft_of_reference_ft, m.cg_aft_ft) ||
       !SameWind(env.wind, m.wind)) {
@@ -314,7 +317,14 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   // crosswind the along-body gust can exceed the chordwise airspeed, and atan2(w, u) then passes
   // 180 deg, where the linear alpha terms gave c_l -15 and c_m +16 and rocked the aircraft onto
   // its tail (docs/ground.md). After touchdown no domain check runs: a bounce past 30 deg is held.
-  ac.alpha_deg = std::fmin(std::fmax(k.alpha_a_rad * kDegPerRad, tables::aircraft::kDomainAlphaMinDeg), tables::aircraft::kDomainAlphaMaxDeg);
+  // Written as compares, not the out-of-line std::fmin/fmax (about 16 instructions an
+  // evaluation): the same value for every input, NaN included (fmax(NaN, lo) is lo, and so is
+  // `!(a >= lo)`), and no zero is at either bound, so no signed-zero tie.
+  static_assert(tables::aircraft::kDomainAlphaMinDeg < 0.0 && tables::aircraft::kDomainAlphaMaxDeg > 0.0);
+  const double alpha_raw_deg = k.alpha_a_rad * kDegPerRad;
+  ac.alpha_deg = alpha_raw_deg >= tables::aircraft::kDomainAlphaMinDeg
+                     ? (alpha_raw_deg <= tables::aircraft::kDomainAlphaMaxDeg ? alpha_raw_deg : tables::aircraft::kDomainAlphaMaxDeg)
+                     : tables::aircraft::kDomainAlphaMinDeg;
   ac.beta_deg = k.beta_a_rad * kDegPerRad;
   ac.mach = air.mach;
   ac.h_ft = h_ft;
@@ -464,7 +474,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   // Engine tables once per evaluation: full thrust is shared, and the commanded thrust is
   // shared while the four throttles agree (the usual case); Mach and altitude are located once.
   // A failed engine's command is its windmilling drag, whatever its throttle.
-  const double full_lbf = engine::CommandedThrust(1.0, ac.mach_t11, ac.h_t11);
+  const double full_lbf = engine::FullThrust(ac.mach_t11, ac.h_t11);
   // With all four running (the usual case) the failure flags are looked at once, not per engine.
   const bool any_failed = u.engine_failed[0] || u.engine_failed[1] || u.engine_failed[2] || u.engine_failed[3];
   const double windmill_lbf = any_failed ? -ti::WindmillDrag(air.qbar_psf) : 0.0;
@@ -522,6 +532,11 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   o.a_n_fps2 = o.w_dot_accel_fps2 + w_b_radps.x * v_fps - w_b_radps.y * u_fps;
   o.n_y = fy_b_lbf / aircraft::WeightFromMassLbf(mass_slug);
   o.n_z = -fz_b_lbf / aircraft::WeightFromMassLbf(mass_slug);
+  // `gear` is filled exactly when gear_checked; GCC 12 loses track of that in the unity build of
+  // buildup_edit_trim (engines.cc in the same unit) and would fail it with a false
+  // -Wmaybe-uninitialized here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
   if (gear_checked) {
     o.gear_load_lbf = gear.normal_load_lbf;
     o.gear_side_force_lbf = gear.fy_b_lbf;
@@ -535,6 +550,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
     o.gear_stroke_ft = {0.0, 0.0, 0.0};
     o.weight_on_wheels = false;
   }
+#pragma GCC diagnostic pop
 }
 
 }  // namespace b720::eom

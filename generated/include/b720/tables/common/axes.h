@@ -43,9 +43,10 @@ struct MachTable11Index {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'mach_table11': Mach number breakpoints of Tables 11 and 12.
 /// Table 11, 12 (report); 3 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline MachTable11Index LocateMachTable11(double mach) noexcept {
+[[nodiscard]] constexpr MachTable11Index LocateMachTable11(double mach) noexcept {
   const Index p = LocateUniform<3>(mach, detail_axes::kLocateMachTable11, 0.0, 5.0);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -58,9 +59,10 @@ struct AltitudeTable11Index {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'altitude_table11': Altitude breakpoints of Tables 11, 12 and 15 (sea level, 10,000 ft, 20,000 ft).
 /// Table 11, 12, 15 (report); 3 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline AltitudeTable11Index LocateAltitudeTable11(double h_ft) noexcept {
+[[nodiscard]] constexpr AltitudeTable11Index LocateAltitudeTable11(double h_ft) noexcept {
   const Index p = LocateUniform<3>(h_ft, detail_axes::kLocateAltitudeTable11, 0.0, 0.0001);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -73,9 +75,10 @@ struct FlapThreeIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'flap_three': Trailing-edge flap angles of Table 10 (flaps up, 30, 50 deg); reused by estimates drawn for the same settings.
 /// Table 10 (report); 3 breakpoints, unrolled search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline FlapThreeIndex LocateFlapThree(double flap_deg) noexcept {
+[[nodiscard]] constexpr FlapThreeIndex LocateFlapThree(double flap_deg) noexcept {
   const Index p = LocateUnrolled<3>(flap_deg, detail_axes::kLocateFlapThree);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -88,9 +91,10 @@ struct ClLateralIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'cl_lateral': Lift-coefficient breakpoints chosen for the lateral-directional charts (Figures 17, 22-29), spanning cruise (CL about 0.7) to the flaps-50 approach (CL about 1.2) and beyond.
 /// Figure 17, 22-29 (estimated); 5 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline ClLateralIndex LocateClLateral(double c_l) noexcept {
+[[nodiscard]] constexpr ClLateralIndex LocateClLateral(double c_l) noexcept {
   const Index p = LocateUniform<5>(c_l, detail_axes::kLocateClLateral, 0.0, 2.5);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -103,9 +107,10 @@ struct BetaNineIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'beta_nine': Sideslip breakpoints of Table 14 (-20 to 20 deg every 5 deg), reused by the Figure 17 estimate.
 /// Table 14 (report); 9 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline BetaNineIndex LocateBetaNine(double beta_deg) noexcept {
+[[nodiscard]] constexpr BetaNineIndex LocateBetaNine(double beta_deg) noexcept {
   const Index p = LocateUniform<9>(beta_deg, detail_axes::kLocateBetaNine, -20.0, 0.2);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -118,9 +123,10 @@ struct ClDragIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'cl_drag': Lift-coefficient breakpoints of the drag polar estimates (Figures 10 and 11).
 /// Figure 10, 11 (estimated); 10 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline ClDragIndex LocateClDrag(double c_l) noexcept {
+[[nodiscard]] constexpr ClDragIndex LocateClDrag(double c_l) noexcept {
   const Index p = LocateUniform<10>(c_l, detail_axes::kLocateClDrag, 0.0, 5.0);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -133,9 +139,10 @@ struct FlapFiveIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'flap_five': Flap angles of the basic drag and pitching-moment estimates (Figures 10 and 13).
 /// Figure 10, 13 (estimated); 5 breakpoints, unrolled search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline FlapFiveIndex LocateFlapFive(double flap_deg) noexcept {
+[[nodiscard]] constexpr FlapFiveIndex LocateFlapFive(double flap_deg) noexcept {
   const Index p = LocateUnrolled<5>(flap_deg, detail_axes::kLocateFlapFive);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -148,9 +155,10 @@ struct LeFlapPositionIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'le_flap_position': Leading-edge flap position, 0 retracted, 1 extended (report L.E. flap configurations).
 /// Section DEFINITION OF FLIGHT REGIME; Text L.E. Flaps: Retracted or fully extended (report); 2 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline LeFlapPositionIndex LocateLeFlapPosition(double le_flap) noexcept {
+[[nodiscard]] constexpr LeFlapPositionIndex LocateLeFlapPosition(double le_flap) noexcept {
   const Index p = LocateUniform<2>(le_flap, detail_axes::kLocateLeFlapPosition, 0.0, 1.0);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -163,9 +171,10 @@ struct MachTwoIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'mach_two': Mach breakpoints of the Figure 23 estimate (the ends of the model's range).
 /// Figure 23 (estimated); 2 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline MachTwoIndex LocateMachTwo(double mach) noexcept {
+[[nodiscard]] constexpr MachTwoIndex LocateMachTwo(double mach) noexcept {
   const Index p = LocateUniform<2>(mach, detail_axes::kLocateMachTwo, 0.2, 5.0);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -178,9 +187,10 @@ struct AltitudeTwoIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'altitude_two': Altitude breakpoints of the Figure 23 estimate (sea level and 20,000 ft).
 /// Figure 23 (estimated); 2 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline AltitudeTwoIndex LocateAltitudeTwo(double h_ft) noexcept {
+[[nodiscard]] constexpr AltitudeTwoIndex LocateAltitudeTwo(double h_ft) noexcept {
   const Index p = LocateUniform<2>(h_ft, detail_axes::kLocateAltitudeTwo, 0.0, 5e-05);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -193,9 +203,10 @@ struct GearPositionIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'gear_position': Landing-gear position, 0 retracted, 1 extended (Figure 26 variable).
 /// Table 9; Text gear position (report); 2 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline GearPositionIndex LocateGearPosition(double gear) noexcept {
+[[nodiscard]] constexpr GearPositionIndex LocateGearPosition(double gear) noexcept {
   const Index p = LocateUniform<2>(gear, detail_axes::kLocateGearPosition, 0.0, 1.0);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -208,9 +219,10 @@ struct AirbrakeSevenIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'airbrake_seven': Airbrake angles of the lift and pitching-moment increment estimates (Figures 7-9, 14-16), every 10 deg to the 60 deg stop.
 /// Figure 7, 8, 9, 14, 15, 16 (estimated); 7 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline AirbrakeSevenIndex LocateAirbrakeSeven(double airbrake_deg) noexcept {
+[[nodiscard]] constexpr AirbrakeSevenIndex LocateAirbrakeSeven(double airbrake_deg) noexcept {
   const Index p = LocateUniform<7>(airbrake_deg, detail_axes::kLocateAirbrakeSeven, 0.0, 0.1);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -223,9 +235,10 @@ struct MachAirbrakeIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'mach_airbrake': Mach breakpoints of the flaps-up airbrake lift and pitching-moment estimates (Figures 7, 8, 14, 15).
 /// Figure 7, 8, 14, 15 (estimated); 3 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline MachAirbrakeIndex LocateMachAirbrake(double mach) noexcept {
+[[nodiscard]] constexpr MachAirbrakeIndex LocateMachAirbrake(double mach) noexcept {
   const Index p = LocateUniform<3>(mach, detail_axes::kLocateMachAirbrake, 0.2, 10.000000000000002);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -238,9 +251,10 @@ struct AirbrakeFourIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'airbrake_four': Airbrake angles of Table 13 (with the stowed row) and of the spoiler-mixing estimates (Figures 12, 49).
 /// Table 13; Figure 12, 49 (report); 4 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline AirbrakeFourIndex LocateAirbrakeFour(double airbrake_deg) noexcept {
+[[nodiscard]] constexpr AirbrakeFourIndex LocateAirbrakeFour(double airbrake_deg) noexcept {
   const Index p = LocateUniform<4>(airbrake_deg, detail_axes::kLocateAirbrakeFour, 0.0, 0.05);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -253,9 +267,10 @@ struct SpoilerWheelIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'spoiler_wheel': Wheel-magnitude breakpoints of the spoiler estimates (Figures 48 and 49), the 10 deg dead band and then the ramp to 100 deg.
 /// Figure 48, 49 (estimated); 4 breakpoints, unrolled search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline SpoilerWheelIndex LocateSpoilerWheel(double wheel_deg) noexcept {
+[[nodiscard]] constexpr SpoilerWheelIndex LocateSpoilerWheel(double wheel_deg) noexcept {
   const Index p = LocateUnrolled<4>(wheel_deg, detail_axes::kLocateSpoilerWheel);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -268,9 +283,10 @@ struct ThrottleSixIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'throttle_six': Throttle breakpoints of the net-thrust estimate (Figure 31), 0 idle to 1 take-off every .2.
 /// Figure 31 (estimated); 6 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline ThrottleSixIndex LocateThrottleSix(double throttle) noexcept {
+[[nodiscard]] constexpr ThrottleSixIndex LocateThrottleSix(double throttle) noexcept {
   const Index p = LocateUniform<6>(throttle, detail_axes::kLocateThrottleSix, 0.0, 5.0);
   return {p.i, p.f, ClampFrac(p.f)};
 }
@@ -283,9 +299,10 @@ struct FlapDownThreeIndex {
   double fc;  ///< f clamped to [0, 1]: clamped once here, read by every clamping table on the axis
 };
 
+// constexpr: a position at a fixed input (the take-off throttle) is worked out at compile time.
 /// Prelookup of shared axis 'flap_down_three': Flap angles of the flaps-down airbrake lift and drag estimates (Figures 9 and 12), 30 to 50 deg.
 /// Figure 9, 12 (estimated); 3 breakpoints, uniform search. Locate once, pass the position to every *At() table on this axis.
-[[nodiscard]] inline FlapDownThreeIndex LocateFlapDownThree(double flap_deg) noexcept {
+[[nodiscard]] constexpr FlapDownThreeIndex LocateFlapDownThree(double flap_deg) noexcept {
   const Index p = LocateUniform<3>(flap_deg, detail_axes::kLocateFlapDownThree, 30.0, 0.1);
   return {p.i, p.f, ClampFrac(p.f)};
 }
