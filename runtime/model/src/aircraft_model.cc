@@ -498,7 +498,11 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   d[kFlapDeg] = Slew(x[kFlapDeg], u.flap_cmd_deg, te::kFlapRateDegps);
   d[kGear] = Slew(x[kGear], u.gear_cmd, 1.0 / te::kGearTransitTimeS);
   // With weight on the wheels the panels are the ground spoilers, which dump the lift faster.
+  // (The same false -Wmaybe-uninitialized as below: `gear` is read only when gear_checked.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
   const double airbrake_rate_degps = gear_checked && gear.weight_on_wheels ? tables::ground::kGroundSpoilerRateDegps : te::kAirbrakeRateDegps;
+#pragma GCC diagnostic pop
   d[kAirbrakeDeg] = Slew(x[kAirbrakeDeg], u.airbrake_cmd_deg, airbrake_rate_degps);
   const double le_cmd = u.le_flap_cmd < 0.0 ? ScheduledLeFlap(u.flap_cmd_deg) : u.le_flap_cmd;
   d[kLeFlap] = Slew(x[kLeFlap], le_cmd, 1.0 / te::kLeFlapTransitTimeS);
