@@ -80,7 +80,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 555};
+  return ProvenanceCounts{149, 20, 556};
 }
 
 }  // namespace b720::tables

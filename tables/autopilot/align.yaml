@@ -182,6 +182,30 @@ entries:
     min: 0.0
     max: 200.0
 
+  - id: align_aileron_relax_fraction
+    kind: constant
+    doc: >-
+      Share of align_aileron_servo_limit beyond which the roll channel's aileron demand stops the
+      decrab and gives crab back, as align_rudder_bank_limit does on the bank (the demand beyond
+      it, over align_roll_gain, counts as led bank beyond that limit).
+    source: {document: b720b-model-report, figure: 65}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report. The slip's rolling moment is what the wheel must hold: a demand
+      near the servo's stop leaves no travel for a gust, and the bank then runs away before the
+      led bank passes align_rudder_bank_limit (run 508 of autoland.yaml seed 720, 1,000 runs:
+      the whole 158 deg servo from 1 s before the contact, -8.5 deg of bank at it, a nacelle
+      strike). The servo's last travel buys little roll: the inboard aileron meets its 17 deg stop
+      at 109 deg of servo and the spoilers reach 40 deg at 132, so at 120 kt, CL 1.1, flaps 50 the
+      report's derivatives (roll.yaml) give 49 / 79 / 87 / 96 % of the full wheel's rolling moment
+      at .38 / .57 / .63 / .76 of the servo. 0.6 (95 deg of servo, about 83 %) keeps about a sixth
+      of the wheel's roll (.007 of C_l, 2 deg of slip's dihedral effect) for the turbulence.
+    reference: addition beyond the report
+    value: 0.6
+    unit: "1"
+    min: 0.0
+    max: 1.0
+
   - id: align_time_to_contact
     kind: constant
     doc: >-

@@ -75,6 +75,11 @@ TEST(AlignCheckPoints, AlignAileronServoLimit) {
   ExpectClose(kAlignAileronServoLimitDeg, 158.0);
 }
 
+TEST(AlignCheckPoints, AlignAileronRelaxFraction) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kAlignAileronRelaxFraction, 0.6);
+}
+
 TEST(AlignCheckPoints, AlignTimeToContact) {
   using namespace b720::tables::autopilot;
   ExpectClose(kAlignTimeToContactS, 4.0);

@@ -23,6 +23,14 @@ double BankEnvelopeAileronDeg(double phi_deg, double p_degps, double limit_deg) 
   return -t::kBankEnvelopeGainDegPerDeg * BankExcessDeg(phi_deg, p_degps, limit_deg);
 }
 
+double AileronExcessBankDeg(double aileron_demand_deg) noexcept {
+  // A demand + (roll right) past the margin means the aircraft is being rolled left: it counts as
+  // a led bank beyond the limit to the left, by the bank error the align's roll gain would need.
+  const double margin_deg = t::kAlignAileronRelaxFraction * t::kAlignAileronServoLimitDeg;
+  const double over_deg = aileron_demand_deg - std::fmin(std::fmax(aileron_demand_deg, -margin_deg), margin_deg);
+  return -over_deg / t::kAlignRollGainDegPerDeg;
+}
+
 double UpwindBankDeg(double course_error_deg) noexcept { return t::kAlignUpwindBankPerCrabDegPerDeg * course_error_deg; }
 
 void RunwayAlign::Engage(double course_error_deg) noexcept {

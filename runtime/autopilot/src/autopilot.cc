@@ -322,7 +322,9 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     // (+ servo, trailing edge down, is relieved by a nose-down, more positive stabilizer).
     if (std::fabs(s.servo_elevator_deg) > t::kAutotrimBandDeg) c.stabilizer_trim_degps = s.servo_elevator_deg > 0 ? t::kAutotrimRateDegps : -t::kAutotrimRateDegps;
   }
-  // Roll channel (Figure 65).
+  // Roll channel (Figure 65). Its demand before the servo's clamp also tells the align how much
+  // aileron travel is left (align.h AileronExcessBankDeg).
+  double aileron_demand_deg = 0.0;
   if (roll_on_) {
     double phi_cmd = 0.0;
     switch (roll_mode_) {
@@ -389,6 +391,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     // rate are met as they build, and the whole wheel's roll control may be used; the other modes
     // keep the servo's travel.
     if (align_.on()) c.aileron_deg += t::kAlignSideslipAileronGainDegPerDeg * s.beta_deg - t::kAlignYawRateAileronGainDegPerDegps * s.r_degps;
+    aileron_demand_deg = c.aileron_deg;
     c.aileron_deg = Clamp(c.aileron_deg, stiff ? t::kAlignAileronServoLimitDeg : t::kAileronServoLimitDeg);
     // The servo's rate is the align's; the other modes move the command no faster than
     // aileron_servo_rate_limit (the servo then follows it as it did at that limit).
@@ -416,7 +419,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) c.rudder_deg -= t::kSideslipGainDegPerDeg * s.beta_deg;
     // The runway align yaws the nose to the runway heading with its own servo travel; the other
     // modes keep the servo's (the actuator allows the align's, align.yaml).
-    c.rudder_deg = align_.on() ? align_.RudderServoDeg(s.ils.course_error_deg - steer_deg, s.r_degps, BankExcessDeg(s.phi_deg, s.p_degps, t::kAlignRudderBankLimitDeg), dt) : Clamp(c.rudder_deg, t::kServoLimitDeg);
+    c.rudder_deg = align_.on() ? align_.RudderServoDeg(s.ils.course_error_deg - steer_deg, s.r_degps, BankExcessDeg(s.phi_deg, s.p_degps, t::kAlignRudderBankLimitDeg) + AileronExcessBankDeg(aileron_demand_deg), dt) : Clamp(c.rudder_deg, t::kServoLimitDeg);
   }
   return c;
 }

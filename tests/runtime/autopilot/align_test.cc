@@ -21,6 +21,17 @@ TEST(BankEnvelopeTest, ActsOnlyBeyondTheLimitAndAgainstTheBank) {
   EXPECT_DOUBLE_EQ(BankExcessDeg(-4.0, 0.0, 2.5), -1.5);
 }
 
+TEST(AileronExcessTest, CountsTheDemandPastTheMarginAsBankOnTheSideItIsRolledTo) {
+  const double margin_deg = t::kAlignAileronRelaxFraction * t::kAlignAileronServoLimitDeg;
+  EXPECT_EQ(AileronExcessBankDeg(0.0), 0.0);
+  EXPECT_EQ(AileronExcessBankDeg(0.99 * margin_deg), 0.0);
+  EXPECT_EQ(AileronExcessBankDeg(-0.99 * margin_deg), 0.0);
+  // A full left wheel (-) against a roll to the right: a bank excess to the right (+), by the
+  // bank error the align's roll gain would turn into that much servo.
+  EXPECT_NEAR(AileronExcessBankDeg(-margin_deg - 20.0), 20.0 / t::kAlignRollGainDegPerDeg, 1e-12);
+  EXPECT_LT(AileronExcessBankDeg(margin_deg + 5.0), 0.0);
+}
+
 TEST(UpwindBankTest, PutsTheUpwindWingDownInProportionToTheCrab) {
   EXPECT_EQ(UpwindBankDeg(0.0), 0.0);
   // Crabbed nose right (+), into a wind from the right: the right wing down (+ bank).

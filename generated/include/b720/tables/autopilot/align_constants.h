@@ -58,6 +58,10 @@ inline constexpr double kAlignBankRelaxGainPerS = 2.0;
 /// Figure 65 (estimated)
 inline constexpr double kAlignAileronServoLimitDeg = 158.0;
 
+/// Share of align_aileron_servo_limit beyond which the roll channel's aileron demand stops the decrab and gives crab back, as align_rudder_bank_limit does on the bank (the demand beyond it, over align_roll_gain, counts as led bank beyond that limit). [1]
+/// Figure 65 (estimated)
+inline constexpr double kAlignAileronRelaxFraction = 0.6;
+
 /// The align engages below align_height once the main-gear height is within this many seconds of the present sink from the runway. [s]
 /// Section FLARE MODE; Text no decrab given (estimated)
 inline constexpr double kAlignTimeToContactS = 4.0;

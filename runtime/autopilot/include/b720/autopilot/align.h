@@ -14,6 +14,10 @@ namespace b720::autopilot {
 /// Aileron servo that opposes the bank once the led bank is beyond +-limit_deg (0 inside it):
 /// the limit holds on the aircraft's bank, not only on the command.
 [[nodiscard]] double BankEnvelopeAileronDeg(double phi_deg, double p_degps, double limit_deg) noexcept;
+/// The roll channel's aileron demand (before its clamp) beyond align_aileron_relax_fraction of
+/// the servo's travel, as a led bank beyond the limit (signed + right, the side it is rolled to;
+/// 0 inside the margin): the aileron's travel left, not only the bank, stops the decrab.
+[[nodiscard]] double AileronExcessBankDeg(double aileron_demand_deg) noexcept;
 /// The align's bank command bias for the crab left (+ nose right of the runway: + right wing
 /// down, the upwind wing): the tyres' side force at the contact rolls the aircraft downwind.
 [[nodiscard]] double UpwindBankDeg(double course_error_deg) noexcept;
