@@ -329,7 +329,7 @@ TEST(MatrixStatisticsTest, ModerateTurbulenceTwentySeeds) {
   // Raised in issue 24 (from 10 and 1): the radio-height flare and the retard give 13 and 0.
   // 14 measured with the flare's height schedule and the glide-slope damper (13 before); 13 with the
   // landing monitor, whose glide-path limit sends one landing inside around (a go-around is not a
-  // landing: the price of catching the severe runs' crashes, docs/autoland.md "The landing monitor").
+  // landing: the price of catching the severe runs' crashes, docs/landing_monitor.md).
   // 16 with the flare's roll loop the align's and the localizer's complementary path (the lateral
   // session; 3 go-arounds and 1 long landing left, none lateral); raised to 15, one below, so a
   // last-digit change elsewhere does not trip it.
