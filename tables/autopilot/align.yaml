@@ -200,6 +200,13 @@ entries:
       report's derivatives (roll.yaml) give 49 / 79 / 87 / 96 % of the full wheel's rolling moment
       at .38 / .57 / .63 / .76 of the servo. 0.6 (95 deg of servo, about 83 %) keeps about a sixth
       of the wheel's roll (.007 of C_l, 2 deg of slip's dihedral effect) for the turbulence.
+      With align_sideslip_aileron_gain's 12 deg of servo a degree of slip, the margin alone caps
+      the slip near 7.9 deg, so in a steady 25 kt across at 125 kt (11.3 deg of crab) at least
+      about 3.4 deg of crab is kept before any gust: issue 24 item 4's 3 deg is beyond this
+      value by construction. Measured on the merged build (seventh session; autoland.yaml seed
+      720, 1,000 runs): crashes 3 -> 1 (508 and 698 land outside the criteria), limit_conditions'
+      25 kt points' |crab| at contact 6.40 / 6.48 -> 6.74 / 6.76 deg mean; 0.45 gained nothing
+      and kept 0.3 deg more crab.
     reference: addition beyond the report
     value: 0.6
     unit: "1"

@@ -177,13 +177,15 @@ entries:
 
   - id: roll_attitude_gain_localizer
     kind: constant
-    doc: Aileron servo per degree of bank error under LOCALIZER track, above the flare (roll_attitude_gain elsewhere).
+    doc: Aileron servo per degree of bank error under LOCALIZER track, above the flare (elsewhere roll_attitude_gain; the flare and align align_roll_gain).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
     basis: >-
       Addition beyond the report (issue 24, seventh session). The localizer track loop crosses at
       0.31-0.37 rad/s, above the roll loop's 0.26-0.36 with 10 / 5, and kept 21-38 deg of phase
-      (b720 margins, its localizer row); 20 / 15 gives it 46.6 deg or more at every tuning point.
+      (b720 margins, its localizer row; 21.4-58.4 deg over the tuning points); 20 / 15 gives it 46.6
+      deg or more at every tuning point (a linear margin: the servo's 80 deg and 80 deg/s limits
+      are not in it).
       Scheduled on the mode so the heading hold and the capture keep the roll loop of the report's
       other modes. Measured (docs/lateral_tuning.md "Seventh session"): lateral failures on
       autoland.yaml seed 720 / 9001 (1,000 runs each) 9 / 7 -> 2 / 3, inside 953 -> 960 / 949 ->
@@ -196,7 +198,7 @@ entries:
 
   - id: roll_rate_gain_localizer
     kind: constant
-    doc: Aileron servo per deg/s of roll rate under LOCALIZER track, above the flare (roll_rate_gain elsewhere).
+    doc: Aileron servo per deg/s of roll rate under LOCALIZER track, above the flare (elsewhere roll_rate_gain; the flare and align align_roll_rate_gain).
     source: {document: b720b-model-report, figure: 65}
     provenance: estimated
     basis: >-

@@ -74,11 +74,11 @@ inline constexpr double kRollAttitudeGainDegPerDeg = 10.0;
 /// Figure 65 (estimated)
 inline constexpr double kRollRateGainDegPerDegps = 5.0;
 
-/// Aileron servo per degree of bank error under LOCALIZER track, above the flare (roll_attitude_gain elsewhere). [deg/deg]
+/// Aileron servo per degree of bank error under LOCALIZER track, above the flare (elsewhere roll_attitude_gain; the flare and align align_roll_gain). [deg/deg]
 /// Figure 65 (estimated)
 inline constexpr double kRollAttitudeGainLocalizerDegPerDeg = 20.0;
 
-/// Aileron servo per deg/s of roll rate under LOCALIZER track, above the flare (roll_rate_gain elsewhere). [deg/degps]
+/// Aileron servo per deg/s of roll rate under LOCALIZER track, above the flare (elsewhere roll_rate_gain; the flare and align align_roll_rate_gain). [deg/degps]
 /// Figure 65 (estimated)
 inline constexpr double kRollRateGainLocalizerDegPerDegps = 15.0;
 
