@@ -39,6 +39,17 @@
 #include "b720/tables/controls/spoiler.h"
 #include "b720/core/units.h"
 
+
+// GCC 12's false -Wmaybe-uninitialized on `gear` (below) is silenced for GCC only: clang (the
+// fuzz build) does not know the warning and would fail -Werror on the pragma itself.
+#if defined(__GNUC__) && !defined(__clang__)
+#define B720_GCC_IGNORE_MAYBE_UNINITIALIZED_BEGIN _Pragma("GCC diagnostic push") _Pragma("GCC diagnostic ignored \"-Wmaybe-uninitialized\"")
+#define B720_GCC_IGNORE_MAYBE_UNINITIALIZED_END _Pragma("GCC diagnostic pop")
+#else
+#define B720_GCC_IGNORE_MAYBE_UNINITIALIZED_BEGIN
+#define B720_GCC_IGNORE_MAYBE_UNINITIALIZED_END
+#endif
+
 namespace b720::eom {
 namespace {
 
@@ -499,10 +510,9 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   d[kGear] = Slew(x[kGear], u.gear_cmd, 1.0 / te::kGearTransitTimeS);
   // With weight on the wheels the panels are the ground spoilers, which dump the lift faster.
   // (The same false -Wmaybe-uninitialized as below: `gear` is read only when gear_checked.)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+  B720_GCC_IGNORE_MAYBE_UNINITIALIZED_BEGIN
   const double airbrake_rate_degps = gear_checked && gear.weight_on_wheels ? tables::ground::kGroundSpoilerRateDegps : te::kAirbrakeRateDegps;
-#pragma GCC diagnostic pop
+  B720_GCC_IGNORE_MAYBE_UNINITIALIZED_END
   d[kAirbrakeDeg] = Slew(x[kAirbrakeDeg], u.airbrake_cmd_deg, airbrake_rate_degps);
   const double le_cmd = u.le_flap_cmd < 0.0 ? ScheduledLeFlap(u.flap_cmd_deg) : u.le_flap_cmd;
   d[kLeFlap] = Slew(x[kLeFlap], le_cmd, 1.0 / te::kLeFlapTransitTimeS);
@@ -542,8 +552,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   // `gear` is filled exactly when gear_checked; GCC 12 loses track of that in the unity build of
   // buildup_edit_trim (engines.cc in the same unit) and would fail it with a false
   // -Wmaybe-uninitialized here.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+  B720_GCC_IGNORE_MAYBE_UNINITIALIZED_BEGIN
   if (gear_checked) {
     o.gear_load_lbf = gear.normal_load_lbf;
     o.gear_side_force_lbf = gear.fy_b_lbf;
@@ -557,7 +566,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
     o.gear_stroke_ft = {0.0, 0.0, 0.0};
     o.weight_on_wheels = false;
   }
-#pragma GCC diagnostic pop
+  B720_GCC_IGNORE_MAYBE_UNINITIALIZED_END
 }
 
 }  // namespace b720::eom
