@@ -39,7 +39,6 @@
 #include "b720/tables/controls/spoiler.h"
 #include "b720/core/units.h"
 
-
 // GCC 12's false -Wmaybe-uninitialized on `gear` (below) is silenced for GCC only: clang (the
 // fuzz build) does not know the warning and would fail -Werror on the pragma itself.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -457,7 +456,9 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   const double n_thrust_ftlbf = ti::kEngineOutboardLateralArmFt * (ac.t1_lbf - ac.t4_lbf) +
                                 ti::kEngineInboardLateralArmFt * (ac.t2_lbf - ac.t3_lbf);
   if (n_thrust_ftlbf != 0.0) m_b_ftlbf.z += n_thrust_ftlbf;
-  if (gear_checked && (gear.weight_on_wheels || gear.normal_load_lbf[0] > 0.0)) {
+  // Read here, where the gear moments are, once: the ground spoilers' rate below needs it too.
+  const bool on_wheels = gear_checked && gear.weight_on_wheels;
+  if (on_wheels || (gear_checked && gear.normal_load_lbf[0] > 0.0)) {
     m_b_ftlbf.x += gear.l_b_ftlbf;
     m_b_ftlbf.y += gear.m_b_ftlbf;
     m_b_ftlbf.z += gear.n_b_ftlbf;
@@ -509,10 +510,7 @@ void Derivatives(const StateVector& x, const Controls& u, const Environment& env
   d[kFlapDeg] = Slew(x[kFlapDeg], u.flap_cmd_deg, te::kFlapRateDegps);
   d[kGear] = Slew(x[kGear], u.gear_cmd, 1.0 / te::kGearTransitTimeS);
   // With weight on the wheels the panels are the ground spoilers, which dump the lift faster.
-  // (The same false -Wmaybe-uninitialized as below: `gear` is read only when gear_checked.)
-  B720_GCC_IGNORE_MAYBE_UNINITIALIZED_BEGIN
-  const double airbrake_rate_degps = gear_checked && gear.weight_on_wheels ? tables::ground::kGroundSpoilerRateDegps : te::kAirbrakeRateDegps;
-  B720_GCC_IGNORE_MAYBE_UNINITIALIZED_END
+  const double airbrake_rate_degps = on_wheels ? tables::ground::kGroundSpoilerRateDegps : te::kAirbrakeRateDegps;
   d[kAirbrakeDeg] = Slew(x[kAirbrakeDeg], u.airbrake_cmd_deg, airbrake_rate_degps);
   const double le_cmd = u.le_flap_cmd < 0.0 ? ScheduledLeFlap(u.flap_cmd_deg) : u.le_flap_cmd;
   d[kLeFlap] = Slew(x[kLeFlap], le_cmd, 1.0 / te::kLeFlapTransitTimeS);
