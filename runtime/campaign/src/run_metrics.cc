@@ -112,6 +112,8 @@ void RunMetricsWatch::Row(double t_s, const StateVector& x, const Controls& u, c
     max_flare_sink_fps_ = sink;
     flare_max_pitch_rad_ = x[kThetaRad];
     pitch_down_rad_ = 0.0;
+    flare_max_cmd_deg_ = e.theta_cmd_deg;
+    cmd_down_deg_ = 0.0;
   } else if (in_flare) {
     flare_min_h_ft_ = std::fmin(flare_min_h_ft_, h);
     balloon_ft_ = std::fmax(balloon_ft_, h - flare_min_h_ft_);
@@ -120,6 +122,9 @@ void RunMetricsWatch::Row(double t_s, const StateVector& x, const Controls& u, c
     // engagement is the push-over or relapse this measures.
     flare_max_pitch_rad_ = std::fmax(flare_max_pitch_rad_, x[kThetaRad]);
     pitch_down_rad_ = std::fmax(pitch_down_rad_, flare_max_pitch_rad_ - x[kThetaRad]);
+    // The law's own fall, without the gusts' wobble of the attitude: the command lowered.
+    flare_max_cmd_deg_ = std::fmax(flare_max_cmd_deg_, e.theta_cmd_deg);
+    cmd_down_deg_ = std::fmax(cmd_down_deg_, flare_max_cmd_deg_ - e.theta_cmd_deg);
   }
   contact_ = h <= 0.0 || y.weight_on_wheels;
   have_prev_ = true;
@@ -154,6 +159,7 @@ void RunMetricsWatch::Finish(const sim::RunOutcome& out, std::array<double, kMet
     m[kMaxFlareSink] = std::fmax(max_flare_sink_fps_, t.sink_rate_fps);
     m[kFlareBalloon] = balloon_ft_;
     m[kFlarePitchDown] = units::RadToDeg(pitch_down_rad_);
+    m[kFlareCommandPitchDown] = cmd_down_deg_;
   }
   // Idle at contact, reached by a reduction that was not undone: its start is the retard (NaN:
   // not at idle, or idle all along).

@@ -158,13 +158,16 @@ TEST(RunMetricsTest, AFlownApproachAgreesWithItsOwnRows) {
 // Synthetic rows: up the runway 100 ft a row, 10 ft lower a row with a flare from 60 ft and a
 // climb of 5 ft from 40 ft; the throttles up once (undone), then cut in two moves from 45 ft; the
 // attitude rises through the flare with two falls (1.5 and 0.5 deg below its highest so far),
-// after a 4 deg fall before the flare that does not count.
+// after a 4 deg fall before the flare that does not count; the command likewise (2 and 0.75 deg,
+// after 3 deg before the flare).
 TEST(RunMetricsTest, SyntheticRowsGiveTheGatesBalloonAndRetard) {
   const sim::Scenario sc = Load(kFlare);
   RunMetricsWatch watch(sc);
   const std::vector<double> h = {120, 110, 100, 90, 80, 70, 60, 50, 45, 40, 43, 45, 30, 20, 10, 0};
   const std::vector<double> thr = {.5, .6, .5, .5, .5, .5, .5, .5, .3, .0, .0, .0, .0, .0, .0, .0};
   const std::vector<double> pitch_deg = {6, 2, 2, 2, 2, 2, 3, 5, 6, 4.5, 5, 7, 6.5, 8, 8, 8};
+  // The command: a 3 deg fall before the flare (not counted), then 2 deg and 0.75 deg falls.
+  const std::vector<double> cmd_deg = {8, 5, 5, 5, 5, 5, 4, 7, 5, 6, 6, 8, 7.25, 8, 9, 9};
   for (std::size_t i = 0; i < h.size(); ++i) {
     eom::StateVector x{};
     eom::Controls u;
@@ -172,6 +175,7 @@ TEST(RunMetricsTest, SyntheticRowsGiveTheGatesBalloonAndRetard) {
     sim::RowExtras e{};
     u.throttle.fill(thr[i]);
     x[eom::kThetaRad] = units::DegToRad(pitch_deg[i]);
+    e.theta_cmd_deg = cmd_deg[i];
     y.h_gear_ft = h[i];
     y.h_dot_gear_fps = -(5.0 + i);  // the sink grows a foot per second a row
     y.ve_kt = 140.0 - i;
@@ -199,6 +203,7 @@ TEST(RunMetricsTest, SyntheticRowsGiveTheGatesBalloonAndRetard) {
   EXPECT_DOUBLE_EQ(m[kFlareSpeedLoss], 134.5 - 124.0);
   EXPECT_DOUBLE_EQ(m[kFlareBalloon], 5.0);   // 40 -> 45 ft
   EXPECT_NEAR(m[kFlarePitchDown], 1.5, 1e-12);  // 6 -> 4.5 deg at 40 ft
+  EXPECT_DOUBLE_EQ(m[kFlareCommandPitchDown], 2.0);  // 7 -> 5 deg at 45 ft
   EXPECT_DOUBLE_EQ(m[kMaxFlareSink], 20.0);  // the last row's
   EXPECT_DOUBLE_EQ(m[kRetardHeight], 45.0);  // not 100 ft, where a reduction was held level
   EXPECT_DOUBLE_EQ(m[kDrift], -1.0);         // track = heading - crab, against runway 0

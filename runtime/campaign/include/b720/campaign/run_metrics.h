@@ -44,11 +44,13 @@ class RunMetricsWatch {
   std::array<Gate, 3> sink_;
   double headwind_kt_ = NAN, crosswind_kt_ = NAN, w20_kt_ = NAN, threshold_h_ft_ = NAN;
   // The flare: the rows either side of its engagement, its lowest gear height so far, its balloon and
-  // sink, its highest pitch attitude so far and the largest fall below it.
+  // sink, its highest pitch attitude so far and the largest fall below it, the same of the
+  // autopilot's pitch command.
   bool flare_ = false;
   double flare_t0_ = NAN, flare_h0_ = NAN, flare_ve0_ = NAN, flare_t1_ = NAN, flare_h1_ = NAN, flare_ve1_ = NAN;
   double flare_min_h_ft_ = NAN, balloon_ft_ = NAN, max_flare_sink_fps_ = NAN;
   double flare_max_pitch_rad_ = NAN, pitch_down_rad_ = NAN;
+  double flare_max_cmd_deg_ = NAN, cmd_down_deg_ = NAN;
   // The throttles' last reduction: where its stretch of falling rows began, whether one is going on.
   bool throttle_falling_ = false;
   double retard_h_ft_ = NAN, throttle_last_ = NAN;

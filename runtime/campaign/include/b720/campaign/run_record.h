@@ -24,7 +24,7 @@ namespace b720::campaign {
 enum Metric {
   kTouchdownTime, kDistance, kLateral, kSink, kPitch, kBank, kAirspeed, kEquivalentAirspeed, kCrab, kGroundSpeed, kPeakLoadFactor,
   kMaxLocalizerDots, kMaxGlideslopeDots, kMaxLateralDeviation, kMaxVerticalDeviation, kEndTime,
-  kFlareEngageHeight, kFlareToContact, kSinkHigh, kSinkMiddle, kSinkLow, kMaxFlareSink, kFlareBalloon, kFlarePitchDown, kFlareSpeedLoss, kRetardHeight,
+  kFlareEngageHeight, kFlareToContact, kSinkHigh, kSinkMiddle, kSinkLow, kMaxFlareSink, kFlareBalloon, kFlarePitchDown, kFlareCommandPitchDown, kFlareSpeedLoss, kRetardHeight,
   kThresholdHeight, kMaxLocalizerDotsBelowGate, kMaxGlideslopeDotsBelowGate, kHeadwind, kCrosswind, kW20, kDrift, kSideLoadRatio,
   kMinNacelleClearance, kMinWingtipClearance, kMaxOutboardGear,
   kRolloutMaxLateral, kRolloutMaxOutboardGear, kRolloutStopLateral, kRolloutStopDistance, kRolloutTimeToStop, kRolloutMinNacelleClearance,
@@ -35,7 +35,7 @@ inline constexpr const char* kMetricNames[kMetrics] = {
     "crab_deg", "ground_speed_kt", "peak_vertical_load_factor", "max_localizer_dots", "max_glideslope_dots",
     "max_lateral_deviation_ft", "max_vertical_deviation_ft", "t_end_s",
     "flare_engage_height_ft", "flare_to_contact_s", "sink_100ft_fps", "sink_50ft_fps", "sink_20ft_fps", "max_flare_sink_fps",
-    "flare_balloon_ft", "flare_pitch_down_deg", "flare_speed_loss_kt", "throttle_retard_height_ft", "threshold_crossing_height_ft",
+    "flare_balloon_ft", "flare_pitch_down_deg", "flare_command_pitch_down_deg", "flare_speed_loss_kt", "throttle_retard_height_ft", "threshold_crossing_height_ft",
     "max_localizer_dots_below_gate", "max_glideslope_dots_below_gate", "headwind_kt", "crosswind_kt", "w20_kt", "drift_deg",
     "side_load_ratio", "min_nacelle_clearance_ft", "min_wingtip_clearance_ft", "max_outboard_gear_from_centreline_ft",
     "rollout_max_lateral_offset_ft", "rollout_max_outboard_gear_from_centreline_ft", "rollout_stop_lateral_offset_ft",
