@@ -182,7 +182,7 @@ void RecordTouchdown(double t, double t1, RunState* rs, Crew* crew, RunOutcome* 
   yt.track_rad = y_full_t.track_rad;
   yt.ground_speed_fps = y_full_t.ground_speed_fps;
   yt.n_z = y_full_t.n_z;
-  yt.h_dot_gear_fps = rs->y_prev.h_dot_gear_fps + f * (y.h_dot_gear_fps - rs->y_prev.h_dot_gear_fps);
+  yt.h_dot_gear_fps = rs->h_dot_gear_prev_fps + f * (y.h_dot_gear_fps - rs->h_dot_gear_prev_fps);
   out->touchdown = MakeTouchdown(sc, t + f * rs->dt_s, xt, yt);
   Touchdown& td = *out->touchdown;
   const bool nose_first = rs->contact.nose_first;

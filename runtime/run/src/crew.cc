@@ -103,7 +103,8 @@ void Crew::Act(double t, double dt, const StateVector& x, const Outputs& y, cons
       state_.throttle_rate_per_s = -1.0;
     }
   }
-  const double ve_kt = speed_filter_.Update(y.ve_kt, units::FpsToKt(y.airspeed_fps), units::FpsToKt(std::hypot(v_ground.x, v_ground.y)), dt);
+  // The ground speed Sense worked out from the same v_ground (one hypot a step, not two).
+  const double ve_kt = speed_filter_.Update(y.ve_kt, units::FpsToKt(y.airspeed_fps), units::FpsToKt(s.ground_speed_fps), dt);
   if (state_.speed_hold.active()) {
     const double ve_dot = have_ve_ ? (ve_kt - last_ve_) / dt : 0.0;
     base.throttle.fill(state_.speed_hold.Update(ve_kt, ve_dot, dt));

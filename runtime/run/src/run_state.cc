@@ -149,7 +149,7 @@ RowExtras Extras(const RunState& rs, const Crew& crew) {
 void EndStep(RunState* rs) {
   rs->h_gear_prev_ft = rs->y.h_gear_ft;
   rs->x_prev = rs->x;
-  rs->y_prev = rs->y;
+  rs->h_dot_gear_prev_fps = rs->y.h_dot_gear_fps;
 }
 
 }  // namespace b720::sim

@@ -29,7 +29,7 @@ void Start(RunState* rs, Crew* crew, const RowSink& sink, EnvelopeMonitor* monit
   const bool out_at_start = monitor->Check(0.0, rs->x, rs->y);
   rs->h_gear_prev_ft = rs->y.h_gear_ft;
   rs->x_prev = rs->x;
-  rs->y_prev = rs->y;
+  rs->h_dot_gear_prev_fps = rs->y.h_dot_gear_fps;
   out->status = RunStatus::kCompleted;
   if (out_at_start && rs->sc.envelope_is_error) {
     out->status = RunStatus::kEnvelopeError;

@@ -76,12 +76,14 @@ struct RunState {
   StepDisturbance disturbance;
   eom::StateVector x, x_prev;  ///< now, and at the last step
   eom::Controls u{}, u_step{};
-  eom::Outputs y{}, y_prev{};
+  eom::Outputs y{};
   eom::StateVector xdot{};  ///< the derivative the full outputs `y` came with (the live link's FDM)
   ils::IlsSignals il{};
   long step = 0;           ///< the step the state is at (k + 1 after step k)
   long full_at_step = -1;  ///< the step whose full outputs `y` holds
-  double h_gear_prev_ft = 0.0;
+  /// The last step's gear height and its rate: the touchdown's interpolation reads only these of
+  /// its outputs (a whole `Outputs` copied each step cost about 60 instructions; issue 27).
+  double h_gear_prev_ft = 0.0, h_dot_gear_prev_fps = 0.0;
   ContactState contact;
   StallWarning stall_warning;  ///< the stick shaker, sampled every step
 };
