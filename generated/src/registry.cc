@@ -80,7 +80,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 557};
+  return ProvenanceCounts{149, 20, 558};
 }
 
 }  // namespace b720::tables

@@ -286,3 +286,20 @@ entries:
     reference: MathWorks Aerospace Blockset, Dryden Wind Turbulence Model (Continuous)
     value: 3.0
     unit: "1"
+
+  - id: turbulence_coefficient_tolerance
+    kind: constant
+    doc: >-
+      Relative change of the airspeed or of the height above ground within which a step keeps the
+      filters' coefficients and the intensities and scale lengths of the step that worked them out
+      (issue 27: the exponentials, the moment series and the height laws' powers, not redone every step).
+    source: {document: MIL-F-8785C, section: "3.7", text: "Dryden form"}
+    provenance: estimated
+    basis: >-
+      An addition beyond the report and the specification (a numerical tolerance, not a model
+      value). The held coefficients are the exact discretisation at a V and h within this fraction
+      of the step's, so every filter state keeps unit variance; the correlation times and the
+      intensities are off by at most about this fraction (far inside the laws' own uncertainty).
+    reference: runtime/environment/src/turbulence.cc (discretisation)
+    value: 0.001
+    unit: "1"

@@ -115,6 +115,10 @@ constexpr RegistryEntry kEntries[] = {
      "Section 3.7.1.1; Text (3 b omega / (pi V))^2", "tables/environment/turbulence.yaml", "Span factor k of the yawing gust lag: r_g = -(s / V) / (1 + (3 b / (pi V)) s) v_g, k = 3.",
      std::span<const RegistryInput>(),
      [](const double*) { return environment::kTurbulenceYawLagSpanFactor; }},
+    {"turbulence_coefficient_tolerance", "constant", "b720::tables::environment::kTurbulenceCoefficientTolerance", "1", "estimated",
+     "Section 3.7; Text Dryden form", "tables/environment/turbulence.yaml", "Relative change of the airspeed or of the height above ground within which a step keeps the filters' coefficients and the intensities and scale lengths of the step that worked them out (issue 27: the exponentials, the moment series and the height laws' powers, not redone every step).",
+     std::span<const RegistryInput>(),
+     [](const double*) { return environment::kTurbulenceCoefficientTolerance; }},
 };
 
 }  // namespace

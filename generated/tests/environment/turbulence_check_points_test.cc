@@ -293,3 +293,8 @@ TEST(TurbulenceCheckPoints, TurbulenceYawLagSpanFactor) {
   using namespace b720::tables::environment;
   ExpectClose(kTurbulenceYawLagSpanFactor, 3.0);
 }
+
+TEST(TurbulenceCheckPoints, TurbulenceCoefficientTolerance) {
+  using namespace b720::tables::environment;
+  ExpectClose(kTurbulenceCoefficientTolerance, 0.001);
+}

@@ -3,10 +3,12 @@
 // discretisation of the shaping filters, deterministic noise. Compiled with -ffp-contract=off
 // (runtime/CMakeLists.txt) so no FMA contraction changes the noise bits.
 //
-// Discretisation, each step of length h with the V and L of that step (they change, so the
-// coefficients are recomputed every step; all filter states are kept at unit stationary variance
-// and scaled by sigma at the output, so a change of V, L or sigma never leaves a state with the
-// wrong variance):
+// Discretisation, each step of length h with the V and L of that step or of a recent step whose V
+// and h are within turbulence_coefficient_tolerance of this one's (the coefficients, the laws'
+// sigma and L with them, are worked out again only when V or h has moved further: issue 27; a
+// tolerance of 0 redoes them at every new V or h); all filter states are kept at unit stationary
+// variance and scaled by sigma at the output, so a change of V, L or sigma never leaves a state
+// with the wrong variance:
 //
 // * First order (u; p): x' = -x/T + sqrt(2/T) eta, eta unit white noise. Sampling this
 //   Ornstein-Uhlenbeck process exactly gives x[k+1] = a x[k] + sqrt(1 - a^2) n[k] with
@@ -69,9 +71,7 @@ struct Moments {
   double j0, j1, j2;
 };
 
-struct SecondOrderStep {
-  double lh, e, l11, l21, l22;
-};
+using SecondOrderStep = DrydenSecondOrderStep;
 
 Moments ExpMoments(double x) noexcept {
   if (x < 1.0) {
@@ -102,20 +102,9 @@ Moments ExpMoments(double x) noexcept {
   return {-std::expm1(-x) / x, (1.0 - e * (1.0 + x)) / (x * x), (2.0 - e * (2.0 + x * (2.0 + x))) / (x * x * x)};
 }
 
-// One exact step of a unit-variance first-order state with time constant ratio r = h/T.
-double StepFirstOrder(double x, double r, double n) noexcept {
-  return std::exp(-r) * x + std::sqrt(-std::expm1(-2.0 * r)) * n;
-}
-
 // Output of a unit-variance second-order Dryden state.
 double DrydenOutput(double x1, double x2) noexcept {
   return (1.0 - std::numbers::sqrt3) * x1 + std::numbers::sqrt3 * x2;
-}
-
-// Exact first-order-hold step of the lag z' = (w - z)/T over h, w from w0 to w1; r = h/T.
-double StepLagFoh(double z, double w0, double w1, double r) noexcept {
-  const double one_minus_e = -std::expm1(-r);
-  return (1.0 - one_minus_e) * z + one_minus_e * w0 + (w1 - w0) * (1.0 - one_minus_e / r);
 }
 
 // One step's coefficients of a unit-variance second-order Dryden filter, lh = lambda h = V h/L:
@@ -287,59 +276,84 @@ void DrydenTurbulence::Start() noexcept {
   started_ = true;
 }
 
-TurbulenceSample DrydenTurbulence::Next(double h_agl_ft, double v_fps) noexcept {
-  if (!spec_.on) return {};
-  const TurbulenceParameters prm = ParametersAt(h_agl_ft);
-  const double v = std::max(v_fps, tt::kTurbulenceMinimumAirspeedFps);
+DrydenTurbulence::Coefficients DrydenTurbulence::CoefficientsAt(double h_ft, double v_fps) const noexcept {
+  Coefficients c;
+  c.h_ft = h_ft;
+  c.v_fps = v_fps;
+  c.prm = ParametersAt(h_ft);
+  const TurbulenceParameters& prm = c.prm;
   const double h_s = dt_s_;
   const double b_ft = wing_span_ft_;
-  const double t_p_s = tt::kTurbulencePitchLagSpanFactor * b_ft / (std::numbers::pi * v);
-  const double t_q_s = t_p_s;
-  const double t_r_s = tt::kTurbulenceYawLagSpanFactor * b_ft / (std::numbers::pi * v);
+  const double t_p_s = tt::kTurbulencePitchLagSpanFactor * b_ft / (std::numbers::pi * v_fps);
+  const double t_r_s = tt::kTurbulenceYawLagSpanFactor * b_ft / (std::numbers::pi * v_fps);
+  // The v and w filters share their coefficients where the scale lengths are the same bits
+  // (above 2000 ft), and u takes exp(-V h/L) from v (L_u = L_v at every height).
+  c.v = SecondOrderStepFor(v_fps * h_s / prm.l_v_ft);
+  c.w = prm.l_w_ft == prm.l_v_ft ? c.v : SecondOrderStepFor(v_fps * h_s / prm.l_w_ft);
+  const double r_u = v_fps * h_s / prm.l_u_ft;
+  c.a_u = prm.l_u_ft == prm.l_v_ft ? c.v.e : std::exp(-r_u);
+  c.b_u = std::sqrt(-std::expm1(-2.0 * r_u));
+  const double r_p = h_s / t_p_s;
+  c.a_p = std::exp(-r_p);
+  c.b_p = std::sqrt(-std::expm1(-2.0 * r_p));
+  // The span lags (q with the pitch lag's T, r with the yaw lag's): 1 - e^-r and 1 - (1 - e^-r)/r.
+  const double r_q = r_p, r_r = h_s / t_r_s;
+  c.lag_q_one_minus_e = -std::expm1(-r_q);
+  c.lag_q_ramp = 1.0 - c.lag_q_one_minus_e / r_q;
+  c.lag_r_one_minus_e = -std::expm1(-r_r);
+  c.lag_r_ramp = 1.0 - c.lag_r_one_minus_e / r_r;
+  c.v_t_q_ft = v_fps * t_p_s;
+  c.v_t_r_ft = v_fps * t_r_s;
+  c.sigma_p_per_sigma_w = SigmaPPerSigmaW(prm.l_w_ft);
+  return c;
+}
+
+TurbulenceSample DrydenTurbulence::Next(double h_agl_ft, double v_fps) noexcept {
+  if (!spec_.on) return {};
+  const double h_ft = std::max(h_agl_ft, tt::kTurbulenceMinimumHeightFt);
+  const double v = std::max(v_fps, tt::kTurbulenceMinimumAirspeedFps);
+  // The coefficients are the exact step at the V and h they were worked out at, kept while this
+  // step's are within the tolerance of those (turbulence_coefficient_tolerance): the states keep
+  // unit variance, the correlation times and intensities move by at most about the tolerance.
+  const double tol = tt::kTurbulenceCoefficientTolerance;
+  if (!(std::fabs(v - held_.v_fps) <= tol * held_.v_fps && std::fabs(h_ft - held_.h_ft) <= tol * held_.h_ft)) {
+    held_ = CoefficientsAt(h_ft, v);
+  }
+  const Coefficients& c = held_;
+  const TurbulenceParameters& prm = c.prm;
   const bool first = !started_;
   if (first) {
     Start();
   } else {
-    // The coefficients of the v and w filters, shared where the scale lengths are the same bits
-    // (above 2000 ft), and their exp(-V h/L) with u's (L_u = L_v at every height): the same
-    // operations on the same operands, so the same bits as working each one out.
-    const SecondOrderStep cv = SecondOrderStepFor(v * h_s / prm.l_v_ft);
-    const SecondOrderStep cw = prm.l_w_ft == prm.l_v_ft ? cv : SecondOrderStepFor(v * h_s / prm.l_w_ft);
-    const double r_u = v * h_s / prm.l_u_ft;
-    const double a_u = prm.l_u_ft == prm.l_v_ft ? cv.e : std::exp(-r_u);
-    x_u_ = a_u * x_u_ + std::sqrt(-std::expm1(-2.0 * r_u)) * noise_u_.Next();
-    x_p_ = StepFirstOrder(x_p_, h_s / t_p_s, noise_p_.Next());
-    const auto step2 = [](SecondOrder& s, const SecondOrderStep& c, NormalStream& noise) {
+    x_u_ = c.a_u * x_u_ + c.b_u * noise_u_.Next();
+    x_p_ = c.a_p * x_p_ + c.b_p * noise_p_.Next();
+    const auto step2 = [](SecondOrder& s, const SecondOrderStep& k, NormalStream& noise) {
       const double n1 = noise.Next(), n2 = noise.Next();
-      const double x1 = c.e * (s.x1 + c.lh * s.x2) + c.l11 * n1;
-      const double x2 = c.e * s.x2 + c.l21 * n1 + c.l22 * n2;
+      const double x1 = k.e * (s.x1 + k.lh * s.x2) + k.l11 * n1;
+      const double x2 = k.e * s.x2 + k.l21 * n1 + k.l22 * n2;
       s.x1 = x1;
       s.x2 = x2;
     };
-    step2(x_v_, cv, noise_v_);
-    step2(x_w_, cw, noise_w_);
+    step2(x_v_, c.v, noise_v_);
+    step2(x_w_, c.w, noise_w_);
   }
   TurbulenceSample out;
   out.u_fps = prm.sigma_u_fps * x_u_;
   out.v_fps = prm.sigma_v_fps * DrydenOutput(x_v_.x1, x_v_.x2);
   out.w_fps = prm.sigma_w_fps * DrydenOutput(x_w_.x1, x_w_.x2);
-  // sigma_p / sigma_w depends on L_w alone (a pow): kept while L_w keeps its bits (above 2000 ft).
-  if (!(prm.l_w_ft == sigma_p_l_w_ft_)) {
-    sigma_p_per_sigma_w_ = SigmaPPerSigmaW(prm.l_w_ft);
-    sigma_p_l_w_ft_ = prm.l_w_ft;
-  }
-  out.p_radps = prm.sigma_w_fps * sigma_p_per_sigma_w_ * x_p_;
+  out.p_radps = prm.sigma_w_fps * c.sigma_p_per_sigma_w * x_p_;
   if (first) {
     z_q_fps_ = out.w_fps;
     z_r_fps_ = out.v_fps;
   } else {
-    z_q_fps_ = StepLagFoh(z_q_fps_, w_prev_fps_, out.w_fps, h_s / t_q_s);
-    z_r_fps_ = StepLagFoh(z_r_fps_, v_prev_fps_, out.v_fps, h_s / t_r_s);
+    // Exact first-order-hold steps of the span lags z' = (w - z)/T (w from the last sample to this one).
+    z_q_fps_ = (1.0 - c.lag_q_one_minus_e) * z_q_fps_ + c.lag_q_one_minus_e * w_prev_fps_ + (out.w_fps - w_prev_fps_) * c.lag_q_ramp;
+    z_r_fps_ = (1.0 - c.lag_r_one_minus_e) * z_r_fps_ + c.lag_r_one_minus_e * v_prev_fps_ + (out.v_fps - v_prev_fps_) * c.lag_r_ramp;
   }
   // The air's rotation (turbulence.h): q_g = -dw_g/dx, r_g = +dv_g/dx, d/dx = (1/V) d/dt,
   // (s/V)/(1 + T s) = (1 - lag)/(V T).
-  out.q_radps = -(out.w_fps - z_q_fps_) / (v * t_q_s);
-  out.r_radps = (out.v_fps - z_r_fps_) / (v * t_r_s);
+  out.q_radps = -(out.w_fps - z_q_fps_) / c.v_t_q_ft;
+  out.r_radps = (out.v_fps - z_r_fps_) / c.v_t_r_ft;
   w_prev_fps_ = out.w_fps;
   v_prev_fps_ = out.v_fps;
   return out;

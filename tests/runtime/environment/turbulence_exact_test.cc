@@ -127,11 +127,23 @@ void ExpectSameBits(const env::TurbulenceSpec& spec, double dt_s) {
   env::DrydenTurbulence fast(spec, b_ft, dt_s);
   ReferenceDryden ref(spec, b_ft, dt_s);
   const int n = 6000;
+  double h_key = -1.0, v_key = -1.0;
+  int recomputed = 0;
   for (int i = 0; i < n; ++i) {
     const double s = static_cast<double>(i) / n;
     const double h_ft = i < 4000 ? 3000.0 * (1.0 - s * 1.5) : (i < 5000 ? 2500.0 : 10.0);
     const double v_fps = 230.0 + 25.0 * std::sin(0.01 * i);
-    const env::TurbulenceSample a = fast.Next(h_ft, v_fps), b = ref.Next(h_ft, v_fps);
+    // The generator keeps its coefficients while V and h (after their floors) stay within
+    // turbulence_coefficient_tolerance of the step that worked them out: the reference is the
+    // full step at that step's V and h.
+    const double h_c = std::max(h_ft, tt::kTurbulenceMinimumHeightFt), v_c = std::max(v_fps, tt::kTurbulenceMinimumAirspeedFps);
+    const double tol = tt::kTurbulenceCoefficientTolerance;
+    if (!(std::fabs(v_c - v_key) <= tol * v_key && std::fabs(h_c - h_key) <= tol * h_key)) {
+      h_key = h_c;
+      v_key = v_c;
+      ++recomputed;
+    }
+    const env::TurbulenceSample a = fast.Next(h_ft, v_fps), b = ref.Next(h_key, v_key);
     ASSERT_EQ(a.u_fps, b.u_fps) << "step " << i;
     ASSERT_EQ(a.v_fps, b.v_fps) << "step " << i;
     ASSERT_EQ(a.w_fps, b.w_fps) << "step " << i;
@@ -139,6 +151,9 @@ void ExpectSameBits(const env::TurbulenceSpec& spec, double dt_s) {
     ASSERT_EQ(a.q_radps, b.q_radps) << "step " << i;
     ASSERT_EQ(a.r_radps, b.r_radps) << "step " << i;
   }
+  // Both cases occur: steps that keep the coefficients (the holds) and steps that redo them.
+  EXPECT_GT(recomputed, 50);
+  EXPECT_LT(recomputed, n - 100);
 }
 
 TEST(DrydenExactStepTest, SameBitsAsTheFullStepAtEveryHeight) {

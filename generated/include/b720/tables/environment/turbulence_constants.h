@@ -94,4 +94,8 @@ inline constexpr double kTurbulencePitchLagSpanFactor = 4.0;
 /// Section 3.7.1.1; Text (3 b omega / (pi V))^2 (estimated)
 inline constexpr double kTurbulenceYawLagSpanFactor = 3.0;
 
+/// Relative change of the airspeed or of the height above ground within which a step keeps the filters' coefficients and the intensities and scale lengths of the step that worked them out (issue 27: the exponentials, the moment series and the height laws' powers, not redone every step). [1]
+/// Section 3.7; Text Dryden form (estimated)
+inline constexpr double kTurbulenceCoefficientTolerance = 0.001;
+
 }  // namespace b720::tables::environment

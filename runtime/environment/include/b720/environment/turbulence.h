@@ -93,6 +93,12 @@ class NormalStream {
   bool has_spare_ = false;
 };
 
+/// One step of a unit-variance second-order Dryden filter, lh = V h/L: the transition
+/// exp(-lh) [[1, lh], [0, 1]] and the Cholesky factor (l11, l21, l22) of its noise covariance.
+struct DrydenSecondOrderStep {
+  double lh = 0.0, e = 0.0, l11 = 0.0, l21 = 0.0, l22 = 0.0;
+};
+
 /// Dryden turbulence generator (MIL-F-8785C); no heap allocation after construction.
 class DrydenTurbulence {
  public:
@@ -127,6 +133,18 @@ class DrydenTurbulence {
   [[nodiscard]] TurbulenceParameters LowAt(double h_ft) const noexcept;   // below 1000 ft
   [[nodiscard]] TurbulenceParameters HighAt(double h_ft) const noexcept;  // above 2000 ft
 
+  /// One step's filter coefficients and laws at (h_ft, v_fps), kept over the steps whose V and h
+  /// stay within turbulence_coefficient_tolerance of these (turbulence.cc).
+  struct Coefficients {
+    double h_ft = -1.0, v_fps = -1.0;  // none yet: every step differs from -1
+    TurbulenceParameters prm;
+    DrydenSecondOrderStep v, w;
+    double a_u = 0.0, b_u = 0.0, a_p = 0.0, b_p = 0.0;
+    double lag_q_one_minus_e = 0.0, lag_q_ramp = 0.0, lag_r_one_minus_e = 0.0, lag_r_ramp = 0.0;
+    double v_t_q_ft = 0.0, v_t_r_ft = 0.0, sigma_p_per_sigma_w = 0.0;  // V T of the span lags
+  };
+  [[nodiscard]] Coefficients CoefficientsAt(double h_ft, double v_fps) const noexcept;
+
   TurbulenceSpec spec_;
   double wing_span_ft_;
   double dt_s_;
@@ -134,8 +152,7 @@ class DrydenTurbulence {
   double poe_exponent_;    // -log10(probability of exceedance) of the intensity
   NormalStream noise_u_, noise_v_, noise_w_, noise_p_;
   TurbulenceParameters low_end_, high_end_;  // the two laws at the ends of the 1000-2000 ft blend
-  double sigma_p_l_w_ft_ = -1.0;             // L_w of sigma_p_per_sigma_w_ (none yet: -1)
-  double sigma_p_per_sigma_w_ = 0.0;
+  Coefficients held_;                        // the coefficients in use (CoefficientsAt)
   bool started_ = false;
   double x_u_ = 0.0, x_p_ = 0.0;  // unit-variance first-order states
   SecondOrder x_v_, x_w_;
