@@ -206,7 +206,13 @@ entries:
       value by construction. Measured on the merged build (seventh session; autoland.yaml seed
       720, 1,000 runs): crashes 3 -> 1 (508 and 698 land outside the criteria), limit_conditions'
       25 kt points' |crab| at contact 6.40 / 6.48 -> 6.74 / 6.76 deg mean; 0.45 gained nothing
-      and kept 0.3 deg more crab.
+      and kept 0.3 deg more crab. Since the eighth session only the demand's giving-back sign (the
+      wheel held toward the crab's side, against the slip's roll) counts (align.cc
+      GivingBackExcessDeg): the other sign, mostly gust roll rate through align_roll_rate_gain,
+      sped the decrab past the crab kept. Measured with it (docs/lateral_tuning.md "Eighth
+      session"): 0.7 (a 9.2 deg slip cap) took the 25 kt |crab| 6.73 / 6.76 -> 6.60 / 6.67 deg
+      and, with align_height 30, brought back the crashes of runs 508 and 698 (autoland.yaml seed
+      720, 1,000 runs: 1 -> 3): not kept.
     reference: addition beyond the report
     value: 0.6
     unit: "1"

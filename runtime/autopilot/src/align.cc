@@ -39,6 +39,14 @@ void RunwayAlign::Engage(double course_error_deg) noexcept {
   heading_cmd_deg_ = course_error_deg;  // from the crab, so the rudder does not step
 }
 
+double RunwayAlign::GivingBackExcessDeg(double aileron_demand_deg) const noexcept {
+  const double excess_deg = AileronExcessBankDeg(aileron_demand_deg);
+  // Crab back toward the wind is a command moving toward crab0, i.e. an excess of crab0's
+  // opposite sign (RudderServoDeg); the other sign, mostly a gust's roll rate through the rate
+  // gain, would only take more crab off, past the crab kept.
+  return excess_deg * crab0_deg_ < 0.0 ? excess_deg : 0.0;
+}
+
 double RunwayAlign::RudderServoDeg(double course_error_deg, double r_degps, double bank_excess_deg, double dt) noexcept {
   // Toward the runway heading while the bank is inside its limit; beyond it the command goes
   // back toward the crab (less slip, less of the slip's rolling moment), never past the crab.

@@ -419,7 +419,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     if (pitch_mode_ == PitchMode::kGlideslope || pitch_mode_ == PitchMode::kFlare) c.rudder_deg -= t::kSideslipGainDegPerDeg * s.beta_deg;
     // The runway align yaws the nose to the runway heading with its own servo travel; the other
     // modes keep the servo's (the actuator allows the align's, align.yaml).
-    c.rudder_deg = align_.on() ? align_.RudderServoDeg(s.ils.course_error_deg - steer_deg, s.r_degps, BankExcessDeg(s.phi_deg, s.p_degps, t::kAlignRudderBankLimitDeg) + AileronExcessBankDeg(aileron_demand_deg), dt) : Clamp(c.rudder_deg, t::kServoLimitDeg);
+    c.rudder_deg = align_.on() ? align_.RudderServoDeg(s.ils.course_error_deg - steer_deg, s.r_degps, BankExcessDeg(s.phi_deg, s.p_degps, t::kAlignRudderBankLimitDeg) + align_.GivingBackExcessDeg(aileron_demand_deg), dt) : Clamp(c.rudder_deg, t::kServoLimitDeg);
   }
   return c;
 }

@@ -34,6 +34,10 @@ class RunwayAlign {
   /// the led bank's excess beyond the align's bank limit (BankExcessDeg): the slip's rolling
   /// moment is what the ailerons cannot hold, so a bank beyond the limit gives back crab.
   [[nodiscard]] double RudderServoDeg(double course_error_deg, double r_degps, double bank_excess_deg, double dt) noexcept;
+  /// The roll channel's aileron demand beyond the margin (AileronExcessBankDeg), only of the sign
+  /// that gives crab back (the wheel held against the slip's roll; 0 otherwise): a demand the other
+  /// way (mostly a gust's roll rate through the rate gain) would speed the decrab past the crab kept.
+  [[nodiscard]] double GivingBackExcessDeg(double aileron_demand_deg) const noexcept;
 
  private:
   bool on_ = false;
