@@ -7,6 +7,7 @@
 
 #include "b720/state/state.h"
 #include "b720/tables/autopilot/autopilot.h"
+#include "b720/tables/autopilot/align_constants.h"
 #include "b720/tables/autopilot/autopilot_constants.h"
 #include "b720/tables/autopilot/ils_constants.h"
 #include "b720/tables/common/scenario_limits_constants.h"
@@ -196,12 +197,16 @@ std::vector<LoopMargins> AutopilotMargins(const Linearization& lin) {
   return out;
 }
 
-LoopMargins LocalizerTrackMargins(const Linearization& lin, double h_ft, double ground_speed_fps) {
+namespace {
+
+/// The LOCALIZER law around a roll loop of gains k_phi / k_p, broken at the aileron servo;
+/// k_beta and k_r add the align's sideslip and yaw-rate feed-forward (0 elsewhere).
+LoopMargins LocalizerLoop(const Linearization& lin, double h_ft, double ground_speed_fps, double k_phi, double k_p, double k_beta, double k_r, const char* name) {
   namespace tc = b720::tables::controls;
   namespace tcom = b720::tables::common;
-  // The LOCALIZER law above the flare (autopilot.cc): phi_cmd = -K_loc D(h) e - I - K_track chi,
-  // e = the offset's angle at the localizer (the blend equals the beam's error when the beam and
-  // the inertial speed agree, as they do here), chi = the ground track's error.
+  // The LOCALIZER law (autopilot.cc): phi_cmd = -K_loc D(h) e - I - K_track chi, e = the
+  // offset's angle at the localizer (the blend equals the beam's error when the beam and the
+  // inertial speed agree, as they do here), chi = the ground track's error.
   const std::vector<int> kLatTrack = {kBetaRad, kPRadps, kRRadps, kPhiRad, kPsiRad, kEastFt};
   Builder b(lin, 1, tc::kAileronPerServoDegPerDeg, 1, kLatTrack);
   // Range to the localizer on the 3 deg path at this height, the default runway (ils.cc).
@@ -210,15 +215,35 @@ LoopMargins LocalizerTrackMargins(const Linearization& lin, double h_ft, double 
   const double e_per_ft = kD / range_ft * t::LocDesensitization(h_ft);  // deg of law error per ft off
   const int east = b.at(kEastFt);
   b.a()(b.extra(0), east) = t::kLocIntegratorGainDegPerDegS * e_per_ft;  // I' = K_i D e
-  b.c()(b.at(kPhiRad)) = -t::kRollAttitudeGainLocalizerDegPerDeg * kD;
-  b.c()(b.at(kPRadps)) = -t::kRollRateGainLocalizerDegPerDegps * kD;
-  b.c()(east) = -t::kRollAttitudeGainLocalizerDegPerDeg * t::kLocGainDegPerDeg * e_per_ft;
-  b.c()(b.extra(0)) = -t::kRollAttitudeGainLocalizerDegPerDeg;
+  b.c()(b.at(kPhiRad)) = -k_phi * kD;
+  b.c()(b.at(kPRadps)) = -k_p * kD;
+  b.c()(east) = -k_phi * t::kLocGainDegPerDeg * e_per_ft;
+  b.c()(b.extra(0)) = -k_phi;
   // chi [deg] = cross-track speed / ground speed; the cross-track speed is the east row of A.
   for (int j = 0; j < static_cast<int>(kLatTrack.size()); ++j) {
-    b.c()(j) += -t::kRollAttitudeGainLocalizerDegPerDeg * t::kLocPathDampingGainDegPerDeg * kD / ground_speed_fps * lin.a(kEastFt, kLatTrack[j]);
+    b.c()(j) += -k_phi * t::kLocPathDampingGainDegPerDeg * kD / ground_speed_fps * lin.a(kEastFt, kLatTrack[j]);
   }
-  return Analyse(b.Done("localizer track (with roll loop)"));
+  // The align's feed-forward: + sideslip asks for right aileron, + yaw rate for left.
+  b.c()(b.at(kBetaRad)) += k_beta * kD;
+  b.c()(b.at(kRRadps)) += -k_r * kD;
+  return Analyse(b.Done(name));
+}
+
+}  // namespace
+
+LoopMargins LocalizerTrackMargins(const Linearization& lin, double h_ft, double ground_speed_fps) {
+  return LocalizerLoop(lin, h_ft, ground_speed_fps, t::kRollAttitudeGainLocalizerDegPerDeg, t::kRollRateGainLocalizerDegPerDegps, 0.0, 0.0,
+                       "localizer track (with roll loop)");
+}
+
+std::vector<LoopMargins> FlareLocalizerMargins(const Linearization& lin, double h_ft, double ground_speed_fps) {
+  namespace ta = b720::tables::autopilot;
+  // Below the flare's engagement the roll loop is the align's 20 / 30 (autopilot.cc `stiff`);
+  // in the align the sideslip and yaw-rate feed-forward join it (align.yaml).
+  return {LocalizerLoop(lin, h_ft, ground_speed_fps, ta::kAlignRollGainDegPerDeg, ta::kAlignRollRateGainDegPerDegps, 0.0, 0.0,
+                        "localizer track, flare (roll 20 / 30)"),
+          LocalizerLoop(lin, h_ft, ground_speed_fps, ta::kAlignRollGainDegPerDeg, ta::kAlignRollRateGainDegPerDegps, ta::kAlignSideslipAileronGainDegPerDeg,
+                        ta::kAlignYawRateAileronGainDegPerDegps, "localizer track, align (+ beta, r)")};
 }
 
 }  // namespace b720::sim

@@ -27,6 +27,7 @@
 #include "b720/analysis/trim.h"
 #include "b720/tables/aero/lift_constants.h"
 #include "b720/tables/aircraft/envelope_constants.h"
+#include "b720/tables/autopilot/flare_constants.h"
 #include "b720/tables/common/run_limits_constants.h"
 #include "b720/tables/common/scenario_limits_constants.h"
 #include "b720/tables/controls/elevator_constants.h"
@@ -178,6 +179,10 @@ int RunMargins(TrimArgs& a, double tailwind_kt) {
   // The localizer's track loop at this height on the path, at the ground speed the tailwind gives.
   const double ground_speed_fps = r.x[kTrueAirspeedFps] * std::cos(r.y.gamma_rad) + tailwind_kt * units::kFpsPerKt;
   ms.push_back(LocalizerTrackMargins(lin, r.x[kAltitudeFt], ground_speed_fps));
+  // Below 60 ft the flare's and the align's roll law fly that loop (flown only in the flare).
+  if (r.x[kAltitudeFt] <= b720::tables::autopilot::kFlareEngageHeightFt) {
+    for (const auto& m : FlareLocalizerMargins(lin, r.x[kAltitudeFt], ground_speed_fps)) ms.push_back(m);
+  }
   if (a.json) {
     JsonWriter j;
     j.BeginObject();

@@ -70,4 +70,23 @@ TEST(MarginsTest, LocalizerTrackLoopHoldsFortyFiveDegreesOnTheApproachAndAtFifty
   }
 }
 
+TEST(MarginsTest, TheFlaresAndTheAlignsRollLawAreStableWithAMarginAtFiftyFeet) {
+  // The roll law flown below the flare's engagement (align.yaml's 20 / 30 and, in the align, the
+  // sideslip and yaw-rate feed-forward), not the 50 ft point's above-the-flare law. Measured here
+  // 53.8 / 42.5 deg: the align's row is below issue 24's 45 deg (docs/lateral_tuning.md, eighth
+  // session), so this holds a floor against losing more, not the target.
+  const Point p = Approach(50.0);
+  const std::vector<LoopMargins> ms = FlareLocalizerMargins(p.lin, p.h_ft, p.vg_fps);
+  ASSERT_EQ(ms.size(), 2u);
+  for (const LoopMargins& m : ms) {
+    EXPECT_LT(m.max_closed_loop_re, 0.0) << m.loop;
+    EXPECT_GE(m.phase_margin_deg, 35.0) << m.loop;
+    EXPECT_GE(m.gain_margin_db, 6.0) << m.loop;
+  }
+  // The flare's loop is not the above-the-flare one, and the align's feed-forward is in its row.
+  const double above_deg = LocalizerTrackMargins(p.lin, p.h_ft, p.vg_fps).phase_margin_deg;
+  EXPECT_NE(ms[0].phase_margin_deg, above_deg);
+  EXPECT_NE(ms[1].phase_margin_deg, ms[0].phase_margin_deg);
+}
+
 }  // namespace
