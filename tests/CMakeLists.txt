@@ -135,9 +135,9 @@ target_link_libraries(runtime_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(runtime_test PRIVATE B720_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(runtime_test DISCOVERY_MODE PRE_TEST)
 
-# The core floor's helpers (UTF-8, numbers, bounded reads, stop signals) and the wind's one
+# The core floor's helpers (UTF-8, numbers, bounded reads, stop signals, the angle wrap) and the wind's one
 # conversion: their own process, since a raised stop signal stays requested for the process.
-add_executable(core_test runtime/core/core_helpers_test.cc)
+add_executable(core_test runtime/core/core_helpers_test.cc runtime/core/wrap_deg_test.cc)
 target_link_libraries(core_test PRIVATE b720_environment b720_core GTest::gtest_main)
 gtest_discover_tests(core_test DISCOVERY_MODE PRE_TEST)
 

@@ -6,6 +6,7 @@
 #include "b720/tables/autopilot/ils_constants.h"
 #include "b720/core/bit_memo.h"
 #include "b720/core/units.h"
+#include "b720/core/wrap_deg.h"
 
 namespace b720::ils {
 
@@ -63,7 +64,7 @@ IlsSignals Compute(const Runway& rwy, double north_ft, double east_ft, double h_
   s.gs_error_deg = RadToDeg(std::atan2(s.height_ft, s.range_to_gs_ft)) - (ti::kGlideslopeAngleDeg + rwy.glideslope_angle_error_deg);
   s.loc_dots = ReceiverDots(s.loc_error_deg, s.loc_full_scale_deg);
   s.gs_dots = ReceiverDots(s.gs_error_deg, ti::kGlideslopeFullScaleDeg);
-  s.course_error_deg = std::remainder(psi_deg - rwy.heading_deg, 360.0);
+  s.course_error_deg = core::WrapDeg180(psi_deg - rwy.heading_deg);
   const double to_go = -s.along_ft;  // distance before the threshold
   s.last_marker_passed = to_go < ti::kInnerMarkerDistanceFt    ? Marker::kInner
                          : to_go < ti::kMiddleMarkerDistanceFt ? Marker::kMiddle

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "b720/core/units.h"
+#include "b720/core/wrap_deg.h"
 
 namespace b720::sim {
 namespace {
@@ -35,7 +36,7 @@ std::array<double, kCsvColumns> CsvRowValues(double t, const StateVector& x, con
                          u.engine_failed[0] ? 1.0 : 0.0, u.engine_failed[1] ? 1.0 : 0.0, u.engine_failed[2] ? 1.0 : 0.0,
                          u.engine_failed[3] ? 1.0 : 0.0, y.gear_load_lbf[0], y.gear_load_lbf[1], y.gear_load_lbf[2],
                          y.weight_on_wheels ? 1.0 : 0.0, units::FpsToKt(y.ground_speed_fps), RadToDeg(y.track_rad),
-                         std::remainder(RadToDeg(x[kPsiRad] - y.track_rad), 360.0), e.stall_warning ? 1.0 : 0.0};
+                         core::WrapDeg180(RadToDeg(x[kPsiRad] - y.track_rad)), e.stall_warning ? 1.0 : 0.0};
 }
 
 std::string CsvHeader() {

@@ -6,6 +6,7 @@
 #include "b720/core/format.h"
 #include "b720/core/rigid_body.h"
 #include "b720/core/units.h"
+#include "b720/core/wrap_deg.h"
 #include "b720/ground/airframe.h"
 #include "b720/ground/gear.h"
 #include "b720/ground/oleo.h"
@@ -70,7 +71,7 @@ Touchdown MakeTouchdown(const Scenario& sc, double t, const StateVector& x, cons
   td.north_ft = x[kNorthFt];
   td.east_ft = x[kEastFt];
   td.heading_deg = RadToDeg(x[kPsiRad]);
-  td.crab_deg = std::remainder(RadToDeg(x[kPsiRad] - y.track_rad), 360.0);
+  td.crab_deg = core::WrapDeg180(RadToDeg(x[kPsiRad] - y.track_rad));
   td.ground_speed_kt = units::FpsToKt(y.ground_speed_fps);
   td.vertical_load_factor = y.n_z;
   return td;

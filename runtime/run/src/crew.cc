@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "b720/core/units.h"
+#include "b720/core/wrap_deg.h"
 #include "b720/model/aircraft_model.h"
 #include "b720/run/actions.h"
 #include "b720/run/stall_warning.h"
@@ -29,7 +30,7 @@ autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector&
   const double track_deg = RadToDeg(std::atan2(v_ned.y, v_ned.x));
   autopilot::Sensors s{t, RadToDeg(x[kThetaRad]), RadToDeg(x[kPhiRad]), RadToDeg(x[kPsiRad]), RadToDeg(x[kPRadps]), RadToDeg(x[kQRadps]),
                        RadToDeg(x[kRRadps]), x[kAltitudeFt], h_radio_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
-                       std::remainder(track_deg - runway.heading_deg, 360.0), RadToDeg(x[kBetaRad])};
+                       core::WrapDeg180(track_deg - runway.heading_deg), RadToDeg(x[kBetaRad])};
   // The approach guards' inputs (autopilot/approach_guard.h).
   s.loc_range_ft = std::hypot(runway.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt - il.along_ft, il.cross_ft);
   s.ground_speed_fps = std::hypot(v_ned.x, v_ned.y);

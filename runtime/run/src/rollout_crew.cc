@@ -5,6 +5,7 @@
 
 #include "b720/core/format.h"
 #include "b720/core/units.h"
+#include "b720/core/wrap_deg.h"
 #include "b720/tables/autopilot/ils_constants.h"
 #include "b720/tables/controls/aileron_constants.h"
 #include "b720/tables/controls/rudder_constants.h"
@@ -40,7 +41,7 @@ void RolloutCrew::Step(double t, const StateVector& x, const Outputs& y, const i
     base.brake_left = base.brake_right = tg::kRolloutBrakeFraction;
     crew->Note(t, "brakes " + core::FormatNumber(tg::kRolloutBrakeFraction));
   }
-  const double heading_error_deg = std::remainder(RadToDeg(x[kPsiRad]) - crew->sc.runway.heading_deg, 360.0);
+  const double heading_error_deg = core::WrapDeg180(RadToDeg(x[kPsiRad]) - crew->sc.runway.heading_deg);
   // Localizer guidance on the ground: the deviation from the beam's course in feet (its angle
   // times the range to the antenna beyond the far end), as a rollout guidance receiver has it.
   const double loc_range_ft = crew->sc.runway.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt - il.along_ft;

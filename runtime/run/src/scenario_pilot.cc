@@ -7,6 +7,7 @@
 
 #include "b720/core/format.h"
 #include "b720/core/units.h"
+#include "b720/core/wrap_deg.h"
 #include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/pilot_aid_constants.h"
 #include "b720/tables/autopilot/retard_constants.h"
@@ -94,7 +95,7 @@ void ScenarioPilot::Fly(double t, double dt, const StateVector& x, const Outputs
   }
   if (engine_out_.active() && !decrabbing_) base.pedal_in = engine_out_.Update(t, RadToDeg(x[kBetaRad]), dt);
   if (decrabbing_) {
-    const DecrabControls c = Decrab(std::remainder(RadToDeg(x[kPsiRad]) - sc_.runway.heading_deg, 360.0), RadToDeg(x[kRRadps]), s.track_error_deg,
+    const DecrabControls c = Decrab(core::WrapDeg180(RadToDeg(x[kPsiRad]) - sc_.runway.heading_deg), RadToDeg(x[kRRadps]), s.track_error_deg,
                                     RadToDeg(x[kPhiRad]), RadToDeg(x[kPRadps]));
     base.wheel_deg = c.wheel_deg;
     base.pedal_in = decrab_pedal0_in_ + c.pedal_in;
