@@ -194,7 +194,7 @@ target_link_libraries(environment_test PRIVATE b720_model GTest::gtest_main)
 gtest_discover_tests(environment_test DISCOVERY_MODE PRE_TEST)
 
 # Autopilot: mode logic, and closed-loop flying of tests/closed_loop/*.yaml and the default approach.
-add_executable(autopilot_test runtime/autopilot/mode_logic_test.cc runtime/autopilot/approach_guard_test.cc runtime/autopilot/landing_monitor_test.cc runtime/autopilot/flare_law_test.cc runtime/autopilot/glideslope_damper_test.cc runtime/autopilot/align_test.cc runtime/autopilot/localizer_blend_test.cc closed_loop/closed_loop_test.cc)
+add_executable(autopilot_test runtime/autopilot/mode_logic_test.cc runtime/autopilot/approach_guard_test.cc runtime/autopilot/landing_monitor_test.cc runtime/autopilot/flare_law_test.cc runtime/autopilot/glideslope_damper_test.cc runtime/autopilot/align_test.cc runtime/autopilot/localizer_blend_test.cc runtime/autopilot/thrust_pitch_test.cc closed_loop/closed_loop_test.cc)
 target_link_libraries(autopilot_test PRIVATE b720_output GTest::gtest_main)
 target_compile_definitions(autopilot_test PRIVATE B720_CLOSED_LOOP_DIR="${PROJECT_SOURCE_DIR}/tests/closed_loop"
                                                   B720_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

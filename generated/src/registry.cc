@@ -36,6 +36,7 @@ std::span<const RegistryEntry> AutopilotLocalizerBlendEntries() noexcept;
 std::span<const RegistryEntry> AutopilotPilotAidEntries() noexcept;
 std::span<const RegistryEntry> AutopilotRetardEntries() noexcept;
 std::span<const RegistryEntry> AutopilotSensorErrorsEntries() noexcept;
+std::span<const RegistryEntry> AutopilotThrustPitchEntries() noexcept;
 std::span<const RegistryEntry> CommonErrorModelLimitsEntries() noexcept;
 std::span<const RegistryEntry> CommonInputLimitsEntries() noexcept;
 std::span<const RegistryEntry> CommonRealtimeEntries() noexcept;
@@ -60,7 +61,7 @@ namespace {
 const std::vector<RegistryEntry>& All() {
   static const std::vector<RegistryEntry> all = [] {
     std::vector<RegistryEntry> v;
-    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroStallEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAlignEntries(), AutopilotApproachGuardEntries(), AutopilotAutopilotEntries(), AutopilotFlareEntries(), AutopilotGlideslopeDamperEntries(), AutopilotIlsEntries(), AutopilotLandingMonitorEntries(), AutopilotLocalizerBlendEntries(), AutopilotPilotAidEntries(), AutopilotRetardEntries(), AutopilotSensorErrorsEntries(), CommonErrorModelLimitsEntries(), CommonInputLimitsEntries(), CommonRealtimeEntries(), CommonRunLimitsEntries(), CommonScenarioLimitsEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentAirportEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
+    for (const auto part : std::array{AeroDragEntries(), AeroGroundEffectEntries(), AeroHingeEntries(), AeroLiftEntries(), AeroPitchEntries(), AeroRollEntries(), AeroSideEntries(), AeroStallEntries(), AeroYawEntries(), AircraftAircraftEntries(), AircraftDomainEntries(), AircraftEnvelopeEntries(), AircraftMassEntries(), AtmosphereAtmosphereEntries(), AutopilotAlignEntries(), AutopilotApproachGuardEntries(), AutopilotAutopilotEntries(), AutopilotFlareEntries(), AutopilotGlideslopeDamperEntries(), AutopilotIlsEntries(), AutopilotLandingMonitorEntries(), AutopilotLocalizerBlendEntries(), AutopilotPilotAidEntries(), AutopilotRetardEntries(), AutopilotSensorErrorsEntries(), AutopilotThrustPitchEntries(), CommonErrorModelLimitsEntries(), CommonInputLimitsEntries(), CommonRealtimeEntries(), CommonRunLimitsEntries(), CommonScenarioLimitsEntries(), ControlsAileronEntries(), ControlsElevatorEntries(), ControlsRudderEntries(), ControlsSpoilerEntries(), EngineEngineEntries(), EngineInstallationEntries(), EnvironmentAirportEntries(), EnvironmentTurbulenceEntries(), EnvironmentWindEntries(), GroundAirframeEntries(), GroundGearEntries(), GroundLandingEntries(), GroundRolloutEntries()}) {
       v.insert(v.end(), part.begin(), part.end());
     }
     return v;
@@ -80,7 +81,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 557};
+  return ProvenanceCounts{149, 20, 559};
 }
 
 }  // namespace b720::tables

@@ -40,6 +40,7 @@ autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector&
   s.alpha_warning_deg = StallWarningAlphaDeg(x[kFlapDeg]);
   // The pitch protection's speed floor.
   s.ve_kt = y.ve_kt;
+  s.thrust_lbf = {x[kThrust1Lbf], x[kThrust2Lbf], x[kThrust3Lbf], x[kThrust4Lbf]};
   return s;
 }
 

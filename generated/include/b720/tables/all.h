@@ -32,6 +32,7 @@
 #include "b720/tables/autopilot/pilot_aid.h"
 #include "b720/tables/autopilot/retard.h"
 #include "b720/tables/autopilot/sensor_errors.h"
+#include "b720/tables/autopilot/thrust_pitch.h"
 #include "b720/tables/common/axes.h"
 #include "b720/tables/common/error_model_limits.h"
 #include "b720/tables/common/input_limits.h"

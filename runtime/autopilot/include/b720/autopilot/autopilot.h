@@ -6,6 +6,7 @@
 // integration step (the servos hold their command through the step). Gains and limits
 // in tables/autopilot/autopilot.yaml.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "b720/autopilot/localizer_blend.h"
 #include "b720/autopilot/align.h"
 #include "b720/autopilot/mode_logic.h"
+#include "b720/autopilot/thrust_pitch.h"
 #include "b720/ils/ils.h"
 
 namespace b720::autopilot {
@@ -45,6 +47,7 @@ struct Sensors {
   /// escape's and the landing monitor's limit (one source: run/stall_warning.h).
   double alpha_warning_deg = 0.0;
   double ve_kt = 0.0;  ///< equivalent airspeed (the pitch protection's speed floor)
+  std::array<double, 4> thrust_lbf{};  ///< the engines' thrust (the flare's thrust-pitch compensation)
 };
 
 struct ServoCommands {
@@ -150,6 +153,7 @@ class Autopilot {
   FlareTrigger flare_trigger_ = DefaultFlareTrigger();
   FlareLaw flare_;
   PitchProtection protection_;
+  ThrustPitchCompensation thrust_pitch_;  ///< the retard's moment fed to the elevator in FLARE (thrust_pitch.h)
   bool ceiling_held_ = false;  ///< the protection's ceiling held the last pitch command (anti-windup)
   double h_radio_ft_ = 0.0;  ///< the last sensed main-gear height (the flare's bank limit)
   double t_gs_ = -1.0, t_flare_ = -1.0, t_flare_first_ = -1.0, t_loc_ = -1.0, t_ga_ = -1.0;

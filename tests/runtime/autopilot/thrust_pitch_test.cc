@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// The flare's thrust-pitch compensation (thrust_pitch.h): off outside FLARE; in it, the thrust
+// change since the engagement is met by the elevator that cancels its moment at the model's own
+// thrust-moment and elevator-power data (tables/aero/pitch.yaml), nose up when the thrust falls.
+#include "b720/autopilot/thrust_pitch.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+
+#include "b720/tables/aero/pitch.h"
+#include "b720/tables/autopilot/autopilot_constants.h"
+#include "b720/tables/autopilot/thrust_pitch_constants.h"
+
+namespace b720::autopilot {
+namespace {
+namespace t = b720::tables::autopilot;
+
+constexpr std::array<double, 4> kApproachLbf{3800.0, 3800.0, 3800.0, 3800.0};
+constexpr std::array<double, 4> kIdleLbf{1000.0, 1000.0, 1000.0, 1000.0};
+
+TEST(ThrustPitchTest, OutsideTheFlareItCommandsNothing) {
+  ThrustPitchCompensation c;
+  EXPECT_EQ(c.ServoDeg(false, kApproachLbf, 136.0), 0.0);
+  EXPECT_EQ(c.ServoDeg(false, kIdleLbf, 136.0), 0.0);
+}
+
+TEST(ThrustPitchTest, TheThrustAtTheEngagementIsTheReference) {
+  ThrustPitchCompensation c;
+  EXPECT_EQ(c.ServoDeg(true, kApproachLbf, 136.0), 0.0);
+  EXPECT_EQ(c.ServoDeg(true, kApproachLbf, 120.0), 0.0);  // a speed change alone moves nothing
+}
+
+TEST(ThrustPitchTest, TheRetardIsMetNoseUpByTheMomentItTakesAway) {
+  ThrustPitchCompensation c;
+  c.ServoDeg(true, kApproachLbf, 136.0);
+  const double servo_deg = c.ServoDeg(true, kIdleLbf, 136.0);
+  ASSERT_GT(t::kThrustPitchCompensationScale, 0.0);
+  EXPECT_LT(servo_deg, 0.0);  // trailing edge up: nose up
+  // The elevator's moment cancels the scaled loss of the thrust's moment.
+  const double lost = tables::aero::DcmThrust(1000, 1000, 1000, 1000, 136.0) - tables::aero::DcmThrust(3800, 3800, 3800, 3800, 136.0);
+  const double elevator_deg = servo_deg * t::kApElevatorPerServoDegPerDeg;
+  EXPECT_NEAR(tables::aero::DcmElevator(1.0, 136.0) * elevator_deg + t::kThrustPitchCompensationScale * lost, 0.0, 1e-9);
+}
+
+TEST(ThrustPitchTest, LeavingTheFlareForgetsTheReference) {
+  ThrustPitchCompensation c;
+  c.ServoDeg(true, kApproachLbf, 136.0);
+  EXPECT_LT(c.ServoDeg(true, kIdleLbf, 136.0), 0.0);
+  EXPECT_EQ(c.ServoDeg(false, kIdleLbf, 136.0), 0.0);
+  EXPECT_EQ(c.ServoDeg(true, kIdleLbf, 136.0), 0.0);  // a second flare starts from its own thrust
+}
+
+TEST(ThrustPitchTest, BelowTheDataSpeedTheFeedForwardStopsGrowing) {
+  ThrustPitchCompensation a, b;
+  a.ServoDeg(true, kApproachLbf, t::kThrustPitchSpeedMinKt);
+  b.ServoDeg(true, kApproachLbf, 0.5 * t::kThrustPitchSpeedMinKt);
+  EXPECT_DOUBLE_EQ(a.ServoDeg(true, kIdleLbf, t::kThrustPitchSpeedMinKt), b.ServoDeg(true, kIdleLbf, 0.5 * t::kThrustPitchSpeedMinKt));
+}
+
+}  // namespace
+}  // namespace b720::autopilot
