@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "b720/tables/aero/pitch.h"
-#include "b720/tables/autopilot/autopilot_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
 #include "b720/tables/autopilot/thrust_pitch_constants.h"
 
 namespace b720::autopilot {
@@ -26,7 +26,7 @@ double ThrustPitchCompensation::ServoDeg(bool active, const std::array<double, 4
   // The elevator's power per degree (+ trailing edge down, nose down: negative).
   const double cm_per_elevator_deg = tables::aero::DcmElevator(1.0, ve);
   const double elevator_deg = -t::kThrustPitchCompensationScale * dcm / cm_per_elevator_deg;
-  return elevator_deg / t::kApElevatorPerServoDegPerDeg;
+  return elevator_deg / tables::controls::kElevatorPerServoDegPerDeg;
 }
 
 }  // namespace b720::autopilot

@@ -9,7 +9,7 @@
 #include <array>
 
 #include "b720/tables/aero/pitch.h"
-#include "b720/tables/autopilot/autopilot_constants.h"
+#include "b720/tables/controls/elevator_constants.h"
 #include "b720/tables/autopilot/thrust_pitch_constants.h"
 
 namespace b720::autopilot {
@@ -39,7 +39,7 @@ TEST(ThrustPitchTest, TheRetardIsMetNoseUpByTheMomentItTakesAway) {
   EXPECT_LT(servo_deg, 0.0);  // trailing edge up: nose up
   // The elevator's moment cancels the scaled loss of the thrust's moment.
   const double lost = tables::aero::DcmThrust(1000, 1000, 1000, 1000, 136.0) - tables::aero::DcmThrust(3800, 3800, 3800, 3800, 136.0);
-  const double elevator_deg = servo_deg * t::kApElevatorPerServoDegPerDeg;
+  const double elevator_deg = servo_deg * tables::controls::kElevatorPerServoDegPerDeg;
   EXPECT_NEAR(tables::aero::DcmElevator(1.0, 136.0) * elevator_deg + t::kThrustPitchCompensationScale * lost, 0.0, 1e-9);
 }
 

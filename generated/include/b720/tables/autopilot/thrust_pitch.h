@@ -5,7 +5,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The flare's thrust-pitch compensation (issue 24), an addition beyond the report, whose FLARE MODE has no thrust term: the engines sit below the cg (tables/aero/pitch.yaml dcm_thrust, 5.3 and 7.7 ft), so the retard in the flare takes away a nose-up moment just as the flare asks for nose-up. The autopilot feeds the elevator the moment of the thrust change since the flare engaged, at the model's own dcm_thrust and elevator power (dcm_elevator), through the servo gearing (runtime/autopilot/src/thrust_pitch.cc).
+// The flare's thrust-pitch compensation (issue 24), an addition beyond the report, whose FLARE MODE has no thrust term: the engines sit below the cg (tables/aero/pitch.yaml dcm_thrust, 5.3 and 7.7 ft), so the retard in the flare takes away a nose-up moment just as the flare asks for nose-up. The autopilot feeds the elevator the moment of the thrust change since the flare engaged, at the model's own dcm_thrust and elevator power (dcm_elevator), through the servo gearing (tables/controls/elevator.yaml elevator_per_servo) (runtime/autopilot/src/thrust_pitch.cc).
 
 #include <cmath>
 
