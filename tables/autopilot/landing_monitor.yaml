@@ -156,3 +156,35 @@ entries:
     min: 0.0
     max: 5.0
     unit: s
+  - id: landing_monitor_tailwind
+    kind: constant
+    doc: Tailwind (the ground speed less the true airspeed) beyond which the approach goes around.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: the autoland's tailwind limit. Jet-transport autolands are
+      certified to about 10 kt of tailwind at the surface (the default campaign's wind_limits);
+      on the runway's log profile (wind.yaml, z0 .15 ft) 10 kt at 20 ft is 13.3 kt at 100 ft and
+      15.5 kt at 300 ft, the monitor's window. 20 kt sensed leaves the turbulence's few knots
+      above that; a crosswind reads as a little headwind (25 kt across at 130 kt: -2.4 kt), so
+      the limit errs toward landing. Eighth session: approach_captures run 18 (24.6 kt of
+      tailwind at 50 ft) floated 16.7 s to 3,963 ft and crashed at 12.0 ft/s.
+    reference: issue 24 item 6 ("every approach that cannot land ends in a go-around with its reason")
+    value: 20.0
+    min: 0.0
+    max: 100.0
+    unit: kt
+  - id: landing_monitor_tailwind_persistence
+    kind: constant
+    doc: Time the tailwind must exceed its limit before the monitor asks for the go-around.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report: 3 s, longer than the other limits' (a gust's along-wind part
+      lasts seconds at the scale lengths near the ground, and a tailwind is not an immediate
+      danger: it is the long float it brings).
+    reference: issue 24 item 6; design value
+    value: 3.0
+    min: 0.0
+    max: 20.0
+    unit: s

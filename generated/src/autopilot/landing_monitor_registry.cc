@@ -53,6 +53,14 @@ constexpr RegistryEntry kEntries[] = {
      "Section APPROACH AND LANDING MODE DESCRIPTION", "tables/autopilot/landing_monitor.yaml", "Time the glide-path deviation must exceed its limit before the monitor asks for the go-around.",
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kLandingMonitorGlidepathPersistenceS; }},
+    {"landing_monitor_tailwind", "constant", "b720::tables::autopilot::kLandingMonitorTailwindKt", "kt", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION", "tables/autopilot/landing_monitor.yaml", "Tailwind (the ground speed less the true airspeed) beyond which the approach goes around.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kLandingMonitorTailwindKt; }},
+    {"landing_monitor_tailwind_persistence", "constant", "b720::tables::autopilot::kLandingMonitorTailwindPersistenceS", "s", "estimated",
+     "Section APPROACH AND LANDING MODE DESCRIPTION", "tables/autopilot/landing_monitor.yaml", "Time the tailwind must exceed its limit before the monitor asks for the go-around.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kLandingMonitorTailwindPersistenceS; }},
 };
 
 }  // namespace

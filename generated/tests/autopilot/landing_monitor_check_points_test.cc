@@ -69,3 +69,13 @@ TEST(LandingMonitorCheckPoints, LandingMonitorGlidepathPersistence) {
   using namespace b720::tables::autopilot;
   ExpectClose(kLandingMonitorGlidepathPersistenceS, 1.0);
 }
+
+TEST(LandingMonitorCheckPoints, LandingMonitorTailwind) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kLandingMonitorTailwindKt, 20.0);
+}
+
+TEST(LandingMonitorCheckPoints, LandingMonitorTailwindPersistence) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kLandingMonitorTailwindPersistenceS, 3.0);
+}

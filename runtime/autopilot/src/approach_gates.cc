@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "b720/autopilot/autopilot.h"
+#include "b720/core/units.h"
 #include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/autopilot_constants.h"
 
@@ -106,7 +107,7 @@ void Autopilot::CheckGates(const Sensors& s) {
   const std::string why = landing_monitor_.Check(LandingMonitorInput{
       s.t_s, h, s.h_dot_fps, ils::AboveGlidepathFt(s.ils),
       LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.phi_deg, s.alpha_deg, s.alpha_warning_deg,
-      approach && gs_track && roll_mode_ == RollMode::kLocalizer, pitch_mode_ == PitchMode::kGlideslope});
+      units::FpsToKt(s.ground_speed_fps - s.tas_fps), approach && gs_track && roll_mode_ == RollMode::kLocalizer, pitch_mode_ == PitchMode::kGlideslope});
   if (!why.empty() && ga_request_.empty()) RequestGoAround(s, why, false);
   if (!approach || !ga_request_.empty() || h < t::kApproachGateFloorHeightFt) return;
   if (h < t::kApproachGateHeightFt && sel_.localizer && roll_mode_ != RollMode::kLocalizer) {

@@ -33,6 +33,7 @@ std::string LandingMonitor::Check(const LandingMonitorInput& in) {
       window && std::fabs(in.phi_deg) > t::kLandingMonitorBankDeg,
       window && std::fabs(in.lateral_ft) > t::kLandingMonitorLateralFt,
       window && alpha_over_deg > t::kLandingMonitorAlphaExcessDeg,
+      window && in.tailwind_kt > t::kLandingMonitorTailwindKt,
   };
   for (int k = 0; k < kLimits; ++k) {
     if (!over[k]) {
@@ -40,7 +41,9 @@ std::string LandingMonitor::Check(const LandingMonitorInput& in) {
       continue;
     }
     if (since_s_[k] < 0.0) since_s_[k] = in.t_s;
-    const double persist_s = k == kGlidepath ? t::kLandingMonitorGlidepathPersistenceS : t::kLandingMonitorPersistenceS;
+    const double persist_s = k == kGlidepath   ? t::kLandingMonitorGlidepathPersistenceS
+                             : k == kTailwind ? t::kLandingMonitorTailwindPersistenceS
+                                              : t::kLandingMonitorPersistenceS;
     if (in.t_s - since_s_[k] < persist_s) continue;
     switch (k) {
       case kGlidepath:
@@ -49,6 +52,7 @@ std::string LandingMonitor::Check(const LandingMonitorInput& in) {
       case kSink: return Reason("sink", sink_fps, "ft/s", t::kLandingMonitorSinkFps, h);
       case kBank: return Reason("bank", std::fabs(in.phi_deg), "deg", t::kLandingMonitorBankDeg, h);
       case kLateral: return Reason("off the centreline by", std::fabs(in.lateral_ft), "ft", t::kLandingMonitorLateralFt, h);
+      case kTailwind: return Reason("tailwind", in.tailwind_kt, "kt", t::kLandingMonitorTailwindKt, h);
       default: return Reason("alpha above the stall warning's by", alpha_over_deg, "deg", t::kLandingMonitorAlphaExcessDeg, h);
     }
   }

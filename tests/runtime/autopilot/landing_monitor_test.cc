@@ -15,7 +15,7 @@ namespace t = b720::tables::autopilot;
 
 // A tracked approach on the glide path, on the centreline, wings level, well below the stall warning.
 LandingMonitorInput OnPath(double t_s, double h_ft) {
-  return LandingMonitorInput{t_s, h_ft, -11.0, 0.0, 0.0, 0.0, 4.0, 9.0, true, true};
+  return LandingMonitorInput{t_s, h_ft, -11.0, 0.0, 0.0, 0.0, 4.0, 9.0, 0.0, true, true};
 }
 
 // Feeds `in` every 10 ms for `seconds`; returns the first reason given ("" for none).
@@ -42,6 +42,24 @@ TEST(LandingMonitorTest, SinkBeyondItsLimitAsksOnlyAfterThePersistence) {
   in.t_s = 0.8 * t::kLandingMonitorPersistenceS + 0.01;
   const std::string why = Feed(&m, in, t::kLandingMonitorPersistenceS);
   EXPECT_NE(why.find("landing monitor: sink"), std::string::npos) << why;
+}
+
+// A tailwind beyond the autoland's limit: not after the other limits' persistence, after its own
+// (a gust's along-wind part lasts seconds), and the reason says it.
+TEST(LandingMonitorTest, ATailwindBeyondItsLimitAsksAfterItsOwnPersistence) {
+  LandingMonitor m;
+  LandingMonitorInput in = OnPath(0.0, 200.0);
+  in.tailwind_kt = t::kLandingMonitorTailwindKt + 4.0;
+  ASSERT_GT(t::kLandingMonitorTailwindPersistenceS, 2.0 * t::kLandingMonitorPersistenceS);
+  EXPECT_EQ(Feed(&m, in, 0.9 * t::kLandingMonitorTailwindPersistenceS), "");
+  in.t_s = 0.9 * t::kLandingMonitorTailwindPersistenceS + 0.01;
+  const std::string why = Feed(&m, in, t::kLandingMonitorTailwindPersistenceS);
+  EXPECT_NE(why.find("landing monitor: tailwind"), std::string::npos) << why;
+  // Just inside the limit nothing asks, however long.
+  LandingMonitor calm;
+  in = OnPath(0.0, 200.0);
+  in.tailwind_kt = t::kLandingMonitorTailwindKt - 0.5;
+  EXPECT_EQ(Feed(&calm, in, 5.0 * t::kLandingMonitorTailwindPersistenceS), "");
 }
 
 TEST(LandingMonitorTest, AGustShorterThanThePersistenceRestartsTheTimer) {

@@ -54,4 +54,12 @@ inline constexpr double kLandingMonitorPersistenceS = 0.5;
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
 inline constexpr double kLandingMonitorGlidepathPersistenceS = 1.0;
 
+/// Tailwind (the ground speed less the true airspeed) beyond which the approach goes around. [kt]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kLandingMonitorTailwindKt = 20.0;
+
+/// Time the tailwind must exceed its limit before the monitor asks for the go-around. [s]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kLandingMonitorTailwindPersistenceS = 3.0;
+
 }  // namespace b720::tables::autopilot

@@ -19,6 +19,7 @@ struct LandingMonitorInput {
   double lateral_ft;            ///< + right of the centreline (the localizer's error times its range)
   double phi_deg;               ///< bank
   double alpha_deg, alpha_warning_deg;
+  double tailwind_kt;           ///< + tailwind: the ground speed less the true airspeed
   bool tracking;                ///< LOCALIZER track with glide-slope track or the flare
   bool glideslope_track;        ///< glide-slope track (the path is judged), not the flare
 };
@@ -30,8 +31,8 @@ class LandingMonitor {
   std::string Check(const LandingMonitorInput& in);
 
  private:
-  enum Limit { kGlidepath, kSink, kBank, kLateral, kAlpha, kLimits };
-  double since_s_[kLimits] = {-1.0, -1.0, -1.0, -1.0, -1.0};
+  enum Limit { kGlidepath, kSink, kBank, kLateral, kAlpha, kTailwind, kLimits };
+  double since_s_[kLimits] = {-1.0, -1.0, -1.0, -1.0, -1.0, -1.0};
 };
 
 }  // namespace b720::autopilot
