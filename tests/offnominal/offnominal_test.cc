@@ -430,7 +430,7 @@ TEST(MatrixDetailTest, GoAroundDuringTheDecrabClimbsAway) {
 TEST(MatrixDetailTest, RolloutThrottlesStayIdleAfterALateGoAround) {
   Case c = Named("calm");
   c.change = [](YAML::Node& s) {
-    s["events"].push_back(Event("{when: {altitude_below_ft: 22}, do: [{go_around: true}]}"));
+    s["events"].push_back(Event("{when: {altitude_below_ft: 12}, do: [{go_around: true}]}"));
     s["simulation"]["stop"] = "duration";
     s["simulation"]["duration_s"] = 940;
   };

@@ -130,7 +130,10 @@ void Autopilot::EnterPitch(PitchMode m, const Sensors& s) {
       if (t_flare_first_ < 0.0) t_flare_first_ = s.t_s;
       break;
     case PitchMode::kGoAround:
-      theta_ref_ = s.theta_deg;  // rotates from here to the go-around attitude at its rate
+      // Rotates from here to the go-around attitude at its rate. From the flare, from its command
+      // when that is above the attitude: the flare's nose-up elevator is kept, not released to the
+      // attitude the ground effect left (go_around_30ft: command 4.7 deg, attitude 0.5 deg).
+      theta_ref_ = pitch_mode_ == PitchMode::kFlare ? std::fmax(s.theta_deg, theta_cmd_) : s.theta_deg;
       ga_integrator_deg_ = 0.0;
       t_ga_ = s.t_s;
       break;

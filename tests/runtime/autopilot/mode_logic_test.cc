@@ -320,4 +320,40 @@ TEST(AutopilotModesTest, RefusalsAreLogged) {
   EXPECT_NE(ap.events().back().what.find("refused"), std::string::npos);
 }
 
+// A go-around from the flare starts its rotation from the flare's command when the attitude lags
+// it (the ground effect's nose-down moment): the nose-up elevator the flare holds is not released.
+TEST(AutopilotModesTest, AGoAroundFromTheFlareKeepsTheFlaresCommand) {
+  Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kRadioHeight);
+  Sensors s{};
+  s.theta_deg = 0.5;  // the attitude held low: the flare's command rises above it
+  s.h_ft = s.h_radio_ft = 300.0;
+  s.h_dot_fps = -12.0;
+  s.alpha_deg = 3.0;
+  s.ve_kt = 130.0;
+  s.tas_fps = s.ground_speed_fps = 220.0;
+  s.alpha_warning_deg = b720::tables::aero::StallWarningAlpha(50.0);
+  s.ils.range_to_gs_ft = 10000.0;
+  s.loc_range_ft = 10000.0;
+  ap.Engage(true, true, true, s);
+  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
+  ASSERT_EQ(ap.Select(Selector::kGsMan, true, s), "");
+  for (double h = 300.0; h > 30.0; h -= 0.12) {
+    s.t_s += 0.01;
+    s.h_ft = s.h_radio_ft = h;
+    s.ils.range_to_gs_ft = std::fmax(0.0, s.ils.range_to_gs_ft - 2.2);
+    s.loc_range_ft -= 2.2;
+    ap.Update(s, 0.01);
+  }
+  ASSERT_EQ(ap.pitch_mode(), PitchMode::kFlare);
+  const double flare_cmd_deg = ap.theta_cmd_deg();
+  ASSERT_GT(flare_cmd_deg, s.theta_deg + 1.0);
+  ASSERT_EQ(ap.GoAround(s), "");
+  s.t_s += 0.01;
+  ap.Update(s, 0.01);
+  EXPECT_EQ(ap.pitch_mode(), PitchMode::kGoAround);
+  // One step of the rotation from the flare's command, not from the 0.5 deg attitude.
+  EXPECT_GE(ap.theta_cmd_deg(), flare_cmd_deg - 1e-9);
+}
+
 }  // namespace
