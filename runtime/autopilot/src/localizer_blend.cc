@@ -40,6 +40,11 @@ void LocalizerBlend::Update(double beam_ft, double track_error_deg, double vg_fp
 double LocalizerBlend::LawErrorDeg(double beam_error_deg, double range_ft, double h_ft) const noexcept {
   if (!have_ || range_ft <= 0.0) return beam_error_deg;  // no range, no offset in feet: the beam's error
   const double w = LocalizerBlendWeight(h_ft, t::kLocalizerBlendBottomHeightFt, t::kLocalizerBlendTopHeightFt);
+  // Above the blend (weight 0) the sum below is 0 * blend + beam: the blend's zero carries the
+  // sign of y (atan2 with a positive range keeps it), which only a -0 beam error can see. So
+  // 0 * y gives the same bits without the atan2 (a step's 127 instructions); a y that is not
+  // finite goes the long way (0 * inf would be NaN where atan2 gives pi/2).
+  if (w == 0.0 && std::isfinite(y_ft_)) return 0.0 * y_ft_ + beam_error_deg;
   const double blend_deg = units::RadToDeg(std::atan2(y_ft_, range_ft));
   return w * blend_deg + (1.0 - w) * beam_error_deg;
 }
