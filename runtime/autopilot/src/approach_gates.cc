@@ -106,7 +106,7 @@ void Autopilot::CheckGates(const Sensors& s) {
   // tracked approach; it sees every step so its persistence timers restart when it may not act.
   const std::string why = landing_monitor_.Check(LandingMonitorInput{
       s.t_s, h, s.h_dot_fps, ils::AboveGlidepathFt(s.ils),
-      LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.phi_deg, s.alpha_deg, s.alpha_warning_deg,
+      lateral_ft_, s.phi_deg, s.alpha_deg, s.alpha_warning_deg,
       units::FpsToKt(s.ground_speed_fps - s.tas_fps), approach && gs_track && roll_mode_ == RollMode::kLocalizer, pitch_mode_ == PitchMode::kGlideslope});
   if (!why.empty() && ga_request_.empty()) RequestGoAround(s, why, false);
   if (!approach || !ga_request_.empty() || h < t::kApproachGateFloorHeightFt) return;

@@ -176,7 +176,7 @@ void Autopilot::UpdateModes(const Sensors& s) {
     roll_mode_ = RollMode::kHeading;
   } else if (sel_.localizer) {
     const bool within = std::fabs(s.ils.loc_error_deg) < t::kLocCaptureThresholdDeg;
-    const double y_ft = LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft);
+    const double y_ft = lateral_ft_;
     // Inside the threshold the track law takes over once the track is near the course; farther
     // out, or steeper, the capture path turns onto it first (approach_guard.h).
     const bool handover = within && std::fabs(s.track_error_deg) <= t::kLocCaptureHandoverTrackDeg;
@@ -260,6 +260,8 @@ void Autopilot::UpdateAlign(const Sensors& s) {
 
 ServoCommands Autopilot::Update(const Sensors& s, double dt) {
   h_radio_ft_ = s.h_radio_ft;
+  // The step's offset from the beam in feet, once: the modes, the law and the gates read it.
+  lateral_ft_ = LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft);
   shear_.Update(ShearMonitor::Sample{s.vn_fps, s.ve_fps, s.tas_fps, s.h_dot_fps, s.theta_deg, s.alpha_deg, s.phi_deg, s.psi_deg + s.beta_deg}, dt);
   UpdateModes(s);
   UpdateAlign(s);
@@ -333,7 +335,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       case RollMode::kLocalizerArmed:
         loc_blend_.Reset();
         if (capture_.active()) {  // the localizer capture path (approach_guard.h)
-          phi_cmd = capture_.BankDeg(LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.track_error_deg, s.ground_speed_fps);
+          phi_cmd = capture_.BankDeg(lateral_ft_, s.track_error_deg, s.ground_speed_fps);
           break;
         }
         if (!failsafe_heading_) {
@@ -352,7 +354,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       }
       case RollMode::kLocalizer: {
         // Near the runway the beam's error blended with the inertial cross-track speed (localizer_blend.h).
-        loc_blend_.Update(LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.track_error_deg, s.ground_speed_fps, dt);
+        loc_blend_.Update(lateral_ft_, s.track_error_deg, s.ground_speed_fps, dt);
         const double e = loc_blend_.LawErrorDeg(s.ils.loc_error_deg, s.loc_range_ft, s.h_radio_ft) * tables::autopilot::LocDesensitization(s.h_radio_ft);
         // The integrator runs only while |error| < Gamma_R (report LOCALIZER).
         if (std::fabs(s.ils.loc_error_deg) < t::kLocIntegratorWindowDeg) loc_integrator_deg_ += t::kLocIntegratorGainDegPerDegS * e * dt;
