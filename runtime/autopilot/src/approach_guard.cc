@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "b720/core/units.h"
+#include "b720/core/wrap_deg.h"
 #include "b720/tables/aircraft/aircraft_constants.h"
 #include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/ils_constants.h"
@@ -59,7 +60,7 @@ double LocalizerCapture::BankDeg(double y_ft, double track_deg, double vg_fps) c
   // On the arc its own bank turns the track as the path does (V / R); the track error to the path
   // takes up the roll-in, the wind and the speed's change.
   const double feed_forward_deg = on_arc ? -toward * t::kLocCaptureBankDeg : 0.0;
-  return feed_forward_deg + t::kLocCaptureTrackGainDegPerDeg * std::remainder(chi_path_deg - track_deg, 360.0);
+  return feed_forward_deg + t::kLocCaptureTrackGainDegPerDeg * core::WrapDeg180(chi_path_deg - track_deg);
 }
 
 double GlideslopeLimiter::Apply(double theta_cmd_deg, double gs_dots, double theta_deg, double h_dot_fps, double vg_fps, double dt_s,

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "b720/autopilot/symmetric_clamp.h"
+#include "b720/core/wrap_deg.h"
 #include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/align_constants.h"
 #include "b720/tables/autopilot/autopilot.h"
@@ -346,7 +347,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         [[fallthrough]];  // armed after the fail-safe: the heading hold goes on until the capture
       case RollMode::kHeading: {
         loc_blend_.Reset();
-        const double err = std::remainder(psi_ref_ - s.psi_deg, 360.0);
+        const double err = core::WrapDeg180(psi_ref_ - s.psi_deg);
         // Only near the heading (anti-windup): a turn's error is the proportional term's.
         if (std::fabs(err) < t::kHeadingIntegratorBandDeg) heading_integrator_deg_ += t::kHeadingIntegratorGainDegPerDegS * err * dt;
         phi_cmd = t::kHeadingGainDegPerDeg * err + heading_integrator_deg_;
@@ -415,7 +416,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       // Only while the roll channel flies LOCALIZER: the blend is updated there, and a roll
       // channel switched off would leave the rudder steering on a frozen estimate.
       if (roll_on_ && roll_mode_ == RollMode::kLocalizer) steer_deg = loc_blend_.FlareHeadingOffsetDeg(s.ground_speed_fps, dt);
-      c.rudder_deg += t::kFlareHeadingGainDegPerDeg * std::remainder(s.psi_deg - flare_psi_deg_ - steer_deg, 360.0);
+      c.rudder_deg += t::kFlareHeadingGainDegPerDeg * core::WrapDeg180(s.psi_deg - flare_psi_deg_ - steer_deg);
     }
     // On the glide slope and in the flare the yaw channel also works the sideslip off: + sideslip
     // (nose left of the air path) asks for nose-right rudder.
