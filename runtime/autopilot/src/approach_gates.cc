@@ -105,7 +105,7 @@ void Autopilot::CheckGates(const Sensors& s) {
   // Below the gates down to the commit height, the landing monitor (landing_monitor.h) judges a
   // tracked approach; it sees every step so its persistence timers restart when it may not act.
   const std::string why = landing_monitor_.Check(LandingMonitorInput{
-      s.t_s, h, s.h_dot_fps, ils::AboveGlidepathFt(s.ils),
+      s.t_s, h, s.h_dot_fps, above_glidepath_ft_,
       lateral_ft_, s.phi_deg, s.alpha_deg, s.alpha_warning_deg,
       units::FpsToKt(s.ground_speed_fps - s.tas_fps), approach && gs_track && roll_mode_ == RollMode::kLocalizer, pitch_mode_ == PitchMode::kGlideslope});
   if (!why.empty() && ga_request_.empty()) RequestGoAround(s, why, false);

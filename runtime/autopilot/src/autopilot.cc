@@ -261,8 +261,9 @@ void Autopilot::UpdateAlign(const Sensors& s) {
 
 ServoCommands Autopilot::Update(const Sensors& s, double dt) {
   h_radio_ft_ = s.h_radio_ft;
-  // The step's offset from the beam in feet, once: the modes, the law and the gates read it.
+  // The step's offsets from the beams in feet, once: the modes, the laws and the gates read them.
   lateral_ft_ = LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft);
+  above_glidepath_ft_ = ils::AboveGlidepathFt(s.ils);
   shear_.Update(ShearMonitor::Sample{s.vn_fps, s.ve_fps, s.tas_fps, s.h_dot_fps, s.theta_deg, s.alpha_deg, s.phi_deg, s.psi_deg + s.beta_deg}, dt);
   UpdateModes(s);
   UpdateAlign(s);
@@ -289,7 +290,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       }
       case PitchMode::kGlideslope: {
         // Angular error times range: feet below (+) the path; desensitizes as the beam narrows.
-        const double below_ft = -ils::AboveGlidepathFt(s.ils);
+        const double below_ft = -above_glidepath_ft_;
         if (!(ceiling_held_ && below_ft > 0.0)) alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * below_ft * dt;
         theta_cmd_ = theta_base_ + t::kGlideslopeGainDegPerFt * below_ft + alt_integrator_deg_;
         // The vertical-speed path (glideslope_damper.h, issue 24): damps, and meets a gust at once.

@@ -157,6 +157,7 @@ class Autopilot {
   bool ceiling_held_ = false;  ///< the protection's ceiling held the last pitch command (anti-windup)
   double h_radio_ft_ = 0.0;  ///< the last sensed main-gear height (the flare's bank limit)
   double lateral_ft_ = 0.0;  ///< this step's offset from the beam (LocalizerCapture::LateralFt), worked out once in Update
+  double above_glidepath_ft_ = 0.0;  ///< this step's height above the glide path (ils::AboveGlidepathFt), once in Update
   double t_gs_ = -1.0, t_flare_ = -1.0, t_flare_first_ = -1.0, t_loc_ = -1.0, t_ga_ = -1.0;
   RunwayAlign align_;
   std::vector<ModeEvent> events_;
