@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "b720/autopilot/symmetric_clamp.h"
+#include "b720/core/wrap_deg.h"
 #include "b720/tables/autopilot/approach_guard_constants.h"
 #include "b720/tables/autopilot/align_constants.h"
 #include "b720/tables/autopilot/autopilot.h"
@@ -179,7 +180,7 @@ void Autopilot::UpdateModes(const Sensors& s) {
     roll_mode_ = RollMode::kHeading;
   } else if (sel_.localizer) {
     const bool within = std::fabs(s.ils.loc_error_deg) < t::kLocCaptureThresholdDeg;
-    const double y_ft = LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft);
+    const double y_ft = lateral_ft_;
     // Inside the threshold the track law takes over once the track is near the course; farther
     // out, or steeper, the capture path turns onto it first (approach_guard.h).
     const bool handover = within && std::fabs(s.track_error_deg) <= t::kLocCaptureHandoverTrackDeg;
@@ -263,6 +264,9 @@ void Autopilot::UpdateAlign(const Sensors& s) {
 
 ServoCommands Autopilot::Update(const Sensors& s, double dt) {
   h_radio_ft_ = s.h_radio_ft;
+  // The step's offsets from the beams in feet, once: the modes, the laws and the gates read them.
+  lateral_ft_ = LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft);
+  above_glidepath_ft_ = ils::AboveGlidepathFt(s.ils);
   shear_.Update(ShearMonitor::Sample{s.vn_fps, s.ve_fps, s.tas_fps, s.h_dot_fps, s.theta_deg, s.alpha_deg, s.phi_deg, s.psi_deg + s.beta_deg}, dt);
   UpdateModes(s);
   UpdateAlign(s);
@@ -289,7 +293,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       }
       case PitchMode::kGlideslope: {
         // Angular error times range: feet below (+) the path; desensitizes as the beam narrows.
-        const double below_ft = -ils::AboveGlidepathFt(s.ils);
+        const double below_ft = -above_glidepath_ft_;
         if (!(ceiling_held_ && below_ft > 0.0)) alt_integrator_deg_ += t::kAltitudeIntegratorGainDegPerFtS * below_ft * dt;
         theta_cmd_ = theta_base_ + t::kGlideslopeGainDegPerFt * below_ft + alt_integrator_deg_;
         // The vertical-speed path (glideslope_damper.h, issue 24): damps, and meets a gust at once.
@@ -336,7 +340,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       case RollMode::kLocalizerArmed:
         loc_blend_.Reset();
         if (capture_.active()) {  // the localizer capture path (approach_guard.h)
-          phi_cmd = capture_.BankDeg(LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.track_error_deg, s.ground_speed_fps);
+          phi_cmd = capture_.BankDeg(lateral_ft_, s.track_error_deg, s.ground_speed_fps);
           break;
         }
         if (!failsafe_heading_) {
@@ -347,7 +351,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
         [[fallthrough]];  // armed after the fail-safe: the heading hold goes on until the capture
       case RollMode::kHeading: {
         loc_blend_.Reset();
-        const double err = std::remainder(psi_ref_ - s.psi_deg, 360.0);
+        const double err = core::WrapDeg180(psi_ref_ - s.psi_deg);
         // Only near the heading (anti-windup): a turn's error is the proportional term's.
         if (std::fabs(err) < t::kHeadingIntegratorBandDeg) heading_integrator_deg_ += t::kHeadingIntegratorGainDegPerDegS * err * dt;
         phi_cmd = t::kHeadingGainDegPerDeg * err + heading_integrator_deg_;
@@ -355,7 +359,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       }
       case RollMode::kLocalizer: {
         // Near the runway the beam's error blended with the inertial cross-track speed (localizer_blend.h).
-        loc_blend_.Update(LocalizerCapture::LateralFt(s.ils.loc_error_deg, s.loc_range_ft), s.track_error_deg, s.ground_speed_fps, dt);
+        loc_blend_.Update(lateral_ft_, s.track_error_deg, s.ground_speed_fps, dt);
         const double e = loc_blend_.LawErrorDeg(s.ils.loc_error_deg, s.loc_range_ft, s.h_radio_ft) * tables::autopilot::LocDesensitization(s.h_radio_ft);
         // The integrator runs only while |error| < Gamma_R (report LOCALIZER).
         if (std::fabs(s.ils.loc_error_deg) < t::kLocIntegratorWindowDeg) loc_integrator_deg_ += t::kLocIntegratorGainDegPerDegS * e * dt;
@@ -416,7 +420,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
       // Only while the roll channel flies LOCALIZER: the blend is updated there, and a roll
       // channel switched off would leave the rudder steering on a frozen estimate.
       if (roll_on_ && roll_mode_ == RollMode::kLocalizer) steer_deg = loc_blend_.FlareHeadingOffsetDeg(s.ground_speed_fps, dt);
-      c.rudder_deg += t::kFlareHeadingGainDegPerDeg * std::remainder(s.psi_deg - flare_psi_deg_ - steer_deg, 360.0);
+      c.rudder_deg += t::kFlareHeadingGainDegPerDeg * core::WrapDeg180(s.psi_deg - flare_psi_deg_ - steer_deg);
     }
     // On the glide slope and in the flare the yaw channel also works the sideslip off: + sideslip
     // (nose left of the air path) asks for nose-right rudder.
