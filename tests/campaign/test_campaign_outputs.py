@@ -236,7 +236,7 @@ def test_an_interrupt_under_mpirun_keeps_the_runs_flown(tmp_path, whom):
         os.kill(pid, signal.SIGINT)
     _, stderr = p.communicate(timeout=120)
     # Rank 0 exits 130 and the others 0 once it has written; Open MPI's mpirun, itself
-    # interrupted, ends with its own status 1 (docs/campaigns.md).
+    # interrupted, ends with its own status 1 (docs/cluster.md).
     assert p.returncode == (130 if whom == "ranks" else 1), stderr[-2000:]
     s = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert s["interrupted"] is True and 0 < s["runs_done"] < 400
