@@ -97,7 +97,7 @@ double ShearMonitor::Update(const Sample& m, double dt_s) noexcept {
   const double tau = t::kShearFilterTimeS;
   if (!started_) {
     started_ = true;
-    last_ = m;
+    last_ = {m.vn_fps, m.ve_fps, m.tas_fps};
     w_lowpass_fps_ = w_fps;
     return f_;
   }
@@ -106,11 +106,14 @@ double ShearMonitor::Update(const Sample& m, double dt_s) noexcept {
   const double chi = DegToRad(m.air_track_deg);
   const double along_fps2 = ((m.vn_fps - last_.vn_fps) * std::cos(chi) + (m.ve_fps - last_.ve_fps) * std::sin(chi)) / dt_s;
   const double wx_rate_fps2 = along_fps2 - (m.tas_fps - last_.tas_fps) / dt_s;
-  last_ = m;
+  last_ = {m.vn_fps, m.ve_fps, m.tas_fps};
   const double a = dt_s / (tau + dt_s);
   wx_rate_lowpass_fps2_ += (wx_rate_fps2 - wx_rate_lowpass_fps2_) * a;
   w_lowpass_fps_ += (w_fps - w_lowpass_fps_) * a;
-  f_ = wx_rate_lowpass_fps2_ / tables::aircraft::kGravityFps2 - w_lowpass_fps_ / std::fmax(m.tas_fps, 1.0);
+  // The floor by a compare, not the out-of-line std::fmax: the same value for every airspeed
+  // (a NaN gets 1.0 either way; issue 27).
+  const double tas_floor_fps = m.tas_fps > 1.0 ? m.tas_fps : 1.0;
+  f_ = wx_rate_lowpass_fps2_ / tables::aircraft::kGravityFps2 - w_lowpass_fps_ / tas_floor_fps;
   above_s_ = f_ > t::kShearAlertFFactor ? above_s_ + dt_s : 0.0;
   return f_;
 }

@@ -28,21 +28,17 @@ Vec3 GroundVelocity(const StateVector& x, const Outputs& y) noexcept {
 autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il,
                          double h_radio_ft, const Vec3& v_ned) noexcept {
   const double track_deg = RadToDeg(std::atan2(v_ned.y, v_ned.x));
-  autopilot::Sensors s{t, RadToDeg(x[kThetaRad]), RadToDeg(x[kPhiRad]), RadToDeg(x[kPsiRad]), RadToDeg(x[kPRadps]), RadToDeg(x[kQRadps]),
-                       RadToDeg(x[kRRadps]), x[kAltitudeFt], h_radio_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
-                       core::WrapDeg180(track_deg - runway.heading_deg), RadToDeg(x[kBetaRad])};
-  // The approach guards' inputs (autopilot/approach_guard.h).
-  s.loc_range_ft = std::hypot(runway.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt - il.along_ft, il.cross_ft);
-  s.ground_speed_fps = std::hypot(v_ned.x, v_ned.y);
-  s.vn_fps = v_ned.x;
-  s.ve_fps = v_ned.y;
-  s.tas_fps = x[kTrueAirspeedFps];
-  s.alpha_deg = RadToDeg(x[kAlphaRad]);
-  s.alpha_warning_deg = StallWarningAlphaDeg(x[kFlapDeg]);
-  // The pitch protection's speed floor.
-  s.ve_kt = y.ve_kt;
-  s.thrust_lbf = {x[kThrust1Lbf], x[kThrust2Lbf], x[kThrust3Lbf], x[kThrust4Lbf]};
-  return s;
+  // Every member named, in order, so the struct is not zeroed first and then written (a 36-word
+  // store a step; issue 27).
+  return autopilot::Sensors{t, RadToDeg(x[kThetaRad]), RadToDeg(x[kPhiRad]), RadToDeg(x[kPsiRad]), RadToDeg(x[kPRadps]), RadToDeg(x[kQRadps]),
+                            RadToDeg(x[kRRadps]), x[kAltitudeFt], h_radio_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
+                            core::WrapDeg180(track_deg - runway.heading_deg), RadToDeg(x[kBetaRad]),
+                            // The approach guards' inputs (autopilot/approach_guard.h).
+                            std::hypot(runway.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt - il.along_ft, il.cross_ft),
+                            std::hypot(v_ned.x, v_ned.y), v_ned.x, v_ned.y, x[kTrueAirspeedFps], RadToDeg(x[kAlphaRad]),
+                            StallWarningAlphaDeg(x[kFlapDeg]),
+                            y.ve_kt,  // the pitch protection's speed floor
+                            {x[kThrust1Lbf], x[kThrust2Lbf], x[kThrust3Lbf], x[kThrust4Lbf]}};
 }
 
 Crew::Crew(const Scenario& sc)

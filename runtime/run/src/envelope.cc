@@ -35,6 +35,15 @@ void Values(const eom::StateVector& x, const eom::Outputs& y, double (&v)[Envelo
 
 bool Outside(int i, double v) { return !(v >= kLo[i] && v <= kHi[i]); }
 
+// Every value inside its range, the tests combined without a branch (the monitor's quick path).
+bool InsideAll(const eom::StateVector& x, const eom::Outputs& y) {
+  double v[EnvelopeMonitor::kVariables];
+  Values(x, y, v);
+  bool inside = true;
+  for (int i = 0; i < EnvelopeMonitor::kVariables; ++i) inside &= (v[i] >= kLo[i]) & (v[i] <= kHi[i]);
+  return inside;
+}
+
 // The boundary crossed: the nearer end of the range.
 double NearerLimit(int i, double v) { return std::fabs(v - kLo[i]) < std::fabs(v - kHi[i]) ? kLo[i] : kHi[i]; }
 
@@ -51,13 +60,12 @@ std::vector<EnvelopeViolation> EnvelopeViolations(const eom::StateVector& x, con
 }
 
 bool EnvelopeMonitor::Check(double t_s, const eom::StateVector& x, const eom::Outputs& y) {
+  // Inside everywhere now and before (almost every sample): no crossing to record. The twelve
+  // range tests combined with & (no branch, nothing stored for the loop), then the loop below
+  // only when something is or was outside.
+  if (!any_outside_ && InsideAll(x, y)) return false;
   double values[kVariables];
   Values(x, y, values);
-  // Inside everywhere now and before (almost every sample): no crossing to record. The twelve
-  // tests without a branch each, then the loop below only when something is or was outside.
-  bool now_out = false;
-  for (int i = 0; i < kVariables; ++i) now_out |= Outside(i, values[i]);
-  if (!now_out && !any_outside_) return false;
   bool any = false;
   for (int i = 0; i < kVariables; ++i) {
     const double v = values[i];

@@ -3,11 +3,17 @@
 
 #include <cstdio>
 
+#include "b720/core/bit_memo.h"
 #include "b720/tables/aero/stall.h"
 
 namespace b720::sim {
 
-double StallWarningAlphaDeg(double flap_deg) noexcept { return tables::aero::StallWarningAlpha(flap_deg); }
+double StallWarningAlphaDeg(double flap_deg) noexcept {
+  // A step asks twice at the same flaps (the crew's sensing and the run's warning read the same
+  // state): the last answer is kept per thread while the flaps keep their bits (issue 27).
+  thread_local core::BitMemo<1, double> memo;
+  return memo.Get({flap_deg}, [&] { return tables::aero::StallWarningAlpha(flap_deg); });
+}
 
 bool StallWarning::Update(double t_s, double alpha_deg, double flap_deg) {
   const double on_deg = StallWarningAlphaDeg(flap_deg);

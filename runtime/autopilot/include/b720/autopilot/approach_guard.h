@@ -87,7 +87,10 @@ class ShearMonitor {
 
  private:
   bool started_ = false;
-  Sample last_{};
+  /// The last sample's ground velocity and airspeed (all the rates read of it).
+  struct Last {
+    double vn_fps, ve_fps, tas_fps;
+  } last_{};
   double wx_rate_lowpass_fps2_ = 0.0, w_lowpass_fps_ = 0.0, f_ = 0.0, above_s_ = 0.0;
 };
 
