@@ -6,6 +6,7 @@
 #include "b720/analysis/stall.h"
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -121,6 +122,16 @@ TEST(StallWarningTest, AngleFollowsTheFlaps) {
   StallWarning w;
   EXPECT_FALSE(w.Update(0.0, 10.0, 0.0));  // below flaps 0's angle
   EXPECT_TRUE(w.Update(0.1, 10.0, 50.0));  // past flaps 50's
+}
+
+TEST(StallWarningTest, KeptAngleIsTheTablesBitForBit) {
+  // The angle is kept per thread while the flaps keep their bits (issue 27): asked at flaps that
+  // repeat, alternate by one ulp and move, each answer is the table's own, bit for bit.
+  const double flaps[] = {50.0, 50.0, std::nextafter(50.0, 0.0), 50.0, 30.0, 30.0, 0.0, 12.5, 12.5, 50.0, -0.0, 0.0};
+  for (const double f : flaps) {
+    const double kept = b720::sim::StallWarningAlphaDeg(f), table = ta::StallWarningAlpha(f);
+    EXPECT_EQ(std::memcmp(&kept, &table, sizeof kept), 0) << "flaps " << f;
+  }
 }
 
 TEST(TrimStallTest, RefusesALiftBeyondClmax) {
