@@ -120,7 +120,7 @@ bool Stepper::Step(const volatile int* stop, LiveLink* live) {
   // The crew acts (t = 0's acted in Start), the controls and the disturbance are held over
   // the step, and the model is integrated to t1.
   if (k > 0) crew.Act(t, rs.dt_s, rs.x, rs.y, rs.il);
-  if (!rs.timed_inputs) rs.u_step = ControlsAt(sc, crew.base(), t);
+  if (!rs.timed_inputs) ControlsAt(sc, crew.base(), t, &rs.u_step);
   if (k > 0) rs.disturbance.Update(t, rs.x, &rs.env);
   Integrate(t, crew.base(), &rs);
   const double t1 = (k + 1) * rs.dt_s;

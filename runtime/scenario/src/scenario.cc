@@ -379,7 +379,14 @@ void ApplyDisturbance(const Scenario::Disturbance& d, StateVector* x) noexcept {
 }
 
 Controls ControlsAt(const Scenario& sc, const Controls& base_u, double t) noexcept {
-  Controls u = base_u;
+  Controls u;
+  ControlsAt(sc, base_u, t, &u);
+  return u;
+}
+
+void ControlsAt(const Scenario& sc, const Controls& base_u, double t, Controls* out) noexcept {
+  Controls& u = *out;
+  u = base_u;
   for (const InputEvent& e : sc.inputs) {
     if (t < e.start_s) continue;
     const double tau = t - e.start_s;
@@ -458,7 +465,6 @@ Controls ControlsAt(const Scenario& sc, const Controls& base_u, double t) noexce
   clamp(&u.pedal_in, Channel::kPedal);
   clamp(&u.column_in, Channel::kColumn);
   clamp(&u.wheel_deg, Channel::kWheel);
-  return u;
 }
 
 std::string ConditionsText(const Scenario& sc) {

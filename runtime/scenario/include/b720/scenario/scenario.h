@@ -235,5 +235,8 @@ struct Travel {
 /// Control positions at time t: `base` (the initial settings as events have changed them)
 /// plus every scheduled input.
 [[nodiscard]] eom::Controls ControlsAt(const Scenario& sc, const eom::Controls& base, double t) noexcept;
+/// The same written into `*u` (not `&base`), without the copy out of a returned value that an
+/// assignment to a held object makes (the run's step; issue 27).
+void ControlsAt(const Scenario& sc, const eom::Controls& base, double t, eom::Controls* u) noexcept;
 
 }  // namespace b720::sim
