@@ -10,6 +10,7 @@ gtest_discover_tests(check_points_test DISCOVERY_MODE PRE_TEST)
 add_executable(tables_test
   tables/report_tables_test.cc
   tables/report_formulas_test.cc
+  tables/atmosphere_pressure_test.cc
   tables/linkages_test.cc
   tables/interpolation_test.cc
   tables/zero_increment_test.cc)

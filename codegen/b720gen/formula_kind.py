@@ -14,6 +14,7 @@ import yaml
 
 from . import formula as fm
 from . import nodes as yn
+from . import polynomial as poly
 from .kinds import EXTRAPOLATIONS, read_output
 from .model import Branch, FormulaInput, Piecewise, arg_name, camel, cpp_float
 from .units import UNIT_SUFFIX
@@ -33,6 +34,9 @@ class RawBranch:
     lo: float
     hi: float
     expr: ParsedExpr
+    poly_degree: Optional[int] = None  # emitted as a polynomial of this degree (polynomial.py)
+    poly_max_error: Optional[float] = None
+    poly_node: Optional[yaml.Node] = None
 
 
 @dataclass(frozen=True)
@@ -90,6 +94,27 @@ def _parse_expr(ctx, node, what) -> Optional[ParsedExpr]:
     return ParsedExpr(text, tree, node)
 
 
+def _load_polynomial(ctx, node):
+    """A branch's `polynomial: {degree, max_relative_error, basis}`: (degree, bound) or None."""
+    pm = yn.mapping(ctx, node, "polynomial")
+    if pm is None:
+        return None
+    okk, missing = yn.keys(ctx, pm, {"degree", "max_relative_error", "basis"}, ("degree", "max_relative_error", "basis"), "polynomial")
+    if missing:
+        ctx.err(node, f"polynomial has no '{missing}'", "polynomial: {degree: N, max_relative_error: E, basis: why the approximation}")
+        return None
+    deg, bound = yn.num(ctx, pm["degree"].value, "degree"), yn.num(ctx, pm["max_relative_error"].value, "max_relative_error")
+    if not okk or deg is None or bound is None or yn.scalar(ctx, pm["basis"].value, "basis") is None:
+        return None
+    if not float(deg).is_integer() or not 1 <= deg <= poly.MAX_DEGREE:
+        ctx.err(pm["degree"].value, f"polynomial degree must be an integer in 1..{poly.MAX_DEGREE}")
+        return None
+    if not 0.0 < bound < 1e-3:
+        ctx.err(pm["max_relative_error"].value, "max_relative_error must be in (0, 1e-3)")
+        return None
+    return int(deg), float(bound)
+
+
 def load_formula(ctx, raw, m):
     ok = read_output(ctx, m["output"].value, raw)
     raw.inputs = _load_inputs(ctx, raw, m["inputs"].value)
@@ -122,7 +147,7 @@ def load_formula(ctx, raw, m):
         bm = yn.mapping(ctx, bn, "a branch")
         if bm is None:
             return False
-        okb, missing = yn.keys(ctx, bm, {"from", "to", "expr"}, ("from", "to", "expr"), "a branch")
+        okb, missing = yn.keys(ctx, bm, {"from", "to", "expr", "polynomial"}, ("from", "to", "expr"), "a branch")
         if missing:
             ctx.err(bn, f"branch has no '{missing}'", "each branch is {from: lo, to: hi, expr: ...}")
             return False
@@ -136,7 +161,14 @@ def load_formula(ctx, raw, m):
         if branches and lo != branches[-1].hi:
             ctx.err(bm["from"].value, f"branch starts at {cpp_float(lo)} but the previous one ends at {cpp_float(branches[-1].hi)}", "branches must be contiguous and increasing")
             return False
-        branches.append(RawBranch(lo, hi, ex_))
+        pd = pe = pn = None
+        if "polynomial" in bm:
+            pn = bm["polynomial"].value
+            read = _load_polynomial(ctx, pn)
+            if read is None:
+                return False
+            pd, pe = read
+        branches.append(RawBranch(lo, hi, ex_, pd, pe, pn))
     raw.piecewise = RawPiecewise(on, pm["on"].value, ex, tuple(branches))
     return ok and okk and raw.inputs is not None
 
@@ -202,7 +234,19 @@ def finish_formula(r, by_id):
         if pw.on not in inputs:
             ctx.err(pw.on_node, f"piecewise.on '{pw.on}' is not a declared input")
             return None
-        branches = tuple(Branch(b.lo, b.hi, fm.to_cpp(b.expr.tree, rename, cpp_float), b.expr.text) for b in pw.branches)
+        values = {n: by_id[n].value for n in consts}
+        on_arg = rename[pw.on]
+        branches = []
+        for b in pw.branches:
+            cpp = fm.to_cpp(b.expr.tree, rename, cpp_float)
+            if b.poly_degree is not None:
+                try:
+                    cpp, _ = poly.branch_cpp(b.expr.tree, pw.on, on_arg, values, b.lo, b.hi, b.poly_degree, b.poly_max_error)
+                except poly.FitError as e:
+                    ctx.err(b.poly_node, f"formula '{r.id}': {e}", "raise the degree or the bound")
+                    return None
+            branches.append(Branch(b.lo, b.hi, cpp, b.expr.text))
+        branches = tuple(branches)
         return r.entry(out_name=r.out_name, out_unit=r.out_unit, inputs=r.inputs, piecewise=Piecewise(pw.on, pw.extrapolation, branches),
                        const_refs=tuple(consts))
     return r.entry(out_name=r.out_name, out_unit=r.out_unit, inputs=r.inputs, expr_cpp=fm.to_cpp(r.expr.tree, rename, cpp_float),

@@ -122,7 +122,21 @@ entries:
       on: h
       extrapolation: clamp
       branches:
-        - {from: -2000.0, to: 36089.24, expr: "sea_level_pressure * (1.0 - lapse_rate * h / sea_level_temperature) ** (standard_gravity / (gas_constant * lapse_rate))"}
+        - from: -2000.0
+          to: 36089.24
+          expr: "sea_level_pressure * (1.0 - lapse_rate * h / sea_level_temperature) ** (standard_gravity / (gas_constant * lapse_rate))"
+          polynomial:
+            degree: 12
+            max_relative_error: 4.0e-16
+            basis: >-
+              Estimated, an addition beyond the report (issue 27): the runtime evaluates the
+              troposphere's power law as the generator's degree-12 polynomial in h interpolating it
+              at Chebyshev points of the layer (13 multiply-adds instead of std::pow's ~125
+              instructions, at every new altitude of an RK4 stage). The fit itself leaves the law
+              by 1.8e-16 at most (relative; the generator checks it against this bound), about 4.7
+              ulp with the double rounding of Horner's rule; the std::pow form is itself up to
+              5.7 ulp from the exact law (its base's and exponent's roundings). The expr above
+              stays the definition the check points test.
         - {from: 36089.24, to: 65617.0, expr: "tropopause_pressure * exp(-standard_gravity * (h - tropopause_altitude) / (gas_constant * tropopause_temperature))"}
 
   - id: atmosphere_density
