@@ -115,6 +115,7 @@ add_executable(runtime_test
   runtime/eom/sensor_outputs_test.cc
   runtime/eom/kinematics_memo_test.cc
   runtime/eom/sincos_test.cc
+  runtime/eom/atan2_test.cc
   runtime/aero/configuration_terms_test.cc
   runtime/sim/trim_test.cc
   runtime/sim/stall_test.cc

@@ -24,6 +24,7 @@
 #include "b720/atmosphere/air_data.h"
 #include "b720/environment/wind_field.h"
 #include "b720/engine/engines.h"
+#include "b720/core/atan2.h"
 #include "b720/core/rigid_body.h"
 #include "b720/fcs/flight_controls.h"
 #include "b720/ground/gear.h"
@@ -94,7 +95,7 @@ void ComputeAirAngles(const StateVector& x, const Environment& env, Kinematics& 
   if (d.any) {
     const double u_a_fps = k.u_fps - d.u_fps, v_a_fps = k.v_fps - d.v_fps, w_a_fps = k.w_fps - d.w_fps;
     k.vt_a_fps = std::sqrt(u_a_fps * u_a_fps + v_a_fps * v_a_fps + w_a_fps * w_a_fps);
-    k.alpha_a_rad = std::atan2(w_a_fps, u_a_fps);
+    k.alpha_a_rad = Atan2Of(w_a_fps, u_a_fps);  // fdlibm's polynomial on the approach's angles (b720/core/atan2.h)
     k.beta_a_rad = std::asin(v_a_fps / k.vt_a_fps);
     const SinCos aa = SinCosOf(k.alpha_a_rad);
     k.ca_a = aa.c;
