@@ -10,6 +10,7 @@ gtest_discover_tests(check_points_test DISCOVERY_MODE PRE_TEST)
 add_executable(tables_test
   tables/report_tables_test.cc
   tables/report_formulas_test.cc
+  tables/atmosphere_pressure_test.cc
   tables/linkages_test.cc
   tables/interpolation_test.cc
   tables/zero_increment_test.cc)
@@ -114,6 +115,7 @@ add_executable(runtime_test
   runtime/eom/sensor_outputs_test.cc
   runtime/eom/kinematics_memo_test.cc
   runtime/eom/sincos_test.cc
+  runtime/eom/atan2_test.cc
   runtime/aero/configuration_terms_test.cc
   runtime/sim/trim_test.cc
   runtime/sim/stall_test.cc
