@@ -217,3 +217,17 @@ def test_a_rewritten_file_keeps_its_mode(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "hand edit" not in h.read_text()
     assert stat.S_IMODE(os.stat(h).st_mode) == 0o444
+
+
+def test_the_thrust_pitch_speed_floor_cannot_reach_zero_knots(tmp_path):
+    # thrust_pitch.cc divides by the elevator power at max(floor, Ve): its domain's min (30 kt)
+    # keeps a floor of 0 kt, a divide by zero on the ground, out of the tables.
+    root = tmp_path / "repo"
+    shutil.copytree(os.path.join(REPO, "tables"), root / "tables")
+    y = root / "tables/autopilot/thrust_pitch.yaml"
+    text = y.read_text()
+    assert text.count("value: 60.0") == 1
+    y.write_text(text.replace("value: 60.0", "value: 0.0"))
+    r = run(root, "--write")
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert "value 0.0 of 'thrust_pitch_speed_min' is outside its declared domain [30.0, 200.0]" in r.stderr

@@ -35,9 +35,11 @@ entries:
     provenance: estimated
     basis: >-
       The low end of dcm_thrust's and dcm_elevator's speed range (tables/aero/pitch.yaml, 60 KEAS);
-      the coefficients grow as 1 / Ve^2 below it and the feed-forward would too.
+      the coefficients grow as 1 / Ve^2 below it and the feed-forward would too. Its least value
+      (30 kt, the domain's min) keeps the 1 / Ve^2 away from 0 kt, where it divides by zero: the
+      generator refuses a smaller floor.
     reference: tables/aero/pitch.yaml dcm_thrust
     value: 60.0
-    min: 0.0
+    min: 30.0
     max: 200.0
     unit: kt
