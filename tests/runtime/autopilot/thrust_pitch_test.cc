@@ -43,6 +43,25 @@ TEST(ThrustPitchTest, TheRetardIsMetNoseUpByTheMomentItTakesAway) {
   EXPECT_NEAR(tables::aero::DcmElevator(1.0, 136.0) * elevator_deg + t::kThrustPitchCompensationScale * lost, 0.0, 1e-9);
 }
 
+TEST(ThrustPitchTest, TheFeedForwardFollowsTheSpeed) {
+  // The same retard at two speeds: the moment lost and the elevator's power both go with the
+  // dynamic pressure, but not alike (dcm_thrust as 1 / Ve^2, dcm_elevator's aeroelastic factor
+  // linearly), so the servo at each speed is that speed's own cancellation, and the slower one
+  // asks for more (about (150 / 110)^2 of it). A compensation figured at one fixed speed fails.
+  ASSERT_GT(t::kThrustPitchCompensationScale, 0.0);
+  double servo_deg[2];
+  const double ve_kt[2] = {110.0, 150.0};
+  for (int i = 0; i < 2; ++i) {
+    ThrustPitchCompensation c;
+    c.ServoDeg(true, kApproachLbf, ve_kt[i]);
+    servo_deg[i] = c.ServoDeg(true, kIdleLbf, ve_kt[i]);
+    const double lost = tables::aero::DcmThrust(1000, 1000, 1000, 1000, ve_kt[i]) - tables::aero::DcmThrust(3800, 3800, 3800, 3800, ve_kt[i]);
+    const double elevator_deg = servo_deg[i] * tables::controls::kElevatorPerServoDegPerDeg;
+    EXPECT_NEAR(tables::aero::DcmElevator(1.0, ve_kt[i]) * elevator_deg + t::kThrustPitchCompensationScale * lost, 0.0, 1e-9) << ve_kt[i];
+  }
+  EXPECT_GT(servo_deg[0] / servo_deg[1], 1.5);
+}
+
 TEST(ThrustPitchTest, LeavingTheFlareForgetsTheReference) {
   ThrustPitchCompensation c;
   c.ServoDeg(true, kApproachLbf, 136.0);
