@@ -43,3 +43,22 @@ entries:
     min: 30.0
     max: 200.0
     unit: kt
+
+  - id: thrust_pitch_fade
+    kind: constant
+    doc: Time over which the compensation, on leaving FLARE with the pitch channel on (a go-around), ramps from its last value to 0.
+    source: {document: b720b-model-report, section: "FLARE MODE"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report (as the compensation itself): dropping it at once stepped the
+      servo 2.5 deg in one output sample as the go-around from 30 ft started
+      (scenarios/captures/go_around_30ft.yaml); a ramp over 2 s hands its nose-up to the go-around's
+      own pitch loop, which rotates at 1 deg/s (autopilot.yaml go_around_pitch_rate). Not tuned;
+      measured (tools/approach_captures.py --only go_around): height loss from 30 ft 9.39 -> 9.15
+      ft, from 50 ft 13.00 -> 12.98 ft; the default campaign (seed 720, 1,000 runs) unchanged byte
+      for byte (none of its runs leaves FLARE airborne; the rollout turns the autopilot off).
+    reference: issue 24; design value
+    value: 2.0
+    min: 0.1
+    max: 10.0
+    unit: s

@@ -21,6 +21,10 @@ constexpr RegistryEntry kEntries[] = {
      "Table 6; Section PITCHING MOMENT CHARACTERISTICS", "tables/autopilot/thrust_pitch.yaml", "Least equivalent airspeed the compensation's moment coefficients are figured at.",
      std::span<const RegistryInput>(),
      [](const double*) { return autopilot::kThrustPitchSpeedMinKt; }},
+    {"thrust_pitch_fade", "constant", "b720::tables::autopilot::kThrustPitchFadeS", "s", "estimated",
+     "Section FLARE MODE", "tables/autopilot/thrust_pitch.yaml", "Time over which the compensation, on leaving FLARE with the pitch channel on (a go-around), ramps from its last value to 0.",
+     std::span<const RegistryInput>(),
+     [](const double*) { return autopilot::kThrustPitchFadeS; }},
 };
 
 }  // namespace

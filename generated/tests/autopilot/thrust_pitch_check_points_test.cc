@@ -29,3 +29,8 @@ TEST(ThrustPitchCheckPoints, ThrustPitchSpeedMin) {
   using namespace b720::tables::autopilot;
   ExpectClose(kThrustPitchSpeedMinKt, 60.0);
 }
+
+TEST(ThrustPitchCheckPoints, ThrustPitchFade) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kThrustPitchFadeS, 2.0);
+}

@@ -325,7 +325,7 @@ ServoCommands Autopilot::Update(const Sensors& s, double dt) {
     if (pitch_mode_ == PitchMode::kFlare) {
       c.elevator_deg += t::kFlareGroundEffectFeedforwardScale * tables::autopilot::FlareGroundEffectElevator(s.h_radio_ft);
     }
-    c.elevator_deg += thrust_pitch_.ServoDeg(pitch_mode_ == PitchMode::kFlare, s.thrust_lbf, s.ve_kt);
+    c.elevator_deg += thrust_pitch_.ServoDeg(pitch_mode_ == PitchMode::kFlare, s.thrust_lbf, s.ve_kt, dt);
     // Automatic trim: a steady servo offset moves the stabilizer the way that unloads it
     // (+ servo, trailing edge down, is relieved by a nose-down, more positive stabilizer).
     if (std::fabs(s.servo_elevator_deg) > t::kAutotrimBandDeg) c.stabilizer_trim_degps = s.servo_elevator_deg > 0 ? t::kAutotrimRateDegps : -t::kAutotrimRateDegps;

@@ -9,11 +9,20 @@
 
 namespace b720::autopilot {
 
-double ThrustPitchCompensation::ServoDeg(bool active, const std::array<double, 4>& thrust_lbf, double ve_kt) noexcept {
+double ThrustPitchCompensation::ServoDeg(bool active, const std::array<double, 4>& thrust_lbf, double ve_kt, double dt_s) noexcept {
   namespace t = b720::tables::autopilot;
+  // Leaving FLARE with the channel on (a go-around): the last feed-forward ramps out over the
+  // fade time instead of stepping the elevator; a new flare's own compensation adds to what is left.
+  if (have_ref_ && !active) {
+    fade_deg_ += last_deg_;
+    fade_rate_degps_ = std::fabs(fade_deg_) / t::kThrustPitchFadeS;
+  }
+  const double step_deg = fade_rate_degps_ * dt_s;
+  fade_deg_ = std::fabs(fade_deg_) <= step_deg ? 0.0 : fade_deg_ - std::copysign(step_deg, fade_deg_);
+  last_deg_ = 0.0;
   if (!active || t::kThrustPitchCompensationScale <= 0.0) {
     have_ref_ = false;
-    return 0.0;
+    return fade_deg_;
   }
   if (!have_ref_) {
     ref_lbf_ = thrust_lbf;
@@ -26,7 +35,8 @@ double ThrustPitchCompensation::ServoDeg(bool active, const std::array<double, 4
   // The elevator's power per degree (+ trailing edge down, nose down: negative).
   const double cm_per_elevator_deg = tables::aero::DcmElevator(1.0, ve);
   const double elevator_deg = -t::kThrustPitchCompensationScale * dcm / cm_per_elevator_deg;
-  return elevator_deg / tables::controls::kElevatorPerServoDegPerDeg;
+  last_deg_ = elevator_deg / tables::controls::kElevatorPerServoDegPerDeg;
+  return last_deg_ + fade_deg_;
 }
 
 }  // namespace b720::autopilot

@@ -22,4 +22,8 @@ inline constexpr double kThrustPitchCompensationScale = 0.5;
 /// Table 6; Section PITCHING MOMENT CHARACTERISTICS (estimated)
 inline constexpr double kThrustPitchSpeedMinKt = 60.0;
 
+/// Time over which the compensation, on leaving FLARE with the pitch channel on (a go-around), ramps from its last value to 0. [s]
+/// Section FLARE MODE (estimated)
+inline constexpr double kThrustPitchFadeS = 2.0;
+
 }  // namespace b720::tables::autopilot
