@@ -81,7 +81,7 @@ const RegistryEntry* FindEntry(std::string_view id) noexcept {
 }
 
 ProvenanceCounts CountProvenance() noexcept {
-  return ProvenanceCounts{149, 20, 563};
+  return ProvenanceCounts{149, 20, 564};
 }
 
 }  // namespace b720::tables

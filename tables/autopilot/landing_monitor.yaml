@@ -174,6 +174,27 @@ entries:
     min: 0.0
     max: 100.0
     unit: kt
+  - id: landing_monitor_tailwind_filter
+    kind: constant
+    doc: Time constant of the first-order low-pass the tailwind (ground speed less true airspeed) passes before the monitor judges it.
+    source: {document: b720b-model-report, section: "APPROACH AND LANDING MODE DESCRIPTION"}
+    provenance: estimated
+    basis: >-
+      Addition beyond the report (as the limit itself): the sensed difference carries the
+      turbulence's along-wind gusts (severe W20 45 kt: sigma_u several knots near the ground,
+      lasting seconds), so a 3 s persistence alone lets a gust on a modest tailwind trip the
+      limit; 5 s, longer than the gusts' along-wind time scale near the ground (L_u / V, about 4 s
+      at 300 ft), keeps the mean wind, which changes over tens of seconds on the descent through
+      the monitor's window. Not tuned; measured before / after: turbulence_levels' severe level
+      with a 10 kt tailwind (20 seeds) no tailwind go-around either way (runs.csv identical);
+      approach_captures (160 runs) its 12 tailwind go-arounds kept (run 18: 30.3 / 31.2 kt
+      sensed), 2 more (runs 70 and 76, about 16 kt of tailwind, which landed inside: the raw
+      estimate's gusts below 20 kt had restarted the timer); the default campaign unchanged.
+    reference: issue 24 item 6; design value
+    value: 5.0
+    min: 0.1
+    max: 30.0
+    unit: s
   - id: landing_monitor_tailwind_persistence
     kind: constant
     doc: Time the tailwind must exceed its limit before the monitor asks for the go-around.

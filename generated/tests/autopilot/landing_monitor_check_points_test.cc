@@ -75,6 +75,11 @@ TEST(LandingMonitorCheckPoints, LandingMonitorTailwind) {
   ExpectClose(kLandingMonitorTailwindKt, 20.0);
 }
 
+TEST(LandingMonitorCheckPoints, LandingMonitorTailwindFilter) {
+  using namespace b720::tables::autopilot;
+  ExpectClose(kLandingMonitorTailwindFilterS, 5.0);
+}
+
 TEST(LandingMonitorCheckPoints, LandingMonitorTailwindPersistence) {
   using namespace b720::tables::autopilot;
   ExpectClose(kLandingMonitorTailwindPersistenceS, 3.0);

@@ -27,13 +27,21 @@ std::string LandingMonitor::Check(const LandingMonitorInput& in) {
   const bool path = window && in.glideslope_track && h > t::kLandingMonitorGlidepathFloorHeightFt;
   const double sink_fps = -in.h_dot_fps;
   const double alpha_over_deg = in.alpha_deg - in.alpha_warning_deg;
+  // The tailwind is judged low-passed (every step, so the estimate is settled when the window
+  // opens): its limit is for the mean wind's long float, not a gust's seconds.
+  if (std::isnan(t_prev_s_)) {
+    tailwind_lp_kt_ = in.tailwind_kt;
+  } else {
+    tailwind_lp_kt_ += (in.tailwind_kt - tailwind_lp_kt_) * std::fmin(1.0, (in.t_s - t_prev_s_) / t::kLandingMonitorTailwindFilterS);
+  }
+  t_prev_s_ = in.t_s;
   const bool over[kLimits] = {
       path && std::fabs(in.glidepath_above_ft) > t::kLandingMonitorGlidepathDeviationFt,
       window && sink_fps > t::kLandingMonitorSinkFps,
       window && std::fabs(in.phi_deg) > t::kLandingMonitorBankDeg,
       window && std::fabs(in.lateral_ft) > t::kLandingMonitorLateralFt,
       window && alpha_over_deg > t::kLandingMonitorAlphaExcessDeg,
-      window && in.tailwind_kt > t::kLandingMonitorTailwindKt,
+      window && tailwind_lp_kt_ > t::kLandingMonitorTailwindKt,
   };
   for (int k = 0; k < kLimits; ++k) {
     if (!over[k]) {
@@ -52,7 +60,7 @@ std::string LandingMonitor::Check(const LandingMonitorInput& in) {
       case kSink: return Reason("sink", sink_fps, "ft/s", t::kLandingMonitorSinkFps, h);
       case kBank: return Reason("bank", std::fabs(in.phi_deg), "deg", t::kLandingMonitorBankDeg, h);
       case kLateral: return Reason("off the centreline by", std::fabs(in.lateral_ft), "ft", t::kLandingMonitorLateralFt, h);
-      case kTailwind: return Reason("tailwind", in.tailwind_kt, "kt", t::kLandingMonitorTailwindKt, h);
+      case kTailwind: return Reason("tailwind", tailwind_lp_kt_, "kt", t::kLandingMonitorTailwindKt, h);
       default: return Reason("alpha above the stall warning's by", alpha_over_deg, "deg", t::kLandingMonitorAlphaExcessDeg, h);
     }
   }

@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
+#include "b720/autopilot/autopilot.h"
+#include "b720/core/units.h"
+#include "b720/tables/aero/stall.h"
 #include "b720/tables/autopilot/landing_monitor_constants.h"
 
 namespace b720::autopilot {
@@ -62,6 +66,26 @@ TEST(LandingMonitorTest, ATailwindBeyondItsLimitAsksAfterItsOwnPersistence) {
   EXPECT_EQ(Feed(&calm, in, 5.0 * t::kLandingMonitorTailwindPersistenceS), "");
 }
 
+// The tailwind is judged low-passed: a gust on a settled tailwind inside the limit, beyond the
+// limit for longer than its persistence, does not ask (it did unfiltered); the same tailwind
+// held does, after the filter's lag and the persistence.
+TEST(LandingMonitorTest, ATailwindGustLongerThanThePersistenceDoesNotAskButTheMeanDoes) {
+  LandingMonitor m;
+  LandingMonitorInput in = OnPath(0.0, 200.0);
+  in.tailwind_kt = t::kLandingMonitorTailwindKt - 10.0;  // a settled 10 kt
+  EXPECT_EQ(Feed(&m, in, 5.0 * t::kLandingMonitorTailwindFilterS), "");
+  in.t_s += 5.0 * t::kLandingMonitorTailwindFilterS + 0.01;
+  in.tailwind_kt = t::kLandingMonitorTailwindKt + 5.0;   // a gust of 15 kt more
+  const double gust_s = t::kLandingMonitorTailwindPersistenceS + 1.0;
+  ASSERT_LT(gust_s, t::kLandingMonitorTailwindFilterS);  // so the low-pass stays short of the limit
+  EXPECT_EQ(Feed(&m, in, gust_s), "");
+  EXPECT_LT(m.tailwind_kt(), t::kLandingMonitorTailwindKt);
+  // Held: asks, naming the tailwind.
+  in.t_s += gust_s + 0.01;
+  const std::string why = Feed(&m, in, 5.0 * t::kLandingMonitorTailwindFilterS + t::kLandingMonitorTailwindPersistenceS);
+  EXPECT_NE(why.find("landing monitor: tailwind"), std::string::npos) << why;
+}
+
 TEST(LandingMonitorTest, AGustShorterThanThePersistenceRestartsTheTimer) {
   LandingMonitor m;
   LandingMonitorInput gust = OnPath(0.0, 200.0);
@@ -114,6 +138,46 @@ TEST(LandingMonitorTest, AlphaPastTheStallWarningAsks) {
   EXPECT_EQ(Feed(&m, in, 5.0), "");  // inside the protection's excursion
   in.alpha_deg = in.alpha_warning_deg + 2.0 * t::kLandingMonitorAlphaExcessDeg;
   EXPECT_NE(Feed(&m, in, 5.0).find("alpha"), std::string::npos);
+}
+
+// The autopilot flown on sensors alone (LOCALIZER and GS MAN track) from 320 ft through the
+// monitor's window to just above the commit height with the wind along the runway `tailwind_kt`
+// (+ tail, - head: the ground speed less the true airspeed); returns the go-around it asks for
+// ("" for none).
+std::string ApproachWithAlongWind(double tailwind_kt) {
+  Autopilot ap;
+  ap.SetFlareTrigger(FlareTrigger::kRadioHeight);
+  Sensors s{};
+  s.theta_deg = 2.0;
+  s.h_ft = s.h_radio_ft = 320.0;
+  s.h_dot_fps = -12.0;
+  s.alpha_deg = 3.0;
+  s.ve_kt = 130.0;
+  s.tas_fps = 220.0;
+  s.ground_speed_fps = s.tas_fps + units::KtToFps(tailwind_kt);
+  s.alpha_warning_deg = tables::aero::StallWarningAlpha(50.0);
+  s.ils.range_to_gs_ft = 10000.0;
+  s.loc_range_ft = 10000.0;
+  ap.Engage(true, true, true, s);
+  EXPECT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
+  EXPECT_EQ(ap.Select(Selector::kGsMan, true, s), "");
+  for (double h = 320.0; h > t::kLandingCommitHeightFt + 5.0 && ap.go_around_request().empty(); h -= 0.12) {
+    s.t_s += 0.01;
+    s.h_ft = s.h_radio_ft = h;
+    s.ils.range_to_gs_ft = std::fmax(0.0, s.ils.range_to_gs_ft - 2.2);
+    s.loc_range_ft -= 2.2;
+    ap.Update(s, 0.01);
+  }
+  return ap.go_around_request();
+}
+
+// The sign, through Autopilot::Update: a headwind (ground speed below the airspeed) never trips
+// the tailwind limit, however strong; the same speed of tailwind does.
+TEST(LandingMonitorTest, AHeadwindNeverTripsTheTailwindLimitATailwindDoes) {
+  EXPECT_EQ(ApproachWithAlongWind(-30.0), "");
+  EXPECT_EQ(ApproachWithAlongWind(0.0), "");
+  const std::string why = ApproachWithAlongWind(30.0);
+  EXPECT_NE(why.find("landing monitor: tailwind"), std::string::npos) << why;
 }
 
 }  // namespace

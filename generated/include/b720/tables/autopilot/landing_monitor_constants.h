@@ -58,6 +58,10 @@ inline constexpr double kLandingMonitorGlidepathPersistenceS = 1.0;
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
 inline constexpr double kLandingMonitorTailwindKt = 20.0;
 
+/// Time constant of the first-order low-pass the tailwind (ground speed less true airspeed) passes before the monitor judges it. [s]
+/// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
+inline constexpr double kLandingMonitorTailwindFilterS = 5.0;
+
 /// Time the tailwind must exceed its limit before the monitor asks for the go-around. [s]
 /// Section APPROACH AND LANDING MODE DESCRIPTION (estimated)
 inline constexpr double kLandingMonitorTailwindPersistenceS = 3.0;

@@ -6,6 +6,7 @@
 // tracking both beams that leaves what lands goes around with its reason. Below the commit
 // height the landing is committed (a go-around from there touches down anyway).
 
+#include <limits>
 #include <string>
 
 namespace b720::autopilot {
@@ -19,7 +20,7 @@ struct LandingMonitorInput {
   double lateral_ft;            ///< + right of the centreline (the localizer's error times its range)
   double phi_deg;               ///< bank
   double alpha_deg, alpha_warning_deg;
-  double tailwind_kt;           ///< + tailwind: the ground speed less the true airspeed
+  double tailwind_kt;           ///< + tailwind: the ground speed less the true airspeed (the monitor low-passes it)
   bool tracking;                ///< LOCALIZER track with glide-slope track or the flare
   bool glideslope_track;        ///< glide-slope track (the path is judged), not the flare
 };
@@ -27,12 +28,18 @@ struct LandingMonitorInput {
 class LandingMonitor {
  public:
   /// The reason to go around now ("" for none): a limit exceeded for the persistence time
-  /// inside the monitor's window while tracking. Outside it the timers restart.
+  /// inside the monitor's window while tracking. Outside it the timers restart. Called every
+  /// step: the tailwind's low-pass (landing_monitor_tailwind_filter) runs on `t_s`.
   std::string Check(const LandingMonitorInput& in);
+
+  /// The low-passed tailwind [kt] the limit judges (as of the last Check).
+  double tailwind_kt() const noexcept { return tailwind_lp_kt_; }
 
  private:
   enum Limit { kGlidepath, kSink, kBank, kLateral, kAlpha, kTailwind, kLimits };
   double since_s_[kLimits] = {-1.0, -1.0, -1.0, -1.0, -1.0, -1.0};
+  double t_prev_s_ = std::numeric_limits<double>::quiet_NaN();  ///< the last Check's time (NaN: none yet)
+  double tailwind_lp_kt_ = 0.0;
 };
 
 }  // namespace b720::autopilot
