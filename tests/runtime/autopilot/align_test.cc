@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "b720/autopilot/autopilot.h"
+#include "approach_sensors.h"
 #include "b720/tables/aero/stall.h"
 #include "b720/tables/autopilot/align_constants.h"
 #include "b720/tables/autopilot/autopilot_constants.h"
@@ -64,81 +65,61 @@ TEST(RunwayAlignTest, TakesTheCrabOffAtItsRateAndKeepsTheResidualTowardTheWind) 
 
 
 // The autopilot flown on sensors alone down to the align (LOCALIZER track, FLARE), crabbed
-// crab_deg nose right into a wind from the right; returns it with the align just engaged.
-Autopilot InTheAlign(double crab_deg) {
+// crab_deg nose right into a wind from the right; returned with the align just engaged, with
+// the sensors of its last step.
+struct InAlign {
   Autopilot ap;
-  ap.SetFlareTrigger(FlareTrigger::kRadioHeight);
-  Sensors s{};
-  s.theta_deg = 2.0;
-  s.h_ft = s.h_radio_ft = 300.0;
-  s.h_dot_fps = -12.0;
-  s.alpha_deg = 3.0;
-  s.ve_kt = 130.0;
-  s.tas_fps = s.ground_speed_fps = 220.0;
-  s.alpha_warning_deg = tables::aero::StallWarningAlpha(50.0);
-  s.ils.range_to_gs_ft = 10000.0;
-  s.loc_range_ft = 10000.0;
-  s.ils.course_error_deg = crab_deg;
-  s.psi_deg = crab_deg;
-  ap.Engage(true, true, true, s);
-  EXPECT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
-  EXPECT_EQ(ap.Select(Selector::kGsMan, true, s), "");
-  for (double h = 300.0; h > 15.0 && !ap.align_engaged(); h -= 0.12) {
-    s.t_s += 0.01;
-    s.h_ft = s.h_radio_ft = h;
-    s.ils.range_to_gs_ft = std::fmax(0.0, s.ils.range_to_gs_ft - 2.2);
-    s.loc_range_ft -= 2.2;
-    ap.Update(s, 0.01);
-  }
-  EXPECT_EQ(ap.roll_mode(), RollMode::kLocalizer);
-  EXPECT_EQ(ap.pitch_mode(), PitchMode::kFlare);
-  EXPECT_TRUE(ap.align_engaged());
-  return ap;
+  Sensors s;
+};
+
+InAlign InTheAlign(double crab_deg) {
+  InAlign in;
+  in.s = testing::ApproachSensors(300.0);
+  in.s.ils.course_error_deg = crab_deg;
+  in.s.psi_deg = crab_deg;
+  testing::EngageApproach(&in.ap, in.s);
+  testing::Descend(&in.ap, &in.s, 15.0, [&] { return in.ap.align_engaged(); });
+  EXPECT_EQ(in.ap.roll_mode(), RollMode::kLocalizer);
+  EXPECT_EQ(in.ap.pitch_mode(), PitchMode::kFlare);
+  EXPECT_TRUE(in.ap.align_engaged());
+  return in;
 }
 
-// The rudder servo after 1 s of the align held at the crab with the wings level and the slip
-// beta_deg (+ nose left of the air path): the roll channel's aileron demand is
-// align_sideslip_aileron_gain x beta plus its bank terms.
-double RudderAfterOneSecond(Autopilot ap, double crab_deg, double beta_deg) {
-  Sensors s{};
-  s.theta_deg = 2.0;
+// The rudder servo after 1 s of the align (its time carried on from the descent) held at the crab
+// at 15 ft, 4 ft/s down, wings level, with the slip beta_deg (+ nose left of the air path): the
+// roll channel's aileron demand is align_sideslip_aileron_gain x beta plus its bank terms.
+double RudderAfterOneSecond(InAlign in, double beta_deg) {
+  Sensors& s = in.s;
   s.h_ft = s.h_radio_ft = 15.0;
   s.h_dot_fps = -4.0;
-  s.alpha_deg = 3.0;
-  s.ve_kt = 130.0;
-  s.tas_fps = s.ground_speed_fps = 220.0;
-  s.alpha_warning_deg = tables::aero::StallWarningAlpha(50.0);
-  s.loc_range_ft = 9000.0;
-  s.ils.course_error_deg = crab_deg;
-  s.psi_deg = crab_deg;
   s.beta_deg = beta_deg;
   ServoCommands c;
   for (int i = 0; i < 100; ++i) {
-    s.t_s = 100.0 + 0.01 * i;
-    c = ap.Update(s, 0.01);
+    s.t_s += 0.01;
+    c = in.ap.Update(s, 0.01);
   }
-  EXPECT_TRUE(ap.align_engaged());
+  EXPECT_TRUE(in.ap.align_engaged());
   return c.rudder_deg;
 }
 
 TEST(AutopilotAlignTest, TheWheelsGivingBackDemandMovesTheHeadingCommandBackTowardTheCrab) {
   const double crab_deg = 8.0;
-  const Autopilot ap = InTheAlign(crab_deg);
+  const InAlign in = InTheAlign(crab_deg);
   const double margin_deg = t::kAlignAileronRelaxFraction * t::kAlignAileronServoLimitDeg;
   // No slip: the demand is inside the margin and the command moves from the crab toward the
   // crab kept, nose-left (+) rudder on the nose still at the crab.
-  const double free_deg = RudderAfterOneSecond(ap, crab_deg, 0.0);
+  const double free_deg = RudderAfterOneSecond(in, 0.0);
   EXPECT_GT(free_deg, 1.0);
   // The slip's roll (+ beta, right wheel) held past the margin: the command goes back toward the
   // crab instead, so the rudder asks for less nose-left than without it (none at the crab).
   const double beta_past_deg = 1.5 * margin_deg / t::kAlignSideslipAileronGainDegPerDeg;
-  const double held_deg = RudderAfterOneSecond(ap, crab_deg, beta_past_deg);
+  const double held_deg = RudderAfterOneSecond(in, beta_past_deg);
   EXPECT_LT(held_deg, 0.5 * free_deg);
   EXPECT_NEAR(held_deg, 0.0, 1e-9);
   // A demand past the margin the other way (left wheel, rolled toward the upwind side) does not
   // speed the decrab: the rudder is the no-slip one.
   // (twice the margin's slip: the bank terms' right wheel is taken off first)
-  const double other_deg = RudderAfterOneSecond(ap, crab_deg, -2.0 * margin_deg / t::kAlignSideslipAileronGainDegPerDeg);
+  const double other_deg = RudderAfterOneSecond(in, -2.0 * margin_deg / t::kAlignSideslipAileronGainDegPerDeg);
   EXPECT_NEAR(other_deg, free_deg, 1e-9);
 }
 

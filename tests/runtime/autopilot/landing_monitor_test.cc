@@ -8,8 +8,8 @@
 #include <string>
 
 #include "b720/autopilot/autopilot.h"
+#include "approach_sensors.h"
 #include "b720/core/units.h"
-#include "b720/tables/aero/stall.h"
 #include "b720/tables/autopilot/landing_monitor_constants.h"
 
 namespace b720::autopilot {
@@ -146,28 +146,10 @@ TEST(LandingMonitorTest, AlphaPastTheStallWarningAsks) {
 // ("" for none).
 std::string ApproachWithAlongWind(double tailwind_kt) {
   Autopilot ap;
-  ap.SetFlareTrigger(FlareTrigger::kRadioHeight);
-  Sensors s{};
-  s.theta_deg = 2.0;
-  s.h_ft = s.h_radio_ft = 320.0;
-  s.h_dot_fps = -12.0;
-  s.alpha_deg = 3.0;
-  s.ve_kt = 130.0;
-  s.tas_fps = 220.0;
+  Sensors s = testing::ApproachSensors(320.0);
   s.ground_speed_fps = s.tas_fps + units::KtToFps(tailwind_kt);
-  s.alpha_warning_deg = tables::aero::StallWarningAlpha(50.0);
-  s.ils.range_to_gs_ft = 10000.0;
-  s.loc_range_ft = 10000.0;
-  ap.Engage(true, true, true, s);
-  EXPECT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
-  EXPECT_EQ(ap.Select(Selector::kGsMan, true, s), "");
-  for (double h = 320.0; h > t::kLandingCommitHeightFt + 5.0 && ap.go_around_request().empty(); h -= 0.12) {
-    s.t_s += 0.01;
-    s.h_ft = s.h_radio_ft = h;
-    s.ils.range_to_gs_ft = std::fmax(0.0, s.ils.range_to_gs_ft - 2.2);
-    s.loc_range_ft -= 2.2;
-    ap.Update(s, 0.01);
-  }
+  testing::EngageApproach(&ap, s);
+  testing::Descend(&ap, &s, t::kLandingCommitHeightFt + 5.0, [&] { return !ap.go_around_request().empty(); });
   return ap.go_around_request();
 }
 

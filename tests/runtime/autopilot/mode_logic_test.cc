@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "b720/autopilot/autopilot.h"
+#include "approach_sensors.h"
 #include "b720/tables/aero/stall.h"
 #include "b720/tables/autopilot/autopilot_constants.h"
 
@@ -324,27 +325,10 @@ TEST(AutopilotModesTest, RefusalsAreLogged) {
 // it (the ground effect's nose-down moment): the nose-up elevator the flare holds is not released.
 TEST(AutopilotModesTest, AGoAroundFromTheFlareKeepsTheFlaresCommand) {
   Autopilot ap;
-  ap.SetFlareTrigger(FlareTrigger::kRadioHeight);
-  Sensors s{};
+  Sensors s = b720::autopilot::testing::ApproachSensors(300.0);
   s.theta_deg = 0.5;  // the attitude held low: the flare's command rises above it
-  s.h_ft = s.h_radio_ft = 300.0;
-  s.h_dot_fps = -12.0;
-  s.alpha_deg = 3.0;
-  s.ve_kt = 130.0;
-  s.tas_fps = s.ground_speed_fps = 220.0;
-  s.alpha_warning_deg = b720::tables::aero::StallWarningAlpha(50.0);
-  s.ils.range_to_gs_ft = 10000.0;
-  s.loc_range_ft = 10000.0;
-  ap.Engage(true, true, true, s);
-  ASSERT_EQ(ap.Select(Selector::kLocalizer, true, s), "");
-  ASSERT_EQ(ap.Select(Selector::kGsMan, true, s), "");
-  for (double h = 300.0; h > 30.0; h -= 0.12) {
-    s.t_s += 0.01;
-    s.h_ft = s.h_radio_ft = h;
-    s.ils.range_to_gs_ft = std::fmax(0.0, s.ils.range_to_gs_ft - 2.2);
-    s.loc_range_ft -= 2.2;
-    ap.Update(s, 0.01);
-  }
+  b720::autopilot::testing::EngageApproach(&ap, s);
+  b720::autopilot::testing::Descend(&ap, &s, 30.0);
   ASSERT_EQ(ap.pitch_mode(), PitchMode::kFlare);
   const double flare_cmd_deg = ap.theta_cmd_deg();
   ASSERT_GT(flare_cmd_deg, s.theta_deg + 1.0);
