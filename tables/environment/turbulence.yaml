@@ -302,4 +302,6 @@ entries:
       intensities are off by at most about this fraction (far inside the laws' own uncertainty).
     reference: runtime/environment/src/turbulence.cc (discretisation)
     value: 0.001
+    min: 0.0
+    max: 0.01
     unit: "1"
