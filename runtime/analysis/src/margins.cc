@@ -200,15 +200,18 @@ std::vector<LoopMargins> AutopilotMargins(const Linearization& lin) {
 namespace {
 
 /// The LOCALIZER law around a roll loop of gains k_phi / k_p, broken at the aileron servo;
-/// k_beta and k_r add the align's sideslip and yaw-rate feed-forward (0 elsewhere).
-LoopMargins LocalizerLoop(const Linearization& lin, double h_ft, double ground_speed_fps, double k_phi, double k_p, double k_beta, double k_r, const char* name) {
+/// k_beta and k_r add the align's sideslip and yaw-rate feed-forward (0 elsewhere); align_rudder
+/// closes the align's rudder law around it (the heading held to a fixed command: align.cc
+/// RudderServoDeg inside the bank limit, its decrab's rate-limited command an input, not fed back).
+LoopMargins LocalizerLoop(const Linearization& lin, double h_ft, double ground_speed_fps, double k_phi, double k_p, double k_beta, double k_r, bool align_rudder,
+                          const char* name) {
   namespace tc = b720::tables::controls;
   namespace tcom = b720::tables::common;
   // The LOCALIZER law (autopilot.cc): phi_cmd = -K_loc D(h) e - I - K_track chi, e = the
   // offset's angle at the localizer (the blend equals the beam's error when the beam and the
   // inertial speed agree, as they do here), chi = the ground track's error.
   const std::vector<int> kLatTrack = {kBetaRad, kPRadps, kRRadps, kPhiRad, kPsiRad, kEastFt};
-  Builder b(lin, 1, tc::kAileronPerServoDegPerDeg, 1, kLatTrack);
+  Builder b(lin, 1, tc::kAileronPerServoDegPerDeg, align_rudder ? 2 : 1, kLatTrack);
   // Range to the localizer on the 3 deg path at this height, the default runway (ils.cc).
   const double range_ft = tcom::kScenarioRunwayLengthDefaultFt + t::kLocalizerBeyondFarEndFt - t::kGlideslopeAntennaPastThresholdFt +
                           h_ft / std::tan(t::kGlideslopeAngleDeg / kD);
@@ -226,24 +229,40 @@ LoopMargins LocalizerLoop(const Linearization& lin, double h_ft, double ground_s
   // The align's feed-forward: + sideslip asks for right aileron, + yaw rate for left.
   b.c()(b.at(kBetaRad)) += k_beta * kD;
   b.c()(b.at(kRRadps)) += -k_r * kD;
+  if (align_rudder) {
+    // The rudder servo (extra state 1, the same servo lag) driven by the align's law:
+    // servo = K_psi (psi - cmd) + K_r r, nose right (+ psi) asking for nose-left (+) rudder.
+    namespace ta = b720::tables::autopilot;
+    const int servo = b.extra(1);
+    for (int i = 0; i < static_cast<int>(kLatTrack.size()); ++i) {
+      b.a()(i, servo) = lin.b(kLatTrack[i], 2) * tc::kRudderPerServoDegPerDeg;
+    }
+    b.a()(servo, servo) = -1.0 / t::kServoTimeConstantS;
+    b.a()(servo, b.at(kPsiRad)) = ta::kAlignHeadingGainDegPerDeg * kD / t::kServoTimeConstantS;
+    b.a()(servo, b.at(kRRadps)) = ta::kAlignYawRateGainDegPerDegps * kD / t::kServoTimeConstantS;
+  }
   return Analyse(b.Done(name));
 }
 
 }  // namespace
 
 LoopMargins LocalizerTrackMargins(const Linearization& lin, double h_ft, double ground_speed_fps) {
-  return LocalizerLoop(lin, h_ft, ground_speed_fps, t::kRollAttitudeGainLocalizerDegPerDeg, t::kRollRateGainLocalizerDegPerDegps, 0.0, 0.0,
+  return LocalizerLoop(lin, h_ft, ground_speed_fps, t::kRollAttitudeGainLocalizerDegPerDeg, t::kRollRateGainLocalizerDegPerDegps, 0.0, 0.0, false,
                        "localizer track (with roll loop)");
 }
 
 std::vector<LoopMargins> FlareLocalizerMargins(const Linearization& lin, double h_ft, double ground_speed_fps) {
   namespace ta = b720::tables::autopilot;
   // Below the flare's engagement the roll loop is the align's 20 / 30 (autopilot.cc `stiff`);
-  // in the align the sideslip and yaw-rate feed-forward join it (align.yaml).
-  return {LocalizerLoop(lin, h_ft, ground_speed_fps, ta::kAlignRollGainDegPerDeg, ta::kAlignRollRateGainDegPerDegps, 0.0, 0.0,
-                        "localizer track, flare (roll 20 / 30)"),
-          LocalizerLoop(lin, h_ft, ground_speed_fps, ta::kAlignRollGainDegPerDeg, ta::kAlignRollRateGainDegPerDegps, ta::kAlignSideslipAileronGainDegPerDeg,
-                        ta::kAlignYawRateAileronGainDegPerDegps, "localizer track, align (+ beta, r)")};
+  // at and below the align's height the sideslip and yaw-rate feed-forward join it (align.yaml)
+  // with the align's rudder law closed: the row only where the align flies.
+  std::vector<LoopMargins> out{LocalizerLoop(lin, h_ft, ground_speed_fps, ta::kAlignRollGainDegPerDeg, ta::kAlignRollRateGainDegPerDegps, 0.0, 0.0, false,
+                                             "localizer track, flare (roll 20 / 30)")};
+  if (h_ft <= ta::kAlignHeightFt) {
+    out.push_back(LocalizerLoop(lin, h_ft, ground_speed_fps, ta::kAlignRollGainDegPerDeg, ta::kAlignRollRateGainDegPerDegps, ta::kAlignSideslipAileronGainDegPerDeg,
+                                ta::kAlignYawRateAileronGainDegPerDegps, true, "localizer track, align (+ beta, r, rudder law)"));
+  }
+  return out;
 }
 
 }  // namespace b720::sim

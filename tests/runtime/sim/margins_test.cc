@@ -70,23 +70,29 @@ TEST(MarginsTest, LocalizerTrackLoopHoldsFortyFiveDegreesOnTheApproachAndAtFifty
   }
 }
 
-TEST(MarginsTest, TheFlaresAndTheAlignsRollLawAreStableWithAMarginAtFiftyFeet) {
-  // The roll law flown below the flare's engagement (align.yaml's 20 / 30 and, in the align, the
-  // sideslip and yaw-rate feed-forward), not the 50 ft point's above-the-flare law. Measured here
-  // 53.8 / 42.5 deg: the align's row is below issue 24's 45 deg (docs/lateral_tuning.md, eighth
-  // session), so this holds a floor against losing more, not the target.
+TEST(MarginsTest, TheFlaresAndTheAlignsRollLawAreStableWithAMarginWhereTheyFly) {
+  // The roll law flown below the flare's engagement (align.yaml's 20 / 30) at 50 ft, and at the
+  // align's 20 ft that loop with the align's sideslip and yaw-rate feed-forward and its rudder
+  // law closed. Measured here (140 KEAS 175k): flare 53.8 deg at 50 ft; at 20 ft flare 58.5, align
+  // 88.8 deg (the five tuning points at 20 ft: flare 42.1-83.6, align 84.3-93.8): floors below
+  // those, against losing more.
   const Point p = Approach(50.0);
   const std::vector<LoopMargins> ms = FlareLocalizerMargins(p.lin, p.h_ft, p.vg_fps);
-  ASSERT_EQ(ms.size(), 2u);
-  for (const LoopMargins& m : ms) {
+  ASSERT_EQ(ms.size(), 1u);  // above the align's height, no align row
+  EXPECT_LT(ms[0].max_closed_loop_re, 0.0);
+  EXPECT_GE(ms[0].phase_margin_deg, 45.0);
+  EXPECT_GE(ms[0].gain_margin_db, 6.0);
+  EXPECT_NE(ms[0].phase_margin_deg, LocalizerTrackMargins(p.lin, p.h_ft, p.vg_fps).phase_margin_deg);  // not the above-the-flare loop
+  const Point low = Approach(20.0);
+  const std::vector<LoopMargins> al = FlareLocalizerMargins(low.lin, low.h_ft, low.vg_fps);
+  ASSERT_EQ(al.size(), 2u);
+  EXPECT_EQ(al[1].loop, "localizer track, align (+ beta, r, rudder law)");
+  for (const LoopMargins& m : al) {
     EXPECT_LT(m.max_closed_loop_re, 0.0) << m.loop;
-    EXPECT_GE(m.phase_margin_deg, 35.0) << m.loop;
+    EXPECT_GE(m.phase_margin_deg, 50.0) << m.loop;
     EXPECT_GE(m.gain_margin_db, 6.0) << m.loop;
   }
-  // The flare's loop is not the above-the-flare one, and the align's feed-forward is in its row.
-  const double above_deg = LocalizerTrackMargins(p.lin, p.h_ft, p.vg_fps).phase_margin_deg;
-  EXPECT_NE(ms[0].phase_margin_deg, above_deg);
-  EXPECT_NE(ms[1].phase_margin_deg, ms[0].phase_margin_deg);
+  EXPECT_NE(al[1].phase_margin_deg, al[0].phase_margin_deg);
 }
 
 }  // namespace

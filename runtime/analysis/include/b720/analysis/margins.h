@@ -34,9 +34,10 @@ struct LoopMargins {
 [[nodiscard]] LoopMargins LocalizerTrackMargins(const Linearization& lin, double h_ft, double ground_speed_fps);
 
 /// The same LOCALIZER law with the roll loop flown below the flare's engagement (align.yaml
-/// align_roll_gain / align_roll_rate_gain), and that loop with the align's sideslip and yaw-rate
-/// aileron feed-forward: linear, so the servo's travel and rate limits and the bank envelope are
-/// not in them.
+/// align_roll_gain / align_roll_rate_gain), and, at or below the align's height (align_height),
+/// that loop with the align's sideslip and yaw-rate aileron feed-forward and its rudder law
+/// closed (the heading held to a fixed command): linear, so the servos' travel and rate limits,
+/// the decrab's rate-limited command and the bank envelope are not in them.
 [[nodiscard]] std::vector<LoopMargins> FlareLocalizerMargins(const Linearization& lin, double h_ft, double ground_speed_fps);
 
 }  // namespace b720::sim
