@@ -19,6 +19,8 @@ FlareTrigger DefaultFlareTrigger() noexcept {
   return t::kFlareTriggerRadioHeight >= 0.5 ? FlareTrigger::kRadioHeight : FlareTrigger::kInnerMarker;
 }
 
+double FlareEngageHeightFt() noexcept { return t::kFlareEngageHeightFt; }
+
 void FlareLaw::TrackLoadFactor(double h_dot_fps, double dt) {
   // The vertical acceleration as the vertical speed's rate (earth axes; in the flare's small
   // bank and attitude it is the normal load factor less one g).

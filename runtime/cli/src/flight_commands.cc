@@ -21,13 +21,13 @@
 #include "b720/output/json.h"
 #include "b720/analysis/linearize.h"
 #include "b720/analysis/margins.h"
+#include "b720/autopilot/flare_law.h"
 #include "b720/output/run_files.h"
 #include "b720/run/runner.h"
 #include "b720/scenario/scenario.h"
 #include "b720/analysis/trim.h"
 #include "b720/tables/aero/lift_constants.h"
 #include "b720/tables/aircraft/envelope_constants.h"
-#include "b720/tables/autopilot/flare_constants.h"
 #include "b720/tables/common/run_limits_constants.h"
 #include "b720/tables/common/scenario_limits_constants.h"
 #include "b720/tables/controls/elevator_constants.h"
@@ -180,7 +180,7 @@ int RunMargins(TrimArgs& a, double tailwind_kt) {
   const double ground_speed_fps = r.x[kTrueAirspeedFps] * std::cos(r.y.gamma_rad) + tailwind_kt * units::kFpsPerKt;
   ms.push_back(LocalizerTrackMargins(lin, r.x[kAltitudeFt], ground_speed_fps));
   // Below 60 ft the flare's and the align's roll law fly that loop (flown only in the flare).
-  if (r.x[kAltitudeFt] <= b720::tables::autopilot::kFlareEngageHeightFt) {
+  if (r.x[kAltitudeFt] <= autopilot::FlareEngageHeightFt()) {
     for (const auto& m : FlareLocalizerMargins(lin, r.x[kAltitudeFt], ground_speed_fps)) ms.push_back(m);
   }
   if (a.json) {

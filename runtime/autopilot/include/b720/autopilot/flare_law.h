@@ -19,6 +19,11 @@ enum class FlareTrigger { kInnerMarker, kRadioHeight };
 /// The default trigger (tables/autopilot/flare.yaml flare_trigger_radio_height).
 FlareTrigger DefaultFlareTrigger() noexcept;
 
+/// Main-gear height at which FLARE engages under the radio-height trigger [ft] (flare.yaml
+/// flare_engage_height): here, not as the constant in callers, so a flare.yaml edit recompiles
+/// this file and not theirs (`b720 margins`' flare rows; the YAML edit loop, docs/performance.md).
+double FlareEngageHeightFt() noexcept;
+
 class FlareLaw {
  public:
   /// Follows the attitude and the vertical speed before the flare (every step): the flare's floor
