@@ -62,7 +62,8 @@ add_test(NAME buildup_edit_changes_trim
          COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/tables/test_buildup_edit.py $<TARGET_FILE:b720>
                  $<TARGET_FILE:buildup_edit_trim> ${B720_EDIT_ROOT} ${PROJECT_SOURCE_DIR})
 # The YAML edit loop: one cl_basic value edited (as YAML data) in a copy of tables/ recompiles only
-# the b720 objects that read lift's tables, as the built objects' dependency files say.
+# the b720 objects that read lift's tables, and one flare.yaml constant only the flare's registry
+# and the two autopilot files that fly it, as the built objects' dependency files say.
 add_test(NAME yaml_edit_recompiles
          COMMAND ${B720_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/tables/test_edit_rebuild.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # add_lift_term.py edits lift.yaml by its structure: a reformatted (YAML round-tripped) lift.yaml

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
-"""The YAML edit loop, counted: which of b720's objects one table edit recompiles.
+"""The YAML edit loop, counted: which of b720's objects one table edit, and one autopilot
+constant edit, recompile.
 
     test_edit_rebuild.py SOURCE_DIR BUILD_DIR
 
@@ -47,20 +48,17 @@ def deps_of(depfile):
     return {(ran_in / p).resolve() for p in rest.split()}
 
 
-def main():
-    src, build = pathlib.Path(sys.argv[1]).resolve(), pathlib.Path(sys.argv[2]).resolve()
-    depfiles = b720_depfiles(build)
-    if len(depfiles) < 40:
-        sys.exit(f"only {len(depfiles)} dependency files under {build}: is b720 built?")
+def rebuilt_by(src, build, depfiles, yaml_path, entry_id, edit):
+    """The generated files one edit of entry_id (in a copy of tables/) changes, and the b720
+    objects that include them."""
     with tempfile.TemporaryDirectory() as tmp:
         root = pathlib.Path(tmp)
         shutil.copytree(src / "tables", root / "tables")
         shutil.copytree(src / "generated", root / "generated")
-        lift = root / "tables" / "aero" / "lift.yaml"
-        doc = yaml.safe_load(lift.read_text())
-        cl = next(e for e in doc["entries"] if e["id"] == "cl_basic")
-        cl["data"][0][2] += 0.001
-        lift.write_text(yaml.safe_dump(doc, sort_keys=False))
+        path = root / yaml_path
+        doc = yaml.safe_load(path.read_text())
+        edit(next(e for e in doc["entries"] if e["id"] == entry_id))
+        path.write_text(yaml.safe_dump(doc, sort_keys=False))
         r = subprocess.run([sys.executable, "-B", "-m", "b720gen", "--write", "--root", str(root)],
                            cwd=src / "codegen", capture_output=True, text=True)
         if r.returncode != 0:
@@ -69,14 +67,38 @@ def main():
                    if p.is_file() and p.read_bytes() != (src / p.relative_to(root)).read_bytes()}
     headers = {p.resolve() for p in changed if p.suffix == ".h"}
     sources = {p.resolve() for p in changed if p.suffix == ".cc"}
-    assert src / "generated/include/b720/tables/aero/lift.h" in headers, sorted(changed)
-    assert not any(p.name.endswith("_constants.h") for p in headers), sorted(headers)
     rebuilt = [d for d in depfiles if deps_of(d) & (headers | sources)]
     names = [str(d.relative_to(build))[:-2] for d in rebuilt]
-    print(f"cl_basic edited: {len(changed)} generated files change, {len(rebuilt)} of {len(depfiles)} b720 objects recompile:")
+    print(f"{entry_id} edited: {len(changed)} generated files change, {len(rebuilt)} of {len(depfiles)} b720 objects recompile:")
     for n in names:
         print("  " + n)
-    assert len(rebuilt) == EXPECTED, f"expected {EXPECTED} objects to recompile, got {len(rebuilt)}: {names}"
+    return headers, names
+
+
+def main():
+    src, build = pathlib.Path(sys.argv[1]).resolve(), pathlib.Path(sys.argv[2]).resolve()
+    depfiles = b720_depfiles(build)
+    if len(depfiles) < 40:
+        sys.exit(f"only {len(depfiles)} dependency files under {build}: is b720 built?")
+
+    def nudge_table(e):
+        e["data"][0][2] += 0.001
+
+    headers, names = rebuilt_by(src, build, depfiles, "tables/aero/lift.yaml", "cl_basic", nudge_table)
+    assert src / "generated/include/b720/tables/aero/lift.h" in headers, sorted(headers)
+    assert not any(p.name.endswith("_constants.h") for p in headers), sorted(headers)
+    assert len(names) == EXPECTED, f"expected {EXPECTED} objects to recompile, got {len(names)}: {names}"
+
+    # The autopilot's tuning loop: a flare constant recompiles its registry and the two files of
+    # the autopilot that fly it, nothing else (the eighth session's margins rows had put
+    # flare_constants.h into the CLI's flight_commands.cc: 4.7 -> 14.7 s a loop).
+    def nudge_constant(e):
+        e["value"] = float(e["value"]) + 0.1
+
+    _, names = rebuilt_by(src, build, depfiles, "tables/autopilot/flare.yaml",
+                          "flare_touchdown_attitude_min", nudge_constant)
+    expected = sorted(["flare_registry.cc.o", "autopilot.cc.o", "flare_law.cc.o"])
+    assert sorted(pathlib.Path(n).name for n in names) == expected, f"expected {expected}, got {names}"
 
 
 if __name__ == "__main__":
