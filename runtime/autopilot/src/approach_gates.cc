@@ -90,7 +90,10 @@ void Autopilot::CheckGates(const Sensors& s) {
     shear_alerted_ = escape_ = true;
     RaiseAlert(s.t_s, "wind-shear escape", "F-factor " + Num("%.3f", shear_.f_factor()) + " in the go-around at " + Ft(h));
   }
-  if (!pitch_on_ || !roll_on_ || pitch_mode_ == PitchMode::kGoAround || !ga_request_.empty()) return;
+  if (!pitch_on_ || !roll_on_ || pitch_mode_ == PitchMode::kGoAround || !ga_request_.empty()) {
+    landing_monitor_.Reset();
+    return;
+  }
   // Wind shear (the F-factor is updated in Update, which has the step): the alert below its
   // ceiling on the approach, the escape above the floor.
   const bool approach = sel_.localizer || sel_.gs_auto || sel_.gs_man;

@@ -87,6 +87,7 @@ void Autopilot::Engage(bool pitch, bool roll, bool yaw, const Sensors& s) {
     theta_ref_ = s.theta_deg;
     q_lowpass_ = s.q_degps;
     alt_integrator_deg_ = 0.0;
+    thrust_pitch_ = {};  // its reference and fade are stale after the channel was off (no ramp in)
     EnterPitch(sel_.alt_hold ? PitchMode::kAltitudeHold : (sel_.gs_man ? PitchMode::kGlideslope : PitchMode::kAttitude), s);
     if (sel_.gs_man) gs_limiter_.Engage(s.theta_deg);  // GS MAN's capture is limited (approach_guard.h)
   }

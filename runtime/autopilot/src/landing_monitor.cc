@@ -27,14 +27,19 @@ std::string LandingMonitor::Check(const LandingMonitorInput& in) {
   const bool path = window && in.glideslope_track && h > t::kLandingMonitorGlidepathFloorHeightFt;
   const double sink_fps = -in.h_dot_fps;
   const double alpha_over_deg = in.alpha_deg - in.alpha_warning_deg;
-  // The tailwind is judged low-passed (every step, so the estimate is settled when the window
-  // opens): its limit is for the mean wind's long float, not a gust's seconds.
-  if (std::isnan(t_prev_s_)) {
-    tailwind_lp_kt_ = in.tailwind_kt;
-  } else {
-    tailwind_lp_kt_ += (in.tailwind_kt - tailwind_lp_kt_) * std::fmin(1.0, (in.t_s - t_prev_s_) / t::kLandingMonitorTailwindFilterS);
+  // The tailwind is judged low-passed (every step the gates run, so the estimate is settled when
+  // the window opens): its limit is for the mean wind's long float, not a gust's seconds. A lost
+  // (non-finite) sample leaves the estimate as it was; the first sample, one after Reset, or a
+  // clock that went back starts it again; a repeated time leaves it.
+  const double dt_s = in.t_s - t_prev_s_;
+  if (std::isfinite(in.tailwind_kt)) {
+    if (!(dt_s >= 0.0) || !std::isfinite(tailwind_lp_kt_)) {
+      tailwind_lp_kt_ = in.tailwind_kt;
+    } else {
+      tailwind_lp_kt_ += (in.tailwind_kt - tailwind_lp_kt_) * std::fmin(1.0, dt_s / t::kLandingMonitorTailwindFilterS);
+    }
+    t_prev_s_ = in.t_s;
   }
-  t_prev_s_ = in.t_s;
   const bool over[kLimits] = {
       path && std::fabs(in.glidepath_above_ft) > t::kLandingMonitorGlidepathDeviationFt,
       window && sink_fps > t::kLandingMonitorSinkFps,

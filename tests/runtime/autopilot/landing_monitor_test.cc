@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "b720/autopilot/autopilot.h"
@@ -84,6 +85,38 @@ TEST(LandingMonitorTest, ATailwindGustLongerThanThePersistenceDoesNotAskButTheMe
   in.t_s += gust_s + 0.01;
   const std::string why = Feed(&m, in, 5.0 * t::kLandingMonitorTailwindFilterS + t::kLandingMonitorTailwindPersistenceS);
   EXPECT_NE(why.find("landing monitor: tailwind"), std::string::npos) << why;
+}
+
+// A lost (NaN) tailwind sample leaves the low-passed estimate as it was, and the limit still
+// acts on the tailwind after it (a NaN estimate would compare false for the rest of the run).
+TEST(LandingMonitorTest, ALostTailwindSampleDoesNotSwitchTheLimitOff) {
+  LandingMonitor m;
+  LandingMonitorInput in = OnPath(0.0, 200.0);
+  in.tailwind_kt = t::kLandingMonitorTailwindKt - 10.0;
+  EXPECT_EQ(Feed(&m, in, 5.0 * t::kLandingMonitorTailwindFilterS), "");
+  const double settled_kt = m.tailwind_kt();
+  in.t_s += 5.0 * t::kLandingMonitorTailwindFilterS + 0.01;
+  in.tailwind_kt = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(m.Check(in), "");
+  EXPECT_EQ(m.tailwind_kt(), settled_kt);
+  in.t_s += 0.01;
+  in.tailwind_kt = t::kLandingMonitorTailwindKt + 10.0;
+  const std::string why = Feed(&m, in, 5.0 * t::kLandingMonitorTailwindFilterS + t::kLandingMonitorTailwindPersistenceS);
+  EXPECT_NE(why.find("landing monitor: tailwind"), std::string::npos) << why;
+}
+
+// After Reset (the gates skipped steps) the estimate starts again from the next sample, not from
+// the value before the gap.
+TEST(LandingMonitorTest, AResetStartsTheTailwindEstimateAgain) {
+  LandingMonitor m;
+  LandingMonitorInput in = OnPath(0.0, 200.0);
+  in.tailwind_kt = 0.0;
+  EXPECT_EQ(Feed(&m, in, 5.0 * t::kLandingMonitorTailwindFilterS), "");
+  m.Reset();
+  in.t_s += 5.0 * t::kLandingMonitorTailwindFilterS + 1.0;
+  in.tailwind_kt = 12.0;
+  EXPECT_EQ(m.Check(in), "");
+  EXPECT_EQ(m.tailwind_kt(), 12.0);
 }
 
 TEST(LandingMonitorTest, AGustShorterThanThePersistenceRestartsTheTimer) {

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "b720/autopilot/autopilot.h"
 #include "approach_sensors.h"
 #include "b720/tables/aero/stall.h"
@@ -338,6 +340,36 @@ TEST(AutopilotModesTest, AGoAroundFromTheFlareKeepsTheFlaresCommand) {
   EXPECT_EQ(ap.pitch_mode(), PitchMode::kGoAround);
   // One step of the rotation from the flare's command, not from the 0.5 deg attitude.
   EXPECT_GE(ap.theta_cmd_deg(), flare_cmd_deg - 1e-9);
+}
+
+// A pitch channel switched off in FLARE and on again starts without the thrust-pitch
+// compensation's memory: the elevator after the re-engagement is that of an approach whose thrust
+// never changed (the compensation's last value would otherwise fade in, a nose-up ramp nobody
+// commanded). Fails without the reset in Autopilot::Engage.
+TEST(AutopilotModesTest, AReEngagedPitchChannelForgetsTheThrustPitchCompensation) {
+  auto fly = [](bool retard) {
+    Autopilot ap;
+    Sensors s = b720::autopilot::testing::ApproachSensors(300.0);
+    s.thrust_lbf = {6000.0, 6000.0, 6000.0, 6000.0};
+    b720::autopilot::testing::EngageApproach(&ap, s);
+    b720::autopilot::testing::Descend(&ap, &s, 40.0);
+    EXPECT_EQ(ap.pitch_mode(), PitchMode::kFlare);
+    if (retard) s.thrust_lbf = {1000.0, 1000.0, 1000.0, 1000.0};
+    b720::autopilot::testing::Descend(&ap, &s, 35.0);
+    s.t_s += 0.01;
+    ap.Engage(false, true, true, s);
+    s.t_s += 0.01;
+    ap.Engage(true, true, true, s);
+    std::vector<double> elevator_deg;
+    for (int i = 0; i < 50; ++i) {
+      s.t_s += 0.01;
+      elevator_deg.push_back(ap.Update(s, 0.01).elevator_deg);
+    }
+    return elevator_deg;
+  };
+  const std::vector<double> retarded = fly(true), steady = fly(false);
+  ASSERT_EQ(retarded.size(), steady.size());
+  for (std::size_t i = 0; i < retarded.size(); ++i) EXPECT_NEAR(retarded[i], steady[i], 1e-12) << "step " << i;
 }
 
 }  // namespace

@@ -29,8 +29,12 @@ class LandingMonitor {
  public:
   /// The reason to go around now ("" for none): a limit exceeded for the persistence time
   /// inside the monitor's window while tracking. Outside it the timers restart. Called every
-  /// step: the tailwind's low-pass (landing_monitor_tailwind_filter) runs on `t_s`.
+  /// step the gates run: the tailwind's low-pass (landing_monitor_tailwind_filter) runs on `t_s`.
   std::string Check(const LandingMonitorInput& in);
+
+  /// The gates skipped a step (a channel off, a go-around): the tailwind's low-pass starts again
+  /// from the next sample instead of blending a stale estimate across the gap.
+  void Reset() noexcept { t_prev_s_ = std::numeric_limits<double>::quiet_NaN(); }
 
   /// The low-passed tailwind [kt] the limit judges (as of the last Check).
   double tailwind_kt() const noexcept { return tailwind_lp_kt_; }
