@@ -37,6 +37,7 @@ class RawBranch:
     poly_degree: Optional[int] = None  # emitted as a polynomial of this degree (polynomial.py)
     poly_max_error: Optional[float] = None
     poly_node: Optional[yaml.Node] = None
+    poly_basis: Optional[str] = None  # why the approximation (reaches the header and the data sheet)
 
 
 @dataclass(frozen=True)
@@ -112,7 +113,7 @@ def _load_polynomial(ctx, node):
     if not 0.0 < bound < 1e-3:
         ctx.err(pm["max_relative_error"].value, "max_relative_error must be in (0, 1e-3)")
         return None
-    return int(deg), float(bound)
+    return int(deg), float(bound), " ".join(str(pm["basis"].value.value).split())
 
 
 def load_formula(ctx, raw, m):
@@ -161,14 +162,14 @@ def load_formula(ctx, raw, m):
         if branches and lo != branches[-1].hi:
             ctx.err(bm["from"].value, f"branch starts at {cpp_float(lo)} but the previous one ends at {cpp_float(branches[-1].hi)}", "branches must be contiguous and increasing")
             return False
-        pd = pe = pn = None
+        pd = pe = pn = pb = None
         if "polynomial" in bm:
             pn = bm["polynomial"].value
             read = _load_polynomial(ctx, pn)
             if read is None:
                 return False
-            pd, pe = read
-        branches.append(RawBranch(lo, hi, ex_, pd, pe, pn))
+            pd, pe, pb = read
+        branches.append(RawBranch(lo, hi, ex_, pd, pe, pn, pb))
     raw.piecewise = RawPiecewise(on, pm["on"].value, ex, tuple(branches))
     return ok and okk and raw.inputs is not None
 
@@ -237,14 +238,23 @@ def finish_formula(r, by_id):
         values = {n: by_id[n].value for n in consts}
         on_arg = rename[pw.on]
         branches = []
-        for b in pw.branches:
+        for k, b in enumerate(pw.branches):
             cpp = fm.to_cpp(b.expr.tree, rename, cpp_float)
+            end = k == 0 or k == len(pw.branches) - 1
+            if b.poly_degree is not None and end and pw.extrapolation == "linear":
+                ctx.err(b.poly_node, f"formula '{r.id}': a polynomial end branch is fitted on [{b.lo!r}, {b.hi!r}] only, and extrapolation 'linear' would evaluate it beyond",
+                        "use extrapolation clamp or error, or no polynomial on this branch")
+                return None
             if b.poly_degree is not None:
                 try:
-                    cpp, _ = poly.branch_cpp(b.expr.tree, pw.on, on_arg, values, b.lo, b.hi, b.poly_degree, b.poly_max_error)
+                    cpp, err = poly.branch_cpp(b.expr.tree, pw.on, on_arg, values, b.lo, b.hi, b.poly_degree, b.poly_max_error)
                 except poly.FitError as e:
                     ctx.err(b.poly_node, f"formula '{r.id}': {e}", "raise the degree or the bound")
                     return None
+                note = (f"evaluated as a degree-{b.poly_degree} polynomial in {pw.on}, within {b.poly_max_error:.3g} of it"
+                        f" (relative; {err:.2g} on the generator's grid); estimated, basis in the YAML and the data sheet")
+                branches.append(Branch(b.lo, b.hi, cpp, b.expr.text, note, b.poly_basis))
+                continue
             branches.append(Branch(b.lo, b.hi, cpp, b.expr.text))
         branches = tuple(branches)
         return r.entry(out_name=r.out_name, out_unit=r.out_unit, inputs=r.inputs, piecewise=Piecewise(pw.on, pw.extrapolation, branches),

@@ -179,6 +179,8 @@ class Branch:
     hi: float
     cpp: str  # the expression as C++
     py: str  # the expression as written in the YAML
+    note: str = ""  # how the C++ evaluates it when not as written (a fitted polynomial)
+    basis: str = ""  # why that approximation (estimated): the data sheet shows it
 
 
 @dataclass(frozen=True)

@@ -4,13 +4,16 @@ A branch may say `polynomial: {degree: N, max_relative_error: E, basis: ...}`: i
 the definition (the check points and interp.py evaluate it), and the C++ evaluates instead the
 degree-N polynomial that interpolates it at N + 1 Chebyshev points of the branch, in
 t = (x - mid) * (1 / half) on [-1, 1], by Horner's rule. The fit is worked out here in 60-digit
-decimal arithmetic from the constants' double values; the generator refuses a fit whose
-coefficients, rounded to double and evaluated exactly, leave the expression by more than E
-(relative) anywhere on a 2,001-point grid of the branch and at the fit's own points' midpoints.
+decimal arithmetic from the constants' double values; the generator refuses a fit that leaves
+the expression by more than E (relative) anywhere on a 2,001-point grid of the branch and at the
+fit's own points' midpoints, judged twice: the double coefficients evaluated exactly (the fit), and
+the emitted code's own arithmetic (t and Horner's rule in IEEE doubles, in the emitted order, as
+Python's floats do it; the build has no fused multiply-add: x86-64's baseline, no -march). The fit
+covers [lo, hi] only, so an end branch must clamp (or refuse) outside it (formula_kind.py).
 """
 import ast
 import math
-from decimal import Decimal, localcontext
+from decimal import Decimal, DecimalException, localcontext
 
 from . import formula as fm
 from .model import cpp_float
@@ -57,7 +60,9 @@ def _dec(node, env):
             return abs(args[0])
         if f == "sqrt":
             return args[0].sqrt()
-        return args[0].exp()
+        if f == "exp":
+            return args[0].exp()
+        raise FitError(f"cannot evaluate {f}() in decimal arithmetic")
     raise FitError(f"cannot evaluate {type(node).__name__}")
 
 
@@ -104,8 +109,15 @@ def max_relative_error(tree, on, constants, lo, hi, coefs, mid, inv_half):
             p = Decimal(0)
             for a in reversed(coefs):
                 p = p * t + Decimal(a)
+            # The emitted code's arithmetic: t's two roundings and Horner's, in doubles.
+            tf = (x - mid) * inv_half
+            pf = coefs[-1]
+            for a in reversed(coefs[:-1]):
+                pf = pf * tf + a
             want = _dec(tree, dict(env, **{on: Decimal(x)}))
-            worst = max(worst, float(abs(p / want - 1)))
+            if want == 0:
+                raise FitError(f"the expression is 0 at {on} = {x!r}: a relative bound cannot hold there")
+            worst = max(worst, float(abs(p / want - 1)), float(abs(Decimal(pf) / want - 1)))
     return worst
 
 
@@ -125,8 +137,11 @@ def branch_cpp(tree, on, arg, constants, lo, hi, degree, bound):
     others = [n for n in fm.names_in(tree) if n != on and n not in constants]
     if others:
         raise FitError(f"a polynomial branch must depend on '{on}' alone; it also reads {', '.join(others)}")
-    coefs, mid, inv_half = fit(tree, on, constants, lo, hi, degree)
-    err = max_relative_error(tree, on, constants, lo, hi, coefs, mid, inv_half)
+    try:
+        coefs, mid, inv_half = fit(tree, on, constants, lo, hi, degree)
+        err = max_relative_error(tree, on, constants, lo, hi, coefs, mid, inv_half)
+    except (DecimalException, ArithmeticError) as e:
+        raise FitError(f"the expression cannot be fitted on [{lo!r}, {hi!r}]: {type(e).__name__} in decimal arithmetic") from None
     if not err <= bound:
         raise FitError(f"the degree-{degree} polynomial leaves the expression by {err:.3g} (relative), above max_relative_error {bound:.3g}")
     return horner_cpp(coefs, arg, mid, inv_half), err

@@ -127,16 +127,19 @@ entries:
           expr: "sea_level_pressure * (1.0 - lapse_rate * h / sea_level_temperature) ** (standard_gravity / (gas_constant * lapse_rate))"
           polynomial:
             degree: 12
-            max_relative_error: 4.0e-16
+            max_relative_error: 1.0e-15
             basis: >-
               Estimated, an addition beyond the report (issue 27): the runtime evaluates the
               troposphere's power law as the generator's degree-12 polynomial in h interpolating it
               at Chebyshev points of the layer (13 multiply-adds instead of std::pow's ~125
-              instructions, at every new altitude of an RK4 stage). The fit itself leaves the law
-              by 1.8e-16 at most (relative; the generator checks it against this bound), about 4.7
-              ulp with the double rounding of Horner's rule; the std::pow form is itself up to
-              5.7 ulp from the exact law (its base's and exponent's roundings). The expr above
-              stays the definition the check points test.
+              instructions, at every new altitude of an RK4 stage). The generator holds both the
+              fit (its double coefficients evaluated exactly: 1.8e-16 at most, relative) and the
+              emitted code's own double arithmetic (t's and Horner's roundings: 4.2e-16 on its
+              grid) to this bound, 1e-15 (about 5-9 ulp). Measured over -2,000 to 36,089 ft on a
+              0.37 ft grid and 200,000 random points (tables_test Atmosphere*): 4.04 ulp from the
+              exact law at most, where the std::pow form it replaces is 6.82 ulp from it. The expr
+              above stays the definition the check points test; the formula clamps h to its range,
+              so the fit is never evaluated outside its layer.
         - {from: 36089.24, to: 65617.0, expr: "tropopause_pressure * exp(-standard_gravity * (h - tropopause_altitude) / (gas_constant * tropopause_temperature))"}
 
   - id: atmosphere_density

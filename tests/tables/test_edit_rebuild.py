@@ -97,8 +97,10 @@ def main():
 
     _, names = rebuilt_by(src, build, depfiles, "tables/autopilot/flare.yaml",
                           "flare_touchdown_attitude_min", nudge_constant)
-    expected = sorted(["flare_registry.cc.o", "autopilot.cc.o", "flare_law.cc.o"])
-    assert sorted(pathlib.Path(n).name for n in names) == expected, f"expected {expected}, got {names}"
+    expected = sorted(["CMakeFiles/b720_tables.dir/generated/src/autopilot/flare_registry.cc.o",
+                       "runtime/autopilot/CMakeFiles/b720_autopilot.dir/src/autopilot.cc.o",
+                       "runtime/autopilot/CMakeFiles/b720_autopilot.dir/src/flare_law.cc.o"])
+    assert sorted(names) == expected, f"expected {expected}, got {names}"
 
 
 if __name__ == "__main__":

@@ -28,17 +28,34 @@ Vec3 GroundVelocity(const StateVector& x, const Outputs& y) noexcept {
 autopilot::Sensors Sense(const ils::Runway& runway, double t, const StateVector& x, const Outputs& y, const ils::IlsSignals& il,
                          double h_radio_ft, const Vec3& v_ned) noexcept {
   const double track_deg = RadToDeg(std::atan2(v_ned.y, v_ned.x));
-  // Every member named, in order, so the struct is not zeroed first and then written (a 36-word
+  // Every member named, in order (designated, so a reordered or inserted member fails to compile
+  // instead of shifting values), so the struct is not zeroed first and then written (a 36-word
   // store a step; issue 27).
-  return autopilot::Sensors{t, RadToDeg(x[kThetaRad]), RadToDeg(x[kPhiRad]), RadToDeg(x[kPsiRad]), RadToDeg(x[kPRadps]), RadToDeg(x[kQRadps]),
-                            RadToDeg(x[kRRadps]), x[kAltitudeFt], h_radio_ft, y.h_dot_fps, x[kServoElevatorDeg], il,
-                            core::WrapDeg180(track_deg - runway.heading_deg), RadToDeg(x[kBetaRad]),
-                            // The approach guards' inputs (autopilot/approach_guard.h).
-                            std::hypot(runway.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt - il.along_ft, il.cross_ft),
-                            std::hypot(v_ned.x, v_ned.y), v_ned.x, v_ned.y, x[kTrueAirspeedFps], RadToDeg(x[kAlphaRad]),
-                            StallWarningAlphaDeg(x[kFlapDeg]),
-                            y.ve_kt,  // the pitch protection's speed floor
-                            {x[kThrust1Lbf], x[kThrust2Lbf], x[kThrust3Lbf], x[kThrust4Lbf]}};
+  return autopilot::Sensors{
+      .t_s = t,
+      .theta_deg = RadToDeg(x[kThetaRad]),
+      .phi_deg = RadToDeg(x[kPhiRad]),
+      .psi_deg = RadToDeg(x[kPsiRad]),
+      .p_degps = RadToDeg(x[kPRadps]),
+      .q_degps = RadToDeg(x[kQRadps]),
+      .r_degps = RadToDeg(x[kRRadps]),
+      .h_ft = x[kAltitudeFt],
+      .h_radio_ft = h_radio_ft,
+      .h_dot_fps = y.h_dot_fps,
+      .servo_elevator_deg = x[kServoElevatorDeg],
+      .ils = il,
+      .track_error_deg = core::WrapDeg180(track_deg - runway.heading_deg),
+      .beta_deg = RadToDeg(x[kBetaRad]),
+      // The approach guards' inputs (autopilot/approach_guard.h).
+      .loc_range_ft = std::hypot(runway.length_ft + tables::autopilot::kLocalizerBeyondFarEndFt - il.along_ft, il.cross_ft),
+      .ground_speed_fps = std::hypot(v_ned.x, v_ned.y),
+      .vn_fps = v_ned.x,
+      .ve_fps = v_ned.y,
+      .tas_fps = x[kTrueAirspeedFps],
+      .alpha_deg = RadToDeg(x[kAlphaRad]),
+      .alpha_warning_deg = StallWarningAlphaDeg(x[kFlapDeg]),
+      .ve_kt = y.ve_kt,  // the pitch protection's speed floor
+      .thrust_lbf = {x[kThrust1Lbf], x[kThrust2Lbf], x[kThrust3Lbf], x[kThrust4Lbf]}};
 }
 
 Crew::Crew(const Scenario& sc)

@@ -5,6 +5,7 @@
 #include "b720/scenario/event_names.h"
 
 #include <algorithm>
+#include <cassert>
 #include <charconv>
 #include <climits>
 #include <cstdlib>
@@ -385,6 +386,7 @@ Controls ControlsAt(const Scenario& sc, const Controls& base_u, double t) noexce
 }
 
 void ControlsAt(const Scenario& sc, const Controls& base_u, double t, Controls* out) noexcept {
+  assert(out != &base_u);  // base_u is read after *out is written
   Controls& u = *out;
   u = base_u;
   for (const InputEvent& e : sc.inputs) {

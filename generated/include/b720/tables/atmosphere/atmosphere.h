@@ -38,6 +38,7 @@ namespace detail_atmosphere {
 /// Piecewise in h_ft on [-2000.0, 65617.0], clamp outside.
 [[nodiscard]] inline double AtmospherePressure(double h_ft) noexcept {
   h_ft = ClampTo(h_ft, -2000.0, 65617.0);
+  // [-2000.0, 36089.24): evaluated as a degree-12 polynomial in h, within 1e-15 of it (relative; 4.2e-16 on the generator's grid); estimated, basis in the YAML and the data sheet
   if (h_ft < 36089.24) return [&] { const double t = ((h_ft - 17044.62) * 5.2508267426706335e-05); return ((((((((((((5.095929825979294e-12 * t + 7.157478484258584e-11) * t + 1.0989518959888728e-09) * t + 1.9789362281278253e-08) * t + 4.3761574101251505e-07) * t + 1.3533016815902709e-05) * t + 0.000858307238054494) * t + -0.1356802511616655) * t + 3.641813468726556) * t + -43.5354652766817) * t + 270.44467569650675) * t + -856.8442917101555) * t + 1099.1060739712239); }();  // sea_level_pressure * (1.0 - lapse_rate * h / sea_level_temperature) ** (standard_gravity / (gas_constant * lapse_rate))
   return (b720::tables::atmosphere::kTropopausePressurePsf * std::exp((((-b720::tables::atmosphere::kStandardGravityFps2) * (h_ft - b720::tables::atmosphere::kTropopauseAltitudeFt)) / (b720::tables::atmosphere::kGasConstantFt2PerS2DegR * b720::tables::atmosphere::kTropopauseTemperatureDegR))));  // tropopause_pressure * exp(-standard_gravity * (h - tropopause_altitude) / (gas_constant * tropopause_temperature))
 }

@@ -37,7 +37,10 @@ struct LoopMargins {
 /// align_roll_gain / align_roll_rate_gain), and, at or below the align's height (align_height),
 /// that loop with the align's sideslip and yaw-rate aileron feed-forward and its rudder law
 /// closed (the heading held to a fixed command): linear, so the servos' travel and rate limits,
-/// the decrab's rate-limited command and the bank envelope are not in them.
+/// the decrab's rate-limited command and the bank envelope are not in them, nor the align's
+/// steering of the rudder's command by the lateral offset and its rate (FlareHeadingOffsetDeg,
+/// localizer_blend.cc), a slower outer path. h_ft is the point's altitude, taken as the main
+/// gear's height the align is engaged at (the trim has no runway under it).
 [[nodiscard]] std::vector<LoopMargins> FlareLocalizerMargins(const Linearization& lin, double h_ft, double ground_speed_fps);
 
 }  // namespace b720::sim
