@@ -96,7 +96,7 @@ def _parse_expr(ctx, node, what) -> Optional[ParsedExpr]:
 
 
 def _load_polynomial(ctx, node):
-    """A branch's `polynomial: {degree, max_relative_error, basis}`: (degree, bound) or None."""
+    """A branch's `polynomial: {degree, max_relative_error, basis}`: (degree, bound, basis text) or None."""
     pm = yn.mapping(ctx, node, "polynomial")
     if pm is None:
         return None
